@@ -1,0 +1,42 @@
+// A scenario (docs formats.md, "Scenario"): start, goal, reference line and
+// obstacles. Parsed and validated against a Spec by load_scenario().
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+#include "spec/spec.hpp"
+
+namespace trajgen {
+
+struct Obstacle {
+  std::array<double, 3> center{};     // at t = 0
+  std::array<double, 3> semi_axes{};  // a, b, c > 0
+  std::array<double, 3> exponents{};  // each >= 2
+  bool moving = false;
+  double speed = 0.0, heading = 0.0, path_angle = 0.0;  // when moving
+  // Velocity vector v_o (cos psi cos gamma, sin psi cos gamma, sin gamma).
+  std::array<double, 3> velocity() const;
+  std::array<double, 3> center_at(double t) const;
+};
+
+struct Scenario {
+  double x0 = 0, y0 = 0, z0 = 10, v0 = 8, gamma0 = 0, psi0 = 0;  // start state
+  double xg = 100, yg = 0, zg = 10;                               // goal point
+  double y_ref = 0, z_ref = 10;                                   // reference line
+  std::vector<Obstacle> obstacles;
+};
+
+// Parse and validate (field names exactly as formats.md; unknown fields,
+// NaN/Inf, wrong types, out-of-range values are refused). With a spec, also
+// refuses more obstacles than its capacity, a start or goal outside the state
+// bounds, and a start or goal inside an obstacle's clearance. Throws InputError.
+Scenario parse_scenario(const nlohmann::json& j, const Spec* spec = nullptr);
+Scenario load_scenario(const std::string& path, const Spec* spec = nullptr);
+nlohmann::json scenario_to_json(const Scenario& s);
+
+// The paper's Monte Carlo draw (problem.md Sec. 5), deterministic in seed
+// on every platform (own generator, no std:: distributions).
+Scenario random_scenario(unsigned long long seed);
+
+}  // namespace trajgen

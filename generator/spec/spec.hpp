@@ -1,0 +1,93 @@
+// The problem spec: everything fixed at generation time (problems/*.json).
+// Parsed and validated by load_spec(); every other part of the host tool
+// reads only this struct, never the JSON.
+#pragma once
+#include <string>
+#include <stdexcept>
+#include <nlohmann/json.hpp>
+
+namespace trajgen {
+
+// A closed interval [lo, hi].
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+// Aircraft data of problem.md Sec. 1 (Tables 1-3).
+struct Vehicle {
+  double mass = 0.553;               // M, kg
+  double air_density = 1.225;        // rho, kg/m^3
+  double wing_area = 0.2135;         // S, m^2
+  double gravity = 9.81;             // g, m/s^2
+  double cd0 = 0.03;                 // C_D0
+  double wingspan = 1.37;            // b, m
+  double oswald_efficiency = 0.8043; // e
+  double cl_alpha = 4.2;             // C_L_alpha, 1/rad
+  double aspect_ratio() const { return wingspan * wingspan / wing_area; }
+  double induced_drag_factor() const;  // K = 1/(pi A e)
+};
+
+struct StateBounds {
+  Interval x{-1, 110}, y{-50, 50}, z{0, 50};
+  Interval v{8, 12};
+  Interval gamma{-0.7853981633974483, 0.7853981633974483};
+  Interval psi{-3.141592653589793, 3.141592653589793};
+};
+
+// Bounds on the original controls; Table 4 needs alpha.lo = 0,
+// a symmetric bank interval and thrust.lo = 0 (validated).
+struct ControlBounds {
+  Interval alpha{0, 0.2617993877991494};   // rad
+  Interval bank{-0.7853981633974483, 0.7853981633974483};
+  Interval thrust{0, 3.7975};              // N
+};
+
+// Table 6.
+struct Weights {
+  double kappa = 0.7;       // spacing, on delta s_i^2
+  double beta = 0.1;        // lateral, on (y - y_d)^2
+  double eta = 0.1;         // vertical, on (z - z_d)^2
+  double robustness = 0.1;  // w of Eq. 7
+};
+
+// Interior-point settings baked into the emitted solver's defaults.
+struct QpSettings {
+  int max_iterations = 40;
+  double tolerance = 1e-9;   // relative residual and gap tolerance
+};
+
+// Sequential convex programming settings (runtime defaults).
+struct ScpSettings {
+  int max_iterations = 30;
+  double trust_radius = 10.0;      // initial, metres (speeds use the same number in m/s)
+  double penalty = 1000.0;         // exact-penalty weight on constraint violation
+  double tolerance = 1e-7;         // feasibility target (below formats.md's 1e-6)
+};
+
+struct Spec {
+  std::string name;            // C identifier; names generated/<name>/
+  int points = 30;             // N, intermediate points
+  int obstacle_capacity = 20;  // obstacle slots in the emitted structure
+  Vehicle vehicle;
+  StateBounds state_bounds;
+  ControlBounds control_bounds;
+  Weights weights;
+  double clearance = 0.7;      // epsilon_s of Eq. 21
+  double turn_margin = 0.4;    // epsilon_c of Table 4
+  QpSettings qp;
+  ScpSettings scp;
+};
+
+// A bad spec or scenario: what() is one line "<field>: <reason>", the field
+// written as a JSON path such as "vehicle.mass" or "obstacles[2].semi_axes[1]".
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Parse and validate; throws InputError naming the first bad field.
+Spec parse_spec(const nlohmann::json& j);
+Spec load_spec(const std::string& path);   // also reports unreadable / non-JSON files
+nlohmann::json spec_to_json(const Spec& s);
+
+}  // namespace trajgen
