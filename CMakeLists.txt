@@ -42,6 +42,7 @@ file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generator/cli/*.cpp)
 add_executable(trajgen ${cli_srcs})
 target_link_libraries(trajgen PRIVATE trajgen_model trajgen_verify ${CMAKE_DL_LIBS})
 target_compile_options(trajgen PRIVATE -Wall -Wextra)
+target_include_directories(trajgen PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 
 add_subdirectory(runtime)
 

@@ -35,8 +35,34 @@ Scenario parse_scenario(const nlohmann::json& j, const Spec* spec = nullptr);
 Scenario load_scenario(const std::string& path, const Spec* spec = nullptr);
 nlohmann::json scenario_to_json(const Scenario& s);
 
+// The range checks of parse_scenario on a struct built in C++ (refuses
+// NaN/Inf too), with the same spec-dependent checks. Throws InputError.
+void validate_scenario(const Scenario& s, const Spec* spec = nullptr);
+
+// Superellipsoid level S_j(P, t) of Eq. 2 (S <= 1 inside) and h_j = ln S.
+double superellipsoid_level(const Obstacle& o, const std::array<double, 3>& point, double t);
+double obstacle_clearance(const Obstacle& o, const std::array<double, 3>& point, double t);
+
+// Index of the first obstacle whose clearance region (h < clearance)
+// holds the start at t = 0, or, for stationary obstacles only, the goal;
+// -1 if none. Moving obstacles are not checked at the goal: the arrival
+// time is only known after the solve (and Eq. 21 does not apply to P_{N+1}).
+int first_obstacle_blocking_endpoints(const Scenario& s, double clearance);
+
+// Limits of the scenario validator (docs/spec.md).
+constexpr double kMaxObstacleExponent = 100.0;
+constexpr std::size_t kMaxScenarioObstacles = 1000;  // without a spec
+
 // The paper's Monte Carlo draw (problem.md Sec. 5), deterministic in seed
-// on every platform (own generator, no std:: distributions).
+// on every platform (own generator, no std:: distributions). The draw may
+// put the start or goal inside an obstacle; see random_scenario_valid.
 Scenario random_scenario(unsigned long long seed);
+
+// The first draw of seed's stream that is a valid scenario for spec (start
+// and goal clear, obstacle count within capacity): random_scenario(seed) is
+// the first draw of that stream, so the two agree whenever that one is
+// valid. Throws InputError if the spec cannot accept the fixed start/goal or
+// no valid draw comes within 10000 tries.
+Scenario random_scenario_valid(unsigned long long seed, const Spec& spec);
 
 }  // namespace trajgen

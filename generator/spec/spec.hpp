@@ -85,9 +85,29 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Sane limits of the validator (docs/spec.md).
+constexpr int kMaxPoints = 200;
+constexpr int kMaxObstacleCapacity = 100;
+constexpr int kMaxSolverIterations = 1000;  // for qp.max_iterations and scp.max_iterations
+
 // Parse and validate; throws InputError naming the first bad field.
+// Every field of the JSON is required (docs/spec.md): flight code must not
+// depend on a default nobody wrote down.
 Spec parse_spec(const nlohmann::json& j);
-Spec load_spec(const std::string& path);   // also reports unreadable / non-JSON files
+// Also reports unreadable / non-JSON files and duplicate keys; the message
+// is then prefixed with the file path: "<path>: <field>: <reason>".
+Spec load_spec(const std::string& path);
 nlohmann::json spec_to_json(const Spec& s);
+
+// The range checks of parse_spec on a struct built in C++ (refuses NaN/Inf
+// too); throws InputError naming the field as its JSON path.
+void validate_spec(const Spec& s);
+
+// Table 4 needs turn_margin < min over the state bounds of g cos(gamma) / v,
+// so that the lower omega_gamma bound stays below zero ...
+double turn_margin_gravity_limit(const Spec& s);
+// ... and turn_margin < alpha_max cos(bank_max) rho v S C_Lalpha / (2M) at
+// v = v.lo, so that the omega_gamma interval is not empty.
+double turn_margin_lift_limit(const Spec& s);
 
 }  // namespace trajgen

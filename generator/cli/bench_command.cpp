@@ -1,0 +1,113 @@
+// trajgen bench SPEC [--count N] [--seed S] [--json FILE]
+// The paper's Monte Carlo experiment (problem.md Sec. 5) with the generated
+// solver: every answer is re-verified by the independent checker.
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli/arguments.hpp"
+#include "cli/commands.hpp"
+#include "cli/runtime_library.hpp"
+#include "cli/solve_scenario.hpp"
+#include "spec/scenario.hpp"
+#include "spec/trajectory.hpp"
+#include "verify/verifier.hpp"
+
+namespace trajgen {
+
+namespace {
+
+const char* kBenchHelp =
+    "usage: trajgen bench SPEC [--count N] [--seed S] [--json FILE]\n"
+    "\n"
+    "Solves N (default 100) seeded Monte Carlo scenarios (problem.md Sec. 5; seeds\n"
+    "S, S+1, ...; default S = 1), verifies every answer with the independent checker,\n"
+    "and reports verified-feasible count, SCP iterations, solve-time percentiles,\n"
+    "J_G and the flyability deviation Ad. --json FILE also writes per-scenario rows.\n";
+
+// Nearest-rank percentile of an unsorted sample.
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t k = static_cast<size_t>(std::ceil(p / 100.0 * v.size()));
+  return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
+}
+
+}  // namespace
+
+int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
+  const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json"}, {"--help", "-h"});
+  if (a.has("--help") || a.has("-h")) {
+    out << kBenchHelp;
+    return 0;
+  }
+  if (a.positional.size() != 1) {
+    err << "trajgen bench: expected SPEC (try trajgen bench --help)\n";
+    return 2;
+  }
+  const int count = std::stoi(a.value("--count", "100"));
+  const unsigned long long seed0 = std::stoull(a.value("--seed", "1"));
+  if (count < 1) throw UsageError("--count must be at least 1");
+  const Spec spec = load_spec(a.positional[0]);
+  const RuntimeLibrary runtime(spec);
+
+  std::vector<double> times, iterations, costs, ad_mean, ad_max;
+  int verified = 0, claimed = 0, refuted = 0;
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < count; ++i) {
+    const unsigned long long seed = seed0 + static_cast<unsigned long long>(i);
+    const Scenario scenario = random_scenario_valid(seed, spec);
+    const Trajectory traj = solve_scenario(runtime, scenario, nullptr);
+    const VerifyReport report = verify_trajectory(spec, scenario, traj);
+    const bool claims = traj.status == "feasible";
+    claimed += claims;
+    verified += claims && report.feasible;
+    refuted += claims && !report.feasible;
+    times.push_back(traj.solve_time_s);
+    iterations.push_back(traj.iterations);
+    if (claims && report.feasible) {
+      costs.push_back(report.recomputed_cost);
+      if (report.flyability.computed) {
+        ad_mean.push_back(report.flyability.mean_deviation);
+        ad_max.push_back(report.flyability.max_deviation);
+      }
+    }
+    rows.push_back({{"seed", seed},
+                    {"obstacles", scenario.obstacles.size()},
+                    {"status", traj.status},
+                    {"verified", report.feasible},
+                    {"iterations", traj.iterations},
+                    {"qp_iterations", traj.extra.value("qp_iterations", 0)},
+                    {"solve_time_s", traj.solve_time_s},
+                    {"cost", report.recomputed_cost},
+                    {"max_violation", traj.extra.value("max_violation", 0.0)},
+                    {"ad_mean", report.flyability.mean_deviation},
+                    {"ad_max", report.flyability.max_deviation}});
+  }
+
+  out << fmt::format("spec {}  scenarios {} (seeds {}..{})\n", spec.name, count, seed0,
+                     seed0 + count - 1);
+  out << fmt::format("verified feasible   {} / {}   (claimed {}, claims refuted by the checker {})\n",
+                     verified, count, claimed, refuted);
+  out << fmt::format("SCP iterations      median {}  p90 {}  max {}\n", percentile(iterations, 50),
+                     percentile(iterations, 90), percentile(iterations, 100));
+  out << fmt::format("solve time [ms]     median {:.3f}  p90 {:.3f}  p99 {:.3f}  max {:.3f}\n",
+                     1e3 * percentile(times, 50), 1e3 * percentile(times, 90),
+                     1e3 * percentile(times, 99), 1e3 * percentile(times, 100));
+  out << fmt::format("J_G (verified)      median {:.1f}  min {:.1f}  max {:.1f}\n", percentile(costs, 50),
+                     percentile(costs, 0), percentile(costs, 100));
+  out << fmt::format("Ad mean [m]         median {:.3f}  max {:.3f}   (Ad max median {:.3f})\n",
+                     percentile(ad_mean, 50), percentile(ad_mean, 100), percentile(ad_max, 50));
+  if (a.has("--json")) {
+    nlohmann::json j = {{"spec", spec.name}, {"count", count}, {"seed", seed0},
+                        {"verified_feasible", verified}, {"claimed_feasible", claimed},
+                        {"refuted", refuted}, {"scenarios", rows}};
+    write_json_atomically(a.value("--json"), j);
+  }
+  return refuted == 0 ? 0 : 1;
+}
+
+}  // namespace trajgen

@@ -1,0 +1,50 @@
+// trajgen generate SPEC -o DIR
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/arguments.hpp"
+#include "cli/commands.hpp"
+#include "cli/output_directory.hpp"
+#include "model/generate_problem.hpp"
+#include "spec/spec.hpp"
+
+namespace trajgen {
+
+namespace {
+const char* kGenerateHelp =
+    "usage: trajgen generate SPEC -o DIR\n"
+    "\n"
+    "Reads the problem spec SPEC (see docs/spec.md), builds the SCP subproblem's\n"
+    "sparsity symbolically, and writes to DIR (replacing it as a whole, never half):\n"
+    "  tg_qp.h, tg_qp.c          the fixed-size interior-point QP solver (C99, + - * / only)\n"
+    "  tg_layout.h, tg_layout.c  where every Jacobian and Hessian entry goes, and the spec's constants\n"
+    "  report.json               sizes, nnz of the KKT factor, flops per factorisation\n";
+}  // namespace
+
+int run_generate_command(const Args& args, std::ostream& out, std::ostream& err) {
+  const ParsedArgs a = parse_args(args, {"-o"}, {"--help", "-h"});
+  if (a.has("--help") || a.has("-h")) {
+    out << kGenerateHelp;
+    return 0;
+  }
+  if (a.positional.size() != 1 || !a.has("-o")) {
+    err << "trajgen generate: expected SPEC and -o DIR (try trajgen generate --help)\n";
+    return 2;
+  }
+  Spec spec;
+  try {
+    spec = load_spec(a.positional[0]);
+  } catch (const InputError& e) {
+    err << "trajgen generate: " << e.what() << "\n";
+    return 2;
+  }
+  GenerateReport report;
+  write_directory_atomically(a.value("-o"), [&](const std::filesystem::path& dir) {
+    report = generate_problem(spec, dir);
+  });
+  out << fmt::format("{}: wrote {}\n", spec.name, a.value("-o"));
+  return 0;
+}
+
+}  // namespace trajgen

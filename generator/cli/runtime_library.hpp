@@ -1,0 +1,48 @@
+// The compiled runtime of one spec, loaded into the host: `trajgen solve`
+// generates the spec's C files, compiles them with the runtime sources into a
+// shared object (cached by content hash), and calls it through its C ABI
+// (docs/architecture.md, Contract 3).
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "spec/spec.hpp"
+
+extern "C" {
+#include "tg_types.h"
+}
+
+namespace trajgen {
+
+class RuntimeLibrary {
+ public:
+  // Generates, compiles (unless cached) and loads the runtime for spec.
+  // Throws std::runtime_error with the compiler's first error line on failure.
+  explicit RuntimeLibrary(const Spec& spec);
+  ~RuntimeLibrary();
+  RuntimeLibrary(const RuntimeLibrary&) = delete;
+  RuntimeLibrary& operator=(const RuntimeLibrary&) = delete;
+
+  int points() const { return points_(); }
+  int obstacle_capacity() const { return capacity_(); }
+  int solve(const tg_scenario* scenario, tg_point* points, tg_solve_info* info,
+            tg_qp_observer observer, void* ctx) const {
+    return solve_(scenario, points, info, observer, ctx);
+  }
+  std::string status_name(int status) const { return status_name_(status); }
+  const std::filesystem::path& library_path() const { return path_; }
+
+ private:
+  void* handle_ = nullptr;
+  std::filesystem::path path_;
+  int (*points_)(void) = nullptr;
+  int (*capacity_)(void) = nullptr;
+  int (*solve_)(const tg_scenario*, tg_point*, tg_solve_info*, tg_qp_observer, void*) = nullptr;
+  const char* (*status_name_)(int) = nullptr;
+};
+
+// Where compiled runtimes are kept: $TRAJGEN_CACHE_DIR, else
+// $XDG_CACHE_HOME/trajgen, else ~/.cache/trajgen.
+std::filesystem::path runtime_cache_dir();
+
+}  // namespace trajgen

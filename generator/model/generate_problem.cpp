@@ -1,0 +1,58 @@
+// generate_problem: layout + QP solver + report of one spec.
+#include "model/generate_problem.hpp"
+
+#include <fstream>
+#include <stdexcept>
+#include <nlohmann/json.hpp>
+#include "model/layout_emitter.hpp"
+#include "model/scp_structure.hpp"
+
+namespace trajgen {
+
+GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& dir) {
+  if (spec.points < 1) throw InputError("points: must be at least 1");
+  if (spec.obstacle_capacity < 0) throw InputError("obstacle_capacity: must not be negative");
+  std::filesystem::create_directories(dir);
+  const ScpStructure st = build_scp_structure(spec);
+  emit_layout(spec, st, dir);
+
+  EmitOptions options;
+  options.max_iterations = spec.qp.max_iterations;
+  options.tolerance = spec.qp.tolerance;
+  options.origin = "SCP subproblem of spec \"" + spec.name + "\" (docs/scp_subproblem.md)";
+  GenerateReport r;
+  r.factor = emit_qp_solver(st.pattern, options, dir);
+  r.name = spec.name;
+  r.points = spec.points;
+  r.obstacle_capacity = spec.obstacle_capacity;
+  r.n = st.pattern.n;
+  r.p = st.pattern.p;
+  r.m = st.pattern.m;
+  r.p_nnz = st.pattern.P.nnz();
+  r.a_nnz = st.pattern.A.nnz();
+  r.g_nnz = st.pattern.G.nnz();
+
+  nlohmann::ordered_json j;
+  j["name"] = r.name;
+  j["points"] = r.points;
+  j["obstacle_capacity"] = r.obstacle_capacity;
+  j["n"] = r.n;
+  j["p"] = r.p;
+  j["m"] = r.m;
+  j["P_nnz"] = r.p_nnz;
+  j["A_nnz"] = r.a_nnz;
+  j["G_nnz"] = r.g_nnz;
+  j["kkt_dim"] = r.factor.kkt_dim;
+  j["kkt_nnz"] = r.factor.kkt_nnz;
+  j["l_nnz"] = r.factor.l_nnz;
+  j["factor_flops"] = r.factor.factor_flops;
+  j["solve_flops"] = r.factor.solve_flops;
+  j["workspace_bytes"] = r.factor.workspace_bytes;
+  j["ordering"] = r.factor.ordering;
+  std::ofstream out(dir / "report.json", std::ios::binary);
+  out << j.dump(2) << "\n";
+  if (!out.flush()) throw std::runtime_error("cannot write " + (dir / "report.json").string());
+  return r;
+}
+
+}  // namespace trajgen

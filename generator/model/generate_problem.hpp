@@ -1,0 +1,22 @@
+// `trajgen generate SPEC -o DIR`: the whole generated folder of one spec.
+#pragma once
+#include <filesystem>
+#include <string>
+#include "qp/qp_emitter.hpp"
+#include "spec/spec.hpp"
+
+namespace trajgen {
+
+struct GenerateReport {
+  std::string name;
+  int points = 0, obstacle_capacity = 0;
+  int n = 0, p = 0, m = 0;
+  int p_nnz = 0, a_nnz = 0, g_nnz = 0;
+  FactorReport factor;
+};
+
+// Writes <dir>/tg_layout.{h,c}, <dir>/tg_qp.{h,c} and <dir>/report.json.
+// Deterministic: same spec, same bytes.
+GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& dir);
+
+}  // namespace trajgen

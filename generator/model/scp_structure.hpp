@@ -1,0 +1,57 @@
+// The SCP subproblem of the geometric problem (docs/scp_subproblem.md) as a
+// fixed QP structure: the pattern of P and G and, for every entry the runtime
+// writes, its position in the CSC value arrays (the layout tables).
+#pragma once
+#include <vector>
+#include "qp/qp_problem.hpp"
+#include "spec/spec.hpp"
+
+namespace trajgen {
+
+// Local variables of one segment row (segment i joins P_{i-1} to P_i):
+// P_{i-2} (3), P_{i-1} (3), P_i (3), v_{i-1}, v_i, then the segment slack.
+inline constexpr int kSegmentLocals = 12;
+// Rows per segment: gamma lo/hi, a lo/hi, omega_gamma lo/hi, omega_psi lo/hi.
+inline constexpr int kSegmentRows = 8;
+// Local variables of a spacing row: P_{i-1}, P_i, P_{i+1}, slack.
+inline constexpr int kSpacingLocals = 10;
+// Local variables of a clearance row: x_i, y_i, z_i, slack of point i.
+inline constexpr int kClearanceLocals = 4;
+
+struct ScpStructure {
+  int points = 0;    // N
+  int capacity = 0;  // obstacle slots per point
+  QpPattern pattern;
+
+  // Variable offsets: 4 per point (x y z v), then slacks.
+  int slack_clearance = 0;  // N slacks, one per point
+  int slack_segment = 0;    // N+1 slacks, one per segment
+  int slack_spacing = 0;    // N slacks, one per spacing equation
+  // Row offsets in G.
+  int row_clearance = 0;  // N * capacity, point-major
+  int row_segment = 0;    // (N+1) * kSegmentRows
+  int row_spacing = 0;    // N * 2 (+c, -c)
+  int row_slack = 0;      // one "-s <= 0" per slack
+  int row_lower = 0;      // 4N "-w <= -lo"
+  int row_upper = 0;      // 4N "w <= hi"
+
+  // Positions in the G value array; -1 where the local variable is fixed data
+  // (P_0, P_{N+1}, v_0) or absent. Duplicate positions (v_{N+1} := v_N) must
+  // be accumulated by the writer.
+  std::vector<int> clearance_pos;  // [N][capacity][kClearanceLocals]
+  std::vector<int> segment_pos;    // [N+1][kSegmentRows][kSegmentLocals]
+  std::vector<int> spacing_pos;    // [N][2][kSpacingLocals]
+  std::vector<int> slack_pos;      // [n_slacks]
+  std::vector<int> lower_pos;      // [4N]
+  std::vector<int> upper_pos;      // [4N]
+  // Positions in the P value array (upper triangle).
+  std::vector<int> p_diag_pos;     // [n]
+  std::vector<int> p_chain_pos;    // [N-1][3]: (coord c of P_i, coord c of P_{i+1})
+  std::vector<int> p_block_pos;    // [N][3][3]: positional block of point i (symmetric)
+
+  int n_slacks() const { return 3 * points + 1; }
+};
+
+ScpStructure build_scp_structure(const Spec& spec);
+
+}  // namespace trajgen

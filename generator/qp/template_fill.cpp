@@ -1,0 +1,68 @@
+#include "qp/template_fill.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <fmt/format.h>
+
+namespace trajgen {
+
+std::string fill_template(const std::string& text, const TemplateValues& values,
+                          const std::string& template_name) {
+  std::string out;
+  out.reserve(text.size() * 2);
+  size_t pos = 0;
+  while (true) {
+    size_t open = text.find("{{", pos);
+    if (open == std::string::npos) break;
+    size_t close = text.find("}}", open + 2);
+    if (close == std::string::npos)
+      throw std::logic_error(fmt::format("{}: unterminated placeholder", template_name));
+    std::string key = text.substr(open + 2, close - open - 2);
+    auto it = values.find(key);
+    if (it == values.end())
+      throw std::logic_error(fmt::format("{}: no value for placeholder {{{{{}}}}}", template_name, key));
+    out.append(text, pos, open - pos);
+    out += it->second;
+    pos = close + 2;
+  }
+  out.append(text, pos, std::string::npos);
+  return out;
+}
+
+std::string read_template(const std::string& name) {
+  const char* env = std::getenv("TRAJGEN_TEMPLATE_DIR");
+  std::filesystem::path dir = env && *env ? std::filesystem::path(env)
+                                          : std::filesystem::path(TRAJGEN_SOURCE_DIR) / "templates";
+  std::ifstream in(dir / name, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("template {}: cannot read it", (dir / name).string()));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string c_int_array(const std::vector<int>& values) {
+  if (values.empty()) return "{ 0 }";
+  std::string out = "{";
+  size_t line = 1;
+  for (size_t i = 0; i < values.size(); ++i) {
+    std::string item = fmt::format("{}{}", values[i], i + 1 < values.size() ? "," : "");
+    if (line + item.size() + 1 > 100) {
+      out += "\n ";
+      line = 1;
+    }
+    out += " " + item;
+    line += item.size() + 1;
+  }
+  out += " }";
+  return out;
+}
+
+std::string c_double(double value) {
+  std::string s = fmt::format("{}", value);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a double literal
+  return s;
+}
+
+}  // namespace trajgen

@@ -1,0 +1,40 @@
+// Geometry of one superellipsoid obstacle (problem.md Eq. 2).
+#include <cmath>
+#include "spec/scenario.hpp"
+
+namespace trajgen {
+
+std::array<double, 3> Obstacle::velocity() const {
+  if (!moving) return {0.0, 0.0, 0.0};
+  const double horizontal = speed * std::cos(path_angle);
+  return {horizontal * std::cos(heading), horizontal * std::sin(heading), speed * std::sin(path_angle)};
+}
+
+std::array<double, 3> Obstacle::center_at(double t) const {
+  const std::array<double, 3> v = velocity();
+  return {center[0] + v[0] * t, center[1] + v[1] * t, center[2] + v[2] * t};
+}
+
+double superellipsoid_level(const Obstacle& o, const std::array<double, 3>& point, double t) {
+  const std::array<double, 3> c = o.center_at(t);
+  double level = 0.0;
+  for (int k = 0; k < 3; ++k) level += std::pow(std::fabs((point[k] - c[k]) / o.semi_axes[k]), o.exponents[k]);
+  return level;
+}
+
+double obstacle_clearance(const Obstacle& o, const std::array<double, 3>& point, double t) {
+  return std::log(superellipsoid_level(o, point, t));  // -inf at the centre: inside
+}
+
+int first_obstacle_blocking_endpoints(const Scenario& s, double clearance) {
+  const std::array<double, 3> start{s.x0, s.y0, s.z0}, goal{s.xg, s.yg, s.zg};
+  for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
+    const Obstacle& o = s.obstacles[k];
+    // "not >=" so that a NaN level counts as blocked.
+    if (!(obstacle_clearance(o, start, 0.0) >= clearance)) return static_cast<int>(k);
+    if (!o.moving && !(obstacle_clearance(o, goal, 0.0) >= clearance)) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+}  // namespace trajgen

@@ -1,0 +1,152 @@
+// Spec <-> JSON. The JSON mirrors the structs of spec.hpp field by field
+// (snake_case), every field required; ranges are checked by validate_spec().
+#include <fmt/format.h>
+
+#include "spec/json_file.hpp"
+#include "spec/json_reader.hpp"
+#include "spec/spec.hpp"
+
+namespace trajgen {
+namespace {
+
+Interval read_interval(JsonObjectReader& parent, const std::string& key) {
+  JsonObjectReader r(parent.object(key), parent.path_of(key), {"lo", "hi"});
+  Interval out;
+  out.lo = r.number("lo");
+  out.hi = r.number("hi");
+  return out;
+}
+
+Vehicle read_vehicle(const nlohmann::json& j, const std::string& path) {
+  JsonObjectReader r(j, path,
+                     {"mass", "air_density", "wing_area", "gravity", "cd0", "wingspan", "oswald_efficiency", "cl_alpha"});
+  Vehicle v;
+  v.mass = r.number("mass");
+  v.air_density = r.number("air_density");
+  v.wing_area = r.number("wing_area");
+  v.gravity = r.number("gravity");
+  v.cd0 = r.number("cd0");
+  v.wingspan = r.number("wingspan");
+  v.oswald_efficiency = r.number("oswald_efficiency");
+  v.cl_alpha = r.number("cl_alpha");
+  return v;
+}
+
+StateBounds read_state_bounds(const nlohmann::json& j, const std::string& path) {
+  JsonObjectReader r(j, path, {"x", "y", "z", "v", "gamma", "psi"});
+  StateBounds b;
+  b.x = read_interval(r, "x");
+  b.y = read_interval(r, "y");
+  b.z = read_interval(r, "z");
+  b.v = read_interval(r, "v");
+  b.gamma = read_interval(r, "gamma");
+  b.psi = read_interval(r, "psi");
+  return b;
+}
+
+ControlBounds read_control_bounds(const nlohmann::json& j, const std::string& path) {
+  JsonObjectReader r(j, path, {"alpha", "bank", "thrust"});
+  ControlBounds b;
+  b.alpha = read_interval(r, "alpha");
+  b.bank = read_interval(r, "bank");
+  b.thrust = read_interval(r, "thrust");
+  return b;
+}
+
+Weights read_weights(const nlohmann::json& j, const std::string& path) {
+  JsonObjectReader r(j, path, {"kappa", "beta", "eta", "robustness"});
+  Weights w;
+  w.kappa = r.number("kappa");
+  w.beta = r.number("beta");
+  w.eta = r.number("eta");
+  w.robustness = r.number("robustness");
+  return w;
+}
+
+QpSettings read_qp(const nlohmann::json& j, const std::string& path) {
+  JsonObjectReader r(j, path, {"max_iterations", "tolerance"});
+  QpSettings q;
+  q.max_iterations = r.integer("max_iterations");
+  q.tolerance = r.number("tolerance");
+  return q;
+}
+
+ScpSettings read_scp(const nlohmann::json& j, const std::string& path) {
+  JsonObjectReader r(j, path, {"max_iterations", "trust_radius", "penalty", "tolerance"});
+  ScpSettings s;
+  s.max_iterations = r.integer("max_iterations");
+  s.trust_radius = r.number("trust_radius");
+  s.penalty = r.number("penalty");
+  s.tolerance = r.number("tolerance");
+  return s;
+}
+
+nlohmann::json interval_json(const Interval& i) { return {{"lo", i.lo}, {"hi", i.hi}}; }
+
+}  // namespace
+
+Spec parse_spec(const nlohmann::json& j) {
+  JsonObjectReader r(j, "",
+                     {"name", "points", "obstacle_capacity", "vehicle", "state_bounds", "control_bounds", "weights",
+                      "clearance", "turn_margin", "qp", "scp"});
+  Spec s;
+  s.name = r.string("name");
+  s.points = r.integer("points");
+  s.obstacle_capacity = r.integer("obstacle_capacity");
+  s.vehicle = read_vehicle(r.object("vehicle"), "vehicle");
+  s.state_bounds = read_state_bounds(r.object("state_bounds"), "state_bounds");
+  s.control_bounds = read_control_bounds(r.object("control_bounds"), "control_bounds");
+  s.weights = read_weights(r.object("weights"), "weights");
+  s.clearance = r.number("clearance");
+  s.turn_margin = r.number("turn_margin");
+  s.qp = read_qp(r.object("qp"), "qp");
+  s.scp = read_scp(r.object("scp"), "scp");
+  validate_spec(s);
+  return s;
+}
+
+Spec load_spec(const std::string& path) { return load_json_with(path, parse_spec); }
+
+nlohmann::json spec_to_json(const Spec& s) {
+  const Vehicle& v = s.vehicle;
+  const StateBounds& b = s.state_bounds;
+  const ControlBounds& c = s.control_bounds;
+  return {
+      {"name", s.name},
+      {"points", s.points},
+      {"obstacle_capacity", s.obstacle_capacity},
+      {"vehicle",
+       {{"mass", v.mass},
+        {"air_density", v.air_density},
+        {"wing_area", v.wing_area},
+        {"gravity", v.gravity},
+        {"cd0", v.cd0},
+        {"wingspan", v.wingspan},
+        {"oswald_efficiency", v.oswald_efficiency},
+        {"cl_alpha", v.cl_alpha}}},
+      {"state_bounds",
+       {{"x", interval_json(b.x)},
+        {"y", interval_json(b.y)},
+        {"z", interval_json(b.z)},
+        {"v", interval_json(b.v)},
+        {"gamma", interval_json(b.gamma)},
+        {"psi", interval_json(b.psi)}}},
+      {"control_bounds",
+       {{"alpha", interval_json(c.alpha)}, {"bank", interval_json(c.bank)}, {"thrust", interval_json(c.thrust)}}},
+      {"weights",
+       {{"kappa", s.weights.kappa},
+        {"beta", s.weights.beta},
+        {"eta", s.weights.eta},
+        {"robustness", s.weights.robustness}}},
+      {"clearance", s.clearance},
+      {"turn_margin", s.turn_margin},
+      {"qp", {{"max_iterations", s.qp.max_iterations}, {"tolerance", s.qp.tolerance}}},
+      {"scp",
+       {{"max_iterations", s.scp.max_iterations},
+        {"trust_radius", s.scp.trust_radius},
+        {"penalty", s.scp.penalty},
+        {"tolerance", s.scp.tolerance}}},
+  };
+}
+
+}  // namespace trajgen

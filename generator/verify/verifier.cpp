@@ -1,0 +1,300 @@
+#include "verify/verifier.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <fmt/format.h>
+
+#include "verify/flight_model.hpp"
+#include "verify/kinematics.hpp"
+#include "verify/rk45.hpp"
+
+namespace trajgen {
+
+const std::vector<std::string>& VerifyReport::check_names() {
+  static const std::vector<std::string> names = {
+      "structure", "start", "goal", "clearance", "spacing",
+      "x_bound", "y_bound", "z_bound", "v_bound", "gamma_bound",
+      "a_bound", "omega_gamma_bound", "omega_psi_bound",
+      "alpha_bound", "bank_bound", "thrust_bound", "control_map",
+      "file_t", "file_v", "file_gamma", "file_psi",
+      "file_a", "file_omega_gamma", "file_omega_psi"};
+  return names;
+}
+
+bool VerifyReport::is_original_control_check(const std::string& check) {
+  return check == "alpha_bound" || check == "bank_bound" || check == "thrust_bound" || check == "control_map";
+}
+
+const CheckSummary& VerifyReport::summary_of(const std::string& check) const {
+  for (const auto& s : summary)
+    if (s.check == check) return s;
+  static const CheckSummary none;
+  return none;
+}
+
+namespace {
+
+constexpr double kTol = 1e-6;  // formats.md
+
+// Collects results check by check.
+class Ledger {
+ public:
+  explicit Ledger(VerifyReport& r) : report_(r) {
+    for (const auto& name : VerifyReport::check_names()) {
+      index_[name] = report_.summary.size();
+      report_.summary.push_back({name});
+    }
+  }
+  // Records one evaluated value whose excess over its limit is `excess`
+  // (<= 0 when it holds); fails beyond the tolerance. NaN fails.
+  void record(const std::string& check, double excess, double tolerance, int point,
+              int obstacle, const std::string& detail) {
+    CheckSummary& s = report_.summary[index_.at(check)];
+    ++s.evaluated;
+    const bool bad = !(excess <= tolerance);
+    const double amount = std::isnan(excess) ? std::numeric_limits<double>::infinity() : excess;
+    s.max_violation = std::max(s.max_violation, std::max(0.0, amount));
+    if (bad) {
+      ++s.violated;
+      report_.violations.push_back({check, point, obstacle, amount, detail});
+    }
+  }
+  void bound(const std::string& check, int point, double value, Interval b, const char* what) {
+    const double excess = std::max(b.lo - value, value - b.hi);
+    record(check, std::isnan(value) ? NAN : excess, kTol, point, -1,
+           fmt::format("{} = {} outside [{}, {}] by {:.3g}", what, value, b.lo, b.hi, excess));
+  }
+  // File value against the recomputed one, relative to max(1, |recomputed|).
+  void agree(const std::string& check, int point, double file, double recomputed, const char* what) {
+    const double diff = std::fabs(file - recomputed);
+    const double excess = diff / std::max(1.0, std::fabs(recomputed));
+    record(check, std::isnan(file) ? NAN : excess, kTol, point, -1,
+           fmt::format("file {} = {}, recomputed {} (differs by {:.3g})", what, file, recomputed, diff));
+  }
+
+ private:
+  VerifyReport& report_;
+  std::map<std::string, size_t> index_;
+};
+
+std::array<double, 3> position(const TrajectoryPoint& p) { return {p.x, p.y, p.z}; }
+
+void check_clearance(const Spec& spec, const Scenario& sc, const Trajectory& tr,
+                     const Kinematics& k, Ledger& ledger, VerifyReport& report) {
+  const int n_total = static_cast<int>(tr.points.size());
+  report.min_clearance_margin = std::numeric_limits<double>::infinity();
+  report.min_margin_between_points = std::numeric_limits<double>::infinity();
+  for (int i = 1; i <= n_total - 2; ++i) {
+    for (size_t j = 0; j < sc.obstacles.size(); ++j) {
+      const Obstacle& o = sc.obstacles[j];
+      const double h = obstacle_log_distance(o, obstacle_center(o, k.t[i]), position(tr.points[i]));
+      const double margin = h - spec.clearance;
+      if (margin < report.min_clearance_margin) {
+        report.min_clearance_margin = margin;
+        report.min_clearance_point = i;
+        report.min_clearance_obstacle = static_cast<int>(j);
+      }
+      ledger.record("clearance", -margin, kTol, i, static_cast<int>(j),
+                    fmt::format("P_{} is {} obstacle {} at t = {:.6g} s: h - eps_s = {:.6g}", i,
+                                h <= 0 ? "inside" : "too close to", j, k.t[i], margin));
+    }
+  }
+  // Between the points (not a constraint of the geometric problem, but what
+  // a vehicle flying the segments meets): 32 samples per segment.
+  for (int i = 1; i < n_total; ++i) {
+    if (!k.segment[i].defined) continue;
+    for (int s = 1; s < 32; ++s) {
+      const double tau = k.segment[i].dt * s / 32.0;
+      const auto p = position_on_segment(tr, k, i, tau);
+      for (const Obstacle& o : sc.obstacles) {
+        const double h = obstacle_log_distance(o, obstacle_center(o, k.t[i - 1] + tau), p);
+        report.min_margin_between_points = std::min(report.min_margin_between_points, h - spec.clearance);
+      }
+    }
+  }
+  if (sc.obstacles.empty()) report.min_clearance_margin = report.min_margin_between_points = 0;
+}
+
+double recompute_cost(const Spec& spec, const Scenario& sc, const Trajectory& tr, const Kinematics& k) {
+  const auto& w = spec.weights;
+  const int n_total = static_cast<int>(tr.points.size());
+  double cost = 0;
+  for (int i = 1; i <= n_total - 2; ++i) {
+    const auto& p = tr.points[i];
+    cost += w.beta * (p.y - sc.y_ref) * (p.y - sc.y_ref) + w.eta * (p.z - sc.z_ref) * (p.z - sc.z_ref);
+    for (const Obstacle& o : sc.obstacles) {
+      const double h = obstacle_log_distance(o, obstacle_center(o, k.t[i]), position(p));
+      cost += w.robustness * (std::exp(std::exp(-h)) - 1.0);
+    }
+  }
+  for (int i = 1; i < n_total; ++i) cost += w.kappa * k.segment[i].ds * k.segment[i].ds;
+  return cost;
+}
+
+void measure_flyability(const FlightModel& model, const Scenario& sc, const Trajectory& tr,
+                        const Kinematics& k, const std::vector<OriginalControls>& controls,
+                        Flyability& fly) {
+  const int n_total = static_cast<int>(tr.points.size());
+  Rk45State state{sc.x0, sc.y0, sc.z0, sc.v0, sc.gamma0, sc.psi0};
+  fly.deviation.assign(n_total, 0.0);
+  fly.computed = true;
+  fly.integration_ok = true;
+  double sum = 0;
+  for (int i = 1; i < n_total; ++i) {
+    const OriginalControls u = controls[i];
+    const Rk45Rhs rhs = [&](double, const Rk45State& y) { return model.derivative(y, u); };
+    const Rk45Result r = integrate_rk45(rhs, k.t[i - 1], k.t[i], state);
+    if (!r.ok) { fly.integration_ok = false; break; }
+    const auto& p = tr.points[i];
+    const double d = std::sqrt((state[0] - p.x) * (state[0] - p.x) + (state[1] - p.y) * (state[1] - p.y) +
+                               (state[2] - p.z) * (state[2] - p.z));
+    fly.deviation[i] = d;
+    sum += d;
+    if (d > fly.max_deviation) { fly.max_deviation = d; fly.max_deviation_point = i; }
+  }
+  fly.final_time = k.t.back();
+  fly.computed = fly.integration_ok;
+  if (fly.integration_ok) fly.mean_deviation = sum / (n_total - 1);
+}
+
+}  // namespace
+
+VerifyReport verify_trajectory(const Spec& spec, const Scenario& sc, const Trajectory& tr) {
+  VerifyReport report;
+  Ledger ledger(report);
+  report.claimed_status = tr.status;
+  report.obstacles = static_cast<int>(sc.obstacles.size());
+  const int n_total = static_cast<int>(tr.points.size());
+  report.points = std::max(0, n_total - 2);
+
+  // Structure: enough points, the spec's N, finite numbers.
+  ledger.record("structure", n_total >= 2 ? 0.0 : 1.0, 0.0, -1, -1,
+                fmt::format("{} points; at least start and goal are needed", n_total));
+  if (n_total < 2) { report.feasible = false; return report; }
+  ledger.record("structure", n_total == spec.points + 2 ? 0.0 : 1.0, 0.0, -1, -1,
+                fmt::format("{} points, the spec's N = {} needs {}", n_total, spec.points, spec.points + 2));
+  bool finite = true;
+  for (int i = 0; i < n_total; ++i) {
+    const auto& p = tr.points[i];
+    const bool ok = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.v);
+    finite = finite && ok;
+    ledger.record("structure", ok ? 0.0 : 1.0, 0.0, i, -1, fmt::format("P_{} has a non-finite x, y, z or v", i));
+  }
+  if (!finite) { report.feasible = false; return report; }
+
+  const Kinematics k = recompute_kinematics(tr, sc);
+  report.t = k.t;
+  for (int i = 1; i < n_total; ++i)
+    ledger.record("structure", k.segment[i].defined ? 0.0 : 1.0, 0.0, i, -1,
+                  fmt::format("segment {} has zero length or zero speed", i));
+
+  // Start and goal.
+  const auto& p0 = tr.points.front();
+  const auto& pg = tr.points.back();
+  const std::pair<double, double> start[] = {{p0.x, sc.x0}, {p0.y, sc.y0}, {p0.z, sc.z0}, {p0.v, sc.v0}};
+  const char* start_names[] = {"x", "y", "z", "v"};
+  for (int c = 0; c < 4; ++c)
+    ledger.record("start", std::fabs(start[c].first - start[c].second), kTol, 0, -1,
+                  fmt::format("P_0.{} = {}, the scenario starts at {}", start_names[c], start[c].first, start[c].second));
+  const std::pair<double, double> goal[] = {{pg.x, sc.xg}, {pg.y, sc.yg}, {pg.z, sc.zg}};
+  for (int c = 0; c < 3; ++c)
+    ledger.record("goal", std::fabs(goal[c].first - goal[c].second), kTol, n_total - 1, -1,
+                  fmt::format("P_{}.{} = {}, the scenario's goal is {}", n_total - 1, start_names[c],
+                              goal[c].first, goal[c].second));
+
+  check_clearance(spec, sc, tr, k, ledger, report);
+
+  // Equal spacing (Eq. 20), relative.
+  for (int i = 1; i + 1 < n_total; ++i) {
+    const double a = k.segment[i].ds * k.segment[i].ds, b = k.segment[i + 1].ds * k.segment[i + 1].ds;
+    const double rel = std::fabs(b - a) / std::max({a, b, std::numeric_limits<double>::min()});
+    ledger.record("spacing", rel, kTol, i, -1,
+                  fmt::format("segments {} and {} have lengths {:.9g} and {:.9g} (relative difference of squares {:.3g})",
+                              i, i + 1, k.segment[i].ds, k.segment[i + 1].ds, rel));
+  }
+
+  // State bounds at P_1 ... P_N; gamma at segments 1 ... N+1.
+  const auto& sb = spec.state_bounds;
+  for (int i = 1; i + 1 < n_total; ++i) {
+    const auto& p = tr.points[i];
+    ledger.bound("x_bound", i, p.x, sb.x, "x");
+    ledger.bound("y_bound", i, p.y, sb.y, "y");
+    ledger.bound("z_bound", i, p.z, sb.z, "z");
+    ledger.bound("v_bound", i, p.v, sb.v, "v");
+  }
+  const FlightModel model(spec);
+  std::vector<OriginalControls> recovered(n_total);  // [i] = segment i
+  bool recovery_ok = true;
+  for (int i = 1; i < n_total; ++i) {
+    const SegmentKinematics& s = k.segment[i];
+    if (!s.defined) { recovery_ok = false; continue; }
+    ledger.bound("gamma_bound", i, s.gamma, sb.gamma, "gamma");
+    // Table 4 at the segment's end state (problem.md choice).
+    const Table4Bounds b = model.table4(k.v[i], s.gamma);
+    ledger.bound("a_bound", i, s.a, b.a, "a");
+    ledger.bound("omega_gamma_bound", i, s.omega_gamma, b.omega_gamma, "omega_gamma");
+    ledger.bound("omega_psi_bound", i, s.omega_psi, b.omega_psi, "omega_psi");
+    if (!model.invert(k.v[i], s.gamma, {s.a, s.omega_gamma, s.omega_psi}, recovered[i])) {
+      recovery_ok = false;
+      report.notes.push_back(fmt::format("segment {}: Eq. 9 has no solution for its controls", i));
+    }
+  }
+
+  // What the file says must agree with the recomputation. Point i carries
+  // the controls of segment i+1; the last point repeats segment N+1's.
+  for (int i = 0; i < n_total; ++i) {
+    const auto& p = tr.points[i];
+    const int seg = std::min(i + 1, n_total - 1);
+    const SegmentKinematics& s = k.segment[seg];
+    ledger.agree("file_t", i, p.t, k.t[i], "t");
+    if (i == n_total - 1) ledger.agree("file_v", i, p.v, k.v[i], "v (v_{N+1} := v_N)");
+    ledger.agree("file_gamma", i, p.gamma, k.gamma[i], "gamma");
+    // Headings +pi and -pi are the same.
+    ledger.agree("file_psi", i, k.psi[i] + wrap_to_pi(p.psi - k.psi[i]), k.psi[i], "psi");
+    ledger.agree("file_a", i, p.a, s.a, "a");
+    ledger.agree("file_omega_gamma", i, p.omega_gamma, s.omega_gamma, "omega_gamma");
+    ledger.agree("file_omega_psi", i, p.omega_psi, s.omega_psi, "omega_psi");
+    // Original controls: bounds, and Eq. 9 maps them onto the simplified ones.
+    const auto& cb = spec.control_bounds;
+    ledger.bound("alpha_bound", i, p.alpha, cb.alpha, "alpha");
+    ledger.bound("bank_bound", i, p.bank, cb.bank, "bank");
+    ledger.bound("thrust_bound", i, p.thrust, cb.thrust, "thrust");
+    if (s.defined) {
+      const SimplifiedControls m = model.simplified(k.v[seg], s.gamma, {p.thrust, p.bank, p.alpha});
+      const double err = std::max({std::fabs(m.a - s.a), std::fabs(m.omega_gamma - s.omega_gamma),
+                                   std::fabs(m.omega_psi - s.omega_psi)});
+      ledger.record("control_map", std::isnan(err) ? NAN : err, kTol, i, -1,
+                    fmt::format("P_{}'s thrust, bank, alpha give (a, wg, wp) = ({}, {}, {}) by Eq. 9, "
+                                "segment {} needs ({}, {}, {})", i, m.a, m.omega_gamma, m.omega_psi, seg,
+                                s.a, s.omega_gamma, s.omega_psi));
+    }
+  }
+
+  report.recomputed_cost = recompute_cost(spec, sc, tr, k);
+  if (!(std::fabs(report.recomputed_cost - tr.cost) <= kTol * std::max(1.0, std::fabs(report.recomputed_cost))))
+    report.notes.push_back(fmt::format("the file's cost {} differs from the recomputed J_G {}", tr.cost,
+                                       report.recomputed_cost));
+  if (report.min_margin_between_points < -kTol)
+    report.notes.push_back(fmt::format("between points the straight segments come within h - eps_s = {:.4g} "
+                                       "of an obstacle (not a constraint of the geometric problem)",
+                                       report.min_margin_between_points));
+
+  if (recovery_ok) {
+    measure_flyability(model, sc, tr, k, recovered, report.flyability);
+    if (!report.flyability.integration_ok)
+      report.notes.push_back("flyability: the integration of Eq. 1 broke down");
+  }
+
+  report.feasible = report.violations.empty();
+  report.geometric_feasible = std::all_of(report.violations.begin(), report.violations.end(),
+                                          [](const Violation& v) { return VerifyReport::is_original_control_check(v.check); });
+  if (tr.status == "feasible" && !report.feasible)
+    report.notes.push_back("the file claims \"feasible\"; the claim is refuted");
+  if (tr.status != "feasible" && report.feasible)
+    report.notes.push_back(fmt::format("the file says \"{}\", yet every check holds", tr.status));
+  return report;
+}
+
+}  // namespace trajgen

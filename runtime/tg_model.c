@@ -1,0 +1,295 @@
+/* Geometric problem functions and their analytic derivatives (tg_model.h). */
+#include "tg_model.h"
+
+#include <math.h>
+#include <string.h>
+
+#define TG_PI 3.14159265358979323846
+/* A segment shorter than this (m), or this close to vertical, is degenerate:
+ * guards keep every value finite; such points are never feasible. */
+#define TG_MIN_LENGTH 1e-9
+#define TG_MIN_RATIO 1e-9
+
+double tg_wrap_angle(double angle) {
+  /* atan2 differences lie in (-2pi, 2pi): one shift suffices. */
+  if (angle > TG_PI) angle -= 2.0 * TG_PI;
+  if (angle <= -TG_PI) angle += 2.0 * TG_PI;
+  return angle;
+}
+
+void tg_segment_geometry(const double a[3], const double b[3], tg_segment_geom *out) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
+  double hz2 = dx * dx + dy * dy, hz, ds2, ds;
+  if (hz2 < TG_MIN_RATIO * TG_MIN_RATIO) hz2 = TG_MIN_RATIO * TG_MIN_RATIO;
+  hz = sqrt(hz2);
+  ds2 = hz2 + dz * dz;
+  ds = sqrt(ds2);
+  if (ds < TG_MIN_LENGTH) ds = TG_MIN_LENGTH;
+  out->ds = ds;
+  out->gamma = atan2(dz, hz);
+  out->psi = atan2(dy, dx);
+  out->d_ds[0] = dx / ds;
+  out->d_ds[1] = dy / ds;
+  out->d_ds[2] = dz / ds;
+  /* gamma = atan2(dz, hz): d/d(dx) = -dz dx / (hz ds^2), d/d(dz) = hz / ds^2 */
+  out->d_gamma[0] = -dz * dx / (hz * ds2);
+  out->d_gamma[1] = -dz * dy / (hz * ds2);
+  out->d_gamma[2] = hz / ds2;
+  out->d_psi[0] = -dy / hz2;
+  out->d_psi[1] = dx / hz2;
+  out->d_psi[2] = 0.0;
+}
+
+/* Adds s * D (a derivative wrt d_cur = P_i - P_{i-1}) into a local row. */
+static void add_cur(double *row, const double D[3], double s) {
+  int k;
+  for (k = 0; k < 3; ++k) {
+    row[TG_L_CUR + k] += s * D[k];
+    row[TG_L_PREV + k] -= s * D[k];
+  }
+}
+/* Same for d_prev = P_{i-1} - P_{i-2}. */
+static void add_prev(double *row, const double D[3], double s) {
+  int k;
+  for (k = 0; k < 3; ++k) {
+    row[TG_L_PREV + k] += s * D[k];
+    row[TG_L_PREV2 + k] -= s * D[k];
+  }
+}
+
+void tg_segment_constraints(const tg_params *prm, const double *prev, const double a[3],
+                            const double b[3], double va, double vb, double gamma0,
+                            double psi0, double g[TG_SEG_ROWS],
+                            double jac[TG_SEG_ROWS][TG_SEG_LOCALS], double kin[3]) {
+  tg_segment_geom cur, prv;
+  const double M = prm->mass, grav = prm->gravity, ec = prm->eps_c;
+  const double c1 = 0.5 * prm->air_density * prm->wing_area * prm->cd0 / M;
+  const double c2 = prm->alpha_max * cos(prm->bank_max) * prm->air_density * prm->wing_area *
+                    prm->cl_alpha / (2.0 * M);
+  double ds, k, acc, dgam, dpsi, wg, wp, sg, cg, vb_safe;
+  double a_lo, a_hi, wg_lo, wg_hi, wp_hi;
+  double dk_dd[3], dacc_dd[3];
+  int r, l;
+
+  tg_segment_geometry(a, b, &cur);
+  if (prev) {
+    tg_segment_geometry(prev, a, &prv);
+  } else {
+    memset(&prv, 0, sizeof prv);
+    prv.gamma = gamma0;
+    prv.psi = psi0;
+  }
+  ds = cur.ds;
+  k = (va + vb) / (2.0 * ds);
+  acc = (vb * vb - va * va) / (2.0 * ds);
+  dgam = cur.gamma - prv.gamma;
+  dpsi = tg_wrap_angle(cur.psi - prv.psi);
+  wg = dgam * k;
+  wp = dpsi * k;
+  sg = sin(cur.gamma);
+  cg = cos(cur.gamma);
+  vb_safe = vb > 1e-6 ? vb : 1e-6; /* bounds divide by v; v >= v_min > 0 when feasible */
+  a_lo = -(c1 * vb * vb + grav * sg);
+  a_hi = prm->thrust_max / M - c1 * vb * vb - grav * sg;
+  wg_lo = -grav * cg / vb_safe + ec;
+  wg_hi = c2 * vb - grav * cg / vb_safe;
+  wp_hi = ec / cg; /* cos(gamma) > 0: |gamma| < pi/2 by construction of atan2(dz, hz > 0) */
+
+  g[0] = prm->gamma_lo - cur.gamma;
+  g[1] = cur.gamma - prm->gamma_hi;
+  g[2] = a_lo - acc;
+  g[3] = acc - a_hi;
+  g[4] = wg_lo - wg;
+  g[5] = wg - wg_hi;
+  g[6] = -wp_hi - wp;
+  g[7] = wp - wp_hi;
+  if (kin) {
+    kin[0] = acc;
+    kin[1] = wg;
+    kin[2] = wp;
+  }
+  if (!jac) return;
+
+  for (r = 0; r < TG_SEG_ROWS; ++r)
+    for (l = 0; l < TG_SEG_LOCALS; ++l) jac[r][l] = 0.0;
+  for (l = 0; l < 3; ++l) {
+    dk_dd[l] = -k / ds * cur.d_ds[l];
+    dacc_dd[l] = -acc / ds * cur.d_ds[l];
+  }
+  /* gamma rows */
+  add_cur(jac[0], cur.d_gamma, -1.0);
+  add_cur(jac[1], cur.d_gamma, 1.0);
+  /* a rows: bound terms through (vb, gamma_i), acceleration through d, va, vb */
+  {
+    const double dlo_dv = -2.0 * c1 * vb, dlo_dg = -grav * cg;
+    add_cur(jac[2], cur.d_gamma, dlo_dg);
+    add_cur(jac[2], dacc_dd, -1.0);
+    jac[2][TG_L_VCUR] += dlo_dv - vb / ds;
+    jac[2][TG_L_VPREV] += va / ds;
+    add_cur(jac[3], cur.d_gamma, -dlo_dg); /* a_hi has the same slopes as a_lo */
+    add_cur(jac[3], dacc_dd, 1.0);
+    jac[3][TG_L_VCUR] += vb / ds - dlo_dv;
+    jac[3][TG_L_VPREV] += -va / ds;
+  }
+  /* omega_gamma rows: wg = (gamma_i - gamma_{i-1}) k */
+  {
+    const double dlo_dv = grav * cg / (vb_safe * vb_safe), dlo_dg = grav * sg / vb_safe;
+    const double dhi_dv = c2 + dlo_dv, dhi_dg = dlo_dg;
+    const double dk_dv = 1.0 / (2.0 * ds);
+    add_cur(jac[4], cur.d_gamma, dlo_dg - k);
+    add_cur(jac[4], dk_dd, -dgam);
+    add_prev(jac[4], prv.d_gamma, k);
+    jac[4][TG_L_VCUR] += dlo_dv - dgam * dk_dv;
+    jac[4][TG_L_VPREV] += -dgam * dk_dv;
+    add_cur(jac[5], cur.d_gamma, k - dhi_dg);
+    add_cur(jac[5], dk_dd, dgam);
+    add_prev(jac[5], prv.d_gamma, -k);
+    jac[5][TG_L_VCUR] += dgam * dk_dv - dhi_dv;
+    jac[5][TG_L_VPREV] += dgam * dk_dv;
+  }
+  /* omega_psi rows: wp = wrap(psi_i - psi_{i-1}) k, bound ec / cos(gamma_i) */
+  {
+    const double dhi_dg = ec * sg / (cg * cg);
+    const double dk_dv = 1.0 / (2.0 * ds);
+    add_cur(jac[6], cur.d_gamma, -dhi_dg);
+    add_cur(jac[6], cur.d_psi, -k);
+    add_cur(jac[6], dk_dd, -dpsi);
+    add_prev(jac[6], prv.d_psi, k);
+    jac[6][TG_L_VCUR] += -dpsi * dk_dv;
+    jac[6][TG_L_VPREV] += -dpsi * dk_dv;
+    add_cur(jac[7], cur.d_gamma, -dhi_dg);
+    add_cur(jac[7], cur.d_psi, k);
+    add_cur(jac[7], dk_dd, dpsi);
+    add_prev(jac[7], prv.d_psi, -k);
+    jac[7][TG_L_VCUR] += dpsi * dk_dv;
+    jac[7][TG_L_VPREV] += dpsi * dk_dv;
+  }
+}
+
+double tg_spacing(const double p0[3], const double p1[3], const double p2[3], double grad[9]) {
+  double c = 0.0;
+  int k;
+  for (k = 0; k < 3; ++k) {
+    const double d1 = p1[k] - p0[k], d2 = p2[k] - p1[k];
+    c += d2 * d2 - d1 * d1;
+    if (grad) {
+      grad[k] = 2.0 * d1;
+      grad[3 + k] = -2.0 * d2 - 2.0 * d1;
+      grad[6 + k] = 2.0 * d2;
+    }
+  }
+  return c;
+}
+
+double tg_obstacle_clearance(const tg_obstacle *obs, const double p[3], double t, double grad[3]) {
+  double lr[3], tk[3], sign[3], top, sum = 0.0, h;
+  int k;
+  for (k = 0; k < 3; ++k) {
+    const double c = obs->center[k] + obs->velocity[k] * t;
+    const double r = (p[k] - c) / obs->semi_axes[k];
+    double ar = fabs(r);
+    if (ar < 1e-9) ar = 1e-9;
+    sign[k] = r < 0.0 ? -1.0 : 1.0;
+    lr[k] = log(ar);
+    tk[k] = obs->exponents[k] * lr[k];
+  }
+  top = tk[0];
+  if (tk[1] > top) top = tk[1];
+  if (tk[2] > top) top = tk[2];
+  for (k = 0; k < 3; ++k) sum += exp(tk[k] - top);
+  h = top + log(sum);
+  if (grad)
+    for (k = 0; k < 3; ++k) /* p |r|^(p-1) sign / (a S), as exp of logs */
+      grad[k] = obs->exponents[k] * sign[k] * exp(tk[k] - lr[k] - h) / obs->semi_axes[k];
+  return h;
+}
+
+double tg_robustness(double weight, double h, const double grad_h[3], double grad[3],
+                     double hess[9]) {
+  const double e = 2.71828182845904523536;
+  double value, slope_s, curv_s2; /* phi, dphi/dS * S, phi'' * S^2 */
+  int a, b;
+  if (h >= 700.0) { /* 1/S below 1e-304: the term is zero to double precision */
+    value = slope_s = curv_s2 = 0.0;
+  } else if (h >= 0.0) {
+    const double u = exp(-h), E = exp(u);
+    value = weight * expm1(u);
+    slope_s = -weight * E * u;           /* phi'(S) S = -E u^2 S = -E u */
+    curv_s2 = weight * E * (u * u + 2.0 * u); /* phi''(S) S^2 */
+  } else {
+    const double S = exp(h), d = S - 1.0;
+    value = weight * ((e - 1.0) - e * d + 1.5 * e * d * d);
+    slope_s = weight * (-e + 3.0 * e * d) * S;
+    curv_s2 = weight * 3.0 * e * S * S;
+  }
+  if (grad)
+    for (a = 0; a < 3; ++a) grad[a] = slope_s * grad_h[a];
+  if (hess)
+    for (a = 0; a < 3; ++a)
+      for (b = 0; b < 3; ++b) hess[3 * a + b] = curv_s2 * grad_h[a] * grad_h[b];
+  return value;
+}
+
+void tg_point_times(const double *pts, const double *v, int n_total, double *t) {
+  int i;
+  t[0] = 0.0;
+  for (i = 1; i < n_total; ++i) {
+    tg_segment_geom sg;
+    const double vs = v[i - 1] + v[i];
+    tg_segment_geometry(&pts[3 * (i - 1)], &pts[3 * i], &sg);
+    t[i] = t[i - 1] + 2.0 * sg.ds / (vs > 1e-9 ? vs : 1e-9);
+  }
+}
+
+static double max2(double a, double b) { return a > b ? a : b; }
+
+void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
+                 const double *v, double *t, tg_evaluation *out) {
+  const int N = prm->n_points;
+  double cost = 0.0, l1 = 0.0, worst = 0.0;
+  int i, j, r, c;
+  tg_point_times(pts, v, N + 2, t);
+  for (i = 1; i <= N; ++i) {
+    const double *p = &pts[3 * i];
+    double group = 0.0;
+    const double dy = p[1] - sc->reference[0], dz = p[2] - sc->reference[1];
+    cost += prm->beta * dy * dy + prm->eta * dz * dz;
+    for (j = 0; j < sc->n_obstacles; ++j) {
+      const double h = tg_obstacle_clearance(&sc->obstacles[j], p, t[i], NULL);
+      cost += tg_robustness(prm->robustness, h, NULL, NULL, NULL);
+      group = max2(group, prm->eps_s - h);
+    }
+    l1 += group;
+    worst = max2(worst, group);
+    for (c = 0; c < 4; ++c) {
+      const double val = c < 3 ? p[c] : v[i];
+      worst = max2(worst, prm->lo[c] - val);
+      worst = max2(worst, val - prm->hi[c]);
+    }
+  }
+  for (i = 1; i <= N + 1; ++i) {
+    double g[TG_SEG_ROWS], group = 0.0;
+    tg_segment_geom sg;
+    tg_segment_geometry(&pts[3 * (i - 1)], &pts[3 * i], &sg);
+    cost += prm->kappa * sg.ds * sg.ds;
+    tg_segment_constraints(prm, i >= 2 ? &pts[3 * (i - 2)] : NULL, &pts[3 * (i - 1)],
+                           &pts[3 * i], v[i - 1], v[i], sc->start[4], sc->start[5], g, NULL,
+                           NULL);
+    for (r = 0; r < TG_SEG_ROWS; ++r) group = max2(group, g[r]);
+    l1 += group;
+    worst = max2(worst, group);
+  }
+  for (i = 1; i <= N; ++i) {
+    const double c_i = tg_spacing(&pts[3 * (i - 1)], &pts[3 * i], &pts[3 * (i + 1)], NULL);
+    tg_segment_geom s1, s2;
+    double scale;
+    tg_segment_geometry(&pts[3 * (i - 1)], &pts[3 * i], &s1);
+    tg_segment_geometry(&pts[3 * i], &pts[3 * (i + 1)], &s2);
+    scale = max2(s1.ds * s1.ds, s2.ds * s2.ds);
+    l1 += fabs(c_i);
+    worst = max2(worst, fabs(c_i) / scale);
+  }
+  out->cost = cost;
+  out->l1 = l1;
+  out->worst = worst;
+}

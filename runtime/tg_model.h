@@ -1,0 +1,90 @@
+/* The geometric problem's functions (problem.md Sec. 3) with analytic
+ * derivatives: segment kinematics (Eqs. 12-18), the Table 4 bounds, equal
+ * spacing (Eq. 20), obstacle clearance (Eqs. 2, 21) and the robustness term
+ * (Eq. 7). Independent of the spec's sizes, so host tests can call them.
+ *
+ * C99, no dynamic memory, no recursion, fixed loop bounds; uses libm. */
+#ifndef TG_MODEL_H
+#define TG_MODEL_H
+
+#include "tg_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Everything of the spec the functions need (sizes excluded). */
+typedef struct {
+  int n_points; /* N */
+  double mass, air_density, wing_area, gravity, cd0, cl_alpha;
+  double alpha_max, bank_max, thrust_max;
+  double lo[4], hi[4]; /* state bounds of x y z v */
+  double gamma_lo, gamma_hi;
+  double kappa, beta, eta, robustness;
+  double eps_s, eps_c;
+} tg_params;
+
+/* Local variables of a segment's derivatives, in this order. */
+enum { TG_L_PREV2 = 0, TG_L_PREV = 3, TG_L_CUR = 6, TG_L_VPREV = 9, TG_L_VCUR = 10,
+       TG_SEG_LOCALS = 11, TG_SEG_ROWS = 8 };
+
+/* Segment from a to b (Eqs. 12, 14, 15) and the derivatives of its length,
+ * path angle and heading with respect to d = b - a. */
+typedef struct {
+  double ds, gamma, psi;
+  double d_ds[3], d_gamma[3], d_psi[3];
+} tg_segment_geom;
+void tg_segment_geometry(const double a[3], const double b[3], tg_segment_geom *out);
+
+/* psi difference wrapped to (-pi, pi]. */
+double tg_wrap_angle(double angle);
+
+/* The 8 constraints of the segment from a = P_{i-1} to b = P_i, as g <= 0:
+ * gamma_lo - gamma, gamma - gamma_hi, a_lo - a, a - a_hi,
+ * wg_lo - omega_gamma, omega_gamma - wg_hi, -wp_hi - omega_psi,
+ * omega_psi - wp_hi, with the Table 4 bounds at (vb, gamma_i).
+ * prev = P_{i-2}, or NULL for the first segment: then gamma0, psi0 are the
+ * previous angles. jac (may be NULL): [8][TG_SEG_LOCALS] wrt
+ * (P_{i-2}, P_{i-1}, P_i, v_{i-1}, v_i). kin (may be NULL): {a, omega_gamma,
+ * omega_psi}. */
+void tg_segment_constraints(const tg_params *prm, const double *prev, const double a[3],
+                            const double b[3], double va, double vb, double gamma0,
+                            double psi0, double g[TG_SEG_ROWS],
+                            double jac[TG_SEG_ROWS][TG_SEG_LOCALS], double kin[3]);
+
+/* Equal spacing of Eq. 20: c = |p2 - p1|^2 - |p1 - p0|^2 and dc/d(p0, p1, p2). */
+double tg_spacing(const double p0[3], const double p1[3], const double p2[3], double grad[9]);
+
+/* Clearance h = ln S of Eq. 2 at point p, time t (computed as a log-sum-exp so
+ * nothing overflows; |(p - c)/a| is floored at 1e-9), and dh/dp with t held
+ * fixed (grad may be NULL). */
+double tg_obstacle_clearance(const tg_obstacle *obs, const double p[3], double t, double grad[3]);
+
+/* Robustness term of one obstacle, phi(S) = weight (exp(1/S) - 1) for S >= 1,
+ * extended below S = 1 by its quadratic Taylor polynomial in S (same value,
+ * slope and curvature at S = 1; feasible points have S >= e^eps_s > 1, so the
+ * extension never changes the cost there) so it stays bounded inside obstacles.
+ * Input h = ln S and dh/dp. grad = d phi/dp; hess = phi''(S) dS/dp dS/dp'
+ * (the PSD part; the dropped phi'(S) Hess S is NSD). grad, hess may be NULL. */
+double tg_robustness(double weight, double h, const double grad_h[3], double grad[3],
+                     double hess[9]);
+
+/* Times t_i (Eq. 13) of pts[n_total][3], speeds v[n_total]. */
+void tg_point_times(const double *pts, const double *v, int n_total, double *t);
+
+/* J_G (Eq. 19) and the violations of every constraint at the true times:
+ * l1 = sum over groups (point clearance: max over obstacles; segment: max of
+ * its 8 rows; spacing: |c_i|) of the group's violation, the measure the SCP
+ * merit uses; worst = the largest formats.md measure (absolute, except the
+ * relative spacing). pts[N+2][3], v[N+2] (v[N+1] must equal v[N]). */
+typedef struct {
+  double cost, l1, worst;
+} tg_evaluation;
+void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
+                 const double *v, double *t_scratch, tg_evaluation *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

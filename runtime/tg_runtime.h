@@ -1,0 +1,67 @@
+/* Entry point of the feasible-trajectory runtime (docs/architecture.md,
+ * Contract 3). Compiled once per spec together with generated/<name>/; the
+ * ABI below does not depend on the spec's sizes.
+ *
+ * C99, no dynamic memory, no recursion; worst-case work is bounded by
+ * max_iterations SCP steps, each one QP solve of at most
+ * TG_QP_MAX_ITERATIONS_BOUND interior-point iterations. */
+#ifndef TG_RUNTIME_H
+#define TG_RUNTIME_H
+
+#include <stddef.h>
+#include "tg_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum {
+  TG_STATUS_FEASIBLE = 0,        /* every constraint holds at the returned points (1e-6) */
+  TG_STATUS_INFEASIBLE = 1,      /* the SCP stopped (no more progress) with a violation */
+  TG_STATUS_ITERATION_LIMIT = 2, /* max_iterations reached with a violation */
+  TG_STATUS_QP_FAILURE = 3,      /* the QP solver failed even with a tiny trust region */
+  TG_STATUS_BAD_INPUT = 4        /* NULL pointer, NaN/Inf, too many obstacles, bad shape */
+};
+
+/* Tunables of the SCP loop; defaults from the spec (tg_layout.h). */
+typedef struct {
+  int max_iterations;           /* QP solves, accepted or not */
+  double trust_radius;          /* initial box half-width, m (and m/s for speeds) */
+  double trust_radius_min;      /* below this the loop gives up */
+  double trust_radius_max;
+  double penalty;               /* rho of the l1 merit and of the slacks */
+  double feasibility_tolerance; /* worst formats.md measure the loop aims for */
+  double optimality_tolerance;  /* stop when the model predicts less relative decrease */
+  double proximal;              /* mu of mu/2 |w - w_k|^2 in every QP */
+  int qp_max_iterations;        /* per QP, clipped by the solver */
+} tg_scp_settings;
+
+int tg_points(void);            /* N */
+int tg_obstacle_capacity(void); /* obstacle slots of the emitted structure */
+void tg_default_settings(tg_scp_settings *settings);
+
+/* The vehicle constants of the spec, as tg_recover() wants them. */
+void tg_spec_vehicle(tg_vehicle *vehicle);
+
+/* Bytes a caller-owned workspace needs; it must be aligned like a double. */
+size_t tg_workspace_size(void);
+
+/* Solve with a caller-owned workspace (reentrant: several solvers may run in
+ * one program). points: N+2 entries, P_0 ... P_{N+1}, all fields written.
+ * info, observer, ctx may be NULL. Returns the status (also in info). */
+int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings *settings,
+                  const tg_scenario *scenario, tg_point *points, tg_solve_info *info,
+                  tg_qp_observer observer, void *ctx);
+
+/* Same with default settings and one static workspace: NOT reentrant. */
+int tg_solve(const tg_scenario *scenario, tg_point *points, tg_solve_info *info,
+             tg_qp_observer observer, void *ctx);
+
+/* "feasible", "infeasible", "iteration_limit", "qp_failure", "bad_input". */
+const char *tg_status_name(int status);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,433 @@
+/* The SCP loop (docs/scp_subproblem.md): exact-penalty (l1) sequential
+ * convex programming with a box trust region around the emitted QP solver.
+ * Spec-specific: compiled with generated/<name>/tg_layout.h and tg_qp.h. */
+#include <math.h>
+#include <string.h>
+
+#ifdef TG_SCP_TRACE
+#include <stdio.h>
+#endif
+#include "tg_layout.h"
+#include "tg_model.h"
+#include "tg_qp.h"
+#include "tg_recover.h"
+#include "tg_runtime.h"
+
+#define TG_NT (TG_N + 2) /* points P_0 ... P_{N+1} */
+
+/* The runtime's whole state: caller-owned through tg_solve_with. */
+typedef struct {
+  tg_qp_workspace qp;
+  tg_qp_data data;
+  tg_qp_settings qp_settings;
+  double pts[3 * TG_NT], v[TG_NT];   /* current iterate, start and goal included */
+  double tpts[3 * TG_NT], tv[TG_NT]; /* trial point */
+  double t[TG_NT];                   /* times of the current iterate (frozen in the QP) */
+  double scratch_t[TG_NT];
+} tg_scp_workspace;
+
+static double min2(double a, double b) { return a < b ? a : b; }
+static double max2(double a, double b) { return a > b ? a : b; }
+
+static void spec_params(tg_params *p) {
+  p->n_points = TG_N;
+  p->mass = TG_MASS;
+  p->air_density = TG_AIR_DENSITY;
+  p->wing_area = TG_WING_AREA;
+  p->gravity = TG_GRAVITY;
+  p->cd0 = TG_CD0;
+  p->cl_alpha = TG_CL_ALPHA;
+  p->alpha_max = TG_ALPHA_MAX;
+  p->bank_max = TG_BANK_MAX;
+  p->thrust_max = TG_THRUST_MAX;
+  p->lo[0] = TG_X_LO; p->hi[0] = TG_X_HI;
+  p->lo[1] = TG_Y_LO; p->hi[1] = TG_Y_HI;
+  p->lo[2] = TG_Z_LO; p->hi[2] = TG_Z_HI;
+  p->lo[3] = TG_V_LO; p->hi[3] = TG_V_HI;
+  p->gamma_lo = TG_GAMMA_LO;
+  p->gamma_hi = TG_GAMMA_HI;
+  p->kappa = TG_KAPPA;
+  p->beta = TG_BETA;
+  p->eta = TG_ETA;
+  p->robustness = TG_ROBUSTNESS;
+  p->eps_s = TG_EPS_S;
+  p->eps_c = TG_EPS_C;
+}
+
+int tg_points(void) { return TG_N; }
+int tg_obstacle_capacity(void) { return TG_CAPACITY; }
+size_t tg_workspace_size(void) { return sizeof(tg_scp_workspace); }
+
+void tg_spec_vehicle(tg_vehicle *veh) {
+  veh->mass = TG_MASS;
+  veh->air_density = TG_AIR_DENSITY;
+  veh->wing_area = TG_WING_AREA;
+  veh->gravity = TG_GRAVITY;
+  veh->cd0 = TG_CD0;
+  veh->k_induced = TG_K_INDUCED;
+  veh->cl_alpha = TG_CL_ALPHA;
+  veh->alpha_max = TG_ALPHA_MAX;
+  veh->bank_max = TG_BANK_MAX;
+  veh->thrust_max = TG_THRUST_MAX;
+}
+
+void tg_default_settings(tg_scp_settings *s) {
+  s->max_iterations = TG_SCP_MAX_ITERATIONS;
+  s->trust_radius = TG_SCP_TRUST_RADIUS;
+  s->trust_radius_min = 1e-6;
+  s->trust_radius_max = 4.0 * TG_SCP_TRUST_RADIUS;
+  s->penalty = TG_SCP_PENALTY;
+  s->feasibility_tolerance = TG_SCP_TOLERANCE;
+  s->optimality_tolerance = 1e-4;
+  s->proximal = 1e-2;
+  s->qp_max_iterations = 0; /* 0: the solver's default */
+}
+
+/* QP variable of coordinate c (x y z v) of point k; -1 for fixed data. */
+static int var_index(int k, int c) {
+  if (c == 3 && k == TG_N + 1) k = TG_N; /* v_{N+1} := v_N */
+  if (k < 1 || k > TG_N) return -1;
+  return 4 * (k - 1) + c;
+}
+
+/* The QP of one SCP step at the iterate (ws->pts, ws->v) with t frozen. */
+static void assemble(tg_scp_workspace *ws, const tg_params *prm, const tg_scenario *sc,
+                     double radius, double mu, double rho) {
+  tg_qp_data *d = &ws->data;
+  const double *pts = ws->pts;
+  int i, j, c, r, l, k;
+  memset(d, 0, sizeof *d);
+  tg_point_times(pts, ws->v, TG_NT, ws->t);
+
+  /* Cost: proximal term, lateral and vertical deviation, spacing chain. */
+  for (i = 1; i <= TG_N; ++i)
+    for (c = 0; c < 4; ++c) {
+      const int x = var_index(i, c);
+      const double w0 = c < 3 ? pts[3 * i + c] : ws->v[i];
+      d->P[tg_layout_p_diag_pos[x]] += mu;
+      d->q[x] -= mu * w0;
+    }
+  for (i = 1; i <= TG_N; ++i) {
+    d->P[tg_layout_p_diag_pos[var_index(i, 1)]] += 2.0 * prm->beta;
+    d->q[var_index(i, 1)] -= 2.0 * prm->beta * sc->reference[0];
+    d->P[tg_layout_p_diag_pos[var_index(i, 2)]] += 2.0 * prm->eta;
+    d->q[var_index(i, 2)] -= 2.0 * prm->eta * sc->reference[1];
+  }
+  for (i = 1; i <= TG_N + 1; ++i)
+    for (c = 0; c < 3; ++c) {
+      const int xa = var_index(i - 1, c), xb = var_index(i, c);
+      if (xa >= 0) d->P[tg_layout_p_diag_pos[xa]] += 2.0 * prm->kappa;
+      if (xb >= 0) d->P[tg_layout_p_diag_pos[xb]] += 2.0 * prm->kappa;
+      if (xa >= 0 && xb >= 0) d->P[tg_layout_p_chain_pos[3 * (i - 2) + c]] -= 2.0 * prm->kappa;
+      if (xa >= 0 && xb < 0) d->q[xa] -= 2.0 * prm->kappa * pts[3 * i + c];
+      if (xb >= 0 && xa < 0) d->q[xb] -= 2.0 * prm->kappa * pts[3 * (i - 1) + c];
+    }
+  for (k = 0; k < TG_N_SLACKS; ++k) d->q[TG_NW + k] = rho;
+
+  /* Obstacles: robustness (gradient + PSD Hessian) and clearance rows. */
+  for (i = 1; i <= TG_N; ++i) {
+    const double *p = &pts[3 * i];
+    for (j = 0; j < TG_CAPACITY; ++j) {
+      const int row = TG_ROW_CLEARANCE + (i - 1) * TG_CAPACITY + j;
+      const int *pos = &tg_layout_clearance_pos[((i - 1) * TG_CAPACITY + j) * TG_CLEARANCE_LOCALS];
+      double gh[3], gr[3], hr[9], h0, rhs;
+      int a, b;
+      if (j >= sc->n_obstacles) { /* idle slot: 0 <= 1 */
+        d->h[row] = 1.0;
+        continue;
+      }
+      h0 = tg_obstacle_clearance(&sc->obstacles[j], p, ws->t[i], gh);
+      tg_robustness(prm->robustness, h0, gh, gr, hr);
+      for (a = 0; a < 3; ++a) {
+        double hp = 0.0;
+        for (b = 0; b < 3; ++b) hp += hr[3 * a + b] * p[b];
+        d->q[var_index(i, a)] += gr[a] - hp;
+        for (b = a; b < 3; ++b) d->P[tg_layout_p_block_pos[9 * (i - 1) + 3 * a + b]] += hr[3 * a + b];
+      }
+      /* Outside the clearance, linearise S >= e^eps_s (S convex: the
+       * linearisation is conservative, a clear point stays clear at frozen
+       * t); inside, linearise h = ln S >= eps_s (well scaled when deep). */
+      rhs = h0 >= prm->eps_s ? 1.0 - exp(prm->eps_s - h0) : h0 - prm->eps_s;
+      for (a = 0; a < 3; ++a) {
+        d->G[pos[a]] = -gh[a];
+        rhs -= gh[a] * p[a];
+      }
+      d->G[pos[3]] = -1.0;
+      d->h[row] = rhs;
+    }
+  }
+
+  /* Segments: path angle and Table 4 rows. */
+  for (i = 1; i <= TG_N + 1; ++i) {
+    double g[TG_SEG_ROWS], jac[TG_SEG_ROWS][TG_SEG_LOCALS], local[TG_SEG_LOCALS];
+    for (c = 0; c < 3; ++c) {
+      local[TG_L_PREV2 + c] = i >= 2 ? pts[3 * (i - 2) + c] : 0.0;
+      local[TG_L_PREV + c] = pts[3 * (i - 1) + c];
+      local[TG_L_CUR + c] = pts[3 * i + c];
+    }
+    local[TG_L_VPREV] = ws->v[i - 1];
+    local[TG_L_VCUR] = ws->v[i];
+    tg_segment_constraints(prm, i >= 2 ? &pts[3 * (i - 2)] : NULL, &pts[3 * (i - 1)],
+                           &pts[3 * i], ws->v[i - 1], ws->v[i], sc->start[4], sc->start[5], g,
+                           jac, NULL);
+    for (r = 0; r < TG_SEG_ROWS; ++r) {
+      const int *pos = &tg_layout_segment_pos[((i - 1) * TG_SEGMENT_ROWS + r) * TG_SEGMENT_LOCALS];
+      double rhs = -g[r];
+      for (l = 0; l < TG_SEG_LOCALS; ++l)
+        if (pos[l] >= 0) {
+          d->G[pos[l]] += jac[r][l]; /* += : v_{N+1} and v_N share a column */
+          rhs += jac[r][l] * local[l];
+        }
+      d->G[pos[TG_SEG_LOCALS]] = -1.0;
+      d->h[TG_ROW_SEGMENT + (i - 1) * TG_SEGMENT_ROWS + r] = rhs;
+    }
+  }
+
+  /* Equal spacing, |c + J d| <= s as two rows. */
+  for (i = 1; i <= TG_N; ++i) {
+    double grad[9];
+    const double *p0 = &pts[3 * (i - 1)];
+    const double c0 = tg_spacing(p0, &pts[3 * i], &pts[3 * (i + 1)], grad);
+    double lin = 0.0;
+    for (r = 0; r < 2; ++r) {
+      const int *pos = &tg_layout_spacing_pos[(2 * (i - 1) + r) * TG_SPACING_LOCALS];
+      const double sgn = r == 0 ? 1.0 : -1.0;
+      lin = 0.0;
+      for (l = 0; l < 9; ++l)
+        if (pos[l] >= 0) {
+          d->G[pos[l]] = sgn * grad[l];
+          lin += grad[l] * p0[l];
+        }
+      d->G[pos[9]] = -1.0;
+      d->h[TG_ROW_SPACING + 2 * (i - 1) + r] = sgn * (lin - c0);
+    }
+  }
+
+  /* Slacks >= 0; state bounds intersected with the trust region. */
+  for (k = 0; k < TG_N_SLACKS; ++k) {
+    d->G[tg_layout_slack_pos[k]] = -1.0;
+    d->h[TG_ROW_SLACK + k] = 0.0;
+  }
+  for (i = 1; i <= TG_N; ++i)
+    for (c = 0; c < 4; ++c) {
+      const int x = var_index(i, c);
+      const double w0 = c < 3 ? pts[3 * i + c] : ws->v[i];
+      d->G[tg_layout_lower_pos[x]] = -1.0;
+      d->h[TG_ROW_LOWER + x] = -max2(prm->lo[c], w0 - radius);
+      d->G[tg_layout_upper_pos[x]] = 1.0;
+      d->h[TG_ROW_UPPER + x] = min2(prm->hi[c], w0 + radius);
+    }
+}
+
+/* 1/2 x'Px + q'x with P stored as its upper triangle. */
+static double qp_objective(const tg_qp_data *d, const double *x) {
+  double f = 0.0;
+  int col, k;
+  for (col = 0; col < TG_QP_N; ++col) {
+    f += d->q[col] * x[col];
+    for (k = tg_qp_P_colptr[col]; k < tg_qp_P_colptr[col + 1]; ++k) {
+      const int row = tg_qp_P_rowind[k];
+      const double term = d->P[k] * x[row] * x[col];
+      f += row == col ? 0.5 * term : term;
+    }
+  }
+  return f;
+}
+
+static int finite(double x) { return x - x == 0.0; }
+
+static int bad_scenario(const tg_scenario *sc) {
+  int j, k;
+  if (!sc || sc->n_obstacles < 0 || sc->n_obstacles > TG_CAPACITY) return 1;
+  if (sc->n_obstacles > 0 && !sc->obstacles) return 1;
+  for (k = 0; k < 6; ++k) if (!finite(sc->start[k])) return 1;
+  for (k = 0; k < 3; ++k) if (!finite(sc->goal[k])) return 1;
+  if (!finite(sc->reference[0]) || !finite(sc->reference[1])) return 1;
+  if (!(sc->start[3] > 0.0)) return 1;
+  for (j = 0; j < sc->n_obstacles; ++j)
+    for (k = 0; k < 3; ++k) {
+      const tg_obstacle *o = &sc->obstacles[j];
+      if (!finite(o->center[k]) || !finite(o->velocity[k])) return 1;
+      if (!(o->semi_axes[k] > 0.0) || !finite(o->semi_axes[k])) return 1;
+      if (!(o->exponents[k] >= 2.0) || !finite(o->exponents[k])) return 1;
+    }
+  return 0;
+}
+
+/* The paper's start: points equally spaced from start to goal, v = v_min. */
+static void initial_point(tg_scp_workspace *ws, const tg_scenario *sc) {
+  int i, c;
+  for (i = 0; i < TG_NT; ++i) {
+    const double s = (double)i / (double)(TG_N + 1);
+    for (c = 0; c < 3; ++c) ws->pts[3 * i + c] = sc->start[c] + s * (sc->goal[c] - sc->start[c]);
+    ws->v[i] = TG_V_LO;
+  }
+  for (c = 0; c < 3; ++c) { /* exact end points, whatever the rounding above */
+    ws->pts[c] = sc->start[c];
+    ws->pts[3 * (TG_N + 1) + c] = sc->goal[c];
+  }
+  ws->v[0] = sc->start[3];
+}
+
+static void write_points(const tg_scp_workspace *ws, const tg_scenario *sc, tg_point *out,
+                         int *recover_status) {
+  tg_vehicle veh;
+  int i;
+  memset(out, 0, sizeof(tg_point) * TG_NT);
+  for (i = 0; i < TG_NT; ++i) {
+    out[i].x = ws->pts[3 * i];
+    out[i].y = ws->pts[3 * i + 1];
+    out[i].z = ws->pts[3 * i + 2];
+    out[i].v = ws->v[i];
+  }
+  tg_spec_vehicle(&veh);
+  *recover_status = tg_recover(out, TG_NT, &veh, sc->start[4], sc->start[5]);
+}
+
+int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings *settings,
+                  const tg_scenario *sc, tg_point *points, tg_solve_info *info,
+                  tg_qp_observer observer, void *ctx) {
+  tg_scp_workspace *ws = (tg_scp_workspace *)workspace;
+  tg_scp_settings set;
+  tg_params prm;
+  tg_evaluation cur, trial;
+  tg_qp_info qinfo;
+  double radius, merit;
+  int it, status = TG_STATUS_ITERATION_LIMIT, qp_iterations = 0, iterations = 0, recovered, i;
+  int stopped = 0;
+
+  if (info) memset(info, 0, sizeof *info);
+  if (!ws || workspace_bytes < sizeof(tg_scp_workspace) || (size_t)ws % sizeof(double) != 0 ||
+      !points || bad_scenario(sc)) {
+    if (info) info->status = TG_STATUS_BAD_INPUT;
+    return TG_STATUS_BAD_INPUT;
+  }
+  if (settings) set = *settings; else tg_default_settings(&set);
+  spec_params(&prm);
+  tg_qp_default_settings(&ws->qp_settings);
+  if (set.qp_max_iterations > 0) ws->qp_settings.max_iterations = set.qp_max_iterations;
+
+  initial_point(ws, sc);
+  tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, &cur);
+  merit = cur.cost + set.penalty * cur.l1;
+  radius = set.trust_radius;
+
+  for (it = 0; it < set.max_iterations && !stopped; ++it) {
+    double pred, ared, step = 0.0, obj_x, obj_w, ratio;
+    int ok = 1, qs;
+    assemble(ws, &prm, sc, radius, set.proximal, set.penalty);
+    qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
+    ++iterations;
+    qp_iterations += qinfo.iterations;
+    if (observer)
+      observer(ctx, ws->data.P, ws->data.q, ws->data.A, ws->data.b, ws->data.G, ws->data.h,
+               ws->qp.x, qs);
+    if (qs != TG_QP_SOLVED && qs != TG_QP_MAX_ITERATIONS) ok = 0;
+    for (i = 0; i < TG_QP_N && ok; ++i) if (!finite(ws->qp.x[i])) ok = 0;
+    if (!ok) {
+      radius *= 0.25;
+      if (radius < set.trust_radius_min) { status = TG_STATUS_QP_FAILURE; stopped = 1; }
+      continue;
+    }
+    /* Trial point and the model's predicted decrease of the merit. */
+    memcpy(ws->tpts, ws->pts, sizeof ws->pts);
+    memcpy(ws->tv, ws->v, sizeof ws->v);
+    for (i = 1; i <= TG_N; ++i) {
+      int c;
+      for (c = 0; c < 3; ++c) {
+        ws->tpts[3 * i + c] = ws->qp.x[var_index(i, c)];
+        step = max2(step, fabs(ws->tpts[3 * i + c] - ws->pts[3 * i + c]));
+      }
+      ws->tv[i] = ws->qp.x[var_index(i, 3)];
+      step = max2(step, fabs(ws->tv[i] - ws->v[i]));
+    }
+    ws->tv[TG_N + 1] = ws->tv[TG_N];
+    obj_x = qp_objective(&ws->data, ws->qp.x);
+    {
+      /* the same objective at the iterate with zero slacks */
+      double saved[TG_QP_N];
+      memcpy(saved, ws->qp.x, sizeof saved);
+      for (i = 1; i <= TG_N; ++i) {
+        int c;
+        for (c = 0; c < 3; ++c) saved[var_index(i, c)] = ws->pts[3 * i + c];
+        saved[var_index(i, 3)] = ws->v[i];
+      }
+      for (i = TG_NW; i < TG_QP_N; ++i) saved[i] = 0.0;
+      obj_w = qp_objective(&ws->data, saved);
+    }
+    pred = set.penalty * cur.l1 - (obj_x - obj_w);
+    tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, &trial);
+    ared = merit - (trial.cost + set.penalty * trial.l1);
+#ifdef TG_SCP_TRACE
+    printf("it %2d qs %d qit %2d R %8.3g pred %10.4g ared %10.4g merit %10.4g cost %8.3f l1 %9.3g worst %9.3g -> trial l1 %9.3g worst %9.3g step %8.3g\n", it, qs, qinfo.iterations, radius, pred, ared, merit, cur.cost, cur.l1, cur.worst, trial.l1, trial.worst, step);
+#endif
+    if (pred <= set.optimality_tolerance * (1.0 + fabs(merit))) {
+      /* The model sees no useful decrease: stationary for the merit. Take the
+       * step if it does not hurt (it may finish off feasibility). */
+      if (ared >= 0.0 && finite(trial.cost)) {
+        memcpy(ws->pts, ws->tpts, sizeof ws->pts);
+        memcpy(ws->v, ws->tv, sizeof ws->v);
+        cur = trial;
+        merit = trial.cost + set.penalty * trial.l1;
+      }
+      if (cur.worst <= set.feasibility_tolerance) { status = TG_STATUS_FEASIBLE; stopped = 1; }
+      else if (step <= set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stopped = 1; }
+      else radius = max2(0.5 * step, set.trust_radius_min);
+      continue;
+    }
+    ratio = ared / pred;
+    if (ratio >= 0.1 && finite(trial.cost)) {
+      memcpy(ws->pts, ws->tpts, sizeof ws->pts);
+      memcpy(ws->v, ws->tv, sizeof ws->v);
+      cur = trial;
+      merit = trial.cost + set.penalty * trial.l1;
+      if (ratio > 0.75 && step > 0.9 * radius) radius = min2(2.0 * radius, set.trust_radius_max);
+      else if (ratio < 0.25) radius = 0.5 * radius;
+      if (cur.worst <= set.feasibility_tolerance &&
+          ared <= set.optimality_tolerance * (1.0 + fabs(merit))) {
+        status = TG_STATUS_FEASIBLE;
+        stopped = 1;
+      }
+    } else {
+      radius = 0.25 * min2(radius, step);
+      if (radius < set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stopped = 1; }
+    }
+  }
+
+  /* Whatever stopped the loop, only the final check may claim feasibility. */
+  tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, &cur);
+  write_points(ws, sc, points, &recovered);
+  if (cur.worst <= 1e-6 && recovered == TG_RECOVER_OK) status = TG_STATUS_FEASIBLE;
+  else if (status == TG_STATUS_FEASIBLE) status = TG_STATUS_INFEASIBLE;
+  if (info) {
+    info->status = status;
+    info->iterations = iterations;
+    info->qp_iterations = qp_iterations;
+    info->cost = cur.cost;
+    info->max_violation = cur.worst;
+  }
+  return status;
+}
+
+/* One static workspace for the plain entry point; union for alignment. */
+static union {
+  tg_scp_workspace ws;
+  double align;
+} tg_static_workspace;
+
+int tg_solve(const tg_scenario *scenario, tg_point *points, tg_solve_info *info,
+             tg_qp_observer observer, void *ctx) {
+  return tg_solve_with(&tg_static_workspace.ws, sizeof tg_static_workspace.ws, NULL, scenario,
+                       points, info, observer, ctx);
+}
+
+const char *tg_status_name(int status) {
+  switch (status) {
+    case TG_STATUS_FEASIBLE: return "feasible";
+    case TG_STATUS_INFEASIBLE: return "infeasible";
+    case TG_STATUS_ITERATION_LIMIT: return "iteration_limit";
+    case TG_STATUS_QP_FAILURE: return "qp_failure";
+    case TG_STATUS_BAD_INPUT: return "bad_input";
+    default: return "unknown";
+  }
+}

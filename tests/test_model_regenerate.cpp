@@ -1,0 +1,80 @@
+// The committed generated/<name>/ folders are what generate_problem writes
+// for the default spec (ascent_n30) and for every problems/*.json.
+// TRAJGEN_REGENERATE=1 rewrites them instead of comparing.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+#include "model/generate_problem.hpp"
+#include "spec/spec.hpp"
+
+namespace fs = std::filesystem;
+using namespace trajgen;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<Spec> committed_specs() {
+  std::vector<Spec> specs;
+  Spec def;
+  def.name = "ascent_n30";
+  specs.push_back(def);
+  const fs::path problems = fs::path(TRAJGEN_SOURCE_DIR) / "problems";
+  std::vector<fs::path> files;
+  if (fs::exists(problems))
+    for (const auto& e : fs::directory_iterator(problems))
+      if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    Spec s = load_spec(f.string());
+    if (s.name != def.name) specs.push_back(s);
+  }
+  return specs;
+}
+
+}  // namespace
+
+TEST_CASE("generated folders are what generate_problem writes", "[model]") {
+  const bool rewrite = std::getenv("TRAJGEN_REGENERATE") != nullptr;
+  const fs::path tmp = fs::temp_directory_path() / ("trajgen_regen_" + std::to_string(::getpid()));
+  for (const Spec& spec : committed_specs()) {
+    const fs::path committed = fs::path(TRAJGEN_SOURCE_DIR) / "generated" / spec.name;
+    const fs::path out = rewrite ? committed : tmp / spec.name;
+    fs::remove_all(out);
+    const GenerateReport r = generate_problem(spec, out);
+    CHECK(r.n == 7 * spec.points + 1);
+    if (rewrite) continue;
+    INFO(spec.name);
+    for (const char* f : {"tg_layout.h", "tg_layout.c", "tg_qp.h", "tg_qp.c", "report.json"}) {
+      INFO(f);
+      REQUIRE(fs::exists(committed / f));
+      CHECK(slurp(committed / f) == slurp(out / f));
+    }
+  }
+  fs::remove_all(tmp);
+}
+
+TEST_CASE("generate_problem is deterministic", "[model]") {
+  Spec spec;
+  spec.name = "tiny";
+  spec.points = 3;
+  spec.obstacle_capacity = 2;
+  const fs::path tmp = fs::temp_directory_path() / ("trajgen_det_" + std::to_string(::getpid()));
+  generate_problem(spec, tmp / "a");
+  generate_problem(spec, tmp / "b");
+  for (const char* f : {"tg_layout.h", "tg_layout.c", "tg_qp.h", "tg_qp.c", "report.json"})
+    CHECK(slurp(tmp / "a" / f) == slurp(tmp / "b" / f));
+  fs::remove_all(tmp);
+}

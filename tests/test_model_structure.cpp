@@ -1,0 +1,80 @@
+// The SCP subproblem's pattern and layout tables: sizes, and every table
+// entry points at the CSC slot of the (row, column) it claims.
+#include <catch2/catch.hpp>
+
+#include <set>
+#include "model/scp_structure.hpp"
+#include "model/layout_emitter.hpp"
+
+using namespace trajgen;
+
+namespace {
+
+// (row, col) of CSC position k.
+std::pair<int, int> entry_of(const CscPattern& p, int k) {
+  for (int c = 0; c < p.cols; ++c)
+    if (k >= p.colptr[c] && k < p.colptr[c + 1]) return {p.rowind[k], c};
+  return {-1, -1};
+}
+
+}  // namespace
+
+TEST_CASE("sizes of the N = 30 subproblem", "[model]") {
+  Spec spec;
+  const ScpStructure s = build_scp_structure(spec);
+  const int N = 30, cap = 20;
+  CHECK(s.pattern.n == 4 * N + 3 * N + 1);
+  CHECK(s.pattern.p == 0);
+  CHECK(s.pattern.m == N * cap + 8 * (N + 1) + 2 * N + (3 * N + 1) + 8 * N);
+  CHECK(s.pattern.G.nnz() > 0);
+  // rows sorted, unique in each column
+  for (const CscPattern* p : {&s.pattern.P, &s.pattern.G})
+    for (int c = 0; c < p->cols; ++c)
+      for (int k = p->colptr[c] + 1; k < p->colptr[c + 1]; ++k) CHECK(p->rowind[k - 1] < p->rowind[k]);
+  // P is upper triangular
+  for (int c = 0; c < s.pattern.n; ++c)
+    for (int k = s.pattern.P.colptr[c]; k < s.pattern.P.colptr[c + 1]; ++k) CHECK(s.pattern.P.rowind[k] <= c);
+}
+
+TEST_CASE("layout tables point at their (row, column)", "[model]") {
+  Spec spec;
+  spec.points = 5;
+  spec.obstacle_capacity = 3;
+  const ScpStructure s = build_scp_structure(spec);
+  const int N = 5, cap = 3;
+  const CscPattern& G = s.pattern.G;
+  for (int i = 1; i <= N; ++i)
+    for (int j = 0; j < cap; ++j)
+      for (int l = 0; l < kClearanceLocals; ++l) {
+        const int pos = s.clearance_pos[((i - 1) * cap + j) * kClearanceLocals + l];
+        const auto [row, col] = entry_of(G, pos);
+        CHECK(row == s.row_clearance + (i - 1) * cap + j);
+        CHECK(col == (l < 3 ? 4 * (i - 1) + l : s.slack_clearance + i - 1));
+      }
+  // segment 1: P_{-1}, P_0, v_0 are data; segment N+1: v_{N+1} shares v_N's slot
+  for (int l = 0; l < 6; ++l) CHECK(s.segment_pos[l] == -1);
+  CHECK(s.segment_pos[9] == -1);
+  const int last = (N * kSegmentRows) * kSegmentLocals;
+  CHECK(s.segment_pos[last + 9] == s.segment_pos[last + 10]);
+  CHECK(entry_of(G, s.segment_pos[last + 10]).second == 4 * (N - 1) + 3);
+  for (int l = 6; l < 9; ++l) CHECK(s.segment_pos[last + l] == -1);  // P_{N+1}
+  std::set<int> all;
+  for (int p : s.slack_pos) all.insert(p);
+  for (int p : s.lower_pos) all.insert(p);
+  for (int p : s.upper_pos) all.insert(p);
+  CHECK(all.size() == s.slack_pos.size() + 2 * s.lower_pos.size());
+  for (int k = 0; k < s.pattern.n; ++k) CHECK(entry_of(s.pattern.P, s.p_diag_pos[k]) == std::make_pair(k, k));
+  for (int i = 1; i < N; ++i)
+    for (int c = 0; c < 3; ++c)
+      CHECK(entry_of(s.pattern.P, s.p_chain_pos[3 * (i - 1) + c]) ==
+            std::make_pair(4 * (i - 1) + c, 4 * i + c));
+}
+
+TEST_CASE("C literals read back to the same double", "[model]") {
+  for (double v : {0.1, 8.0, -1.0, 1e-30, 3.7975, 0.7853981633974483, 1e300}) {
+    const std::string s = layout_c_double(v);
+    CHECK(std::stod(s) == v);
+    CHECK(s.find_first_of(".eE") != std::string::npos);
+  }
+  CHECK_THROWS(layout_c_double(1.0 / 0.0));
+}

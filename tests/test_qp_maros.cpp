@@ -1,0 +1,68 @@
+// Every Maros-Meszaros instance of reference.csv solved by a solver emitted
+// for its own sparsity, compared with the published optimum.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <fmt/format.h>
+#include "qp/qp_harness.hpp"
+#include "qp/qps_reader.hpp"
+
+namespace fs = std::filesystem;
+using namespace trajgen;
+
+namespace {
+
+struct Reference {
+  std::string name;
+  double objective;
+};
+
+std::vector<Reference> references(const fs::path& dir) {
+  std::ifstream in(dir / "reference.csv");
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<Reference> out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cols;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cols.push_back(c);
+    if (cols.size() == 4) out.push_back({cols[0], std::stod(cols[3])});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Maros-Meszaros instances reach the reference objective", "[qp][maros]") {
+  const fs::path data = "/work/shared/data/maros_meszaros";
+  auto refs = references(data);
+  REQUIRE(refs.size() >= 20);
+  fs::path root = make_temp_dir("trajgen-test-maros");
+  int passed = 0;
+  for (const Reference& ref : refs) {
+    QpInstance qp = read_qps_file((data / (ref.name + ".SIF")).string());
+    fs::path dir = root / ref.name;
+    CompiledQpSolver solver(qp.pattern, dir);
+    QpRunResult r = solver.run({qp}).at(0);
+    double objective = r.objective + qp.objective_constant;
+    // HS268's published optimum (5.7e-7) is not exact; its true optimum is 0.
+    double tolerance = std::abs(ref.objective) < 1e-5 ? 1e-6 : 1e-6 * std::abs(ref.objective);
+    INFO(fmt::format("{}: status {} after {} iterations, objective {:.10g} vs {:.10g}, pres {:.2e} dres {:.2e}",
+                     ref.name, qp_status_name(r.status), r.iterations, objective, ref.objective,
+                     r.primal_residual, r.dual_residual));
+    std::printf("%-9s n=%3d p=%3d m=%4d  %-16s it=%2d obj=%.10g ref=%.10g rel=%.1e t=%.0fus\n",
+                ref.name.c_str(), qp.pattern.n, qp.pattern.p, qp.pattern.m, qp_status_name(r.status).c_str(),
+                r.iterations, objective, ref.objective,
+                std::abs(objective - ref.objective) / std::max(1.0, std::abs(ref.objective)),
+                r.solve_time_s * 1e6);
+    CHECK(r.status == 0);
+    CHECK(std::abs(objective - ref.objective) <= tolerance);
+    if (r.status == 0 && std::abs(objective - ref.objective) <= tolerance) ++passed;
+  }
+  std::printf("Maros-Meszaros: %d of %zu instances within tolerance\n", passed, refs.size());
+  fs::remove_all(root);
+}

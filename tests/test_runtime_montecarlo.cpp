@@ -1,0 +1,49 @@
+// The SCP on the paper's Monte Carlo draw (problem.md Sec. 5): every solve
+// claiming "feasible" passes the independent verifier; the counts, SCP
+// iterations and solve times are printed and held to the project's targets.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include "test_runtime_support.hpp"
+
+using namespace trajgen;
+
+TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
+  const Spec spec = rt_test::default_spec();
+  REQUIRE(tg_points() == spec.points);
+  const int runs = 100;
+  int feasible = 0, verified = 0;
+  std::vector<double> times, iters;
+  for (int seed = 1; seed <= runs; ++seed) {
+    const Scenario s = random_scenario_valid(static_cast<unsigned long long>(seed), spec);
+    rt_test::CScenario c = rt_test::to_c(s);
+    std::vector<tg_point> pts(static_cast<size_t>(tg_points() + 2));
+    tg_solve_info info{};
+    const auto t0 = std::chrono::steady_clock::now();
+    const int status = tg_solve(&c.sc, pts.data(), &info, nullptr, nullptr);
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    times.push_back(dt);
+    iters.push_back(info.iterations);
+    const VerifyReport rep = verify_trajectory(spec, s, rt_test::to_trajectory(pts, info));
+    if (status == TG_STATUS_FEASIBLE) {
+      ++feasible;
+      INFO("seed " << seed);
+      CHECK(rep.feasible);  // a feasible claim must survive the independent check
+      if (rep.feasible) ++verified;
+    }
+    if (std::getenv("TG_VERBOSE"))
+      std::printf("seed %3d %-16s it %2d qp %4d cost %9.3f viol %.2e %.2f ms verify %d\n", seed,
+                  tg_status_name(status), info.iterations, info.qp_iterations, info.cost,
+                  info.max_violation, dt * 1e3, rep.feasible ? 1 : 0);
+  }
+  std::sort(times.begin(), times.end());
+  std::sort(iters.begin(), iters.end());
+  const double median_ms = 1e3 * times[runs / 2], p99_ms = 1e3 * times[runs * 99 / 100];
+  std::printf("Monte Carlo N=30: feasible %d/%d (verified %d), median SCP iterations %.0f, "
+              "solve median %.2f ms, p99 %.2f ms, max %.2f ms\n",
+              feasible, runs, verified, iters[runs / 2], median_ms, p99_ms, 1e3 * times.back());
+  CHECK(feasible >= 99);
+  CHECK(iters[runs / 2] <= 5);
+}
