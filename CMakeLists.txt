@@ -38,11 +38,17 @@ trajgen_component(spec)
 trajgen_component(model trajgen_spec trajgen_qp)
 trajgen_component(verify trajgen_spec)
 
+# The command line: everything but main() is a library, so that benchmarks
+# can drive the same solve path as `trajgen solve`.
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generator/cli/*.cpp)
-add_executable(trajgen ${cli_srcs})
-target_link_libraries(trajgen PRIVATE trajgen_model trajgen_verify ${CMAKE_DL_LIBS})
+list(REMOVE_ITEM cli_srcs ${PROJECT_SOURCE_DIR}/generator/cli/main.cpp)
+add_library(trajgen_cli STATIC ${cli_srcs})
+target_link_libraries(trajgen_cli PUBLIC trajgen_model trajgen_verify ${CMAKE_DL_LIBS})
+target_include_directories(trajgen_cli PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_compile_options(trajgen_cli PRIVATE -Wall -Wextra)
+add_executable(trajgen ${PROJECT_SOURCE_DIR}/generator/cli/main.cpp)
+target_link_libraries(trajgen PRIVATE trajgen_cli)
 target_compile_options(trajgen PRIVATE -Wall -Wextra)
-target_include_directories(trajgen PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 
 add_subdirectory(runtime)
 

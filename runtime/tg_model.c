@@ -66,6 +66,8 @@ void tg_segment_constraints(const tg_params *prm, const double *prev, const doub
   const double c1 = 0.5 * prm->air_density * prm->wing_area * prm->cd0 / M;
   const double c2 = prm->alpha_max * cos(prm->bank_max) * prm->air_density * prm->wing_area *
                     prm->cl_alpha / (2.0 * M);
+  const double c3 = 0.5 * prm->air_density * prm->wing_area * prm->k_induced * prm->cl_alpha *
+                    prm->cl_alpha * prm->alpha_max * prm->alpha_max / M;
   double ds, k, acc, dgam, dpsi, wg, wp, sg, cg, vb_safe;
   double a_lo, a_hi, wg_lo, wg_hi, wp_hi;
   double dk_dd[3], dacc_dd[3];
@@ -90,7 +92,9 @@ void tg_segment_constraints(const tg_params *prm, const double *prev, const doub
   cg = cos(cur.gamma);
   vb_safe = vb > 1e-6 ? vb : 1e-6; /* bounds divide by v; v >= v_min > 0 when feasible */
   a_lo = -(c1 * vb * vb + grav * sg);
-  a_hi = prm->thrust_max / M - c1 * vb * vb - grav * sg;
+  /* Table 4's a_hi less the largest induced drag (alpha_max) and thrust
+   * lost to cos(alpha): then Eq. 9 needs at most T_max (see docs). */
+  a_hi = prm->thrust_max * cos(prm->alpha_max) / M - (c1 + c3) * vb * vb - grav * sg;
   wg_lo = -grav * cg / vb_safe + ec;
   wg_hi = c2 * vb - grav * cg / vb_safe;
   wp_hi = ec / cg; /* cos(gamma) > 0: |gamma| < pi/2 by construction of atan2(dz, hz > 0) */
@@ -126,9 +130,9 @@ void tg_segment_constraints(const tg_params *prm, const double *prev, const doub
     add_cur(jac[2], dacc_dd, -1.0);
     jac[2][TG_L_VCUR] += dlo_dv - vb / ds;
     jac[2][TG_L_VPREV] += va / ds;
-    add_cur(jac[3], cur.d_gamma, -dlo_dg); /* a_hi has the same slopes as a_lo */
+    add_cur(jac[3], cur.d_gamma, -dlo_dg); /* same gamma slope as a_lo */
     add_cur(jac[3], dacc_dd, 1.0);
-    jac[3][TG_L_VCUR] += vb / ds - dlo_dv;
+    jac[3][TG_L_VCUR] += vb / ds + 2.0 * (c1 + c3) * vb;
     jac[3][TG_L_VPREV] += -va / ds;
   }
   /* omega_gamma rows: wg = (gamma_i - gamma_{i-1}) k */
@@ -244,11 +248,16 @@ void tg_point_times(const double *pts, const double *v, int n_total, double *t) 
 static double max2(double a, double b) { return a > b ? a : b; }
 
 void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
-                 const double *v, double *t, tg_evaluation *out) {
+                 const double *v, double *t_scratch, const double *frozen_t,
+                 tg_evaluation *out) {
   const int N = prm->n_points;
   double cost = 0.0, l1 = 0.0, worst = 0.0;
+  const double *t = frozen_t;
   int i, j, r, c;
-  tg_point_times(pts, v, N + 2, t);
+  if (!t) {
+    tg_point_times(pts, v, N + 2, t_scratch);
+    t = t_scratch;
+  }
   for (i = 1; i <= N; ++i) {
     const double *p = &pts[3 * i];
     double group = 0.0;

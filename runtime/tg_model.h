@@ -16,7 +16,7 @@ extern "C" {
 /* Everything of the spec the functions need (sizes excluded). */
 typedef struct {
   int n_points; /* N */
-  double mass, air_density, wing_area, gravity, cd0, cl_alpha;
+  double mass, air_density, wing_area, gravity, cd0, cl_alpha, k_induced;
   double alpha_max, bank_max, thrust_max;
   double lo[4], hi[4]; /* state bounds of x y z v */
   double gamma_lo, gamma_hi;
@@ -42,7 +42,9 @@ double tg_wrap_angle(double angle);
 /* The 8 constraints of the segment from a = P_{i-1} to b = P_i, as g <= 0:
  * gamma_lo - gamma, gamma - gamma_hi, a_lo - a, a - a_hi,
  * wg_lo - omega_gamma, omega_gamma - wg_hi, -wp_hi - omega_psi,
- * omega_psi - wp_hi, with the Table 4 bounds at (vb, gamma_i).
+ * omega_psi - wp_hi, with the Table 4 bounds at (vb, gamma_i), a_hi
+ * tightened by the induced drag at alpha_max and T_max (1 - cos alpha_max)
+ * so that the exact Eq. 9 needs no more than T_max.
  * prev = P_{i-2}, or NULL for the first segment: then gamma0, psi0 are the
  * previous angles. jac (may be NULL): [8][TG_SEG_LOCALS] wrt
  * (P_{i-2}, P_{i-1}, P_i, v_{i-1}, v_i). kin (may be NULL): {a, omega_gamma,
@@ -76,12 +78,15 @@ void tg_point_times(const double *pts, const double *v, int n_total, double *t);
  * l1 = sum over groups (point clearance: max over obstacles; segment: max of
  * its 8 rows; spacing: |c_i|) of the group's violation, the measure the SCP
  * merit uses; worst = the largest formats.md measure (absolute, except the
- * relative spacing). pts[N+2][3], v[N+2] (v[N+1] must equal v[N]). */
+ * relative spacing). pts[N+2][3], v[N+2] (v[N+1] must equal v[N]).
+ * frozen_t: NULL for the true times (computed into t_scratch), else the times
+ * at which to place moving obstacles (the SCP's model holds t fixed). */
 typedef struct {
   double cost, l1, worst;
 } tg_evaluation;
 void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
-                 const double *v, double *t_scratch, tg_evaluation *out);
+                 const double *v, double *t_scratch, const double *frozen_t,
+                 tg_evaluation *out);
 
 #ifdef __cplusplus
 }

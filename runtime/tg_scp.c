@@ -14,6 +14,8 @@
 #include "tg_runtime.h"
 
 #define TG_NT (TG_N + 2) /* points P_0 ... P_{N+1} */
+/* An attempt that is still clearly infeasible after this many QPs restarts. */
+#define TG_STALL_ITERATIONS 10
 
 /* The runtime's whole state: caller-owned through tg_solve_with. */
 typedef struct {
@@ -22,8 +24,10 @@ typedef struct {
   tg_qp_settings qp_settings;
   double pts[3 * TG_NT], v[TG_NT];   /* current iterate, start and goal included */
   double tpts[3 * TG_NT], tv[TG_NT]; /* trial point */
+  double bpts[3 * TG_NT], bv[TG_NT]; /* best point of all attempts */
   double t[TG_NT];                   /* times of the current iterate (frozen in the QP) */
   double scratch_t[TG_NT];
+  double scratch_x[TG_QP_N];
 } tg_scp_workspace;
 
 static double min2(double a, double b) { return a < b ? a : b; }
@@ -37,6 +41,7 @@ static void spec_params(tg_params *p) {
   p->gravity = TG_GRAVITY;
   p->cd0 = TG_CD0;
   p->cl_alpha = TG_CL_ALPHA;
+  p->k_induced = TG_K_INDUCED;
   p->alpha_max = TG_ALPHA_MAX;
   p->bank_max = TG_BANK_MAX;
   p->thrust_max = TG_THRUST_MAX;
@@ -255,11 +260,25 @@ static int bad_scenario(const tg_scenario *sc) {
 }
 
 /* The paper's start: points equally spaced from start to goal, v = v_min. */
-static void initial_point(tg_scp_workspace *ws, const tg_scenario *sc) {
+/* Detours tried after a stall, as (lateral, vertical) bulges of the start
+ * path, metres at mid-way; attempt 0 is the paper's straight line. */
+#define TG_START_SHAPES 6
+static const double tg_start_shape[TG_START_SHAPES][2] = {
+    {0.0, 0.0}, {15.0, 0.0}, {-15.0, 0.0}, {0.0, 12.0}, {25.0, 6.0}, {-25.0, 6.0}};
+
+/* The paper's start (points equally spaced from start to goal, v = v_min),
+ * bent by a half-sine bulge for later attempts, clipped to the bounds. */
+static void initial_point(tg_scp_workspace *ws, const tg_scenario *sc, int attempt) {
+  const double *shape = tg_start_shape[attempt % TG_START_SHAPES];
+  const double lo[3] = {TG_X_LO, TG_Y_LO, TG_Z_LO}, hi[3] = {TG_X_HI, TG_Y_HI, TG_Z_HI};
   int i, c;
   for (i = 0; i < TG_NT; ++i) {
-    const double s = (double)i / (double)(TG_N + 1);
-    for (c = 0; c < 3; ++c) ws->pts[3 * i + c] = sc->start[c] + s * (sc->goal[c] - sc->start[c]);
+    const double s = (double)i / (double)(TG_N + 1), bulge = sin(3.14159265358979323846 * s);
+    for (c = 0; c < 3; ++c) {
+      double x = sc->start[c] + s * (sc->goal[c] - sc->start[c]);
+      if (c > 0) x += shape[c - 1] * bulge;
+      ws->pts[3 * i + c] = min2(max2(x, lo[c]), hi[c]);
+    }
     ws->v[i] = TG_V_LO;
   }
   for (c = 0; c < 3; ++c) { /* exact end points, whatever the rounding above */
@@ -284,17 +303,32 @@ static void write_points(const tg_scp_workspace *ws, const tg_scenario *sc, tg_p
   *recover_status = tg_recover(out, TG_NT, &veh, sc->start[4], sc->start[5]);
 }
 
+/* The recovered original controls within their bounds (1e-6): Table 4 is
+ * only sufficient for them up to the margin of docs/scp_subproblem.md, so
+ * the claim is checked, not assumed. */
+static int controls_within_bounds(const tg_point *pts) {
+  const double tol = 1e-6;
+  int i;
+  for (i = 0; i < TG_NT; ++i) {
+    if (!(pts[i].thrust >= -tol && pts[i].thrust <= TG_THRUST_MAX + tol)) return 0;
+    if (!(pts[i].alpha >= -tol && pts[i].alpha <= TG_ALPHA_MAX + tol)) return 0;
+    if (!(fabs(pts[i].bank) <= TG_BANK_MAX + tol)) return 0;
+  }
+  return 1;
+}
+
 int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings *settings,
                   const tg_scenario *sc, tg_point *points, tg_solve_info *info,
                   tg_qp_observer observer, void *ctx) {
   tg_scp_workspace *ws = (tg_scp_workspace *)workspace;
   tg_scp_settings set;
   tg_params prm;
-  tg_evaluation cur, trial;
+  tg_evaluation cur, trial, truth;
   tg_qp_info qinfo;
   double radius, merit;
   int it, status = TG_STATUS_ITERATION_LIMIT, qp_iterations = 0, iterations = 0, recovered, i;
-  int stopped = 0;
+  int stopped = 0, attempt = 0, attempt_iterations = 0;
+  double best_worst;
 
   if (info) memset(info, 0, sizeof *info);
   if (!ws || workspace_bytes < sizeof(tg_scp_workspace) || (size_t)ws % sizeof(double) != 0 ||
@@ -307,17 +341,24 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   tg_qp_default_settings(&ws->qp_settings);
   if (set.qp_max_iterations > 0) ws->qp_settings.max_iterations = set.qp_max_iterations;
 
-  initial_point(ws, sc);
-  tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, &cur);
-  merit = cur.cost + set.penalty * cur.l1;
+  initial_point(ws, sc, 0);
   radius = set.trust_radius;
+  memcpy(ws->bpts, ws->pts, sizeof ws->pts);
+  memcpy(ws->bv, ws->v, sizeof ws->v);
+  tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
+  best_worst = truth.worst;
 
   for (it = 0; it < set.max_iterations && !stopped; ++it) {
     double pred, ared, step = 0.0, obj_x, obj_w, ratio;
-    int ok = 1, qs;
-    assemble(ws, &prm, sc, radius, set.proximal, set.penalty);
+    int ok = 1, qs, stalled = 0;
+    assemble(ws, &prm, sc, radius, set.proximal, set.penalty); /* sets ws->t */
+    /* The ratio test holds t at the iterate's times, like the model does;
+     * the true times are refreshed every iteration (a fixed point in t). */
+    tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, ws->t, &cur);
+    merit = cur.cost + set.penalty * cur.l1;
     qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
     ++iterations;
+    ++attempt_iterations;
     qp_iterations += qinfo.iterations;
     if (observer)
       observer(ctx, ws->data.P, ws->data.q, ws->data.A, ws->data.b, ws->data.G, ws->data.h,
@@ -326,78 +367,106 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
     for (i = 0; i < TG_QP_N && ok; ++i) if (!finite(ws->qp.x[i])) ok = 0;
     if (!ok) {
       radius *= 0.25;
-      if (radius < set.trust_radius_min) { status = TG_STATUS_QP_FAILURE; stopped = 1; }
-      continue;
-    }
-    /* Trial point and the model's predicted decrease of the merit. */
-    memcpy(ws->tpts, ws->pts, sizeof ws->pts);
-    memcpy(ws->tv, ws->v, sizeof ws->v);
-    for (i = 1; i <= TG_N; ++i) {
-      int c;
-      for (c = 0; c < 3; ++c) {
-        ws->tpts[3 * i + c] = ws->qp.x[var_index(i, c)];
-        step = max2(step, fabs(ws->tpts[3 * i + c] - ws->pts[3 * i + c]));
-      }
-      ws->tv[i] = ws->qp.x[var_index(i, 3)];
-      step = max2(step, fabs(ws->tv[i] - ws->v[i]));
-    }
-    ws->tv[TG_N + 1] = ws->tv[TG_N];
-    obj_x = qp_objective(&ws->data, ws->qp.x);
-    {
-      /* the same objective at the iterate with zero slacks */
-      double saved[TG_QP_N];
-      memcpy(saved, ws->qp.x, sizeof saved);
+      if (radius < set.trust_radius_min) { status = TG_STATUS_QP_FAILURE; stalled = 1; }
+    } else {
+      /* Trial point and the model's predicted decrease of the merit. */
+      memcpy(ws->tpts, ws->pts, sizeof ws->pts);
+      memcpy(ws->tv, ws->v, sizeof ws->v);
       for (i = 1; i <= TG_N; ++i) {
         int c;
-        for (c = 0; c < 3; ++c) saved[var_index(i, c)] = ws->pts[3 * i + c];
-        saved[var_index(i, 3)] = ws->v[i];
+        for (c = 0; c < 3; ++c) {
+          ws->tpts[3 * i + c] = ws->qp.x[var_index(i, c)];
+          step = max2(step, fabs(ws->tpts[3 * i + c] - ws->pts[3 * i + c]));
+        }
+        ws->tv[i] = ws->qp.x[var_index(i, 3)];
+        step = max2(step, fabs(ws->tv[i] - ws->v[i]));
       }
-      for (i = TG_NW; i < TG_QP_N; ++i) saved[i] = 0.0;
-      obj_w = qp_objective(&ws->data, saved);
-    }
-    pred = set.penalty * cur.l1 - (obj_x - obj_w);
-    tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, &trial);
-    ared = merit - (trial.cost + set.penalty * trial.l1);
+      ws->tv[TG_N + 1] = ws->tv[TG_N];
+      obj_x = qp_objective(&ws->data, ws->qp.x);
+      {
+        /* the same objective at the iterate with zero slacks */
+        double *at_w = ws->scratch_x;
+        memcpy(at_w, ws->qp.x, sizeof ws->scratch_x);
+        for (i = 1; i <= TG_N; ++i) {
+          int c;
+          for (c = 0; c < 3; ++c) at_w[var_index(i, c)] = ws->pts[3 * i + c];
+          at_w[var_index(i, 3)] = ws->v[i];
+        }
+        for (i = TG_NW; i < TG_QP_N; ++i) at_w[i] = 0.0;
+        obj_w = qp_objective(&ws->data, at_w);
+      }
+      pred = set.penalty * cur.l1 - (obj_x - obj_w);
+      tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, ws->t, &trial);
+      ared = merit - (trial.cost + set.penalty * trial.l1);
 #ifdef TG_SCP_TRACE
-    printf("it %2d qs %d qit %2d R %8.3g pred %10.4g ared %10.4g merit %10.4g cost %8.3f l1 %9.3g worst %9.3g -> trial l1 %9.3g worst %9.3g step %8.3g\n", it, qs, qinfo.iterations, radius, pred, ared, merit, cur.cost, cur.l1, cur.worst, trial.l1, trial.worst, step);
+      printf("it %2d qs %d qit %2d R %8.3g pred %10.4g ared %10.4g merit %10.4g cost %8.3f l1 %9.3g worst %9.3g -> trial l1 %9.3g worst %9.3g step %8.3g\n", it, qs, qinfo.iterations, radius, pred, ared, merit, cur.cost, cur.l1, cur.worst, trial.l1, trial.worst, step);
 #endif
-    if (pred <= set.optimality_tolerance * (1.0 + fabs(merit))) {
-      /* The model sees no useful decrease: stationary for the merit. Take the
-       * step if it does not hurt (it may finish off feasibility). */
-      if (ared >= 0.0 && finite(trial.cost)) {
-        memcpy(ws->pts, ws->tpts, sizeof ws->pts);
-        memcpy(ws->v, ws->tv, sizeof ws->v);
-        cur = trial;
-        merit = trial.cost + set.penalty * trial.l1;
+      if (pred <= set.optimality_tolerance * (1.0 + fabs(merit))) {
+        /* The model sees no useful decrease: stationary for the merit. Take
+         * the step if it does not hurt (it may finish off feasibility). */
+        if (ared >= 0.0 && finite(trial.cost)) {
+          memcpy(ws->pts, ws->tpts, sizeof ws->pts);
+          memcpy(ws->v, ws->tv, sizeof ws->v);
+        }
+        tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
+        if (truth.worst <= set.feasibility_tolerance) { status = TG_STATUS_FEASIBLE; stopped = 1; }
+        else if (step <= set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stalled = 1; }
+        else radius = max2(0.5 * step, set.trust_radius_min);
+      } else {
+        ratio = ared / pred;
+        if (ratio >= 0.1 && finite(trial.cost)) {
+          memcpy(ws->pts, ws->tpts, sizeof ws->pts);
+          memcpy(ws->v, ws->tv, sizeof ws->v);
+          if (ratio > 0.75 && step > 0.9 * radius) radius = min2(2.0 * radius, set.trust_radius_max);
+          else if (ratio < 0.25) radius = 0.5 * radius;
+          tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
+          if (truth.worst <= set.feasibility_tolerance &&
+              ared <= set.optimality_tolerance * (1.0 + fabs(merit))) {
+            status = TG_STATUS_FEASIBLE;
+            stopped = 1;
+          }
+        } else {
+          radius = 0.25 * min2(radius, step);
+          if (radius < set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stalled = 1; }
+        }
       }
-      if (cur.worst <= set.feasibility_tolerance) { status = TG_STATUS_FEASIBLE; stopped = 1; }
-      else if (step <= set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stopped = 1; }
-      else radius = max2(0.5 * step, set.trust_radius_min);
-      continue;
     }
-    ratio = ared / pred;
-    if (ratio >= 0.1 && finite(trial.cost)) {
-      memcpy(ws->pts, ws->tpts, sizeof ws->pts);
-      memcpy(ws->v, ws->tv, sizeof ws->v);
-      cur = trial;
-      merit = trial.cost + set.penalty * trial.l1;
-      if (ratio > 0.75 && step > 0.9 * radius) radius = min2(2.0 * radius, set.trust_radius_max);
-      else if (ratio < 0.25) radius = 0.5 * radius;
-      if (cur.worst <= set.feasibility_tolerance &&
-          ared <= set.optimality_tolerance * (1.0 + fabs(merit))) {
-        status = TG_STATUS_FEASIBLE;
+    if (!stopped && truth.worst > 1e-2 &&
+        (attempt_iterations >= TG_STALL_ITERATIONS || radius < 1e-3 * set.trust_radius))
+      stalled = 1;
+    if (truth.worst < best_worst) {
+      best_worst = truth.worst;
+      memcpy(ws->bpts, ws->pts, sizeof ws->pts);
+      memcpy(ws->bv, ws->v, sizeof ws->v);
+    }
+    if (stalled && !stopped) {
+      /* Stuck in a local minimum of the violation: start over around
+       * another side of the obstacles, keeping the best point so far. */
+      if (attempt + 1 < TG_START_SHAPES) {
+        ++attempt;
+        attempt_iterations = 0;
+        initial_point(ws, sc, attempt);
+        radius = set.trust_radius;
+        tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
+        status = TG_STATUS_ITERATION_LIMIT;
+      } else {
         stopped = 1;
       }
-    } else {
-      radius = 0.25 * min2(radius, step);
-      if (radius < set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stopped = 1; }
+    }
+  }
+  if (!(status == TG_STATUS_FEASIBLE && stopped)) { /* return the best point seen */
+    tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
+    if (best_worst < truth.worst) {
+      memcpy(ws->pts, ws->bpts, sizeof ws->pts);
+      memcpy(ws->v, ws->bv, sizeof ws->v);
     }
   }
 
   /* Whatever stopped the loop, only the final check may claim feasibility. */
-  tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, &cur);
+  tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &cur);
   write_points(ws, sc, points, &recovered);
-  if (cur.worst <= 1e-6 && recovered == TG_RECOVER_OK) status = TG_STATUS_FEASIBLE;
+  if (cur.worst <= 1e-6 && recovered == TG_RECOVER_OK && controls_within_bounds(points))
+    status = TG_STATUS_FEASIBLE;
   else if (status == TG_STATUS_FEASIBLE) status = TG_STATUS_INFEASIBLE;
   if (info) {
     info->status = status;

@@ -39,7 +39,7 @@ foreach(src ${test_srcs})
       target_link_libraries(${name} PRIVATE tg_runtime_test)
     endif()
   else()
-    target_link_libraries(${name} PRIVATE trajgen_model trajgen_verify)
+    target_link_libraries(${name} PRIVATE trajgen_cli)
   endif()
   target_compile_definitions(${name} PRIVATE
     TRAJGEN_BINARY="$<TARGET_FILE:trajgen>"

@@ -46,7 +46,11 @@ TEST_CASE("Maros-Meszaros instances reach the reference objective", "[qp][maros]
   for (const Reference& ref : refs) {
     QpInstance qp = read_qps_file((data / (ref.name + ".SIF")).string());
     fs::path dir = root / ref.name;
-    CompiledQpSolver solver(qp.pattern, dir);
+    // The tolerance of `trajgen qp`: HS268's objective is a difference of
+    // terms ~1.4e4, so 1e-6 absolute needs a gap of ~1e-11 relative.
+    EmitOptions options;
+    options.tolerance = 1e-12;
+    CompiledQpSolver solver(qp.pattern, dir, options);
     QpRunResult r = solver.run({qp}).at(0);
     double objective = r.objective + qp.objective_constant;
     // HS268's published optimum (5.7e-7) is not exact; its true optimum is 0.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include "test_runtime_support.hpp"
 
 using namespace trajgen;
@@ -22,7 +23,14 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
     std::vector<tg_point> pts(static_cast<size_t>(tg_points() + 2));
     tg_solve_info info{};
     const auto t0 = std::chrono::steady_clock::now();
-    const int status = tg_solve(&c.sc, pts.data(), &info, nullptr, nullptr);
+    static std::vector<double> ws(tg_workspace_size() / sizeof(double) + 1);
+    tg_scp_settings set;
+    tg_default_settings(&set);
+    if (const char* e = std::getenv("TG_MAX_IT")) set.max_iterations = std::atoi(e);
+    if (const char* e = std::getenv("TG_PENALTY")) set.penalty = std::atof(e);
+    if (const char* e = std::getenv("TG_RADIUS")) set.trust_radius = std::atof(e);
+    const int status = tg_solve_with(ws.data(), ws.size() * sizeof(double), &set, &c.sc, pts.data(),
+                                     &info, nullptr, nullptr);
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     times.push_back(dt);
     iters.push_back(info.iterations);

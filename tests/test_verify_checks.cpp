@@ -203,3 +203,14 @@ TEST_CASE("a wrong number of points or a NaN is a structure violation", "[verify
   tr.points.resize(1);
   CHECK_FALSE(verify_trajectory(spec, sc, tr).feasible);
 }
+
+TEST_CASE("absurd coordinates are refuted quickly, without a crash", "[verify][checks]") {
+  const Spec spec;
+  const Scenario sc;
+  Trajectory tr = verify_test::straight_line(spec, sc, 8.0);
+  tr.points[5].x = 1e300;
+  const VerifyReport r = verify_trajectory(spec, sc, tr);
+  CHECK_FALSE(r.feasible);
+  CHECK(violations_of(r, "x_bound") == 1);
+  CHECK_FALSE(r.flyability.computed);
+}

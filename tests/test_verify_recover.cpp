@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "test_verify_helpers.hpp"
+#include "verify/flight_model.hpp"
 #include "verify/kinematics.hpp"
 
 using namespace trajgen;
@@ -89,4 +90,48 @@ TEST_CASE("tg_recover wraps heading differences through +-pi", "[verify][recover
   tg_recover(pts, 3, &veh, 0.0, 3.14159265358979323846);
   CHECK(std::fabs(pts[0].omega_psi) < 0.02);
   CHECK(std::fabs(pts[1].omega_psi) < 0.05);
+}
+
+TEST_CASE("tg_recover's Newton and the verifier's inversion agree over Table 4", "[verify][recover]") {
+  // Two independent inversions of Eq. 9: 3x3 Newton in C, closed-form bank
+  // plus a scalar Newton in C++. Random first segments whose controls lie
+  // inside Table 4.
+  const Spec spec;
+  const FlightModel model(spec);
+  const tg_vehicle veh = verify_test::vehicle_of(spec);
+  unsigned long long state = 12345;
+  auto uniform = [&](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int compared = 0;
+  double worst = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double v0 = uniform(8, 12), g0 = uniform(-0.7, 0.7), p0 = uniform(-3.1, 3.1);
+    const double v1 = uniform(8, 12), g1 = g0 + uniform(-0.3, 0.1), p1 = p0 + uniform(-0.15, 0.15);
+    const double ds = uniform(2, 5);
+    tg_point pts[3] = {};
+    pts[0].x = 1; pts[0].y = 2; pts[0].z = 20; pts[0].v = v0;
+    pts[1].x = pts[0].x + ds * std::cos(g1) * std::cos(p1);
+    pts[1].y = pts[0].y + ds * std::cos(g1) * std::sin(p1);
+    pts[1].z = pts[0].z + ds * std::sin(g1);
+    pts[1].v = v1;
+    pts[2] = pts[1];
+    pts[2].x += ds;
+    const int rc = tg_recover(pts, 3, &veh, g0, p0);
+    const SimplifiedControls target{pts[0].a, pts[0].omega_gamma, pts[0].omega_psi};
+    const Table4Bounds b = model.table4(v1, pts[1].gamma);
+    const auto inside = [](double x, Interval i) { return x >= i.lo && x <= i.hi; };
+    if (!inside(target.a, b.a) || !inside(target.omega_gamma, b.omega_gamma) ||
+        !inside(target.omega_psi, b.omega_psi))
+      continue;
+    REQUIRE(rc == TG_RECOVER_OK);
+    OriginalControls u;
+    REQUIRE(model.invert(v1, pts[1].gamma, target, u));
+    worst = std::max({worst, std::fabs(u.thrust - pts[0].thrust), std::fabs(u.bank - pts[0].bank),
+                      std::fabs(u.alpha - pts[0].alpha)});
+    ++compared;
+  }
+  CHECK(compared > 300);
+  CHECK(worst < 1e-9);
 }

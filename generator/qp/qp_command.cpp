@@ -1,6 +1,7 @@
 #include "qp/qp_command.hpp"
 
 #include <cctype>
+#include <cstdlib>
 #include <fstream>
 #include <system_error>
 #include <nlohmann/json.hpp>
@@ -18,7 +19,9 @@ const char* kUsage =
     "  Solves a QP (QP JSON, or QPS/SIF) with a solver emitted for its sparsity,\n"
     "  compiled by $CC (default cc) -O2, and prints one JSON line:\n"
     "  {\"status\":...,\"objective\":...,\"iterations\":...,\"solve_time_s\":...}\n"
-    "  --emit DIR  keep the emitted solver, driver and data in DIR\n";
+    "  --emit DIR       keep the emitted solver, driver and data in DIR\n"
+    "  --tolerance T    relative and absolute tolerance (default 1e-12: tight, for\n"
+    "                   comparing with reference optima; generated code defaults to 1e-9)\n";
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -43,6 +46,7 @@ QpInstance read_qp_instance(const std::string& path) {
 
 int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   std::string instance, emit_dir;
+  double tolerance = 1e-12;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -55,6 +59,14 @@ int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std:
         return 1;
       }
       emit_dir = args[++i];
+    } else if (a == "--tolerance") {
+      char* end = nullptr;
+      if (i + 1 < args.size()) tolerance = std::strtod(args[i + 1].c_str(), &end);
+      if (i + 1 >= args.size() || *end != '\0' || !(tolerance > 0 && tolerance < 1)) {
+        err << "trajgen qp: --tolerance needs a number in (0, 1)\n";
+        return 1;
+      }
+      ++i;
     } else if (!a.empty() && a[0] == '-') {
       err << "trajgen qp: unknown option " << a << "\n";
       return 1;
@@ -75,6 +87,7 @@ int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std:
     QpInstance qp = read_qp_instance(instance);
     dir = temporary ? make_temp_dir("trajgen-qp") : std::filesystem::path(emit_dir);
     EmitOptions options;
+    options.tolerance = tolerance;
     options.origin = "emitted by trajgen qp for " + std::filesystem::path(instance).filename().string();
     CompiledQpSolver solver(qp.pattern, dir, options);
     QpRunResult r = solver.run({qp}, 5).at(0);

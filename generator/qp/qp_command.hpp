@@ -1,4 +1,4 @@
-// `trajgen qp INSTANCE [--emit DIR] [--help]`: emit a solver for the
+// `trajgen qp INSTANCE [--emit DIR] [--tolerance T] [--help]`: emit a solver for the
 // instance's sparsity, compile it with the system C compiler, solve, and
 // print one JSON line {"status", "objective" (incl. c0), "iterations",
 // "solve_time_s"}. Returns 0 when a status line was printed (whatever the

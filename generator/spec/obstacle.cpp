@@ -18,7 +18,7 @@ std::array<double, 3> Obstacle::center_at(double t) const {
 double superellipsoid_level(const Obstacle& o, const std::array<double, 3>& point, double t) {
   const std::array<double, 3> c = o.center_at(t);
   double level = 0.0;
-  for (int k = 0; k < 3; ++k) level += std::pow(std::fabs((point[k] - c[k]) / o.semi_axes[k]), o.exponents[k]);
+  for (std::size_t k = 0; k < 3; ++k) level += std::pow(std::fabs((point[k] - c[k]) / o.semi_axes[k]), o.exponents[k]);
   return level;
 }
 

@@ -217,7 +217,8 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
   svg += fmt::format("<text x=\"{:.0f}\" y=\"28\" font-size=\"16\" font-weight=\"bold\">N = {}, {} stationary + "
                      "{} moving obstacles: {}</text>\n", left, report.points,
                      static_cast<int>(sc.obstacles.size()) - moving, moving,
-                     report.feasible ? "verified feasible" : "NOT feasible");
+                     report.feasible ? std::string("verified feasible")
+                                     : fmt::format("NOT feasible ({} violations)", report.violations.size()));
   svg += fmt::format("<text x=\"{:.0f}\" y=\"50\" font-size=\"12\">min h - eps_s at points = {:.3g}; "
                      "t_f = {:.2f} s; Ad = {:.3g} m; status claimed \"{}\"</text>\n", left,
                      report.min_clearance_margin, k.t.empty() ? 0.0 : k.t.back(),
@@ -242,17 +243,23 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
         "stroke=\"#d62728\"/>", "obstacle silhouette");
   entry("<rect x=\"3\" y=\"-7\" width=\"20\" height=\"14\" fill=\"none\" stroke=\"#d62728\" "
         "stroke-dasharray=\"4 3\"/>", fmt::format("clearance (S = e^{})", spec.clearance));
-  entry("<rect x=\"3\" y=\"-7\" width=\"20\" height=\"14\" fill=\"#d62728\" fill-opacity=\"0.08\" "
-        "stroke=\"#d62728\" stroke-opacity=\"0.3\"/>", "moving, at t = 0");
-  entry("<line x1=\"0\" y1=\"0\" x2=\"24\" y2=\"0\" stroke=\"#333\" marker-end=\"url(#arrow)\"/>",
-        "moving: track over flight");
-  entry("<rect x=\"7.5\" y=\"-5.5\" width=\"11\" height=\"11\" fill=\"none\" stroke=\"#9467bd\" "
-        "stroke-width=\"2\"/>", "vehicle at that encounter");
-  entry("<circle cx=\"13\" cy=\"0\" r=\"7\" fill=\"none\" stroke=\"#e00\" stroke-width=\"2.5\"/>",
-        "point violating clearance");
-  ly += 6;
-  svg += fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" font-size=\"11\">moving obstacles drawn at</text>\n", lx, ly);
-  svg += fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" font-size=\"11\">their closest approach</text>\n", lx, ly + 14);
+  if (moving > 0) {
+    entry("<rect x=\"3\" y=\"-7\" width=\"20\" height=\"14\" fill=\"#d62728\" fill-opacity=\"0.08\" "
+          "stroke=\"#d62728\" stroke-opacity=\"0.3\"/>", "moving, at t = 0");
+    entry("<line x1=\"0\" y1=\"0\" x2=\"24\" y2=\"0\" stroke=\"#333\" marker-end=\"url(#arrow)\"/>",
+          "moving: track over flight");
+    entry("<rect x=\"7.5\" y=\"-5.5\" width=\"11\" height=\"11\" fill=\"none\" stroke=\"#9467bd\" "
+          "stroke-width=\"2\"/>", "vehicle at that encounter");
+  }
+  if (report.summary_of("clearance").violated > 0)
+    entry("<circle cx=\"13\" cy=\"0\" r=\"7\" fill=\"none\" stroke=\"#e00\" stroke-width=\"2.5\"/>",
+          "point violating clearance");
+  if (moving > 0) {
+    ly += 6;
+    svg += fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" font-size=\"11\">moving obstacles drawn at</text>\n", lx, ly);
+    svg += fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" font-size=\"11\">the vehicle's closest approach</text>\n",
+                       lx, ly + 14);
+  }
   svg += "</svg>\n";
   return svg;
 }

@@ -276,12 +276,24 @@ VerifyReport verify_trajectory(const Spec& spec, const Scenario& sc, const Traje
   if (!(std::fabs(report.recomputed_cost - tr.cost) <= kTol * std::max(1.0, std::fabs(report.recomputed_cost))))
     report.notes.push_back(fmt::format("the file's cost {} differs from the recomputed J_G {}", tr.cost,
                                        report.recomputed_cost));
+  // Eq. 21 covers P_1 ... P_N only; a moving obstacle may still be at the
+  // goal when the vehicle arrives there.
+  for (size_t j = 0; j < sc.obstacles.size(); ++j) {
+    const Obstacle& o = sc.obstacles[j];
+    const double h = obstacle_log_distance(o, obstacle_center(o, k.t.back()), position(pg));
+    if (h - spec.clearance < -kTol)
+      report.notes.push_back(fmt::format("at the goal (t = {:.6g} s) obstacle {} is within the clearance: "
+                                         "h - eps_s = {:.4g} (not a constraint of the geometric problem)",
+                                         k.t.back(), j, h - spec.clearance));
+  }
   if (report.min_margin_between_points < -kTol)
     report.notes.push_back(fmt::format("between points the straight segments come within h - eps_s = {:.4g} "
                                        "of an obstacle (not a constraint of the geometric problem)",
                                        report.min_margin_between_points));
 
-  if (recovery_ok) {
+  // Integrating over absurd times would only burn the step budget.
+  const bool times_sane = std::isfinite(k.t.back()) && k.t.back() < 1e6;
+  if (recovery_ok && times_sane) {
     measure_flyability(model, sc, tr, k, recovered, report.flyability);
     if (!report.flyability.integration_ok)
       report.notes.push_back("flyability: the integration of Eq. 1 broke down");

@@ -1,0 +1,131 @@
+// The trajgen command line end to end: usage errors, bad input, nothing
+// half-written, a full solve verified by check, and same input -> same bytes.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+Run run(const std::string& arguments) {
+  const std::string cmd = std::string(TRAJGEN_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  char buf[4096];
+  size_t got;
+  while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, got);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("trajgen_cli_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kSpec = std::string(TRAJGEN_SOURCE_DIR) + "/problems/ascent_n30.json";
+const std::string kScenario = std::string(TRAJGEN_SOURCE_DIR) + "/problems/scenarios/example.json";
+
+}  // namespace
+
+TEST_CASE("usage errors exit 2 with a one-line reason") {
+  CHECK(run("").exit_code == 2);
+  const Run unknown = run("frobnicate");
+  CHECK(unknown.exit_code == 2);
+  CHECK(unknown.output.find("unknown command 'frobnicate'") != std::string::npos);
+  const Run bad_option = run("generate " + kSpec + " -o /tmp/x --bogus");
+  CHECK(bad_option.exit_code == 2);
+  CHECK(bad_option.output.find("--bogus") != std::string::npos);
+  for (const char* c : {"generate", "qp", "solve", "check", "bench"}) {
+    const Run help = run(std::string(c) + " --help");
+    INFO(c);
+    CHECK(help.exit_code == 0);
+    CHECK(help.output.find("usage: trajgen") != std::string::npos);
+  }
+}
+
+TEST_CASE("generate refuses a bad spec, names the field, writes nothing") {
+  const fs::path dir = scratch("badspec");
+  nlohmann::json spec = nlohmann::json::parse(slurp(kSpec));
+  spec["vehicle"]["mass"] = -1.0;
+  std::ofstream(dir / "bad.json") << spec.dump();
+  const Run r = run("generate " + (dir / "bad.json").string() + " -o " + (dir / "out").string());
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("vehicle.mass") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out"));
+  // nothing left beside the target either
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) entries += (e.path().filename() != "bad.json");
+  CHECK(entries == 0);
+}
+
+TEST_CASE("solve refuses a bad scenario and writes no trajectory") {
+  const fs::path dir = scratch("badscenario");
+  nlohmann::json sc = nlohmann::json::parse(slurp(kScenario));
+  sc["obstacles"][1]["semi_axes"][2] = -3.0;
+  std::ofstream(dir / "bad.json") << sc.dump();
+  const Run r = run("solve " + kSpec + " " + (dir / "bad.json").string() + " -o " +
+                    (dir / "traj.json").string());
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("obstacles[1].semi_axes[2]") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "traj.json"));
+}
+
+TEST_CASE("solve gives a trajectory that check verifies, the same bytes twice") {
+  const fs::path dir = scratch("solve");
+  const std::string t1 = (dir / "t1.json").string(), t2 = (dir / "t2.json").string();
+  const Run s1 = run("solve " + kSpec + " " + kScenario + " -o " + t1 + " --plot " +
+                     (dir / "t.svg").string() + " --dump-qp " + (dir / "qps").string());
+  INFO(s1.output);
+  REQUIRE(s1.exit_code == 0);
+  const nlohmann::json j1 = nlohmann::json::parse(slurp(t1));
+  CHECK(j1["status"] == "feasible");
+  CHECK(j1["points"].size() == 32);
+  CHECK(fs::file_size(dir / "t.svg") > 1000);
+
+  const Run c = run("check " + kSpec + " " + kScenario + " " + t1);
+  INFO(c.output);
+  CHECK(c.exit_code == 0);
+
+  // Every SCP subproblem was dumped, and the dumps are QP instances.
+  int dumps = 0;
+  for (const auto& e : fs::directory_iterator(dir / "qps")) {
+    const nlohmann::json q = nlohmann::json::parse(slurp(e.path()));
+    CHECK(q.contains("P"));
+    CHECK(q["n"].get<int>() > 0);
+    ++dumps;
+  }
+  CHECK(dumps == j1["iterations"].get<int>());
+
+  REQUIRE(run("solve " + kSpec + " " + kScenario + " -o " + t2).exit_code == 0);
+  nlohmann::json j2 = nlohmann::json::parse(slurp(t2));
+  nlohmann::json a = j1, b = j2;
+  a.erase("solve_time_s");
+  b.erase("solve_time_s");
+  CHECK(a.dump() == b.dump());
+}

@@ -1,0 +1,94 @@
+// The emitted solver and the runtime as flight code: strict C99 with gcc and
+// clang, cppcheck, and a run under AddressSanitizer + UBSan.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string source(const std::string& rel) { return std::string(TRAJGEN_SOURCE_DIR) + "/" + rel; }
+
+struct Run {
+  int exit_code;
+  std::string output;
+};
+
+Run sh(const std::string& cmd) {
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  char buf[4096];
+  size_t got;
+  while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, got);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+bool have(const std::string& tool) { return sh("command -v " + tool + " >/dev/null").exit_code == 0; }
+
+std::string c_sources(const std::string& spec) {
+  std::string s;
+  for (const auto* dir : {"runtime"}) {
+    for (const auto& e : fs::directory_iterator(source(dir)))
+      if (e.path().extension() == ".c") s += " " + e.path().string();
+  }
+  for (const auto& e : fs::directory_iterator(source("generated/" + spec)))
+    if (e.path().extension() == ".c") s += " " + e.path().string();
+  return s;
+}
+
+const char* kStrict = " -std=c99 -Wall -Wextra -Wpedantic -Werror ";
+
+}  // namespace
+
+TEST_CASE("runtime and generated code compile strictly with gcc and clang") {
+  for (const std::string cc : {"gcc", "clang"}) {
+    if (!have(cc)) {
+      WARN(cc << " not installed: skipped");
+      continue;
+    }
+    for (const std::string spec : {"ascent_n5", "ascent_n30"}) {
+      const fs::path out = fs::temp_directory_path() / ("tg_strict_" + cc + "_" + spec);
+      fs::create_directories(out);
+      const Run r = sh("cd " + out.string() + " && " + cc + kStrict + "-O2 -c -I" + source("runtime") +
+                       " -I" + source("generated/" + spec) + c_sources(spec));
+      INFO(cc << " " << spec << "\n" << r.output);
+      CHECK(r.exit_code == 0);
+    }
+  }
+}
+
+TEST_CASE("cppcheck finds nothing in the runtime and the generated code") {
+  if (!have("cppcheck")) {
+    WARN("cppcheck not installed: skipped");
+    return;
+  }
+  const Run r = sh("cppcheck --quiet --error-exitcode=1 --std=c99 --enable=warning,portability,performance "
+                   "--suppress=missingIncludeSystem -I" + source("runtime") + " -I" +
+                   source("generated/ascent_n30") + c_sources("ascent_n30"));
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+}
+
+TEST_CASE("a solve under AddressSanitizer and UBSan is clean and feasible") {
+  const fs::path out = fs::temp_directory_path() / "tg_sanitize";
+  fs::create_directories(out);
+  const std::string exe = (out / "driver").string();
+  const Run build = sh(std::string("cc") + kStrict + "-O1 -g -fsanitize=address,undefined "
+                       "-fno-sanitize-recover=all -I" + source("runtime") + " -I" +
+                       source("generated/ascent_n30") + c_sources("ascent_n30") + " " +
+                       source("tests/flight/sanitize_driver.c") + " -lm -o " + exe);
+  INFO(build.output);
+  REQUIRE(build.exit_code == 0);
+  const Run r = sh(exe);
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.rfind("feasible", 0) == 0);
+}

@@ -1,0 +1,236 @@
+// The emitted C: strict C99 with gcc and clang, no library calls but
+// memcpy/memset, deterministic emission and bit-identical results; plus the
+// readers and the `qp` command.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <nlohmann/json.hpp>
+#include "qp/kkt_structure.hpp"
+#include "qp/qp_command.hpp"
+#include "qp/qp_harness.hpp"
+#include "qp/qp_json.hpp"
+#include "qp/qps_reader.hpp"
+#include "qp/scp_like_qp.hpp"
+#include "spec/spec.hpp"
+
+namespace fs = std::filesystem;
+using namespace trajgen;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool have(const std::string& tool) {
+  return std::system(("command -v " + tool + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+const char* kRangedQps =
+    "NAME          SMALL\n"
+    "* a comment\n"
+    "ROWS\n"
+    " N  COST\n"
+    " L  LIM1\n"
+    " G  LIM2\n"
+    " E  MYEQN\n"
+    " E  RNGEQ\n"
+    "COLUMNS\n"
+    "    X1        COST         1.0   LIM1         1.0\n"
+    "    X1        LIM2         1.0\n"
+    "    X2        COST         2.0   LIM1         1.0\n"
+    "    X2        MYEQN       -1.0   RNGEQ        1.0\n"
+    "    X3        COST        -1.0   MYEQN        1.0\n"
+    "RHS\n"
+    "    RHS       COST        -2.5   LIM1         4.0\n"
+    "    RHS       LIM2         1.0   MYEQN        7.0\n"
+    "    RHS       RNGEQ        3.0\n"
+    "RANGES\n"
+    "    RNG       LIM1         2.5   RNGEQ       -1.0\n"
+    "BOUNDS\n"
+    " UP BND       X1           4.0\n"
+    " MI BND       X2\n"
+    " UP BND       X2           1.0\n"
+    " FX BND       X3           2.0\n"
+    "QUADOBJ\n"
+    "    X1        X1           2.0\n"
+    "    X2        X1           0.5\n"
+    "ENDATA\n";
+
+}  // namespace
+
+TEST_CASE("emitted solver is strict C99 and calls only memcpy/memset", "[qp][emit]") {
+  ScpLikeSize size;
+  size.points = 6;
+  size.obstacles = 3;
+  size.coupling_rows = 10;
+  size.slacks = 12;
+  size.bound_rows = 10;
+  size.equalities = 2;
+  QpPattern pattern = scp_like_pattern(size);
+  fs::path dir = make_temp_dir("trajgen-test-emit");
+  emit_qp_solver(pattern, EmitOptions{}, dir);
+  for (const std::string cc : {"gcc", "clang"}) {
+    if (!have(cc)) {
+      WARN(cc << " not found; skipped");
+      continue;
+    }
+    for (const std::string opt : {"-O0", "-O2"}) {
+      fs::path obj = dir / (cc + opt + ".o");
+      std::string err;
+      int rc = run_logged(cc + " -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion -Wno-sign-conversion " +
+                              opt + " -c '" + (dir / "tg_qp.c").string() + "' -o '" + obj.string() + "'",
+                          dir / "cc.log", &err);
+      INFO(cc << " " << opt << ": " << err << "\n" << slurp(dir / "cc.log"));
+      REQUIRE(rc == 0);
+      rc = run_logged("nm -u '" + obj.string() + "'", dir / "nm.txt", &err);
+      REQUIRE(rc == 0);
+      std::istringstream nm(slurp(dir / "nm.txt"));
+      std::string kind, symbol;
+      while (nm >> kind >> symbol) {
+        INFO(cc << " " << opt << " needs " << symbol);
+        CHECK((symbol == "memcpy" || symbol == "memset"));
+      }
+    }
+  }
+  // The header alone compiles as C99 too (a user includes it first).
+  std::ofstream(dir / "only_header.c") << "#include \"tg_qp.h\"\nint main(void) { tg_qp_workspace w; (void)w; return 0; }\n";
+  std::string err;
+  CHECK(run_logged("cc -std=c99 -Wall -Wextra -Wpedantic -Werror -I'" + dir.string() + "' -c '" +
+                       (dir / "only_header.c").string() + "' -o '" + (dir / "h.o").string() + "'",
+                   dir / "h.log", &err) == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("emission is deterministic and results are bit-identical", "[qp][emit]") {
+  ScpLikeSize size;
+  size.points = 10;
+  size.obstacles = 5;
+  size.coupling_rows = 20;
+  size.slacks = 30;
+  size.bound_rows = 30;
+  QpPattern pattern = scp_like_pattern(size);
+  fs::path a = make_temp_dir("trajgen-test-det"), b = make_temp_dir("trajgen-test-det");
+  FactorReport ra = emit_qp_solver(pattern, EmitOptions{}, a);
+  FactorReport rb = emit_qp_solver(pattern, EmitOptions{}, b);
+  CHECK(slurp(a / "tg_qp.c") == slurp(b / "tg_qp.c"));
+  CHECK(slurp(a / "tg_qp.h") == slurp(b / "tg_qp.h"));
+  CHECK(ra.l_nnz == rb.l_nnz);
+  CompiledQpSolver solver(pattern, a);
+  KnownOptimumQp k = make_known_optimum_qp(pattern, 99, true);
+  std::vector<QpRunResult> r = solver.run({k.qp, k.qp});
+  REQUIRE(r.size() == 2);
+  CHECK(r[0].status == 0);
+  CHECK(r[0].x_text == r[1].x_text);
+  CHECK(solver.workspace_bytes() == solver.report().workspace_bytes);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST_CASE("a custom prefix names every exported symbol", "[qp][emit]") {
+  QpPattern pattern = scp_like_pattern(ScpLikeSize{3, 1, 2, 3, 3, 1});
+  fs::path dir = make_temp_dir("trajgen-test-prefix");
+  EmitOptions options;
+  options.prefix = "uav_qp";
+  emit_qp_solver(pattern, options, dir);
+  std::string err;
+  REQUIRE(run_logged("cc -std=c99 -Wall -Wextra -Wpedantic -Werror -c '" + (dir / "uav_qp.c").string() + "' -o '" +
+                         (dir / "u.o").string() + "'",
+                     dir / "cc.log", &err) == 0);
+  REQUIRE(run_logged("nm -g --defined-only '" + (dir / "u.o").string() + "'", dir / "nm.txt", &err) == 0);
+  std::istringstream nm(slurp(dir / "nm.txt"));
+  std::string addr, kind, symbol;
+  int count = 0;
+  while (nm >> addr >> kind >> symbol) {
+    CHECK(symbol.rfind("uav_qp_", 0) == 0);
+    ++count;
+  }
+  CHECK(count == 8);  // solve, default_settings, 6 pattern arrays
+  CHECK_THROWS_AS(emit_qp_solver(pattern, EmitOptions{"9bad"}, dir), InputError);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("AMD ordering keeps the SCP-like KKT fill small", "[qp][emit]") {
+  QpPattern pattern = scp_like_pattern(ScpLikeSize{});
+  SymbolicLdl amd = symbolic_ldl(build_kkt_structure(pattern, kkt_ordering(pattern, KktOrdering::amd)));
+  SymbolicLdl nat = symbolic_ldl(build_kkt_structure(pattern, kkt_ordering(pattern, KktOrdering::natural)));
+  std::printf("SCP-like KKT: nnz(L) amd %lld natural %lld; factor flops amd %lld natural %lld\n", amd.l_nnz(),
+              nat.l_nnz(), amd.factor_flops, nat.factor_flops);
+  CHECK(amd.l_nnz() * 10 < nat.l_nnz());
+}
+
+TEST_CASE("QPS reader: ranges, bound types, objective constant", "[qp][reader]") {
+  std::istringstream in(kRangedQps);
+  QpInstance qp = read_qps(in, "small.qps");
+  const QpPattern& p = qp.pattern;
+  REQUIRE(p.n == 3);
+  CHECK(qp.objective_constant == 2.5);
+  CHECK(qp.q == std::vector<double>{1.0, 2.0, -1.0});
+  // Equalities: MYEQN (-x2 + x3 = 7) and the fixed x3 = 2; RNGEQ with R < 0 is [2, 3].
+  REQUIRE(p.p == 2);
+  CHECK(qp.b == std::vector<double>{7.0, 2.0});
+  // G rows: LIM1 <= 4, LIM1 >= 1.5, LIM2 >= 1, RNGEQ <= 3, RNGEQ >= 2, x1 <= 4, x1 >= 0, x2 <= 1.
+  REQUIRE(p.m == 8);
+  CHECK(qp.h == std::vector<double>{4.0, -1.5, -1.0, 3.0, -2.0, 4.0, -0.0, 1.0});
+  // P upper triangle: (0,0) = 2, (0,1) = 0.5.
+  CHECK(p.P.colptr == std::vector<int>{0, 1, 2, 2});
+  CHECK(qp.P == std::vector<double>{2.0, 0.5});
+  std::istringstream bad("NAME X\nROWS\n N OBJ\nCOLUMNS\n    X1 NOPE 1.0\nENDATA\n");
+  try {
+    read_qps(bad, "bad.qps");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == "bad.qps:5: unknown row NOPE");
+  }
+}
+
+TEST_CASE("QP JSON round trip and field errors", "[qp][reader]") {
+  std::istringstream in(kRangedQps);
+  QpInstance qp = read_qps(in, "small.qps");
+  std::vector<double> x{1, 2, 3};
+  nlohmann::json j = qp_to_json(qp, &x, 4.5);
+  QpInstance back = qp_from_json(nlohmann::json::parse(j.dump()));
+  CHECK(back.P == qp.P);
+  CHECK(back.G == qp.G);
+  CHECK(back.h == qp.h);
+  CHECK(back.pattern.G.rowind == qp.pattern.G.rowind);
+  CHECK(back.objective_constant == qp.objective_constant);
+  j["G"]["rowind"][0] = 99;
+  CHECK_THROWS_WITH(qp_from_json(j), Catch::Contains("G: row index 99 out of range"));
+  j.erase("h");
+  CHECK_THROWS_WITH(qp_from_json(j), "h: missing");
+}
+
+TEST_CASE("qp command solves a QPS file and prints one JSON line", "[qp][command]") {
+  fs::path dir = make_temp_dir("trajgen-test-cmd");
+  std::ostringstream out, err;
+  int rc = run_qp_command({"/work/shared/data/maros_meszaros/HS21.SIF", "--emit", (dir / "hs21").string()}, out, err);
+  INFO(err.str());
+  REQUIRE(rc == 0);
+  nlohmann::json line = nlohmann::json::parse(out.str());
+  CHECK(line["status"] == "solved");
+  CHECK(std::abs(line["objective"].get<double>() + 99.96) <= 1e-9 * 99.96);
+  CHECK(line["iterations"].get<int>() > 0);
+  CHECK(line["solve_time_s"].get<double>() > 0);
+  CHECK(fs::exists(dir / "hs21" / "tg_qp.c"));
+  // The same QP as JSON, found by content (no extension).
+  {
+    std::istringstream in(slurp("/work/shared/data/maros_meszaros/HS21.SIF"));
+    QpInstance qp = read_qps(in, "HS21");
+    std::ofstream(dir / "hs21_dump") << qp_to_json(qp).dump();
+  }
+  std::ostringstream out2, err2;
+  REQUIRE(run_qp_command({(dir / "hs21_dump").string()}, out2, err2) == 0);
+  CHECK(std::abs(nlohmann::json::parse(out2.str())["objective"].get<double>() + 99.96) <= 1e-9 * 99.96);
+  std::ostringstream out3, err3;
+  CHECK(run_qp_command({(dir / "missing.sif").string()}, out3, err3) != 0);
+  CHECK(err3.str().find("cannot open file") != std::string::npos);
+  CHECK(std::count(err3.str().begin(), err3.str().end(), '\n') == 1);
+  fs::remove_all(dir);
+}

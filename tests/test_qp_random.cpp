@@ -1,0 +1,104 @@
+// Random QPs with the SCP subproblem's structure and a known optimum: the
+// emitted solver must find that optimum's objective to 1e-8 relative, and
+// its x, y, z, s must satisfy the KKT conditions checked here independently.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include "qp/qp_harness.hpp"
+#include "qp/scp_like_qp.hpp"
+
+namespace fs = std::filesystem;
+using namespace trajgen;
+
+namespace {
+
+struct KktResiduals {
+  double stationarity = 0, equality = 0, inequality = 0, complementarity = 0, min_z = 0, scale = 1;
+};
+
+// Infinity norms of the KKT conditions at (x, y, z), relative to the data's size.
+KktResiduals kkt_residuals(const QpInstance& qp, const QpRunResult& r) {
+  const QpPattern& p = qp.pattern;
+  std::vector<double> grad(qp.q), Ax(p.p, 0.0), Gx(p.m, 0.0);
+  for (int j = 0; j < p.n; ++j) {
+    for (int t = p.P.colptr[j]; t < p.P.colptr[j + 1]; ++t) {
+      int i = p.P.rowind[t];
+      grad[i] += qp.P[t] * r.x[j];
+      if (i != j) grad[j] += qp.P[t] * r.x[i];
+    }
+    for (int t = p.A.colptr[j]; t < p.A.colptr[j + 1]; ++t) {
+      grad[j] += qp.A[t] * r.y[p.A.rowind[t]];
+      Ax[p.A.rowind[t]] += qp.A[t] * r.x[j];
+    }
+    for (int t = p.G.colptr[j]; t < p.G.colptr[j + 1]; ++t) {
+      grad[j] += qp.G[t] * r.z[p.G.rowind[t]];
+      Gx[p.G.rowind[t]] += qp.G[t] * r.x[j];
+    }
+  }
+  KktResiduals k;
+  for (double g : grad) k.stationarity = std::max(k.stationarity, std::abs(g));
+  for (int i = 0; i < p.p; ++i) k.equality = std::max(k.equality, std::abs(Ax[i] - qp.b[i]));
+  k.min_z = p.m ? *std::min_element(r.z.begin(), r.z.end()) : 0.0;
+  for (int i = 0; i < p.m; ++i) {
+    k.inequality = std::max(k.inequality, Gx[i] - qp.h[i]);
+    k.complementarity = std::max(k.complementarity, std::abs(r.z[i] * (qp.h[i] - Gx[i])));
+  }
+  for (double v : qp.q) k.scale = std::max(k.scale, std::abs(v));
+  for (double v : qp.h) k.scale = std::max(k.scale, std::abs(v));
+  return k;
+}
+
+void check_family(const ScpLikeSize& size, int count, std::uint64_t seed0) {
+  QpPattern pattern = scp_like_pattern(size);
+  fs::path dir = make_temp_dir("trajgen-test-random");
+  CompiledQpSolver solver(pattern, dir);
+  std::vector<KnownOptimumQp> known;
+  std::vector<QpInstance> instances;
+  for (int k = 0; k < count; ++k) {
+    known.push_back(make_known_optimum_qp(pattern, seed0 + k, k % 2 == 1));
+    instances.push_back(known.back().qp);
+  }
+  std::vector<QpRunResult> results = solver.run(instances);
+  REQUIRE(results.size() == known.size());
+  int worst_iterations = 0;
+  for (int k = 0; k < count; ++k) {
+    const QpRunResult& r = results[k];
+    KktResiduals res = kkt_residuals(known[k].qp, r);
+    INFO(fmt::format("QP {} (seed {}, {}): status {} it {} objective {:.15g} known {:.15g}; KKT: stat {:.1e} eq {:.1e} "
+                     "ineq {:.1e} compl {:.1e} min z {:.1e} (scale {:.1e})",
+                     k, seed0 + k, k % 2 ? "badly scaled" : "well scaled", qp_status_name(r.status), r.iterations,
+                     r.objective, known[k].objective, res.stationarity, res.equality, res.inequality,
+                     res.complementarity, res.min_z, res.scale));
+    CHECK(r.status == 0);
+    CHECK(std::abs(r.objective - known[k].objective) <= 1e-8 * std::max(1.0, std::abs(known[k].objective)));
+    CHECK(res.stationarity <= 1e-7 * res.scale);
+    CHECK(res.equality <= 1e-8 * res.scale);
+    CHECK(res.inequality <= 1e-8 * res.scale);
+    CHECK(res.complementarity <= 1e-6 * res.scale);
+    CHECK(res.min_z >= 0.0);
+    worst_iterations = std::max(worst_iterations, r.iterations);
+  }
+  std::printf("SCP-like n=%d p=%d m=%d: %d QPs, at most %d iterations\n", pattern.n, pattern.p, pattern.m,
+              count, worst_iterations);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+TEST_CASE("SCP-like random QPs (inequalities only) reach the known optimum", "[qp][random]") {
+  check_family(ScpLikeSize{}, 30, 1000);
+}
+
+TEST_CASE("SCP-like random QPs with equalities reach the known optimum", "[qp][random]") {
+  ScpLikeSize size;
+  size.points = 12;
+  size.obstacles = 8;
+  size.coupling_rows = 60;
+  size.slacks = 36;
+  size.bound_rows = 40;
+  size.equalities = 10;
+  check_family(size, 20, 2000);
+}
