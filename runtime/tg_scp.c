@@ -85,6 +85,7 @@ void tg_default_settings(tg_scp_settings *s) {
   s->feasibility_tolerance = TG_SCP_TOLERANCE;
   s->optimality_tolerance = 1e-4;
   s->proximal = 1e-2;
+  s->clearance_margin = 1e-4;
   s->qp_max_iterations = 0; /* 0: the solver's default */
 }
 
@@ -97,7 +98,10 @@ static int var_index(int k, int c) {
 
 /* The QP of one SCP step at the iterate (ws->pts, ws->v) with t frozen. */
 static void assemble(tg_scp_workspace *ws, const tg_params *prm, const tg_scenario *sc,
-                     double radius, double mu, double rho) {
+                     double radius, double mu, double rho, double margin) {
+  /* The QP asks for a little more clearance than the check: the time lag of
+   * moving obstacles (t frozen in the model) then errs on the safe side. */
+  const double eps = prm->eps_s + margin;
   tg_qp_data *d = &ws->data;
   const double *pts = ws->pts;
   int i, j, c, r, l, k;
@@ -152,7 +156,7 @@ static void assemble(tg_scp_workspace *ws, const tg_params *prm, const tg_scenar
       /* Outside the clearance, linearise S >= e^eps_s (S convex: the
        * linearisation is conservative, a clear point stays clear at frozen
        * t); inside, linearise h = ln S >= eps_s (well scaled when deep). */
-      rhs = h0 >= prm->eps_s ? 1.0 - exp(prm->eps_s - h0) : h0 - prm->eps_s;
+      rhs = h0 >= eps ? 1.0 - exp(eps - h0) : h0 - eps;
       for (a = 0; a < 3; ++a) {
         d->G[pos[a]] = -gh[a];
         rhs -= gh[a] * p[a];
@@ -351,7 +355,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   for (it = 0; it < set.max_iterations && !stopped; ++it) {
     double pred, ared, step = 0.0, obj_x, obj_w, ratio;
     int ok = 1, qs, stalled = 0;
-    assemble(ws, &prm, sc, radius, set.proximal, set.penalty); /* sets ws->t */
+    assemble(ws, &prm, sc, radius, set.proximal, set.penalty, set.clearance_margin); /* sets ws->t */
     /* The ratio test holds t at the iterate's times, like the model does;
      * the true times are refreshed every iteration (a fixed point in t). */
     tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, ws->t, &cur);

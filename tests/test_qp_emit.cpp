@@ -3,6 +3,7 @@
 // readers and the `qp` command.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -230,7 +231,8 @@ TEST_CASE("qp command solves a QPS file and prints one JSON line", "[qp][command
   CHECK(std::abs(nlohmann::json::parse(out2.str())["objective"].get<double>() + 99.96) <= 1e-9 * 99.96);
   std::ostringstream out3, err3;
   CHECK(run_qp_command({(dir / "missing.sif").string()}, out3, err3) != 0);
-  CHECK(err3.str().find("cannot open file") != std::string::npos);
-  CHECK(std::count(err3.str().begin(), err3.str().end(), '\n') == 1);
+  const std::string message = err3.str();
+  CHECK(message.find("cannot open file") != std::string::npos);
+  CHECK(std::count(message.begin(), message.end(), '\n') == 1);
   fs::remove_all(dir);
 }

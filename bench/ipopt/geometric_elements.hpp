@@ -10,6 +10,7 @@
 //    the honest function).
 #pragma once
 #include <cmath>
+#include <type_traits>
 
 #include "ipopt/jet.hpp"
 

@@ -18,6 +18,7 @@ const char* kUsage =
     "  solve SPEC SCENARIO [-o TRAJ]   compute a feasible trajectory (Trajectory JSON)\n"
     "  check SPEC SCENARIO TRAJ        verify a trajectory from its points alone\n"
     "  bench SPEC [--count N]          Monte Carlo experiment of the paper, every answer verified\n"
+    "  bench-qp SPEC...                generator benchmark: code size, compile and QP solve times\n"
     "\n"
     "`trajgen <command> --help` describes each command.\n";
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     if (command == "generate") return trajgen::run_generate_command(args, std::cout, std::cerr);
     if (command == "qp") return trajgen::run_qp_command(args, std::cout, std::cerr);
     if (command == "solve") return trajgen::run_solve_command(args, std::cout, std::cerr);
+    if (command == "bench-qp") return trajgen::run_bench_qp_command(args, std::cout, std::cerr);
     if (command == "bench") return trajgen::run_bench_command(args, std::cout, std::cerr);
     if (command == "check") return trajgen::run_check_command(args, std::cout, std::cerr);
   } catch (const std::exception& e) {

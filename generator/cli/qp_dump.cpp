@@ -13,6 +13,8 @@ QpDumper::QpDumper(const Spec& spec, const std::filesystem::path& dir)
   std::filesystem::create_directories(dir_);
 }
 
+QpDumper::QpDumper(const Spec& spec) : pattern_(build_scp_structure(spec).pattern) {}
+
 void QpDumper::observe(void* ctx, const double* P, const double* q, const double* A,
                        const double* b, const double* G, const double* h, const double* x,
                        int qp_status) {
@@ -26,6 +28,11 @@ void QpDumper::observe(void* ctx, const double* P, const double* q, const double
   qp.b.assign(b, b + pat.p);
   qp.G.assign(G, G + pat.G.nnz());
   qp.h.assign(h, h + pat.m);
+  ++self->count_;
+  if (self->dir_.empty()) {
+    self->kept_.push_back(std::move(qp));
+    return;
+  }
   nlohmann::json j;
   if (qp_status == 0) {  // TG_QP_SOLVED: the solver's answer belongs to the dump
     std::vector<double> xs(x, x + pat.n);
@@ -43,7 +50,6 @@ void QpDumper::observe(void* ctx, const double* P, const double* q, const double
     j = qp_to_json(qp);
   }
   j["qp_status"] = qp_status;
-  ++self->count_;
   write_json_atomically((self->dir_ / fmt::format("qp_{:03d}.json", self->count_)).string(), j);
 }
 
