@@ -28,6 +28,7 @@ typedef struct {
   double t[TG_NT];                   /* times of the current iterate (frozen in the QP) */
   double scratch_t[TG_NT];
   double scratch_x[TG_QP_N];
+  double lambda[TG_N]; /* multipliers of the spacing equations, last QP */
 } tg_scp_workspace;
 
 static double min2(double a, double b) { return a < b ? a : b; }
@@ -122,15 +123,31 @@ static void assemble(tg_scp_workspace *ws, const tg_params *prm, const tg_scenar
     d->P[tg_layout_p_diag_pos[var_index(i, 2)]] += 2.0 * prm->eta;
     d->q[var_index(i, 2)] -= 2.0 * prm->eta * sc->reference[1];
   }
-  for (i = 1; i <= TG_N + 1; ++i)
+  /* Segment k carries 2 kappa |d_k|^2 / 2 of the cost and, SQP-style, the
+   * curvature the spacing equations give the Lagrangian with the last QP's
+   * multipliers, omega_k/2 |d_k - d_k0|^2 (omega_k = 2 (lambda_{k-1} -
+   * lambda_k), clipped so the sum stays convex): the l1 merit's curvature
+   * along the curved spacing constraints is then modelled, so long steps
+   * pass the ratio test. */
+  for (i = 1; i <= TG_N + 1; ++i) {
+    const double lam_prev = i >= 2 ? ws->lambda[i - 2] : 0.0;
+    const double lam_next = i <= TG_N ? ws->lambda[i - 1] : 0.0;
+    double omega = 2.0 * (lam_prev - lam_next);
+    if (2.0 * prm->kappa + omega < 0.2 * prm->kappa) omega = -1.8 * prm->kappa;
     for (c = 0; c < 3; ++c) {
       const int xa = var_index(i - 1, c), xb = var_index(i, c);
-      if (xa >= 0) d->P[tg_layout_p_diag_pos[xa]] += 2.0 * prm->kappa;
-      if (xb >= 0) d->P[tg_layout_p_diag_pos[xb]] += 2.0 * prm->kappa;
-      if (xa >= 0 && xb >= 0) d->P[tg_layout_p_chain_pos[3 * (i - 2) + c]] -= 2.0 * prm->kappa;
-      if (xa >= 0 && xb < 0) d->q[xa] -= 2.0 * prm->kappa * pts[3 * i + c];
-      if (xb >= 0 && xa < 0) d->q[xb] -= 2.0 * prm->kappa * pts[3 * (i - 1) + c];
+      const double weight = 2.0 * prm->kappa + omega;
+      const double d0 = pts[3 * i + c] - pts[3 * (i - 1) + c];
+      if (xa >= 0) d->P[tg_layout_p_diag_pos[xa]] += weight;
+      if (xb >= 0) d->P[tg_layout_p_diag_pos[xb]] += weight;
+      if (xa >= 0 && xb >= 0) d->P[tg_layout_p_chain_pos[3 * (i - 2) + c]] -= weight;
+      if (xa >= 0 && xb < 0) d->q[xa] -= weight * pts[3 * i + c];
+      if (xb >= 0 && xa < 0) d->q[xb] -= weight * pts[3 * (i - 1) + c];
+      /* the omega part's linear term, so it adds no first-order change */
+      if (xa >= 0) d->q[xa] += omega * d0;
+      if (xb >= 0) d->q[xb] -= omega * d0;
     }
+  }
   for (k = 0; k < TG_N_SLACKS; ++k) d->q[TG_NW + k] = rho;
 
   /* Obstacles: robustness (gradient + PSD Hessian) and clearance rows. */
@@ -346,6 +363,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   if (set.qp_max_iterations > 0) ws->qp_settings.max_iterations = set.qp_max_iterations;
 
   initial_point(ws, sc, 0);
+  memset(ws->lambda, 0, sizeof ws->lambda);
   radius = set.trust_radius;
   memcpy(ws->bpts, ws->pts, sizeof ws->pts);
   memcpy(ws->bv, ws->v, sizeof ws->v);
@@ -373,6 +391,8 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
       radius *= 0.25;
       if (radius < set.trust_radius_min) { status = TG_STATUS_QP_FAILURE; stalled = 1; }
     } else {
+      for (i = 0; i < TG_N; ++i)
+        ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
       /* Trial point and the model's predicted decrease of the merit. */
       memcpy(ws->tpts, ws->pts, sizeof ws->pts);
       memcpy(ws->tv, ws->v, sizeof ws->v);
@@ -405,7 +425,9 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
 #ifdef TG_SCP_TRACE
       printf("it %2d qs %d qit %2d R %8.3g pred %10.4g ared %10.4g merit %10.4g cost %8.3f l1 %9.3g worst %9.3g -> trial l1 %9.3g worst %9.3g step %8.3g\n", it, qs, qinfo.iterations, radius, pred, ared, merit, cur.cost, cur.l1, cur.worst, trial.l1, trial.worst, step);
 #endif
-      if (pred <= set.optimality_tolerance * (1.0 + fabs(merit))) {
+      /* Until feasible, only a much smaller predicted decrease means "stuck". */
+      if (pred <= (cur.worst <= set.feasibility_tolerance ? 1.0 : 1e-4) *
+                      set.optimality_tolerance * (1.0 + fabs(merit))) {
         /* The model sees no useful decrease: stationary for the merit. Take
          * the step if it does not hurt (it may finish off feasibility). */
         if (ared >= 0.0 && finite(trial.cost)) {
@@ -450,6 +472,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         ++attempt;
         attempt_iterations = 0;
         initial_point(ws, sc, attempt);
+        memset(ws->lambda, 0, sizeof ws->lambda);
         radius = set.trust_radius;
         tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
         status = TG_STATUS_ITERATION_LIMIT;

@@ -44,6 +44,8 @@ foreach(src ${test_srcs})
   target_compile_definitions(${name} PRIVATE
     TRAJGEN_BINARY="$<TARGET_FILE:trajgen>"
     TRAJGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(${name} trajgen)
+  if(component STREQUAL "cli")  # only they run the binary
+    add_dependencies(${name} trajgen)
+  endif()
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()

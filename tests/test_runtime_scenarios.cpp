@@ -52,6 +52,7 @@ TEST_CASE("a moving obstacle crossing the reference line is avoided", "[runtime]
   // only the true times make this a conflict.
   const Solved r = solve(s);
   INFO(tg_status_name(r.status) << " violation " << r.info.max_violation);
+  for (const auto& v : r.report.violations) UNSCOPED_INFO(v.detail);
   REQUIRE(r.status == TG_STATUS_FEASIBLE);
   CHECK(r.report.feasible);
   // the straight line at the vehicle's own times would have hit it

@@ -100,7 +100,7 @@ void IpoptProblem::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const 
                                      const Ipopt::Number*, const Ipopt::Number*,
                                      Ipopt::Number obj_value, const Ipopt::IpoptData*,
                                      Ipopt::IpoptCalculatedQuantities*) {
-  solution_.assign(x, x + n);
+  if (x != nullptr) solution_.assign(x, x + n);
   final_objective_ = obj_value;
 }
 

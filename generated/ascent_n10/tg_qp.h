@@ -90,13 +90,13 @@ typedef struct {
   double z[419];
   double s[419];
   /* Private scratch below: do not use. */
-  double Ps[128], qs[71], As[1], bs[1];
-  double Gs[2043], hs[419];
+  double vals[2171];  /* scaled P, A, G values */
+  double qs[71], bs[1], hs[419];
   double col_scale[71], row_scale_a[1], row_scale_g[419];
   double cost_scale;
   double xs[71], ys[1], zs[419], ss[419];
   double w[419];
-  double Kx[2590], Lx[2632], Dinv[490], scatter[490];
+  double Lx[2632], Dinv[490], scatter[490];
   double rhs[490], sol[490], trial[490], res[490], permuted[490];
   double rd[71], rp[1], rg[419];
   double Px[71], Aty[71], Gtz[71], Ax[1], Gx[419];

@@ -90,13 +90,13 @@ typedef struct {
   double z[624];
   double s[624];
   /* Private scratch below: do not use. */
-  double Ps[193], qs[106], As[1], bs[1];
-  double Gs[3078], hs[624];
+  double vals[3271];  /* scaled P, A, G values */
+  double qs[106], bs[1], hs[624];
   double col_scale[106], row_scale_a[1], row_scale_g[624];
   double cost_scale;
   double xs[106], ys[1], zs[624], ss[624];
   double w[624];
-  double Kx[3895], Lx[3977], Dinv[730], scatter[730];
+  double Lx[3977], Dinv[730], scatter[730];
   double rhs[730], sol[730], trial[730], res[730], permuted[730];
   double rd[106], rp[1], rg[624];
   double Px[106], Aty[106], Gtz[106], Ax[1], Gx[624];

@@ -90,13 +90,13 @@ typedef struct {
   double z[829];
   double s[829];
   /* Private scratch below: do not use. */
-  double Ps[258], qs[141], As[1], bs[1];
-  double Gs[4113], hs[829];
+  double vals[4371];  /* scaled P, A, G values */
+  double qs[141], bs[1], hs[829];
   double col_scale[141], row_scale_a[1], row_scale_g[829];
   double cost_scale;
   double xs[141], ys[1], zs[829], ss[829];
   double w[829];
-  double Kx[5200], Lx[5322], Dinv[970], scatter[970];
+  double Lx[5322], Dinv[970], scatter[970];
   double rhs[970], sol[970], trial[970], res[970], permuted[970];
   double rd[141], rp[1], rg[829];
   double Px[141], Aty[141], Gtz[141], Ax[1], Gx[829];

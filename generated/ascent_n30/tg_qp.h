@@ -90,13 +90,13 @@ typedef struct {
   double z[1239];
   double s[1239];
   /* Private scratch below: do not use. */
-  double Ps[388], qs[211], As[1], bs[1];
-  double Gs[6183], hs[1239];
+  double vals[6571];  /* scaled P, A, G values */
+  double qs[211], bs[1], hs[1239];
   double col_scale[211], row_scale_a[1], row_scale_g[1239];
   double cost_scale;
   double xs[211], ys[1], zs[1239], ss[1239];
   double w[1239];
-  double Kx[7810], Lx[8012], Dinv[1450], scatter[1450];
+  double Lx[8012], Dinv[1450], scatter[1450];
   double rhs[1450], sol[1450], trial[1450], res[1450], permuted[1450];
   double rd[211], rp[1], rg[1239];
   double Px[211], Aty[211], Gtz[211], Ax[1], Gx[1239];

@@ -164,67 +164,73 @@ static const tg_qp_index kkt_rowind[1285] = { 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 1
   231, 232, 233, 234, 235, 236, 237, 238, 239, 240, 241, 246, 1, 231, 232, 233, 234, 235, 236, 237,
   238, 239, 240, 241, 247, 1, 231, 232, 233, 234, 235, 236, 237, 238, 239, 240, 241, 248, 1, 231,
   232, 233, 234, 235, 236, 237, 238, 239, 240, 241, 249 };
-/* Where each data value goes in the KKT matrix. */
-static const int P_to_kkt[63] = { 873, 871, 784, 872, 827, 828, 144, 918, 919, 964, 965, 966, 1011, 1012, 1013, 1014, 1025, 1071,
-  1072, 1118, 1119, 1120, 1166, 1167, 1168, 1169, 1180, 1038, 531, 1085, 577, 578, 1133, 624, 625,
-  626, 637, 520, 344, 566, 379, 380, 613, 415, 416, 417, 428, 75, 124, 734, 226, 275, 23, 26, 2,
-  171, 174, 177, 127, 737, 479, 303, 278 };
-static const int A_to_kkt[1] = { 0 };
-static const int G_to_kkt[1008] = { 857, 858, 856, 855, 854, 853, 852, 851, 850, 849, 848, 847, 846, 845, 844, 843, 842, 841, 840,
-  839, 835, 836, 834, 833, 832, 831, 830, 829, 868, 861, 862, 863, 864, 865, 866, 867, 1275, 1184,
-  1197, 1210, 1223, 1236, 1249, 1262, 860, 859, 870, 869, 838, 837, 770, 771, 769, 768, 767, 766,
-  765, 764, 763, 762, 761, 760, 759, 758, 757, 756, 755, 754, 753, 752, 748, 749, 747, 746, 745,
-  744, 743, 742, 781, 774, 775, 776, 777, 778, 779, 780, 1273, 1182, 1195, 1208, 1221, 1234, 1247,
-  1260, 773, 772, 783, 782, 751, 750, 813, 814, 812, 811, 810, 809, 808, 807, 806, 805, 804, 803,
-  802, 801, 800, 799, 798, 797, 796, 795, 791, 792, 790, 789, 788, 787, 786, 785, 824, 817, 818,
-  819, 820, 821, 822, 823, 1274, 1183, 1196, 1209, 1222, 1235, 1248, 1261, 816, 815, 826, 825, 794,
-  793, 142, 143, 141, 140, 139, 138, 137, 136, 167, 146, 149, 152, 155, 158, 161, 164, 135, 134,
-  894, 895, 893, 892, 891, 890, 889, 888, 887, 886, 885, 884, 883, 882, 881, 880, 879, 878, 877,
-  876, 905, 898, 899, 900, 901, 902, 903, 904, 1276, 1185, 1198, 1211, 1224, 1237, 1250, 1263, 915,
-  908, 909, 910, 911, 912, 913, 914, 897, 896, 917, 916, 907, 906, 875, 874, 940, 941, 939, 938,
-  937, 936, 935, 934, 933, 932, 931, 930, 929, 928, 927, 926, 925, 924, 923, 922, 951, 944, 945,
-  946, 947, 948, 949, 950, 1277, 1186, 1199, 1212, 1225, 1238, 1251, 1264, 961, 954, 955, 956, 957,
-  958, 959, 960, 943, 942, 963, 962, 953, 952, 921, 920, 987, 988, 986, 985, 984, 983, 982, 981,
-  980, 979, 978, 977, 976, 975, 974, 973, 972, 971, 970, 969, 998, 991, 992, 993, 994, 995, 996,
-  997, 1278, 1187, 1200, 1213, 1226, 1239, 1252, 1265, 1008, 1001, 1002, 1003, 1004, 1005, 1006,
-  1007, 990, 989, 1010, 1009, 1000, 999, 968, 967, 1024, 1017, 1018, 1019, 1020, 1021, 1022, 1023,
-  1279, 1188, 1201, 1214, 1227, 1240, 1253, 1266, 1016, 1015, 1067, 1068, 1066, 1065, 1064, 1063,
-  1062, 1061, 1060, 1059, 1058, 1057, 1056, 1055, 1054, 1053, 1052, 1051, 1050, 1049, 1280, 1189,
-  1202, 1215, 1228, 1241, 1254, 1267, 1046, 1039, 1040, 1041, 1042, 1043, 1044, 1045, 1035, 1028,
-  1029, 1030, 1031, 1032, 1033, 1034, 1070, 1069, 1037, 1036, 1027, 1026, 1048, 1047, 1114, 1115,
-  1113, 1112, 1111, 1110, 1109, 1108, 1107, 1106, 1105, 1104, 1103, 1102, 1101, 1100, 1099, 1098,
-  1097, 1096, 1281, 1190, 1203, 1216, 1229, 1242, 1255, 1268, 1093, 1086, 1087, 1088, 1089, 1090,
-  1091, 1092, 1082, 1075, 1076, 1077, 1078, 1079, 1080, 1081, 1117, 1116, 1084, 1083, 1074, 1073,
-  1095, 1094, 1162, 1163, 1161, 1160, 1159, 1158, 1157, 1156, 1155, 1154, 1153, 1152, 1151, 1150,
-  1149, 1148, 1147, 1146, 1145, 1144, 1282, 1191, 1204, 1217, 1230, 1243, 1256, 1269, 1141, 1134,
-  1135, 1136, 1137, 1138, 1139, 1140, 1130, 1123, 1124, 1125, 1126, 1127, 1128, 1129, 1165, 1164,
-  1132, 1131, 1122, 1121, 1143, 1142, 1283, 1192, 1205, 1218, 1231, 1244, 1257, 1270, 1179, 1172,
-  1173, 1174, 1175, 1176, 1177, 1178, 1171, 1170, 506, 507, 505, 504, 503, 502, 501, 500, 499, 498,
-  497, 496, 495, 494, 493, 492, 491, 490, 489, 488, 681, 639, 645, 651, 657, 663, 669, 675, 528,
-  521, 522, 523, 524, 525, 526, 527, 517, 510, 511, 512, 513, 514, 515, 516, 530, 529, 519, 518,
-  509, 508, 487, 486, 552, 553, 551, 550, 549, 548, 547, 546, 545, 544, 543, 542, 541, 540, 539,
-  538, 537, 536, 535, 534, 682, 640, 646, 652, 658, 664, 670, 676, 574, 567, 568, 569, 570, 571,
-  572, 573, 563, 556, 557, 558, 559, 560, 561, 562, 576, 575, 565, 564, 555, 554, 533, 532, 599,
-  600, 598, 597, 596, 595, 594, 593, 592, 591, 590, 589, 588, 587, 586, 585, 584, 583, 582, 581,
-  683, 641, 647, 653, 659, 665, 671, 677, 621, 614, 615, 616, 617, 618, 619, 620, 610, 603, 604,
-  605, 606, 607, 608, 609, 623, 622, 612, 611, 602, 601, 580, 579, 684, 642, 648, 654, 660, 666,
-  672, 678, 636, 629, 630, 631, 632, 633, 634, 635, 628, 627, 330, 331, 329, 328, 327, 326, 325,
-  324, 323, 322, 321, 320, 319, 318, 317, 316, 315, 314, 313, 312, 472, 430, 436, 442, 448, 454,
-  460, 466, 341, 334, 335, 336, 337, 338, 339, 340, 343, 342, 333, 332, 311, 310, 365, 366, 364,
-  363, 362, 361, 360, 359, 358, 357, 356, 355, 354, 353, 352, 351, 350, 349, 348, 347, 473, 431,
-  437, 443, 449, 455, 461, 467, 376, 369, 370, 371, 372, 373, 374, 375, 378, 377, 368, 367, 346,
-  345, 401, 402, 400, 399, 398, 397, 396, 395, 394, 393, 392, 391, 390, 389, 388, 387, 386, 385,
-  384, 383, 474, 432, 438, 444, 450, 456, 462, 468, 412, 405, 406, 407, 408, 409, 410, 411, 414,
-  413, 404, 403, 382, 381, 475, 433, 439, 445, 451, 457, 463, 469, 427, 420, 421, 422, 423, 424,
-  425, 426, 419, 418, 73, 74, 72, 71, 70, 69, 68, 67, 66, 65, 64, 63, 62, 61, 60, 59, 58, 57, 56,
-  55, 54, 122, 123, 121, 120, 119, 118, 117, 116, 115, 114, 113, 112, 111, 110, 109, 108, 107, 106,
-  105, 104, 103, 732, 733, 731, 730, 729, 728, 727, 726, 725, 724, 723, 722, 721, 720, 719, 718,
-  717, 716, 715, 714, 713, 224, 225, 223, 222, 221, 220, 219, 218, 217, 216, 215, 214, 213, 212,
-  211, 210, 209, 208, 207, 206, 205, 273, 274, 272, 271, 270, 269, 268, 267, 266, 265, 264, 263,
-  262, 261, 260, 259, 258, 257, 256, 255, 254, 21, 22, 20, 19, 18, 17, 16, 15, 14, 166, 145, 148,
-  151, 154, 157, 160, 163, 25, 1272, 1181, 1194, 1207, 1220, 1233, 1246, 1259, 1, 680, 638, 644,
-  650, 656, 662, 668, 674, 170, 471, 429, 435, 441, 447, 453, 459, 465, 173, 299, 285, 287, 289,
-  291, 293, 295, 297, 176, 130, 128, 126, 740, 738, 736, 482, 480, 478, 306, 304, 302, 281, 279, 277 };
+/* The value of each KKT entry: an index into the scaled data work->vals
+ * (P, then A, then G values), or -1 for a diagonal that P does not touch.
+ * The KKT matrix is never stored: the factorisation reads it from here. */
+static const int kkt_value[1285] = { -1, 1028, 54, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 1010, 1009, 1008, 1007, 1006, 1005,
+  1004, 1002, 1003, 52, -1, 1019, 53, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+  -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 917, 916, 915, 914, 913, 912, 911, 910, 909, 908,
+  907, 906, 905, 904, 903, 902, 901, 900, 899, 897, 898, 47, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+  -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 938, 937, 936, 935, 934, 933,
+  932, 931, 930, 929, 928, 927, 926, 925, 924, 923, 922, 921, 920, 918, 919, 48, -1, 1058, 58, 1057,
+  -1, 1056, -1, -1, -1, 230, 229, 220, 219, 218, 217, 216, 215, 213, 214, 6, 1012, 222, -1, 1013,
+  223, -1, 1014, 224, -1, 1015, 225, -1, 1016, 226, -1, 1017, 227, -1, 1018, 228, -1, 1011, 221, -1,
+  -1, 1037, 55, -1, 1046, 56, -1, 1055, 57, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+  -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 980, 979, 978, 977, 976, 975, 974, 973, 972,
+  971, 970, 969, 968, 967, 966, 965, 964, 963, 962, 960, 961, 50, -1, -1, -1, -1, -1, -1, -1, -1,
+  -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 1001, 1000, 999, 998,
+  997, 996, 995, 994, 993, 992, 991, 990, 989, 988, 987, 986, 985, 984, 983, 981, 982, 51, -1, 1070,
+  62, 1069, -1, 1068, -1, -1, -1, 1048, -1, 1049, -1, 1050, -1, 1051, -1, 1052, -1, 1053, -1, 1054,
+  -1, 1047, -1, -1, 1067, 61, 1066, -1, 1065, -1, -1, -1, 794, 793, 772, 771, 770, 769, 768, 767,
+  766, 765, 764, 763, 762, 761, 760, 759, 758, 757, 756, 755, 753, 754, 792, 791, 782, 783, 784,
+  785, 786, 787, 788, 781, 790, 789, 38, 836, 835, 814, 813, 812, 811, 810, 809, 808, 807, 806, 805,
+  804, 803, 802, 801, 800, 799, 798, 797, 795, 796, 834, 833, 824, 825, 826, 827, 828, 829, 830,
+  823, 832, 831, 40, 41, 878, 877, 856, 855, 854, 853, 852, 851, 850, 849, 848, 847, 846, 845, 844,
+  843, 842, 841, 840, 839, 837, 838, 876, 875, 866, 867, 868, 869, 870, 871, 872, 865, 874, 873, 43,
+  44, 45, 896, 895, 888, 889, 890, 891, 892, 893, 894, 887, 46, 1039, 774, 816, 858, 880, -1, 1040,
+  775, 817, 859, 881, -1, 1041, 776, 818, 860, 882, -1, 1042, 777, 819, 861, 883, -1, 1043, 778,
+  820, 862, 884, -1, 1044, 779, 821, 863, 885, -1, 1045, 780, 822, 864, 886, -1, 1038, 773, 815,
+  857, 879, -1, -1, 1064, 60, 1063, -1, 1062, -1, -1, -1, 630, 629, 598, 597, 596, 595, 594, 593,
+  592, 591, 590, 589, 588, 587, 586, 585, 584, 583, 582, 581, 579, 580, 628, 627, 616, 617, 618,
+  619, 620, 621, 622, 615, 626, 625, 37, 608, 609, 610, 611, 612, 613, 614, 607, 624, 623, 28, 682,
+  681, 650, 649, 648, 647, 646, 645, 644, 643, 642, 641, 640, 639, 638, 637, 636, 635, 634, 633,
+  631, 632, 680, 679, 668, 669, 670, 671, 672, 673, 674, 667, 678, 677, 39, 660, 661, 662, 663, 664,
+  665, 666, 659, 676, 675, 30, 31, 734, 733, 702, 701, 700, 699, 698, 697, 696, 695, 694, 693, 692,
+  691, 690, 689, 688, 687, 686, 685, 683, 684, 732, 731, 720, 721, 722, 723, 724, 725, 726, 719,
+  730, 729, 42, 712, 713, 714, 715, 716, 717, 718, 711, 728, 727, 33, 34, 35, 752, 751, 744, 745,
+  746, 747, 748, 749, 750, 743, 36, 1030, 600, 652, 704, 736, -1, 1031, 601, 653, 705, 737, -1,
+  1032, 602, 654, 706, 738, -1, 1033, 603, 655, 707, 739, -1, 1034, 604, 656, 708, 740, -1, 1035,
+  605, 657, 709, 741, -1, 1036, 606, 658, 710, 742, -1, 1029, 599, 651, 703, 735, -1, -1, -1, -1,
+  -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+  959, 958, 957, 956, 955, 954, 953, 952, 951, 950, 949, 948, 947, 946, 945, 944, 943, 942, 941,
+  939, 940, 49, -1, 1061, 59, 1060, -1, 1059, -1, 140, 139, 138, 137, 136, 135, 133, 134, 162, 161,
+  132, 131, 130, 129, 128, 127, 126, 125, 124, 123, 122, 121, 120, 119, 118, 117, 116, 115, 113,
+  114, 158, 157, 142, 143, 144, 145, 146, 147, 148, 141, 160, 159, 2, 190, 189, 188, 187, 186, 185,
+  183, 184, 212, 211, 182, 181, 180, 179, 178, 177, 176, 175, 174, 173, 172, 171, 170, 169, 168,
+  167, 166, 165, 163, 164, 208, 207, 192, 193, 194, 195, 196, 197, 198, 191, 210, 209, 4, 5, 90, 89,
+  88, 87, 86, 85, 83, 84, 112, 111, 82, 81, 80, 79, 78, 77, 76, 75, 74, 73, 72, 71, 70, 69, 68, 67,
+  66, 65, 63, 64, 108, 107, 92, 93, 94, 95, 96, 97, 98, 91, 110, 109, 1, 3, 0, 282, 281, 250, 249,
+  248, 247, 246, 245, 244, 243, 242, 241, 240, 239, 238, 237, 236, 235, 234, 233, 231, 232, 276,
+  275, 252, 253, 254, 255, 256, 257, 258, 251, 280, 279, 268, 269, 270, 271, 272, 273, 274, 267,
+  278, 277, 7, 8, 334, 333, 302, 301, 300, 299, 298, 297, 296, 295, 294, 293, 292, 291, 290, 289,
+  288, 287, 286, 285, 283, 284, 328, 327, 304, 305, 306, 307, 308, 309, 310, 303, 332, 331, 320,
+  321, 322, 323, 324, 325, 326, 319, 330, 329, 9, 10, 11, 386, 385, 354, 353, 352, 351, 350, 349,
+  348, 347, 346, 345, 344, 343, 342, 341, 340, 339, 338, 337, 335, 336, 380, 379, 356, 357, 358,
+  359, 360, 361, 362, 355, 384, 383, 372, 373, 374, 375, 376, 377, 378, 371, 382, 381, 12, 13, 14,
+  15, 404, 403, 388, 389, 390, 391, 392, 393, 394, 387, 16, 454, 453, 442, 443, 444, 445, 446, 447,
+  448, 441, 452, 451, 27, 434, 435, 436, 437, 438, 439, 440, 433, 456, 455, 424, 423, 422, 421, 420,
+  419, 418, 417, 416, 415, 414, 413, 412, 411, 410, 409, 408, 407, 405, 406, 450, 449, 17, 18, 506,
+  505, 494, 495, 496, 497, 498, 499, 500, 493, 504, 503, 29, 486, 487, 488, 489, 490, 491, 492, 485,
+  508, 507, 476, 475, 474, 473, 472, 471, 470, 469, 468, 467, 466, 465, 464, 463, 462, 461, 460,
+  459, 457, 458, 502, 501, 19, 20, 21, 558, 557, 546, 547, 548, 549, 550, 551, 552, 545, 556, 555,
+  32, 538, 539, 540, 541, 542, 543, 544, 537, 560, 559, 528, 527, 526, 525, 524, 523, 522, 521, 520,
+  519, 518, 517, 516, 515, 514, 513, 512, 511, 509, 510, 554, 553, 22, 23, 24, 25, 578, 577, 570,
+  571, 572, 573, 574, 575, 576, 569, 26, 1021, 150, 200, 100, 260, 312, 364, 396, 426, 478, 530,
+  562, -1, 1022, 151, 201, 101, 261, 313, 365, 397, 427, 479, 531, 563, -1, 1023, 152, 202, 102,
+  262, 314, 366, 398, 428, 480, 532, 564, -1, 1024, 153, 203, 103, 263, 315, 367, 399, 429, 481,
+  533, 565, -1, 1025, 154, 204, 104, 264, 316, 368, 400, 430, 482, 534, 566, -1, 1026, 155, 205,
+  105, 265, 317, 369, 401, 431, 483, 535, 567, -1, 1027, 156, 206, 106, 266, 318, 370, 402, 432,
+  484, 536, 568, -1, 1020, 149, 199, 99, 259, 311, 363, 395, 425, 477, 529, 561, -1 };
 
 /* ---- symbolic LDL' (ordering "amd", nnz(L) = 1287) ---------- */
 static const int L_colptr[250 + 1] = { 0, 1, 9, 10, 11, 12, 17, 22, 27, 32, 37, 42, 47, 52, 56, 57, 65, 66, 67, 68, 69, 70, 71, 72, 76,
@@ -457,11 +463,18 @@ static const int row_pos[1287] = { 0, 9, 12, 17, 22, 27, 32, 37, 42, 47, 56, 65,
   1219, 1230, 1240, 1249, 1257, 1264, 1270, 1275, 1279, 1282, 1284, 8, 1135, 1151, 1166, 1181, 1195,
   1208, 1220, 1231, 1241, 1250, 1258, 1265, 1271, 1276, 1280, 1283, 1285, 1286 };
 
+/* The scaled data, one array so that kkt_value can index all of it. */
+#define PS(w) ((w)->vals)
+#define AS(w) ((w)->vals + TG_QP_P_NNZ)
+#define GS(w) ((w)->vals + TG_QP_P_NNZ + TG_QP_A_NNZ)
+
 #define NX TG_QP_N
 #define NY TG_QP_P
 #define NZ TG_QP_M
 #define DIM TG_QP_KKT_DIM
 #define SCALING_BOUND 25
+/* Fraction of the step to the boundary of the positive orthant. */
+#define STEP_FRACTION 0.99
 /* Ruiz factors are kept in [2^-20, 2^20] so that no data is scaled to 0/inf. */
 #define SCALE_MIN 9.5367431640625e-07
 #define SCALE_MAX 1048576.0
@@ -531,8 +544,8 @@ static void mul_P(const tg_qp_workspace *work, const double *v, double *out) {
   for (j = 0; j < NX; ++j)
     for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
       int i = tg_qp_P_rowind[k];
-      out[i] += work->Ps[k] * v[j];
-      if (i != j) out[j] += work->Ps[k] * v[i];
+      out[i] += PS(work)[k] * v[j];
+      if (i != j) out[j] += PS(work)[k] * v[i];
     }
 }
 
@@ -559,11 +572,11 @@ static void mul_csc_t(const int *colptr, const int *rowind, const double *val,
 static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int passes) {
   double *norm = work->trial; /* column norms (x) then row norms (A, G) */
   int it, i, j, k;
-  memcpy(work->Ps, data->P, sizeof(work->Ps));
+  memcpy(PS(work), data->P, sizeof(double) * TG_QP_P_NNZ);
   memcpy(work->qs, data->q, sizeof(work->qs));
-  memcpy(work->As, data->A, sizeof(work->As));
+  memcpy(AS(work), data->A, sizeof(double) * TG_QP_A_NNZ);
   memcpy(work->bs, data->b, sizeof(work->bs));
-  memcpy(work->Gs, data->G, sizeof(work->Gs));
+  memcpy(GS(work), data->G, sizeof(double) * TG_QP_G_NNZ);
   memcpy(work->hs, data->h, sizeof(work->hs));
   for (i = 0; i < NX; ++i) work->col_scale[i] = 1.0;
   for (i = 0; i < NY; ++i) work->row_scale_a[i] = 1.0;
@@ -573,19 +586,19 @@ static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int pas
     for (i = 0; i < DIM; ++i) norm[i] = 0.0;
     for (j = 0; j < NX; ++j) {
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-        double a = abs_value(work->Ps[k]);
+        double a = abs_value(PS(work)[k]);
         i = tg_qp_P_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
       for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
-        double a = abs_value(work->As[k]);
+        double a = abs_value(AS(work)[k]);
         i = NX + tg_qp_A_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
       for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
-        double a = abs_value(work->Gs[k]);
+        double a = abs_value(GS(work)[k]);
         i = NX + NY + tg_qp_G_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
@@ -605,11 +618,11 @@ static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int pas
     for (i = 0; i < NZ; ++i) work->row_scale_g[i] *= norm[NX + NY + i];
     for (j = 0; j < NX; ++j) {
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k)
-        work->Ps[k] *= norm[j] * norm[tg_qp_P_rowind[k]];
+        PS(work)[k] *= norm[j] * norm[tg_qp_P_rowind[k]];
       for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k)
-        work->As[k] *= norm[j] * norm[NX + tg_qp_A_rowind[k]];
+        AS(work)[k] *= norm[j] * norm[NX + tg_qp_A_rowind[k]];
       for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k)
-        work->Gs[k] *= norm[j] * norm[NX + NY + tg_qp_G_rowind[k]];
+        GS(work)[k] *= norm[j] * norm[NX + NY + tg_qp_G_rowind[k]];
     }
   }
   for (i = 0; i < NX; ++i) work->qs[i] *= work->col_scale[i];
@@ -621,7 +634,7 @@ static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int pas
     for (i = 0; i < NX; ++i) norm[i] = 0.0;
     for (j = 0; j < NX; ++j)
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-        double a = abs_value(work->Ps[k]);
+        double a = abs_value(PS(work)[k]);
         norm[j] = max_value(norm[j], a);
         norm[tg_qp_P_rowind[k]] = max_value(norm[tg_qp_P_rowind[k]], a);
       }
@@ -635,35 +648,26 @@ static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int pas
       if (c > 8192.0) c = 8192.0;
     }
     work->cost_scale = c;
-    for (k = 0; k < TG_QP_P_NNZ; ++k) work->Ps[k] *= c;
+    for (k = 0; k < TG_QP_P_NNZ; ++k) PS(work)[k] *= c;
     for (i = 0; i < NX; ++i) work->qs[i] *= c;
   }
 }
 
 /* ---- KKT assembly, factorisation, solves --------------------------------- */
-static void assemble_kkt(tg_qp_workspace *work, double reg) {
-  int k;
-  memset(work->Kx, 0, sizeof(work->Kx));
-  for (k = 0; k < DIM; ++k) {
-    int orig = kkt_perm[k], diag = kkt_colptr[k + 1] - 1;
-    work->Kx[diag] = orig < NX ? reg : orig < NX + NY ? -reg : -(work->w[orig - NX - NY] + reg);
-  }
-  for (k = 0; k < TG_QP_P_NNZ; ++k) work->Kx[P_to_kkt[k]] += work->Ps[k];
-  for (k = 0; k < TG_QP_A_NNZ; ++k) work->Kx[A_to_kkt[k]] = work->As[k];
-  for (k = 0; k < TG_QP_G_NNZ; ++k) work->Kx[G_to_kkt[k]] = work->Gs[k];
-}
-
 /* Up-looking LDL': row k of L solves L(0:k,0:k) D l = K(0:k,k) along the
  * precomputed row pattern. A pivot of the wrong sign (x rows > 0, y and z
- * rows < 0) or too small is replaced by +-dynamic_reg. */
+ * rows < 0) or too small is replaced by +-dynamic_reg. The static
+ * regularisation is added with the pivot's sign to every diagonal. */
 static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
+  const double reg = settings->static_reg;
   double *y = work->scatter;
   int k, t, q;
   memset(y, 0, sizeof(work->scatter));
   for (k = 0; k < DIM; ++k) {
-    int diag = kkt_colptr[k + 1] - 1;
-    double d = work->Kx[diag];
-    for (q = kkt_colptr[k]; q < diag; ++q) y[kkt_rowind[q]] = work->Kx[q];
+    int orig = kkt_perm[k], diag = kkt_colptr[k + 1] - 1;
+    double d = orig < NX ? reg : orig < NX + NY ? -reg : -(work->w[orig - NX - NY] + reg);
+    if (kkt_value[diag] >= 0) d += work->vals[kkt_value[diag]];
+    for (q = kkt_colptr[k]; q < diag; ++q) y[kkt_rowind[q]] = work->vals[kkt_value[q]];
     for (t = row_ptr[k]; t < row_ptr[k + 1]; ++t) {
       int j = row_col[t], pos = row_pos[t];
       double yj = y[j], l;
@@ -709,13 +713,13 @@ static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
     int j, k;
     for (j = 0; j < NX; ++j) {
       double t = out[j];
-      for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) t += work->As[k] * v[NX + tg_qp_A_rowind[k]];
-      for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) t += work->Gs[k] * v[NX + NY + tg_qp_G_rowind[k]];
+      for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) t += AS(work)[k] * v[NX + tg_qp_A_rowind[k]];
+      for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) t += GS(work)[k] * v[NX + NY + tg_qp_G_rowind[k]];
       out[j] = t;
     }
   }
-  mul_csc(tg_qp_A_colptr, tg_qp_A_rowind, work->As, NY, v, out + NX);
-  mul_csc(tg_qp_G_colptr, tg_qp_G_rowind, work->Gs, NZ, v, out + NX + NY);
+  mul_csc(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), NY, v, out + NX);
+  mul_csc(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), NZ, v, out + NX + NY);
   for (i = 0; i < NZ; ++i) out[NX + NY + i] -= work->w[i] * v[NX + NY + i];
 }
 
@@ -729,7 +733,7 @@ static void kkt_solve(tg_qp_workspace *work, int refine_steps) {
   best = inf_norm(work->res, DIM);
   for (r = 0; r < refine_steps; ++r) {
     double trial_norm;
-    if (best <= 1e-15 * (1.0 + bnorm)) break;
+    if (best <= 1e-10 * (1.0 + bnorm)) break; /* accurate enough for a Newton step */
     ldl_solve(work, work->res, work->trial);
     for (i = 0; i < DIM; ++i) work->trial[i] += work->sol[i];
     kkt_multiply(work, work->trial, work->permuted);
@@ -785,7 +789,6 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
    * Gx + s = h, i.e. one solve with S/Z = I; then shift s and z into the
    * positive orthant. */
   for (i = 0; i < NZ; ++i) work->w[i] = 1.0;
-  assemble_kkt(work, settings->static_reg);
   factor(work, settings);
   for (i = 0; i < NX; ++i) work->rhs[i] = -work->qs[i];
   for (i = 0; i < NY; ++i) work->rhs[NX + i] = work->bs[i];
@@ -813,10 +816,10 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   for (iter = 0; iter <= TG_QP_MAX_ITERATIONS_BOUND; ++iter) {
     double pres, dres, pnorm, dnorm, gap, pobj, xpx;
     mul_P(work, work->xs, work->Px);
-    mul_csc_t(tg_qp_A_colptr, tg_qp_A_rowind, work->As, work->ys, work->Aty);
-    mul_csc_t(tg_qp_G_colptr, tg_qp_G_rowind, work->Gs, work->zs, work->Gtz);
-    mul_csc(tg_qp_A_colptr, tg_qp_A_rowind, work->As, NY, work->xs, work->Ax);
-    mul_csc(tg_qp_G_colptr, tg_qp_G_rowind, work->Gs, NZ, work->xs, work->Gx);
+    mul_csc_t(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), work->ys, work->Aty);
+    mul_csc_t(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), work->zs, work->Gtz);
+    mul_csc(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), NY, work->xs, work->Ax);
+    mul_csc(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), NZ, work->xs, work->Gx);
     for (i = 0; i < NX; ++i) work->rd[i] = work->Px[i] + work->qs[i] + work->Aty[i] + work->Gtz[i];
     for (i = 0; i < NY; ++i) work->rp[i] = work->Ax[i] - work->bs[i];
     for (i = 0; i < NZ; ++i) work->rg[i] = work->Gx[i] + work->ss[i] - work->hs[i];
@@ -865,7 +868,8 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
     { /* Dual infeasibility: the last direction dx as a ray of descent. */
       double descent = -dot(work->qs, work->sol, NX) * inv_c;
-      if (descent > 0.0) {
+      /* Only a step that dominates the iterate can be a ray: skips the product otherwise. */
+      if (descent > 0.0 && inf_norm(work->sol, NX) >= 0.5 * inf_norm(work->xs, NX)) {
         double r;
         memset(work->trial + NX, 0, sizeof(double) * (NY + NZ));
         memcpy(work->trial, work->sol, sizeof(double) * NX);
@@ -889,7 +893,6 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     {
       double alpha, mu, mu_aff, sigma;
       for (i = 0; i < NZ; ++i) work->w[i] = work->ss[i] / work->zs[i];
-      assemble_kkt(work, settings->static_reg);
       factor(work, settings);
       /* Predictor (affine scaling) direction. */
       for (i = 0; i < NX; ++i) work->rhs[i] = -work->rd[i];
@@ -921,9 +924,9 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       for (i = 0; i < NY; ++i) work->rhs[NX + i] = -work->rp[i];
       kkt_solve(work, refine);
       for (i = 0; i < NZ; ++i) work->ds[i] = -(work->ds[i] + work->ss[i] * work->sol[NX + NY + i]) / work->zs[i];
-      alpha = max_step(work->ss, work->ds, 1.0 / 0.99);
+      alpha = max_step(work->ss, work->ds, 1.0 / STEP_FRACTION);
       alpha = max_step(work->zs, work->sol + NX + NY, alpha);
-      alpha *= 0.99;
+      alpha *= STEP_FRACTION;
       if (alpha > 1.0) alpha = 1.0;
       for (i = 0; i < NX; ++i) work->xs[i] += alpha * work->sol[i];
       for (i = 0; i < NY; ++i) work->ys[i] += alpha * work->sol[NX + i];

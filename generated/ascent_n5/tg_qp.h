@@ -90,13 +90,13 @@ typedef struct {
   double z[214];
   double s[214];
   /* Private scratch below: do not use. */
-  double Ps[63], qs[36], As[1], bs[1];
-  double Gs[1008], hs[214];
+  double vals[1071];  /* scaled P, A, G values */
+  double qs[36], bs[1], hs[214];
   double col_scale[36], row_scale_a[1], row_scale_g[214];
   double cost_scale;
   double xs[36], ys[1], zs[214], ss[214];
   double w[214];
-  double Kx[1285], Lx[1287], Dinv[250], scatter[250];
+  double Lx[1287], Dinv[250], scatter[250];
   double rhs[250], sol[250], trial[250], res[250], permuted[250];
   double rd[36], rp[1], rg[214];
   double Px[36], Aty[36], Gtz[36], Ax[1], Gx[214];

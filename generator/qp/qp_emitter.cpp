@@ -37,10 +37,10 @@ long long workspace_bytes(const QpPattern& qp, const KktStructure& kkt, const Sy
   auto a = [](long long c) { return std::max(c, 1LL); };
   long long n = a(qp.n), p = a(qp.p), m = a(qp.m), dim = kkt.dim;
   long long doubles = n + p + 2 * m                       // x y z s
-                      + a(qp.P.nnz()) + n + a(qp.A.nnz()) + p + a(qp.G.nnz()) + m  // scaled data
+                      + a(static_cast<long long>(qp.P.nnz()) + qp.A.nnz() + qp.G.nnz()) + n + p + m  // scaled data
                       + n + p + m + 1                     // scales
                       + n + p + 2 * m + m                 // scaled iterate, w
-                      + kkt.nnz() + a(s.l_nnz()) + 2 * dim  // Kx Lx Dinv scatter
+                      + a(s.l_nnz()) + 2 * dim            // Lx Dinv scatter
                       + 5 * dim                           // rhs sol trial res permuted
                       + n + p + m + 3 * n + p + m         // residuals, products
                       + 3 * m;                            // ds_aff dz_aff ds
@@ -114,9 +114,16 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   v["KKT_PERM"] = c_int_array(kkt.perm);
   v["KKT_COLPTR"] = c_int_array(kkt.colptr);
   v["KKT_ROWIND"] = c_int_array(kkt.rowind);
-  v["P_TO_KKT"] = c_int_array(kkt.P_to_kkt);
-  v["A_TO_KKT"] = c_int_array(kkt.A_to_kkt);
-  v["G_TO_KKT"] = c_int_array(kkt.G_to_kkt);
+  {
+    // Where each KKT entry's value comes from in the concatenated scaled data.
+    std::vector<int> value(kkt.nnz(), -1);
+    const int pn = pattern.P.nnz(), an = pattern.A.nnz();
+    for (int k = 0; k < pn; ++k) value[kkt.P_to_kkt[k]] = k;
+    for (int k = 0; k < an; ++k) value[kkt.A_to_kkt[k]] = pn + k;
+    for (int k = 0; k < pattern.G.nnz(); ++k) value[kkt.G_to_kkt[k]] = pn + an + k;
+    v["KKT_VALUE"] = c_int_array(value);
+  }
+  v["VALS_ALLOC"] = alloc(static_cast<long long>(pattern.P.nnz()) + pattern.A.nnz() + pattern.G.nnz());
   v["L_COLPTR"] = c_int_array(sym.L_colptr);
   v["L_ROWIND"] = c_int_array(sym.L_rowind);
   v["ROW_PTR"] = c_int_array(sym.row_ptr);

@@ -30,7 +30,9 @@ struct Scenario {
 // Parse and validate (field names exactly as formats.md; unknown fields,
 // NaN/Inf, wrong types, out-of-range values are refused). With a spec, also
 // refuses more obstacles than its capacity, a start or goal outside the state
-// bounds, and a start or goal inside an obstacle's clearance. Throws InputError.
+// bounds, a start within any obstacle's clearance at t = 0 and a goal within
+// a stationary obstacle's clearance (docs/spec.md). Throws InputError;
+// load_scenario prefixes the message with the file path.
 Scenario parse_scenario(const nlohmann::json& j, const Spec* spec = nullptr);
 Scenario load_scenario(const std::string& path, const Spec* spec = nullptr);
 nlohmann::json scenario_to_json(const Scenario& s);

@@ -22,8 +22,11 @@ struct Trajectory {
   nlohmann::json extra = nlohmann::json::object();  // further fields, written as they are
 };
 
+// Non-finite numbers are dumped as null (JSON has no NaN); extra fields never
+// override the required ones.
 nlohmann::json trajectory_to_json(const Trajectory& t);
-// Reads what formats.md requires, ignores unknown fields; throws InputError.
+// Reads what formats.md requires (null numbers read as NaN), ignores unknown
+// fields in points and keeps unknown top-level ones in extra; throws InputError.
 Trajectory parse_trajectory(const nlohmann::json& j);
 Trajectory load_trajectory(const std::string& path);
 // Writes to a temporary file beside path and renames it, so a failed write

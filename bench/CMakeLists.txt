@@ -1,0 +1,64 @@
+# Benchmarks (top level: -DTRAJGEN_BUILD_BENCH=ON). The Ipopt peer solver and
+# the comparison are built only when pkg-config finds ipopt; the Google
+# Benchmark micro benchmarks only when find_package(benchmark) succeeds.
+
+# Control recovery (runtime C) for the Ipopt side's trajectories.
+add_library(trajgen_bench_recover STATIC ${PROJECT_SOURCE_DIR}/runtime/tg_recover.c)
+target_include_directories(trajgen_bench_recover PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+set_target_properties(trajgen_bench_recover PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_link_libraries(trajgen_bench_recover PUBLIC m)
+
+# Pictures and the Eq. 3 cost (no Ipopt needed).
+add_library(trajgen_bench_report STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/report/eq3_cost.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/report/svg_chart.cpp)
+target_include_directories(trajgen_bench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trajgen_bench_report PUBLIC trajgen_spec)
+target_compile_options(trajgen_bench_report PRIVATE -Wall -Wextra)
+
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
+endif()
+
+if(IPOPT_FOUND)
+  file(GLOB ipopt_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ipopt/*.cpp)
+  add_library(trajgen_ipopt STATIC ${ipopt_srcs})
+  target_include_directories(trajgen_ipopt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(trajgen_ipopt PUBLIC PkgConfig::IPOPT trajgen_verify trajgen_bench_recover)
+  target_compile_options(trajgen_ipopt PRIVATE -Wall -Wextra)
+
+  add_executable(trajgen_compare ${CMAKE_CURRENT_SOURCE_DIR}/compare_ipopt.cpp)
+  target_link_libraries(trajgen_compare PRIVATE trajgen_ipopt trajgen_cli trajgen_bench_report)
+  target_compile_options(trajgen_compare PRIVATE -Wall -Wextra)
+
+  if(TARGET trajgen_catch_main)
+    add_executable(test_cli_ipopt_derivatives ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_ipopt_derivatives.cpp
+                   $<TARGET_OBJECTS:trajgen_catch_main>)
+    target_link_libraries(test_cli_ipopt_derivatives PRIVATE trajgen_ipopt Catch2::Catch2)
+    target_compile_definitions(test_cli_ipopt_derivatives PRIVATE TRAJGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_test(NAME test_cli_ipopt_derivatives COMMAND test_cli_ipopt_derivatives
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    add_executable(test_cli_ipopt_report ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_ipopt_report.cpp
+                   $<TARGET_OBJECTS:trajgen_catch_main>)
+    target_link_libraries(test_cli_ipopt_report PRIVATE trajgen_ipopt trajgen_bench_report Catch2::Catch2)
+    target_compile_definitions(test_cli_ipopt_report PRIVATE TRAJGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_test(NAME test_cli_ipopt_report COMMAND test_cli_ipopt_report
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
+else()
+  message(STATUS "bench: ipopt not found by pkg-config, skipping the Ipopt comparison")
+endif()
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(trajgen_micro_bench ${CMAKE_CURRENT_SOURCE_DIR}/micro_bench.cpp)
+  target_link_libraries(trajgen_micro_bench PRIVATE trajgen_cli benchmark::benchmark)
+  if(IPOPT_FOUND)
+    target_link_libraries(trajgen_micro_bench PRIVATE trajgen_ipopt)
+    target_compile_definitions(trajgen_micro_bench PRIVATE TRAJGEN_HAVE_IPOPT=1)
+  endif()
+  target_compile_options(trajgen_micro_bench PRIVATE -Wall -Wextra)
+else()
+  message(STATUS "bench: Google Benchmark not found, skipping trajgen_micro_bench")
+endif()

@@ -1,0 +1,171 @@
+#include "ipopt/solve_with_ipopt.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <regex>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include "ipopt/geometric_nlp.hpp"
+#include "ipopt/ipopt_problem.hpp"
+#include "verify/verifier.hpp"
+
+extern "C" {
+#include "tg_recover.h"
+}
+
+namespace trajgen::ipopt {
+
+std::string ipopt_status_word(int code) {
+  switch (static_cast<Ipopt::ApplicationReturnStatus>(code)) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Ipopt_status_" + std::to_string(code);
+}
+
+namespace {
+
+void set_option(Ipopt::IpoptApplication& app, const IpoptOption& o) {
+  static const std::regex integer("[-+]?[0-9]+"), number("[-+]?[0-9.]+([eE][-+]?[0-9]+)?");
+  if (std::regex_match(o.value, integer))
+    app.Options()->SetIntegerValue(o.name, std::stoi(o.value));
+  else if (std::regex_match(o.value, number))
+    app.Options()->SetNumericValue(o.name, std::stod(o.value));
+  else
+    app.Options()->SetStringValue(o.name, o.value);
+}
+
+}  // namespace
+
+IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario,
+                   const std::vector<IpoptOption>& overrides) {
+  GeometricNlp nlp(spec, scenario);
+  Ipopt::SmartPtr<IpoptProblem> problem = new IpoptProblem(nlp);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  const std::vector<IpoptOption> defaults = {
+      {"tol", "1e-8"},          {"constr_viol_tol", "1e-8"}, {"max_iter", "3000"},
+      {"linear_solver", "mumps"}, {"print_level", "0"},      {"hessian_approximation", "exact"},
+      {"sb", "yes"}};
+  for (const auto& o : defaults) set_option(*app, o);
+  for (const auto& o : overrides) set_option(*app, o);
+
+  IpoptRun run;
+  Ipopt::ApplicationReturnStatus status = app->Initialize();
+  if (status == Ipopt::Solve_Succeeded) {
+    const auto t0 = std::chrono::steady_clock::now();
+    status = app->OptimizeTNLP(problem);
+    const auto t1 = std::chrono::steady_clock::now();
+    run.solve_time_s = std::chrono::duration<double>(t1 - t0).count();
+  }
+  run.return_code = static_cast<int>(status);
+  run.status_word = ipopt_status_word(run.return_code);
+  if (Ipopt::IsValid(app->Statistics())) run.iterations = app->Statistics()->IterationCount();
+  run.unknowns = problem->solution();
+  run.objective = problem->final_objective();
+  run.evaluation_failures = problem->evaluation_failures();
+  return run;
+}
+
+Trajectory trajectory_from_unknowns(const Spec& spec, const Scenario& scenario,
+                                    const std::vector<double>& w) {
+  const int n = spec.points;
+  std::vector<tg_point> pts(static_cast<size_t>(n + 2));
+  pts[0].x = scenario.x0;
+  pts[0].y = scenario.y0;
+  pts[0].z = scenario.z0;
+  pts[0].v = scenario.v0;
+  for (int i = 1; i <= n; ++i) {
+    pts[static_cast<size_t>(i)].x = w[static_cast<size_t>(4 * (i - 1))];
+    pts[static_cast<size_t>(i)].y = w[static_cast<size_t>(4 * (i - 1) + 1)];
+    pts[static_cast<size_t>(i)].z = w[static_cast<size_t>(4 * (i - 1) + 2)];
+    pts[static_cast<size_t>(i)].v = w[static_cast<size_t>(4 * (i - 1) + 3)];
+  }
+  pts[static_cast<size_t>(n + 1)].x = scenario.xg;
+  pts[static_cast<size_t>(n + 1)].y = scenario.yg;
+  pts[static_cast<size_t>(n + 1)].z = scenario.zg;
+  const Vehicle& v = spec.vehicle;
+  const tg_vehicle veh{v.mass, v.air_density, v.wing_area, v.gravity, v.cd0,
+                       v.induced_drag_factor(), v.cl_alpha, spec.control_bounds.alpha.hi,
+                       spec.control_bounds.bank.hi, spec.control_bounds.thrust.hi};
+  const int recovered = tg_recover(pts.data(), n + 2, &veh, scenario.gamma0, scenario.psi0);
+
+  Trajectory traj;
+  for (const tg_point& p : pts) {
+    TrajectoryPoint t;
+    t.t = p.t; t.x = p.x; t.y = p.y; t.z = p.z; t.v = p.v; t.gamma = p.gamma; t.psi = p.psi;
+    t.a = p.a; t.omega_gamma = p.omega_gamma; t.omega_psi = p.omega_psi;
+    t.thrust = p.thrust; t.bank = p.bank; t.alpha = p.alpha;
+    traj.points.push_back(t);
+  }
+  traj.extra["recover_status"] = recovered;
+  GeometricNlp nlp(spec, scenario);
+  traj.cost = nlp.set_point(w.data()) ? nlp.objective() : std::numeric_limits<double>::infinity();
+  return traj;
+}
+
+Trajectory solve_with_ipopt(const Spec& spec, const Scenario& scenario) {
+  const IpoptRun run = run_ipopt(spec, scenario);
+  Trajectory traj;
+  bool geometric = false, verified = false;
+  if (run.unknowns.size() == static_cast<size_t>(4 * spec.points)) {
+    traj = trajectory_from_unknowns(spec, scenario, run.unknowns);
+    traj.status = run.status_word;  // what verify_trajectory sees as the claim
+    const VerifyReport report = verify_trajectory(spec, scenario, traj);
+    geometric = report.geometric_feasible;
+    verified = report.feasible;
+  }
+  const bool success = run.return_code == Ipopt::Solve_Succeeded ||
+                       run.return_code == Ipopt::Solved_To_Acceptable_Level;
+  traj.status = success && verified ? "feasible" : run.status_word;
+  traj.iterations = run.iterations;
+  traj.solve_time_s = run.solve_time_s;
+  traj.extra["ipopt_status"] = run.status_word;
+  traj.extra["geometric_feasible"] = geometric;
+  traj.extra["evaluation_failures"] = run.evaluation_failures;
+  return traj;
+}
+
+DerivativeTestResult ipopt_derivative_test(const Spec& spec, const Scenario& scenario,
+                                           const std::string& report_path) {
+  run_ipopt(spec, scenario,
+            {{"derivative_test", "second-order"}, {"max_iter", "0"},
+             {"output_file", report_path}, {"file_print_level", "5"},
+             {"derivative_test_print_all", "no"}});
+  DerivativeTestResult result;
+  std::ifstream in(report_path);
+  std::string line;
+  const std::regex flagged("^\\*.*"), errors("Derivative checker detected ([0-9]+) error");
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (line.find("No errors detected by derivative checker") != std::string::npos) {
+      result.ran = true;
+      result.summary = line;
+    } else if (std::regex_search(line, m, errors)) {
+      result.ran = true;
+      result.errors = std::stoi(m[1]);
+      result.summary = line;
+    }
+  }
+  return result;
+}
+
+}  // namespace trajgen::ipopt

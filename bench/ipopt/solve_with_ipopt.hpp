@@ -1,0 +1,55 @@
+// The peer solver: Ipopt (3.11, MUMPS, exact Hessian) on the same geometric
+// NLP that trajgen's SCP solves, from the same (the paper's) start.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "spec/scenario.hpp"
+#include "spec/spec.hpp"
+#include "spec/trajectory.hpp"
+
+namespace trajgen::ipopt {
+
+// Options: tol 1e-8, constr_viol_tol 1e-8 (below the checker's 1e-6),
+// max_iter 3000, mumps, exact Hessian, silent. `overrides` are set after.
+struct IpoptOption {
+  std::string name, value;  // value parsed as int, then number, else string
+};
+
+struct IpoptRun {
+  int return_code = 0;          // Ipopt::ApplicationReturnStatus
+  std::string status_word;      // e.g. "Solve_Succeeded", "Invalid_Number_Detected"
+  int iterations = 0;
+  double solve_time_s = 0;      // wall time of OptimizeTNLP alone
+  double objective = 0;
+  int evaluation_failures = 0;  // points where the functions were not finite
+  std::vector<double> unknowns; // final (x, y, z, v)_i, empty if Ipopt gave none
+};
+
+IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario,
+                   const std::vector<IpoptOption>& overrides = {});
+
+// P_0..P_{N+1} from the unknowns, everything else recovered by tg_recover.
+Trajectory trajectory_from_unknowns(const Spec& spec, const Scenario& scenario,
+                                    const std::vector<double>& unknowns);
+
+// status "feasible" only if Ipopt reports success (Solve_Succeeded or
+// Solved_To_Acceptable_Level) AND the points pass verify_trajectory (its full
+// verdict); else the Ipopt status word. iterations = Ipopt iterations;
+// extra: ipopt_status, geometric_feasible, evaluation_failures.
+Trajectory solve_with_ipopt(const Spec& spec, const Scenario& scenario);
+
+// Ipopt's own derivative checker (second order) at the paper's start,
+// its report written to `report_path`.
+struct DerivativeTestResult {
+  bool ran = false;             // the checker's summary line was found
+  int errors = 0;               // entries it flagged
+  std::string summary;          // its summary line
+};
+DerivativeTestResult ipopt_derivative_test(const Spec& spec, const Scenario& scenario,
+                                           const std::string& report_path);
+
+std::string ipopt_status_word(int return_code);
+
+}  // namespace trajgen::ipopt

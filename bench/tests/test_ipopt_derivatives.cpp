@@ -1,0 +1,195 @@
+// Exact derivatives of the geometric NLP: against central finite differences
+// (gradient, Jacobian, Hessian of the Lagrangian, with moving obstacles so the
+// chain rule through t_i is exercised) and against Ipopt's own second-order
+// derivative checker.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "ipopt/geometric_nlp.hpp"
+#include "ipopt/solve_with_ipopt.hpp"
+#include "verify/verifier.hpp"
+
+using namespace trajgen;
+using namespace trajgen::ipopt;
+
+namespace {
+
+Spec small_spec() { return load_spec(std::string(TRAJGEN_SOURCE_DIR) + "/problems/ascent_n5.json"); }
+
+// A scenario with at least one moving obstacle, and a point near the
+// paper's start (perturbed off the straight line so no derivative is
+// accidentally zero) where every function is finite and moderate.
+struct Fixture {
+  Spec spec = small_spec();
+  Scenario scenario;
+  std::vector<double> w;
+};
+
+Fixture make_fixture(unsigned long long seed) {
+  Fixture f;
+  f.scenario = random_scenario_valid(seed, f.spec);
+  GeometricNlp nlp(f.spec, f.scenario);
+  unsigned long long state = seed * 2654435761ULL + 12345ULL;
+  auto uniform = [&]() {  // small LCG: a deterministic perturbation
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0 * 2.0 - 1.0;
+  };
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    f.w = nlp.starting_point();
+    for (size_t k = 0; k < f.w.size(); ++k) f.w[k] += (k % 4 == 3 ? 0.5 + 0.5 * uniform() : 2.0 * uniform());
+    if (nlp.set_point(f.w.data()) && nlp.objective() < 1e6) return f;
+  }
+  FAIL("no finite test point");
+  return f;
+}
+
+struct Dense {
+  int rows, cols;
+  std::vector<double> a;
+  double& at(int r, int c) { return a[static_cast<size_t>(r * cols + c)]; }
+};
+
+Dense jacobian_dense(GeometricNlp& nlp) {
+  Dense J{nlp.constraints(), nlp.variables(), {}};
+  J.a.assign(static_cast<size_t>(J.rows * J.cols), 0.0);
+  std::vector<double> v(nlp.jacobian_rows().size());
+  nlp.jacobian_values(v.data());
+  for (size_t e = 0; e < v.size(); ++e) J.at(nlp.jacobian_rows()[e], nlp.jacobian_cols()[e]) += v[e];
+  return J;
+}
+
+// Entry-wise |a - b| <= tol * (scale of that row), scale >= 1.
+void require_close_rows(const Dense& exact, const Dense& approx, double tol) {
+  for (int r = 0; r < exact.rows; ++r) {
+    double scale = 1.0;
+    for (int c = 0; c < exact.cols; ++c)
+      scale = std::max(scale, std::fabs(exact.a[static_cast<size_t>(r * exact.cols + c)]));
+    for (int c = 0; c < exact.cols; ++c) {
+      const double e = exact.a[static_cast<size_t>(r * exact.cols + c)];
+      const double a = approx.a[static_cast<size_t>(r * exact.cols + c)];
+      INFO("row " << r << " col " << c << " exact " << e << " finite difference " << a);
+      REQUIRE(std::fabs(e - a) <= tol * scale);
+    }
+  }
+}
+
+bool has_moving(const Scenario& s) {
+  return std::any_of(s.obstacles.begin(), s.obstacles.end(), [](const Obstacle& o) { return o.moving; });
+}
+
+}  // namespace
+
+TEST_CASE("gradient, Jacobian and Hessian match central differences", "[ipopt][derivatives]") {
+  for (unsigned long long seed : {3ULL, 11ULL, 29ULL}) {
+    Fixture f = make_fixture(seed);
+    REQUIRE(has_moving(f.scenario));
+    GeometricNlp nlp(f.spec, f.scenario);
+    const int n = nlp.variables(), m = nlp.constraints();
+    REQUIRE(nlp.set_point(f.w.data()));
+    std::vector<double> grad(static_cast<size_t>(n));
+    nlp.objective_gradient(grad.data());
+    const Dense J = jacobian_dense(nlp);
+    std::vector<double> lambda(static_cast<size_t>(m));
+    for (int r = 0; r < m; ++r) lambda[static_cast<size_t>(r)] = std::sin(1.7 * r + 0.3);
+    const double sigma = 0.8;
+    std::vector<double> hess(static_cast<size_t>(nlp.hessian_nonzeros()));
+    nlp.hessian_values(sigma, lambda.data(), hess.data());
+
+    // Lagrangian gradient sigma grad f + J' lambda at a point.
+    auto lagrangian_gradient = [&](const std::vector<double>& w) {
+      GeometricNlp probe(f.spec, f.scenario);
+      REQUIRE(probe.set_point(w.data()));
+      std::vector<double> gl(static_cast<size_t>(n));
+      probe.objective_gradient(gl.data());
+      for (double& v : gl) v *= sigma;
+      Dense Jp = jacobian_dense(probe);
+      for (int r = 0; r < m; ++r)
+        for (int c = 0; c < n; ++c) gl[static_cast<size_t>(c)] += lambda[static_cast<size_t>(r)] * Jp.at(r, c);
+      return gl;
+    };
+
+    Dense fd_grad{1, n, std::vector<double>(static_cast<size_t>(n))};
+    Dense fd_jac{m, n, std::vector<double>(static_cast<size_t>(m * n))};
+    Dense fd_hess{n, n, std::vector<double>(static_cast<size_t>(n * n))};
+    for (int c = 0; c < n; ++c) {
+      const double step = 1e-5;
+      std::vector<double> wp = f.w, wm = f.w;
+      wp[static_cast<size_t>(c)] += step;
+      wm[static_cast<size_t>(c)] -= step;
+      GeometricNlp p(f.spec, f.scenario), q(f.spec, f.scenario);
+      REQUIRE(p.set_point(wp.data()));
+      REQUIRE(q.set_point(wm.data()));
+      fd_grad.at(0, c) = (p.objective() - q.objective()) / (2 * step);
+      std::vector<double> gp(static_cast<size_t>(m)), gq(static_cast<size_t>(m));
+      p.constraint_values(gp.data());
+      q.constraint_values(gq.data());
+      for (int r = 0; r < m; ++r) fd_jac.at(r, c) = (gp[static_cast<size_t>(r)] - gq[static_cast<size_t>(r)]) / (2 * step);
+      const std::vector<double> lp = lagrangian_gradient(wp), lq = lagrangian_gradient(wm);
+      for (int r = 0; r < n; ++r) fd_hess.at(r, c) = (lp[static_cast<size_t>(r)] - lq[static_cast<size_t>(r)]) / (2 * step);
+    }
+    Dense exact_grad{1, n, grad};
+    Dense exact_hess{n, n, std::vector<double>(static_cast<size_t>(n * n))};
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c <= r; ++c) {
+        const double v = hess[static_cast<size_t>(r * (r + 1) / 2 + c)];
+        exact_hess.at(r, c) = v;
+        exact_hess.at(c, r) = v;
+      }
+    INFO("seed " << seed);
+    require_close_rows(exact_grad, fd_grad, 1e-6);
+    require_close_rows(J, fd_jac, 1e-6);
+    require_close_rows(exact_hess, fd_hess, 1e-5);
+
+    // The chain rule through t_i is really there: some clearance row of a
+    // moving obstacle depends on a speed of an earlier point.
+    bool coupled = false;
+    for (int j = 0; j < nlp.obstacles(); ++j)
+      if (f.scenario.obstacles[static_cast<size_t>(j)].moving)
+        coupled = coupled || std::fabs(J.a[static_cast<size_t>(nlp.clearance_row(nlp.points(), j) * n + 3)]) > 0;
+    REQUIRE(coupled);
+  }
+}
+
+TEST_CASE("times and constraint values agree with the independent verifier", "[ipopt]") {
+  Fixture f = make_fixture(7);
+  GeometricNlp nlp(f.spec, f.scenario);
+  REQUIRE(nlp.set_point(f.w.data()));
+  Trajectory traj = trajectory_from_unknowns(f.spec, f.scenario, f.w);
+  traj.status = "test";
+  const VerifyReport report = verify_trajectory(f.spec, f.scenario, traj);
+  REQUIRE(report.t.size() == static_cast<size_t>(f.spec.points + 2));
+  for (int i = 1; i <= f.spec.points; ++i) REQUIRE(nlp.times()[static_cast<size_t>(i)] == Approx(report.t[static_cast<size_t>(i)]).epsilon(1e-12));
+  REQUIRE(nlp.objective() == Approx(report.recomputed_cost).epsilon(1e-10));
+  // Clearance row values are h_j(P_i, t_i) as the verifier sees them.
+  std::vector<double> g(static_cast<size_t>(nlp.constraints()));
+  nlp.constraint_values(g.data());
+  double min_h = 1e300;
+  for (int i = 1; i <= f.spec.points; ++i)
+    for (int j = 0; j < nlp.obstacles(); ++j) min_h = std::min(min_h, g[static_cast<size_t>(nlp.clearance_row(i, j))]);
+  REQUIRE(min_h - f.spec.clearance == Approx(report.min_clearance_margin).margin(1e-9));
+}
+
+TEST_CASE("Ipopt's second-order derivative checker finds no error", "[ipopt][derivatives]") {
+  const Spec spec = small_spec();
+  int checked = 0;
+  for (unsigned long long seed = 1; seed <= 40 && checked < 3; ++seed) {
+    const Scenario scenario = random_scenario_valid(seed, spec);
+    GeometricNlp nlp(spec, scenario);
+    const std::vector<double> w0 = nlp.starting_point();
+    // The checker needs finite, moderate functions at the start (the paper's
+    // start is often deep inside an obstacle, where exp(1/S) overflows).
+    if (!nlp.set_point(w0.data()) || nlp.objective() > 1e4 || !has_moving(scenario)) continue;
+    const std::string path = std::string("/tmp/trajgen_ipopt_derivative_test_") + std::to_string(seed) + ".txt";
+    const DerivativeTestResult r = ipopt_derivative_test(spec, scenario, path);
+    INFO("seed " << seed << ": " << r.summary << " (report " << path << ")");
+    REQUIRE(r.ran);
+    REQUIRE(r.errors == 0);
+    std::remove(path.c_str());
+    ++checked;
+  }
+  REQUIRE(checked == 3);
+}
