@@ -33,6 +33,7 @@ if(IPOPT_FOUND)
   target_compile_options(trajgen_compare PRIVATE -Wall -Wextra)
 
   if(TARGET trajgen_catch_main)
+    find_package(Catch2 2 REQUIRED)
     add_executable(test_cli_ipopt_derivatives ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_ipopt_derivatives.cpp
                    $<TARGET_OBJECTS:trajgen_catch_main>)
     target_link_libraries(test_cli_ipopt_derivatives PRIVATE trajgen_ipopt Catch2::Catch2)

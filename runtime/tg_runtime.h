@@ -34,6 +34,7 @@ typedef struct {
   double optimality_tolerance;  /* stop when the model predicts less relative decrease */
   double proximal;              /* mu of mu/2 |w - w_k|^2 in every QP */
   double clearance_margin;      /* the QP asks for h >= eps_s + margin */
+  int second_order_correction;  /* 1: re-solve a rejected step with corrected rows */
   int qp_max_iterations;        /* per QP, clipped by the solver */
 } tg_scp_settings;
 

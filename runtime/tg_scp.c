@@ -13,6 +13,12 @@
 #include "tg_recover.h"
 #include "tg_runtime.h"
 
+#ifndef TRUE_TIME_SOC
+#define TRUE_TIME_SOC 1
+#endif
+#ifndef TRIAL_TIMES
+#define TRIAL_TIMES NULL
+#endif
 #define TG_NT (TG_N + 2) /* points P_0 ... P_{N+1} */
 /* An attempt that is still clearly infeasible after this many QPs restarts. */
 #define TG_STALL_ITERATIONS 10
@@ -26,9 +32,12 @@ typedef struct {
   double tpts[3 * TG_NT], tv[TG_NT]; /* trial point */
   double bpts[3 * TG_NT], bv[TG_NT]; /* best point of all attempts */
   double t[TG_NT];                   /* times of the current iterate (frozen in the QP) */
+  double t_keep[TG_NT];
   double scratch_t[TG_NT];
   double scratch_x[TG_QP_N];
   double lambda[TG_N]; /* multipliers of the spacing equations, last QP */
+  tg_qp_data soc;       /* second-order correction QP */
+  double row_lin[TG_QP_M], row_true[TG_QP_M];
 } tg_scp_workspace;
 
 static double min2(double a, double b) { return a < b ? a : b; }
@@ -87,6 +96,7 @@ void tg_default_settings(tg_scp_settings *s) {
   s->optimality_tolerance = 1e-4;
   s->proximal = 1e-2;
   s->clearance_margin = 1e-4;
+  s->second_order_correction = 1;
   s->qp_max_iterations = 0; /* 0: the solver's default */
 }
 
@@ -97,23 +107,23 @@ static int var_index(int k, int c) {
   return 4 * (k - 1) + c;
 }
 
-/* The QP of one SCP step at the iterate (ws->pts, ws->v) with t frozen. */
-static void assemble(tg_scp_workspace *ws, const tg_params *prm, const tg_scenario *sc,
+/* The QP of one SCP step linearised at (pts, vv) with t frozen at ws->t
+ * (recomputed from (pts, vv) first when refresh_times). */
+static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, const double *vv,
+                     int refresh_times, const tg_params *prm, const tg_scenario *sc,
                      double radius, double mu, double rho, double margin) {
   /* The QP asks for a little more clearance than the check: the time lag of
    * moving obstacles (t frozen in the model) then errs on the safe side. */
   const double eps = prm->eps_s + margin;
-  tg_qp_data *d = &ws->data;
-  const double *pts = ws->pts;
   int i, j, c, r, l, k;
   memset(d, 0, sizeof *d);
-  tg_point_times(pts, ws->v, TG_NT, ws->t);
+  if (refresh_times) tg_point_times(pts, vv, TG_NT, ws->t);
 
   /* Cost: proximal term, lateral and vertical deviation, spacing chain. */
   for (i = 1; i <= TG_N; ++i)
     for (c = 0; c < 4; ++c) {
       const int x = var_index(i, c);
-      const double w0 = c < 3 ? pts[3 * i + c] : ws->v[i];
+      const double w0 = c < 3 ? pts[3 * i + c] : vv[i];
       d->P[tg_layout_p_diag_pos[x]] += mu;
       d->q[x] -= mu * w0;
     }
@@ -191,10 +201,10 @@ static void assemble(tg_scp_workspace *ws, const tg_params *prm, const tg_scenar
       local[TG_L_PREV + c] = pts[3 * (i - 1) + c];
       local[TG_L_CUR + c] = pts[3 * i + c];
     }
-    local[TG_L_VPREV] = ws->v[i - 1];
-    local[TG_L_VCUR] = ws->v[i];
+    local[TG_L_VPREV] = vv[i - 1];
+    local[TG_L_VCUR] = vv[i];
     tg_segment_constraints(prm, i >= 2 ? &pts[3 * (i - 2)] : NULL, &pts[3 * (i - 1)],
-                           &pts[3 * i], ws->v[i - 1], ws->v[i], sc->start[4], sc->start[5], g,
+                           &pts[3 * i], vv[i - 1], vv[i], sc->start[4], sc->start[5], g,
                            jac, NULL);
     for (r = 0; r < TG_SEG_ROWS; ++r) {
       const int *pos = &tg_layout_segment_pos[((i - 1) * TG_SEGMENT_ROWS + r) * TG_SEGMENT_LOCALS];
@@ -237,7 +247,7 @@ static void assemble(tg_scp_workspace *ws, const tg_params *prm, const tg_scenar
   for (i = 1; i <= TG_N; ++i)
     for (c = 0; c < 4; ++c) {
       const int x = var_index(i, c);
-      const double w0 = c < 3 ? pts[3 * i + c] : ws->v[i];
+      const double w0 = c < 3 ? pts[3 * i + c] : vv[i];
       d->G[tg_layout_lower_pos[x]] = -1.0;
       d->h[TG_ROW_LOWER + x] = -max2(prm->lo[c], w0 - radius);
       d->G[tg_layout_upper_pos[x]] = 1.0;
@@ -261,6 +271,43 @@ static double qp_objective(const tg_qp_data *d, const double *x) {
 }
 
 static int finite(double x) { return x - x == 0.0; }
+
+/* out = G x - h, row by row. */
+static void row_values(const tg_qp_data *d, const double *x, double *out) {
+  int col, k;
+  for (k = 0; k < TG_QP_M; ++k) out[k] = -d->h[k];
+  for (col = 0; col < TG_QP_N; ++col)
+    for (k = tg_qp_G_colptr[col]; k < tg_qp_G_colptr[col + 1]; ++k)
+      out[tg_qp_G_rowind[k]] += d->G[k] * x[col];
+}
+
+/* QP vector of a point (pts, vv) with zero slacks. */
+static void point_to_x(const double *pts, const double *vv, double *x) {
+  int i, c;
+  for (i = 0; i < TG_QP_N; ++i) x[i] = 0.0;
+  for (i = 1; i <= TG_N; ++i) {
+    for (c = 0; c < 3; ++c) x[var_index(i, c)] = pts[3 * i + c];
+    x[var_index(i, 3)] = vv[i];
+  }
+}
+
+/* Trial point from the QP solution; returns the step's infinity norm. */
+static double take_trial(tg_scp_workspace *ws) {
+  double step = 0.0;
+  int i, c;
+  memcpy(ws->tpts, ws->pts, sizeof ws->pts);
+  memcpy(ws->tv, ws->v, sizeof ws->v);
+  for (i = 1; i <= TG_N; ++i) {
+    for (c = 0; c < 3; ++c) {
+      ws->tpts[3 * i + c] = ws->qp.x[var_index(i, c)];
+      step = max2(step, fabs(ws->tpts[3 * i + c] - ws->pts[3 * i + c]));
+    }
+    ws->tv[i] = ws->qp.x[var_index(i, 3)];
+    step = max2(step, fabs(ws->tv[i] - ws->v[i]));
+  }
+  ws->tv[TG_N + 1] = ws->tv[TG_N];
+  return step;
+}
 
 static int bad_scenario(const tg_scenario *sc) {
   int j, k;
@@ -370,10 +417,11 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
   best_worst = truth.worst;
 
-  for (it = 0; it < set.max_iterations && !stopped; ++it) {
+  for (it = 0; iterations < set.max_iterations && !stopped; ++it) {
     double pred, ared, step = 0.0, obj_x, obj_w, ratio;
     int ok = 1, qs, stalled = 0;
-    assemble(ws, &prm, sc, radius, set.proximal, set.penalty, set.clearance_margin); /* sets ws->t */
+    assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, radius, set.proximal, set.penalty,
+             set.clearance_margin);
     /* The ratio test holds t at the iterate's times, like the model does;
      * the true times are refreshed every iteration (a fixed point in t). */
     tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, ws->t, &cur);
@@ -394,18 +442,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
       for (i = 0; i < TG_N; ++i)
         ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
       /* Trial point and the model's predicted decrease of the merit. */
-      memcpy(ws->tpts, ws->pts, sizeof ws->pts);
-      memcpy(ws->tv, ws->v, sizeof ws->v);
-      for (i = 1; i <= TG_N; ++i) {
-        int c;
-        for (c = 0; c < 3; ++c) {
-          ws->tpts[3 * i + c] = ws->qp.x[var_index(i, c)];
-          step = max2(step, fabs(ws->tpts[3 * i + c] - ws->pts[3 * i + c]));
-        }
-        ws->tv[i] = ws->qp.x[var_index(i, 3)];
-        step = max2(step, fabs(ws->tv[i] - ws->v[i]));
-      }
-      ws->tv[TG_N + 1] = ws->tv[TG_N];
+      step = take_trial(ws);
       obj_x = qp_objective(&ws->data, ws->qp.x);
       {
         /* the same objective at the iterate with zero slacks */
@@ -420,7 +457,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         obj_w = qp_objective(&ws->data, at_w);
       }
       pred = set.penalty * cur.l1 - (obj_x - obj_w);
-      tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, ws->t, &trial);
+      tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, TRIAL_TIMES, &trial);
       ared = merit - (trial.cost + set.penalty * trial.l1);
 #ifdef TG_SCP_TRACE
       printf("it %2d qs %d qit %2d R %8.3g pred %10.4g ared %10.4g merit %10.4g cost %8.3f l1 %9.3g worst %9.3g -> trial l1 %9.3g worst %9.3g step %8.3g\n", it, qs, qinfo.iterations, radius, pred, ared, merit, cur.cost, cur.l1, cur.worst, trial.l1, trial.worst, step);
@@ -440,6 +477,43 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         else radius = max2(0.5 * step, set.trust_radius_min);
       } else {
         ratio = ared / pred;
+        if (!(ratio >= 0.1 && finite(trial.cost)) && iterations < set.max_iterations &&
+            set.second_order_correction) {
+          /* Second-order correction: the same QP with each row shifted by
+           * its linearisation error at the trial point (curved spacing and
+           * angle rows otherwise reject good steps, the Maratos effect). */
+          int qs2;
+          point_to_x(ws->tpts, ws->tv, ws->scratch_x);
+          row_values(&ws->data, ws->scratch_x, ws->row_lin);
+          memcpy(ws->t_keep, ws->t, sizeof ws->t);
+          assemble(ws, &ws->soc, ws->tpts, ws->tv, TRUE_TIME_SOC, &prm, sc, radius, set.proximal,
+                   set.penalty, set.clearance_margin);
+          memcpy(ws->t, ws->t_keep, sizeof ws->t);
+          row_values(&ws->soc, ws->scratch_x, ws->row_true);
+          memcpy(&ws->soc, &ws->data, sizeof ws->soc);
+          for (i = 0; i < TG_ROW_SLACK; ++i) ws->soc.h[i] -= ws->row_true[i] - ws->row_lin[i];
+          qs2 = tg_qp_solve(&ws->qp, &ws->soc, &ws->qp_settings, &qinfo);
+          ++iterations;
+          ++attempt_iterations;
+          qp_iterations += qinfo.iterations;
+          if (observer)
+            observer(ctx, ws->soc.P, ws->soc.q, ws->soc.A, ws->soc.b, ws->soc.G, ws->soc.h,
+                     ws->qp.x, qs2);
+          if (qs2 == TG_QP_SOLVED || qs2 == TG_QP_MAX_ITERATIONS) {
+            int fin = 1;
+            for (i = 0; i < TG_QP_N; ++i) if (!finite(ws->qp.x[i])) fin = 0;
+            if (fin) {
+              double step2 = take_trial(ws);
+              tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, TRIAL_TIMES, &trial);
+              ared = merit - (trial.cost + set.penalty * trial.l1);
+              ratio = ared / pred;
+              step = max2(step, step2);
+#ifdef TG_SCP_TRACE
+              printf("   soc ared %10.4g ratio %g l1 %g\n", ared, ratio, trial.l1);
+#endif
+            }
+          }
+        }
         if (ratio >= 0.1 && finite(trial.cost)) {
           memcpy(ws->pts, ws->tpts, sizeof ws->pts);
           memcpy(ws->v, ws->tv, sizeof ws->v);

@@ -81,8 +81,15 @@ void check_family(const ScpLikeSize& size, int count, std::uint64_t seed0) {
     CHECK(res.min_z >= 0.0);
     worst_iterations = std::max(worst_iterations, r.iterations);
   }
-  std::printf("SCP-like n=%d p=%d m=%d: %d QPs, at most %d iterations\n", pattern.n, pattern.p, pattern.m,
-              count, worst_iterations);
+  // Timing for the record (not asserted: the machine is shared).
+  std::vector<QpInstance> timed(instances.begin(), instances.begin() + std::min(count, 4));
+  std::vector<double> times;
+  for (const QpRunResult& r : solver.run(timed, 11)) times.push_back(r.solve_time_s);
+  std::sort(times.begin(), times.end());
+  std::printf("SCP-like n=%d p=%d m=%d: %d QPs, at most %d iterations; median solve %.0f us; workspace %lld B;"
+              " compile %.2f s; nnz(L) %lld\n",
+              pattern.n, pattern.p, pattern.m, count, worst_iterations, times[times.size() / 2] * 1e6,
+              solver.workspace_bytes(), solver.compile_seconds(), solver.report().l_nnz);
   fs::remove_all(dir);
 }
 

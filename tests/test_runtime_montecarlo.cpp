@@ -20,6 +20,8 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
   for (int seed = 1; seed <= runs; ++seed) {
     const Scenario s = random_scenario_valid(static_cast<unsigned long long>(seed), spec);
     rt_test::CScenario c = rt_test::to_c(s);
+    if (std::getenv("TG_STILL"))  // experiment: the same draw with every obstacle stopped
+      for (auto& o : c.obstacles) o.velocity[0] = o.velocity[1] = o.velocity[2] = 0.0;
     std::vector<tg_point> pts(static_cast<size_t>(tg_points() + 2));
     tg_solve_info info{};
     const auto t0 = std::chrono::steady_clock::now();

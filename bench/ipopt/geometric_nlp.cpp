@@ -147,7 +147,7 @@ void GeometricNlp::evaluate_segment_element(int segment, const double* w, Segmen
       const double s[4] = {scenario_.x0, scenario_.y0, scenario_.z0, scenario_.v0};
       return SegmentJet::constant(s[k]);
     }
-    const double g[3] = {scenario_.xg, scenario_.yg, scenario_.zg};
+    const double g[4] = {scenario_.xg, scenario_.yg, scenario_.zg, 0.0};  // k < 3 here
     return SegmentJet::constant(g[k]);
   };
   SegmentInput<SegmentJet> in;

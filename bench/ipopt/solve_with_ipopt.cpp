@@ -6,6 +6,7 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
+#include <IpUtils.hpp>
 
 #include "ipopt/geometric_nlp.hpp"
 #include "ipopt/ipopt_problem.hpp"
@@ -71,6 +72,9 @@ IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario,
   IpoptRun run;
   Ipopt::ApplicationReturnStatus status = app->Initialize();
   if (status == Ipopt::Solve_Succeeded) {
+    // Ipopt draws from one process-wide random stream (IpRandom01); reset it
+    // so that a scenario's answer does not depend on the solves before it.
+    Ipopt::IpResetRandom01();
     const auto t0 = std::chrono::steady_clock::now();
     status = app->OptimizeTNLP(problem);
     const auto t1 = std::chrono::steady_clock::now();

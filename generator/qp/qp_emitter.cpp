@@ -38,7 +38,7 @@ long long workspace_bytes(const QpPattern& qp, const KktStructure& kkt, const Sy
   long long n = a(qp.n), p = a(qp.p), m = a(qp.m), dim = kkt.dim;
   long long doubles = n + p + 2 * m                       // x y z s
                       + a(static_cast<long long>(qp.P.nnz()) + qp.A.nnz() + qp.G.nnz()) + n + p + m  // scaled data
-                      + n + p + m + 1                     // scales
+                      + 2 * (n + p + m) + 1               // scales and inverses
                       + n + p + 2 * m + m                 // scaled iterate, w
                       + a(s.l_nnz()) + 2 * dim            // Lx Dinv scatter
                       + 5 * dim                           // rhs sol trial res permuted
