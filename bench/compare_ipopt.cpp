@@ -1,7 +1,11 @@
 // trajgen_compare: trajgen's generated SCP solver against Ipopt on the same
 // geometric NLP, from the same start, every answer checked by the
 // independent verifier (problem.md Sec. 5; docs/benchmarks.md).
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -38,12 +42,51 @@ const char* kHelp =
     "the Eq. 3 cost (Table 5 weights) and the flyability deviation Ad.\n"
     "--table7: N = 5, 10, 15, 20, 30 (PROBLEMS_DIR/ascent_n*.json, default problems/) on N (20)\n"
     "scenarios with two stationary and two moving obstacles, beside the paper's Table 7.\n"
-    "--ipopt-only skips trajgen (when its runtime is not available).\n";
+    "--ipopt-only skips trajgen (when its runtime is not available).\n"
+    "Each Ipopt solve runs in a fresh process (this program, --ipopt-worker) so that its\n"
+    "answer does not depend on earlier solves (bench/ipopt/zeroed_stack.hpp); --in-process\n"
+    "solves in this process instead.\n";
+
+// Set by main: how Ipopt solves are run, and this program's path, resolved
+// once at start (a rebuild during a long run must not break the workers).
+bool g_in_process = false;
+std::string g_self;
+
+// One Ipopt solve in a fresh process: this program with --ipopt-worker, the
+// scenario and the answer passed as JSON files (doubles round-trip exactly).
+Trajectory solve_ipopt(const std::string& spec_path, const Spec& spec, const Scenario& scenario) {
+  if (g_in_process) return ipopt::solve_with_ipopt(spec, scenario);
+  const auto dir = std::filesystem::temp_directory_path() / fmt::format("trajgen_compare_{}", getpid());
+  std::filesystem::create_directories(dir);
+  const std::string in = (dir / "scenario.json").string(), out = (dir / "run.json").string();
+  write_json_atomically(in, scenario_to_json(scenario));
+  std::filesystem::remove(out);
+  const std::string cmd = fmt::format("'{}' --ipopt-worker '{}' '{}' '{}'", g_self, spec_path, in, out);
+  ipopt::IpoptRun run;
+  run.status_word = "worker_failed";
+  if (std::system(cmd.c_str()) == 0 && std::filesystem::exists(out)) {
+    std::ifstream f(out);
+    run = ipopt::ipopt_run_from_json(nlohmann::json::parse(f));
+  } else {
+    std::cerr << "trajgen_compare: the Ipopt worker failed: " << cmd << "\n";
+  }
+  return ipopt::trajectory_from_run(spec, scenario, run);
+}
+
+int ipopt_worker(const ParsedArgs& a) {
+  if (a.positional.size() != 3) throw UsageError("--ipopt-worker SPEC SCENARIO OUT");
+  const Spec spec = load_spec(a.positional[0]);
+  std::ifstream f(a.positional[1]);
+  const Scenario scenario = parse_scenario(nlohmann::json::parse(f));
+  write_json_atomically(a.positional[2], ipopt::ipopt_run_to_json(ipopt::run_ipopt(spec, scenario)));
+  return 0;
+}
 
 struct Outcome {
   std::string status;
   bool claimed = false, verified = false, geometric = false;
   double time_s = NAN, iterations = NAN, cost = NAN, eq3 = NAN, ad = NAN;
+  std::vector<std::string> failed_checks;  // the verifier's, with their worst excess
 };
 
 Outcome assess(const Spec& spec, const Scenario& scenario, const Trajectory& traj) {
@@ -57,6 +100,8 @@ Outcome assess(const Spec& spec, const Scenario& scenario, const Trajectory& tra
   o.verified = o.claimed && report.feasible;
   o.geometric = report.geometric_feasible;
   o.cost = report.recomputed_cost;
+  for (const CheckSummary& c : report.summary)
+    if (c.violated > 0) o.failed_checks.push_back(fmt::format("{} ({} x, max {:.3g})", c.check, c.violated, c.max_violation));
   o.eq3 = bench::eq3_cost(scenario, traj);
   if (report.flyability.computed) o.ad = report.flyability.mean_deviation;
   return o;
@@ -66,7 +111,8 @@ nlohmann::json to_json(const Outcome& o) {
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"status", o.status}, {"verified", o.verified}, {"geometric_feasible", o.geometric},
           {"solve_time_s", num(o.time_s)}, {"iterations", num(o.iterations)},
-          {"cost", num(o.cost)}, {"eq3_cost", num(o.eq3)}, {"ad_mean", num(o.ad)}};
+          {"cost", num(o.cost)}, {"eq3_cost", num(o.eq3)}, {"ad_mean", num(o.ad)},
+          {"failed_checks", o.failed_checks}};
 }
 
 // Summary of one solver over a set of scenarios (costs and Ad over verified answers).
@@ -113,11 +159,15 @@ void print_column(std::ostream& out, const std::string& name, const Column& c, i
   out << "\n";
 }
 
-// Per-scenario ratios b/a over the scenarios where both are verified.
-std::vector<double> ratios(const Column& a, const Column& b, double Outcome::*field) {
+// Per-scenario ratios b/a over the scenarios where both are verified (or,
+// with geometric, both geometric_feasible: every constraint of the NLP holds).
+std::vector<double> ratios(const Column& a, const Column& b, double Outcome::*field, bool geometric = false) {
   std::vector<double> r;
-  for (size_t k = 0; k < a.runs.size() && k < b.runs.size(); ++k)
-    if (a.runs[k].verified && b.runs[k].verified) r.push_back(b.runs[k].*field / a.runs[k].*field);
+  for (size_t k = 0; k < a.runs.size() && k < b.runs.size(); ++k) {
+    const bool both = geometric ? a.runs[k].geometric && b.runs[k].geometric
+                                : a.runs[k].verified && b.runs[k].verified;
+    if (both) r.push_back(b.runs[k].*field / a.runs[k].*field);
+  }
   return r;
 }
 
@@ -178,12 +228,12 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
       tg.runs.push_back(assess(spec, scenario, solve_scenario(*runtime, scenario, nullptr)));
       row["trajgen"] = to_json(tg.runs.back());
     }
-    ip.runs.push_back(assess(spec, scenario, ipopt::solve_with_ipopt(spec, scenario)));
+    ip.runs.push_back(assess(spec, scenario, solve_ipopt(a.positional[0], spec, scenario)));
     row["ipopt"] = to_json(ip.runs.back());
     rows.push_back(row);
-    std::cerr << fmt::format("\r{} / {}", k + 1, count) << std::flush;
+    if (isatty(2)) std::cerr << fmt::format("\r{} / {}", k + 1, count) << std::flush;
   }
-  std::cerr << "\n";
+  if (isatty(2)) std::cerr << "\n";
 
   out << fmt::format("spec {}  scenarios {} (seeds {}..{}), Ipopt 3.11 (MUMPS, exact Hessian, tol 1e-8)\n",
                      spec.name, count, seed0, seed0 + count - 1);
@@ -201,6 +251,14 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
                        percentile(cr, 0), percentile(cr, 100));
     out << fmt::format("  Eq.3 ratio Ipopt/trajgen  median {:.3f}  min {:.3f}  max {:.3f}\n", median(er),
                        percentile(er, 0), percentile(er, 100));
+    const auto tg_geo = ratios(tg, ip, &Outcome::time_s, true), cg_geo = ratios(tg, ip, &Outcome::cost, true);
+    out << fmt::format("both geometric_feasible on {} scenarios (thrust bound not required):\n", tg_geo.size());
+    out << fmt::format("  time ratio Ipopt/trajgen  median {:.1f}  min {:.1f}  max {:.1f}\n", median(tg_geo),
+                       percentile(tg_geo, 0), percentile(tg_geo, 100));
+    out << fmt::format("  J_G ratio Ipopt/trajgen   median {:.3f}  min {:.3f}  max {:.3f}\n", median(cg_geo),
+                       percentile(cg_geo, 0), percentile(cg_geo, 100));
+    summary["both_geometric"] = tg_geo.size();
+    summary["median_time_ratio_geometric"] = tg_geo.empty() ? nlohmann::json(nullptr) : nlohmann::json(median(tg_geo));
     summary["trajgen_verified"] = tg.verified();
     summary["both_verified"] = tr.size();
     summary["median_time_ratio"] = tr.empty() ? nlohmann::json(nullptr) : nlohmann::json(median(tr));
@@ -255,7 +313,8 @@ int table7(const ParsedArgs& a, std::ostream& out) {
   nlohmann::json table = nlohmann::json::array();
   std::vector<unsigned long long> seeds;
   for (const PaperRow& p : paper) {
-    const Spec spec = load_spec(fmt::format("{}/ascent_n{}.json", dir, p.n));
+    const std::string spec_path = fmt::format("{}/ascent_n{}.json", dir, p.n);
+    const Spec spec = load_spec(spec_path);
     seeds.clear();
     const std::vector<Scenario> set = table7_scenarios(spec, seed0, count, seeds);
     std::unique_ptr<RuntimeLibrary> runtime;
@@ -263,7 +322,7 @@ int table7(const ParsedArgs& a, std::ostream& out) {
     Column tg, ip;
     for (const Scenario& sc : set) {
       if (have_trajgen) tg.runs.push_back(assess(spec, sc, solve_scenario(*runtime, sc, nullptr)));
-      ip.runs.push_back(assess(spec, sc, ipopt::solve_with_ipopt(spec, sc)));
+      ip.runs.push_back(assess(spec, sc, solve_ipopt(spec_path, spec, sc)));
     }
     const auto tr = ratios(tg, ip, &Outcome::time_s);
     auto med = [](const Column& c, double Outcome::*f, bool verified) { return median(c.pick(f, verified)); };
@@ -305,11 +364,14 @@ int main(int argc, char** argv) {
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);
     const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--svg-dir"},
-                                    {"--table7", "--ipopt-only", "--help", "-h"});
+                                    {"--table7", "--ipopt-only", "--in-process", "--ipopt-worker", "--help", "-h"});
     if (a.has("--help") || a.has("-h")) {
       std::cout << kHelp;
       return 0;
     }
+    g_in_process = a.has("--in-process");
+    g_self = std::filesystem::read_symlink("/proc/self/exe").string();
+    if (a.has("--ipopt-worker")) return ipopt_worker(a);
     return a.has("--table7") ? table7(a, std::cout) : monte_carlo(a, std::cout);
   } catch (const UsageError& e) {
     std::cerr << "trajgen_compare: " << e.what() << "\n";

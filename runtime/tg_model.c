@@ -185,6 +185,27 @@ double tg_spacing(const double p0[3], const double p1[3], const double p2[3], do
   return c;
 }
 
+double tg_segment_time(const double a[3], const double b[3], double va, double vb, double grad[8]) {
+  tg_segment_geom sg;
+  double vs = va + vb;
+  int c;
+  if (vs < 1e-9) vs = 1e-9;
+  tg_segment_geometry(a, b, &sg);
+  if (grad) {
+    for (c = 0; c < 3; ++c) {
+      grad[c] = -2.0 * sg.d_ds[c] / vs;
+      grad[3 + c] = 2.0 * sg.d_ds[c] / vs;
+    }
+    grad[6] = grad[7] = -2.0 * sg.ds / (vs * vs);
+  }
+  return 2.0 * sg.ds / vs;
+}
+
+double tg_clearance_rate(const tg_obstacle *obs, const double grad_h[3]) {
+  return -(grad_h[0] * obs->velocity[0] + grad_h[1] * obs->velocity[1] +
+           grad_h[2] * obs->velocity[2]);
+}
+
 double tg_obstacle_clearance(const tg_obstacle *obs, const double p[3], double t, double grad[3]) {
   double lr[3], tk[3], sign[3], top, sum = 0.0, h;
   int k;

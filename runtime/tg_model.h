@@ -57,6 +57,13 @@ void tg_segment_constraints(const tg_params *prm, const double *prev, const doub
 /* Equal spacing of Eq. 20: c = |p2 - p1|^2 - |p1 - p0|^2 and dc/d(p0, p1, p2). */
 double tg_spacing(const double p0[3], const double p1[3], const double p2[3], double grad[9]);
 
+/* Flight time of the segment a -> b (Eq. 13), dt = 2 |b - a| / (va + vb), and
+ * its derivatives wrt (a, b, va, vb) in grad[8] (may be NULL). */
+double tg_segment_time(const double a[3], const double b[3], double va, double vb, double grad[8]);
+
+/* dh/dt at fixed p: the obstacle's centre moves, dh/dt = -dh/dp . v_o. */
+double tg_clearance_rate(const tg_obstacle *obs, const double grad_h[3]);
+
 /* Clearance h = ln S of Eq. 2 at point p, time t (computed as a log-sum-exp so
  * nothing overflows; |(p - c)/a| is floored at 1e-9), and dh/dp with t held
  * fixed (grad may be NULL). */

@@ -4,24 +4,31 @@
 #include <math.h>
 #include <string.h>
 
-#ifdef TG_SCP_TRACE
-#include <stdio.h>
-#endif
 #include "tg_layout.h"
 #include "tg_model.h"
 #include "tg_qp.h"
 #include "tg_recover.h"
 #include "tg_runtime.h"
 
-#ifndef TRUE_TIME_SOC
-#define TRUE_TIME_SOC 1
-#endif
-#ifndef TRIAL_TIMES
-#define TRIAL_TIMES NULL
-#endif
 #define TG_NT (TG_N + 2) /* points P_0 ... P_{N+1} */
 /* An attempt that is still clearly infeasible after this many QPs restarts. */
+/* Trust-radius factor after a step that needed the second-order correction. */
+#ifndef TG_SOC_SHRINK
+#define TG_SOC_SHRINK 0.65
+#endif
+#ifndef TG_STALL_ITERATIONS
 #define TG_STALL_ITERATIONS 10
+#endif
+/* An accepted step that removes less than this share of the penalised
+ * violation counts as slow; three in a row is a stall. */
+#ifndef TG_SLOW_PROGRESS
+#define TG_SLOW_PROGRESS 0.02
+#endif
+/* Start shapes (see initial_point) and how many of them one solve may try. */
+#define TG_LATERAL_SHAPES 7
+#define TG_VERTICAL_SHAPES 3
+#define TG_START_SHAPES (TG_LATERAL_SHAPES * TG_VERTICAL_SHAPES)
+#define TG_MAX_ATTEMPTS 6
 
 /* The runtime's whole state: caller-owned through tg_solve_with. */
 typedef struct {
@@ -35,6 +42,7 @@ typedef struct {
   double t_keep[TG_NT];
   double scratch_t[TG_NT];
   double scratch_x[TG_QP_N];
+  int shape_order[TG_START_SHAPES];
   double lambda[TG_N]; /* multipliers of the spacing equations, last QP */
   tg_qp_data soc;       /* second-order correction QP */
   double row_lin[TG_QP_M], row_true[TG_QP_M];
@@ -166,7 +174,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
     for (j = 0; j < TG_CAPACITY; ++j) {
       const int row = TG_ROW_CLEARANCE + (i - 1) * TG_CAPACITY + j;
       const int *pos = &tg_layout_clearance_pos[((i - 1) * TG_CAPACITY + j) * TG_CLEARANCE_LOCALS];
-      double gh[3], gr[3], hr[9], h0, rhs;
+      double gh[3], gr[3], hr[9], h0, rhs, dh_dt;
       int a, b;
       if (j >= sc->n_obstacles) { /* idle slot: 0 <= 1 */
         d->h[row] = 1.0;
@@ -174,6 +182,9 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
       }
       h0 = tg_obstacle_clearance(&sc->obstacles[j], p, ws->t[i], gh);
       tg_robustness(prm->robustness, h0, gh, gr, hr);
+      /* h moves with t through the obstacle's centre: dh/dt = -grad h . v_o */
+      dh_dt = tg_clearance_rate(&sc->obstacles[j], gh);
+      d->q[TG_VAR_TIME + i - 1] += tg_clearance_rate(&sc->obstacles[j], gr); /* dr/dt, same rule */
       for (a = 0; a < 3; ++a) {
         double hp = 0.0;
         for (b = 0; b < 3; ++b) hp += hr[3 * a + b] * p[b];
@@ -189,7 +200,8 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
         rhs -= gh[a] * p[a];
       }
       d->G[pos[3]] = -1.0;
-      d->h[row] = rhs;
+      d->G[pos[4]] = -dh_dt;
+      d->h[row] = rhs - dh_dt * ws->t[i];
     }
   }
 
@@ -237,6 +249,29 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
       d->G[pos[9]] = -1.0;
       d->h[TG_ROW_SPACING + 2 * (i - 1) + r] = sgn * (lin - c0);
     }
+  }
+
+  /* Time equations t_i - t_{i-1} = dt_i (Eq. 13), linearised: moving
+   * obstacles then see how every point and speed shifts t_i. */
+  for (i = 1; i <= TG_N; ++i) {
+    const int *pos = &tg_layout_time_pos[(i - 1) * TG_TIME_LOCALS];
+    double jac[8], local[8], rhs;
+    const double dt0 = tg_segment_time(&pts[3 * (i - 1)], &pts[3 * i], vv[i - 1], vv[i], jac);
+    for (c = 0; c < 3; ++c) {
+      local[c] = pts[3 * (i - 1) + c];
+      local[3 + c] = pts[3 * i + c];
+    }
+    local[6] = vv[i - 1];
+    local[7] = vv[i];
+    rhs = dt0;
+    for (l = 0; l < 8; ++l)
+      if (pos[l] >= 0) {
+        d->A[pos[l]] -= jac[l];
+        rhs -= jac[l] * local[l];
+      }
+    if (pos[8] >= 0) d->A[pos[8]] -= 1.0;
+    d->A[pos[9]] += 1.0;
+    d->b[i - 1] = rhs;
   }
 
   /* Slacks >= 0; state bounds intersected with the trust region. */
@@ -328,23 +363,26 @@ static int bad_scenario(const tg_scenario *sc) {
 }
 
 /* The paper's start: points equally spaced from start to goal, v = v_min. */
-/* Detours tried after a stall, as (lateral, vertical) bulges of the start
- * path, metres at mid-way; attempt 0 is the paper's straight line. */
-#define TG_START_SHAPES 6
-static const double tg_start_shape[TG_START_SHAPES][2] = {
-    {0.0, 0.0}, {15.0, 0.0}, {-15.0, 0.0}, {0.0, 12.0}, {25.0, 6.0}, {-25.0, 6.0}};
+/* Start paths: the paper's straight line bent by smooth bulges
+ * A sin^2(pi s) (zero slope at both ends, so the initial heading and path
+ * angle stay flyable), lateral x vertical amplitudes in metres. The SCP
+ * starts from the one with the smallest merit and, after a stall, moves on
+ * to the next best: a cheap way out of local minima of the violation that a
+ * straight line through a dense obstacle field runs into. */
+static const double tg_lateral_bulge[TG_LATERAL_SHAPES] = {0.0, 10.0, -10.0, 20.0, -20.0, 30.0, -30.0};
+static const double tg_vertical_bulge[TG_VERTICAL_SHAPES] = {0.0, 10.0, -5.0};
 
-/* The paper's start (points equally spaced from start to goal, v = v_min),
- * bent by a half-sine bulge for later attempts, clipped to the bounds. */
-static void initial_point(tg_scp_workspace *ws, const tg_scenario *sc, int attempt) {
-  const double *shape = tg_start_shape[attempt % TG_START_SHAPES];
+static void initial_point(tg_scp_workspace *ws, const tg_scenario *sc, int shape) {
+  const double ay = tg_lateral_bulge[shape % TG_LATERAL_SHAPES];
+  const double az = tg_vertical_bulge[shape / TG_LATERAL_SHAPES];
   const double lo[3] = {TG_X_LO, TG_Y_LO, TG_Z_LO}, hi[3] = {TG_X_HI, TG_Y_HI, TG_Z_HI};
   int i, c;
   for (i = 0; i < TG_NT; ++i) {
-    const double s = (double)i / (double)(TG_N + 1), bulge = sin(3.14159265358979323846 * s);
+    const double s = (double)i / (double)(TG_N + 1), b = sin(3.14159265358979323846 * s);
     for (c = 0; c < 3; ++c) {
       double x = sc->start[c] + s * (sc->goal[c] - sc->start[c]);
-      if (c > 0) x += shape[c - 1] * bulge;
+      if (c == 1) x += ay * b * b;
+      if (c == 2) x += az * b * b;
       ws->pts[3 * i + c] = min2(max2(x, lo[c]), hi[c]);
     }
     ws->v[i] = TG_V_LO;
@@ -354,6 +392,27 @@ static void initial_point(tg_scp_workspace *ws, const tg_scenario *sc, int attem
     ws->pts[3 * (TG_N + 1) + c] = sc->goal[c];
   }
   ws->v[0] = sc->start[3];
+  ws->v[TG_N + 1] = ws->v[TG_N];
+}
+
+/* Start shapes ordered by merit (stable: ties keep the straight line first). */
+static void rank_start_shapes(tg_scp_workspace *ws, const tg_params *prm, const tg_scenario *sc,
+                              double rho) {
+  double merit[TG_START_SHAPES];
+  int k, a, b;
+  for (k = 0; k < TG_START_SHAPES; ++k) {
+    tg_evaluation e;
+    initial_point(ws, sc, k);
+    tg_evaluate(prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &e);
+    merit[k] = e.cost + rho * e.l1;
+    ws->shape_order[k] = k;
+  }
+  for (a = 1; a < TG_START_SHAPES; ++a) /* insertion sort, fixed bounds */
+    for (b = a; b > 0 && merit[ws->shape_order[b]] < merit[ws->shape_order[b - 1]]; --b) {
+      const int t = ws->shape_order[b];
+      ws->shape_order[b] = ws->shape_order[b - 1];
+      ws->shape_order[b - 1] = t;
+    }
 }
 
 static void write_points(const tg_scp_workspace *ws, const tg_scenario *sc, tg_point *out,
@@ -395,7 +454,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   tg_qp_info qinfo;
   double radius, merit;
   int it, status = TG_STATUS_ITERATION_LIMIT, qp_iterations = 0, iterations = 0, recovered, i;
-  int stopped = 0, attempt = 0, attempt_iterations = 0;
+  int stopped = 0, attempt = 0, attempt_iterations = 0, slow = 0;
   double best_worst;
 
   if (info) memset(info, 0, sizeof *info);
@@ -409,7 +468,8 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   tg_qp_default_settings(&ws->qp_settings);
   if (set.qp_max_iterations > 0) ws->qp_settings.max_iterations = set.qp_max_iterations;
 
-  initial_point(ws, sc, 0);
+  rank_start_shapes(ws, &prm, sc, set.penalty);
+  initial_point(ws, sc, ws->shape_order[0]);
   memset(ws->lambda, 0, sizeof ws->lambda);
   radius = set.trust_radius;
   memcpy(ws->bpts, ws->pts, sizeof ws->pts);
@@ -418,12 +478,11 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   best_worst = truth.worst;
 
   for (it = 0; iterations < set.max_iterations && !stopped; ++it) {
-    double pred, ared, step = 0.0, obj_x, obj_w, ratio;
-    int ok = 1, qs, stalled = 0;
+    double pred, ared = 0.0, step = 0.0, obj_x, obj_w, ratio;
+    int ok = 1, qs, stalled = 0, soc_used = 0;
     assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, radius, set.proximal, set.penalty,
              set.clearance_margin);
-    /* The ratio test holds t at the iterate's times, like the model does;
-     * the true times are refreshed every iteration (a fixed point in t). */
+    /* The merit at the iterate's true times (the QP models how t moves). */
     tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, ws->t, &cur);
     merit = cur.cost + set.penalty * cur.l1;
     qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
@@ -454,14 +513,12 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
           at_w[var_index(i, 3)] = ws->v[i];
         }
         for (i = TG_NW; i < TG_QP_N; ++i) at_w[i] = 0.0;
+        for (i = 1; i <= TG_N; ++i) at_w[TG_VAR_TIME + i - 1] = ws->t[i];
         obj_w = qp_objective(&ws->data, at_w);
       }
       pred = set.penalty * cur.l1 - (obj_x - obj_w);
-      tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, TRIAL_TIMES, &trial);
+      tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
       ared = merit - (trial.cost + set.penalty * trial.l1);
-#ifdef TG_SCP_TRACE
-      printf("it %2d qs %d qit %2d R %8.3g pred %10.4g ared %10.4g merit %10.4g cost %8.3f l1 %9.3g worst %9.3g -> trial l1 %9.3g worst %9.3g step %8.3g\n", it, qs, qinfo.iterations, radius, pred, ared, merit, cur.cost, cur.l1, cur.worst, trial.l1, trial.worst, step);
-#endif
       /* Until feasible, only a much smaller predicted decrease means "stuck". */
       if (pred <= (cur.worst <= set.feasibility_tolerance ? 1.0 : 1e-4) *
                       set.optimality_tolerance * (1.0 + fabs(merit))) {
@@ -483,11 +540,17 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
            * its linearisation error at the trial point (curved spacing and
            * angle rows otherwise reject good steps, the Maratos effect). */
           int qs2;
-          point_to_x(ws->tpts, ws->tv, ws->scratch_x);
+          soc_used = 1;
+          /* linearised rows at the QP's answer (its own linearised times) */
+          memcpy(ws->scratch_x, ws->qp.x, sizeof ws->scratch_x);
+          for (i = TG_NW; i < TG_NW + TG_N_SLACKS; ++i) ws->scratch_x[i] = 0.0;
           row_values(&ws->data, ws->scratch_x, ws->row_lin);
+          /* true rows at the trial point and its true times */
           memcpy(ws->t_keep, ws->t, sizeof ws->t);
-          assemble(ws, &ws->soc, ws->tpts, ws->tv, TRUE_TIME_SOC, &prm, sc, radius, set.proximal,
+          assemble(ws, &ws->soc, ws->tpts, ws->tv, 1, &prm, sc, radius, set.proximal,
                    set.penalty, set.clearance_margin);
+          point_to_x(ws->tpts, ws->tv, ws->scratch_x);
+          for (i = 1; i <= TG_N; ++i) ws->scratch_x[TG_VAR_TIME + i - 1] = ws->t[i];
           memcpy(ws->t, ws->t_keep, sizeof ws->t);
           row_values(&ws->soc, ws->scratch_x, ws->row_true);
           memcpy(&ws->soc, &ws->data, sizeof ws->soc);
@@ -504,20 +567,18 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
             for (i = 0; i < TG_QP_N; ++i) if (!finite(ws->qp.x[i])) fin = 0;
             if (fin) {
               double step2 = take_trial(ws);
-              tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, TRIAL_TIMES, &trial);
+              tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
               ared = merit - (trial.cost + set.penalty * trial.l1);
               ratio = ared / pred;
               step = max2(step, step2);
-#ifdef TG_SCP_TRACE
-              printf("   soc ared %10.4g ratio %g l1 %g\n", ared, ratio, trial.l1);
-#endif
             }
           }
         }
         if (ratio >= 0.1 && finite(trial.cost)) {
           memcpy(ws->pts, ws->tpts, sizeof ws->pts);
           memcpy(ws->v, ws->tv, sizeof ws->v);
-          if (ratio > 0.75 && step > 0.9 * radius) radius = min2(2.0 * radius, set.trust_radius_max);
+          if (soc_used) radius *= TG_SOC_SHRINK; /* the plain step failed: model trusted too far */
+          else if (ratio > 0.75 && step > 0.9 * radius) radius = min2(2.0 * radius, set.trust_radius_max);
           else if (ratio < 0.25) radius = 0.5 * radius;
           tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
           if (truth.worst <= set.feasibility_tolerance &&
@@ -531,8 +592,12 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         }
       }
     }
+    /* Slow progress while clearly infeasible: a local minimum of the violation. */
+    if (ok && truth.worst > 1e-2 && !(ared > TG_SLOW_PROGRESS * set.penalty * cur.l1)) ++slow;
+    else slow = 0;
     if (!stopped && truth.worst > 1e-2 &&
-        (attempt_iterations >= TG_STALL_ITERATIONS || radius < 1e-3 * set.trust_radius))
+        (attempt_iterations >= TG_STALL_ITERATIONS || slow >= 3 ||
+         radius < 1e-3 * set.trust_radius))
       stalled = 1;
     if (truth.worst < best_worst) {
       best_worst = truth.worst;
@@ -542,10 +607,11 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
     if (stalled && !stopped) {
       /* Stuck in a local minimum of the violation: start over around
        * another side of the obstacles, keeping the best point so far. */
-      if (attempt + 1 < TG_START_SHAPES) {
+      if (attempt + 1 < TG_MAX_ATTEMPTS) {
         ++attempt;
         attempt_iterations = 0;
-        initial_point(ws, sc, attempt);
+        slow = 0;
+        initial_point(ws, sc, ws->shape_order[attempt]);
         memset(ws->lambda, 0, sizeof ws->lambda);
         radius = set.trust_radius;
         tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);

@@ -54,7 +54,8 @@ TEST_CASE("generated folders are what generate_problem writes", "[model]") {
     const fs::path out = rewrite ? committed : tmp / spec.name;
     fs::remove_all(out);
     const GenerateReport r = generate_problem(spec, out);
-    CHECK(r.n == 7 * spec.points + 1);
+    CHECK(r.n == 8 * spec.points + 1);
+    CHECK(r.p == spec.points);
     if (rewrite) continue;
     INFO(spec.name);
     for (const char* f : {"tg_layout.h", "tg_layout.c", "tg_qp.h", "tg_qp.c", "report.json"}) {

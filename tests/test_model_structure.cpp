@@ -23,8 +23,9 @@ TEST_CASE("sizes of the N = 30 subproblem", "[model]") {
   Spec spec;
   const ScpStructure s = build_scp_structure(spec);
   const int N = 30, cap = 20;
-  CHECK(s.pattern.n == 4 * N + 3 * N + 1);
-  CHECK(s.pattern.p == 0);
+  CHECK(s.pattern.n == 4 * N + 3 * N + 1 + N);
+  CHECK(s.pattern.p == N);
+  CHECK(s.pattern.A.nnz() == 10 * N - 5);  // the first equation has t_0, P_0, v_0 as data
   CHECK(s.pattern.m == N * cap + 8 * (N + 1) + 2 * N + (3 * N + 1) + 8 * N);
   CHECK(s.pattern.G.nnz() > 0);
   // rows sorted, unique in each column
@@ -49,7 +50,7 @@ TEST_CASE("layout tables point at their (row, column)", "[model]") {
         const int pos = s.clearance_pos[((i - 1) * cap + j) * kClearanceLocals + l];
         const auto [row, col] = entry_of(G, pos);
         CHECK(row == s.row_clearance + (i - 1) * cap + j);
-        CHECK(col == (l < 3 ? 4 * (i - 1) + l : s.slack_clearance + i - 1));
+        CHECK(col == (l < 3 ? 4 * (i - 1) + l : l == 3 ? s.slack_clearance + i - 1 : s.time + i - 1));
       }
   // segment 1: P_{-1}, P_0, v_0 are data; segment N+1: v_{N+1} shares v_N's slot
   for (int l = 0; l < 6; ++l) CHECK(s.segment_pos[l] == -1);

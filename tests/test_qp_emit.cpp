@@ -15,6 +15,7 @@
 #include "qp/qp_json.hpp"
 #include "qp/qps_reader.hpp"
 #include "qp/scp_like_qp.hpp"
+#include "test_qp_forms.hpp"
 #include "spec/spec.hpp"
 
 namespace fs = std::filesystem;
@@ -75,8 +76,10 @@ TEST_CASE("emitted solver is strict C99 and calls only memcpy/memset", "[qp][emi
   size.bound_rows = 10;
   size.equalities = 2;
   QpPattern pattern = scp_like_pattern(size);
+  for (const NamedKktForm& form : kkt_forms()) {
+  INFO(form.name << " form");
   fs::path dir = make_temp_dir("trajgen-test-emit");
-  emit_qp_solver(pattern, EmitOptions{}, dir);
+  emit_qp_solver(pattern, form.options, dir);
   for (const std::string cc : {"gcc", "clang"}) {
     if (!have(cc)) {
       WARN(cc << " not found; skipped");
@@ -107,6 +110,7 @@ TEST_CASE("emitted solver is strict C99 and calls only memcpy/memset", "[qp][emi
                        (dir / "only_header.c").string() + "' -o '" + (dir / "h.o").string() + "'",
                    dir / "h.log", &err) == 0);
   fs::remove_all(dir);
+  }
 }
 
 TEST_CASE("emission is deterministic and results are bit-identical", "[qp][emit]") {
@@ -117,21 +121,71 @@ TEST_CASE("emission is deterministic and results are bit-identical", "[qp][emit]
   size.slacks = 30;
   size.bound_rows = 30;
   QpPattern pattern = scp_like_pattern(size);
-  fs::path a = make_temp_dir("trajgen-test-det"), b = make_temp_dir("trajgen-test-det");
-  FactorReport ra = emit_qp_solver(pattern, EmitOptions{}, a);
-  FactorReport rb = emit_qp_solver(pattern, EmitOptions{}, b);
-  CHECK(slurp(a / "tg_qp.c") == slurp(b / "tg_qp.c"));
-  CHECK(slurp(a / "tg_qp.h") == slurp(b / "tg_qp.h"));
-  CHECK(ra.l_nnz == rb.l_nnz);
-  CompiledQpSolver solver(pattern, a);
-  KnownOptimumQp k = make_known_optimum_qp(pattern, 99, true);
-  std::vector<QpRunResult> r = solver.run({k.qp, k.qp});
-  REQUIRE(r.size() == 2);
-  CHECK(r[0].status == 0);
-  CHECK(r[0].x_text == r[1].x_text);
-  CHECK(solver.workspace_bytes() == solver.report().workspace_bytes);
-  fs::remove_all(a);
-  fs::remove_all(b);
+  for (const NamedKktForm& form : kkt_forms()) {
+    INFO(form.name << " form");
+    fs::path a = make_temp_dir("trajgen-test-det"), b = make_temp_dir("trajgen-test-det");
+    FactorReport ra = emit_qp_solver(pattern, form.options, a);
+    FactorReport rb = emit_qp_solver(pattern, form.options, b);
+    CHECK(slurp(a / "tg_qp.c") == slurp(b / "tg_qp.c"));
+    CHECK(slurp(a / "tg_qp.h") == slurp(b / "tg_qp.h"));
+    CHECK(ra.l_nnz == rb.l_nnz);
+    CompiledQpSolver solver(pattern, a, form.options);
+    KnownOptimumQp k = make_known_optimum_qp(pattern, 99, true);
+    std::vector<QpRunResult> r = solver.run({k.qp, k.qp});
+    REQUIRE(r.size() == 2);
+    CHECK(r[0].status == 0);
+    CHECK(r[0].x_text == r[1].x_text);
+    CHECK(solver.workspace_bytes() == solver.report().workspace_bytes);
+    fs::remove_all(a);
+    fs::remove_all(b);
+  }
+}
+
+TEST_CASE("the KKT form is chosen by modelled flops and reported", "[qp][emit]") {
+  // The SCP-sized pattern (n 211, m 1241) and one whose G rows are all short
+  // (bounds only).
+  QpPattern scp = scp_like_pattern(ScpLikeSize{});
+  ScpLikeSize short_rows;
+  short_rows.obstacles = 0;
+  short_rows.coupling_rows = 0;
+  QpPattern bounds = scp_like_pattern(short_rows);
+  for (const QpPattern* pattern : {&scp, &bounds}) {
+    fs::path dir = make_temp_dir("trajgen-test-form");
+    FactorReport r = emit_qp_solver(*pattern, EmitOptions{}, dir);
+    INFO("form " << r.kkt_form << ": modelled full " << r.full_iteration_flops << ", condensed "
+                 << r.condensed_iteration_flops);
+    REQUIRE(r.condensed_iteration_flops > 0);
+    CHECK(r.kkt_form == (r.condensed_iteration_flops < r.full_iteration_flops ? "condensed" : "full"));
+    CHECK(r.kkt_dim == pattern->n + pattern->p + pattern->m);
+    if (r.kkt_form == "condensed") {
+      CHECK(r.factor_dim == r.kkt_dim - r.eliminated_rows);
+    } else {
+      CHECK(r.factor_dim == r.kkt_dim);
+    }
+    const std::string header = slurp(dir / "tg_qp.h");
+    CHECK(header.find("#define TG_QP_KKT_FORM \"" + r.kkt_form + "\"") != std::string::npos);
+    fs::remove_all(dir);
+  }
+  // Forcing a form is obeyed.
+  fs::path dir = make_temp_dir("trajgen-test-form");
+  for (const NamedKktForm& form : kkt_forms()) {
+    FactorReport r = emit_qp_solver(scp, form.options, dir);
+    CHECK(r.kkt_form == (form.options.kkt_form == KktForm::full ? "full" : "condensed"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the workspace of the SCP-sized solver fits in 256 KiB", "[qp][emit]") {
+  QpPattern pattern = scp_like_pattern(ScpLikeSize{});  // n 211, m 1241 like ascent_n30
+  std::vector<NamedKktForm> forms = kkt_forms();
+  forms[2] = NamedKktForm{"automatic", EmitOptions{}};  // partly condensed forms store L and H: not held to it
+  for (const NamedKktForm& form : forms) {
+    fs::path dir = make_temp_dir("trajgen-test-ws");
+    FactorReport r = emit_qp_solver(pattern, form.options, dir);
+    INFO(form.name << " form: " << r.workspace_bytes << " bytes");
+    CHECK(r.workspace_bytes <= 256 * 1024);
+    fs::remove_all(dir);
+  }
 }
 
 TEST_CASE("a custom prefix names every exported symbol", "[qp][emit]") {

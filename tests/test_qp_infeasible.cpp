@@ -7,6 +7,7 @@
 #include "qp/csc_builder.hpp"
 #include "qp/qp_harness.hpp"
 #include "qp/scp_like_qp.hpp"
+#include "test_qp_forms.hpp"
 
 namespace fs = std::filesystem;
 using namespace trajgen;
@@ -39,12 +40,21 @@ QpInstance small_qp(const std::vector<double>& pdiag, const std::vector<double>&
   return qp;
 }
 
-QpRunResult solve_one(const QpInstance& qp) {
-  fs::path dir = make_temp_dir("trajgen-test-infeas");
-  CompiledQpSolver solver(qp.pattern, dir);
-  QpRunResult r = solver.run({qp}).at(0);
-  fs::remove_all(dir);
-  return r;
+struct FormResult {
+  std::string form;
+  QpRunResult r;
+};
+
+// The QP solved by the solver of every KKT form.
+std::vector<FormResult> solve_all(const QpInstance& qp) {
+  std::vector<FormResult> out;
+  for (const NamedKktForm& form : kkt_forms()) {
+    fs::path dir = make_temp_dir("trajgen-test-infeas");
+    CompiledQpSolver solver(qp.pattern, dir, form.options);
+    out.push_back({form.name, solver.run({qp}).at(0)});
+    fs::remove_all(dir);
+  }
+  return out;
 }
 
 }  // namespace
@@ -53,50 +63,58 @@ TEST_CASE("contradictory bounds are primal infeasible", "[qp][infeasible]") {
   // x0 <= -1 and x0 >= 1, plus harmless rows.
   QpInstance qp = small_qp({1, 1, 1}, {1, -1, 0.5},
                            {{1, 0, 0}, {-1, 0, 0}, {0, 1, 1}, {1, 1, 1}}, {-1, -1, 4, 10});
-  QpRunResult r = solve_one(qp);
-  INFO("status " << qp_status_name(r.status) << " after " << r.iterations);
-  CHECK(r.status == 2);
-  // The certificate: z >= 0 with G'z ~ 0 and h'z < 0.
-  double hz = 0, gz[3] = {0, 0, 0};
-  for (int j = 0; j < 3; ++j)
-    for (int t = qp.pattern.G.colptr[j]; t < qp.pattern.G.colptr[j + 1]; ++t)
-      gz[j] += qp.G[t] * r.z[qp.pattern.G.rowind[t]];
-  for (int i = 0; i < qp.pattern.m; ++i) {
-    CHECK(r.z[i] >= 0);
-    hz += qp.h[i] * r.z[i];
+  for (const auto& [form, r] : solve_all(qp)) {
+    INFO(form << " form");
+    INFO("status " << qp_status_name(r.status) << " after " << r.iterations);
+    CHECK(r.status == 2);
+    // The certificate: z >= 0 with G'z ~ 0 and h'z < 0.
+    double hz = 0, gz[3] = {0, 0, 0};
+    for (int j = 0; j < 3; ++j)
+      for (int t = qp.pattern.G.colptr[j]; t < qp.pattern.G.colptr[j + 1]; ++t)
+        gz[j] += qp.G[t] * r.z[qp.pattern.G.rowind[t]];
+    for (int i = 0; i < qp.pattern.m; ++i) {
+      CHECK(r.z[i] >= 0);
+      hz += qp.h[i] * r.z[i];
+    }
+    CHECK(hz < 0);
+    for (double g : gz) CHECK(std::abs(g) <= 1e-6 * -hz);
   }
-  CHECK(hz < 0);
-  for (double g : gz) CHECK(std::abs(g) <= 1e-6 * -hz);
 }
 
 TEST_CASE("inconsistent equality and inequality are primal infeasible", "[qp][infeasible]") {
   // x0 + x1 = 5 but x0 <= 1, x1 <= 1.
   QpInstance qp = small_qp({1, 1, 0}, {0, 0, 1}, {{1, 0, 0}, {0, 1, 0}, {0, 0, -1}}, {1, 1, 0},
                            {{1, 1, 0}}, {5});
-  QpRunResult r = solve_one(qp);
-  INFO("status " << qp_status_name(r.status) << " after " << r.iterations);
-  CHECK(r.status == 2);
+  for (const auto& [form, r] : solve_all(qp)) {
+    INFO(form << " form");
+    INFO("status " << qp_status_name(r.status) << " after " << r.iterations);
+    CHECK(r.status == 2);
+  }
 }
 
 TEST_CASE("an LP unbounded below is dual infeasible", "[qp][infeasible]") {
   // min -x0 - x1 s.t. x >= 0, x2 <= 3 (P = 0): the ray (1, 1, 0).
   QpInstance qp = small_qp({0, 0, 0}, {-1, -1, 0}, {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}, {0, 0, 1}}, {0, 0, 0, 3});
-  QpRunResult r = solve_one(qp);
-  INFO("status " << qp_status_name(r.status) << " after " << r.iterations);
-  CHECK(r.status == 3);
-  // x is the ray: q'x < 0, Gx <= 0 (relative).
-  double qx = -r.x[0] - r.x[1];
-  CHECK(qx < 0);
-  CHECK(-r.x[0] <= 1e-6 * -qx);
-  CHECK(-r.x[1] <= 1e-6 * -qx);
+  for (const auto& [form, r] : solve_all(qp)) {
+    INFO(form << " form");
+    INFO("status " << qp_status_name(r.status) << " after " << r.iterations);
+    CHECK(r.status == 3);
+    // x is the ray: q'x < 0, Gx <= 0 (relative).
+    double qx = -r.x[0] - r.x[1];
+    CHECK(qx < 0);
+    CHECK(-r.x[0] <= 1e-6 * -qx);
+    CHECK(-r.x[1] <= 1e-6 * -qx);
+  }
 }
 
 TEST_CASE("a QP flat along a free direction is dual infeasible", "[qp][infeasible]") {
   // P = diag(1, 0, 1), q = (0, -1, 0): x1 free with a linear descent.
   QpInstance qp = small_qp({1, 0, 1}, {0, -1, 0}, {{1, 0, 0}, {0, 0, 1}}, {1, 1});
-  QpRunResult r = solve_one(qp);
-  INFO("status " << qp_status_name(r.status) << " after " << r.iterations);
-  CHECK(r.status == 3);
+  for (const auto& [form, r] : solve_all(qp)) {
+    INFO(form << " form");
+    INFO("status " << qp_status_name(r.status) << " after " << r.iterations);
+    CHECK(r.status == 3);
+  }
 }
 
 TEST_CASE("an SCP-like QP with an impossible bound is primal infeasible", "[qp][infeasible]") {
@@ -124,7 +142,9 @@ TEST_CASE("an SCP-like QP with an impossible bound is primal infeasible", "[qp][
   k.qp.h[pattern.G.rowind[first]] = 1.0;
   k.qp.G[second] = -1.0;
   k.qp.h[pattern.G.rowind[second]] = -2.0;
-  QpRunResult r = solve_one(k.qp);
-  INFO("status " << qp_status_name(r.status) << " after " << r.iterations);
-  CHECK(r.status == 2);
+  for (const auto& [form, r] : solve_all(k.qp)) {
+    INFO(form << " form");
+    INFO("status " << qp_status_name(r.status) << " after " << r.iterations);
+    CHECK(r.status == 2);
+  }
 }

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include "qp/qp_harness.hpp"
 #include "qp/scp_like_qp.hpp"
+#include "test_qp_forms.hpp"
 
 namespace fs = std::filesystem;
 using namespace trajgen;
@@ -51,10 +52,10 @@ KktResiduals kkt_residuals(const QpInstance& qp, const QpRunResult& r) {
   return k;
 }
 
-void check_family(const ScpLikeSize& size, int count, std::uint64_t seed0) {
+void check_family(const ScpLikeSize& size, int count, std::uint64_t seed0, const NamedKktForm& form) {
   QpPattern pattern = scp_like_pattern(size);
   fs::path dir = make_temp_dir("trajgen-test-random");
-  CompiledQpSolver solver(pattern, dir);
+  CompiledQpSolver solver(pattern, dir, form.options);
   std::vector<KnownOptimumQp> known;
   std::vector<QpInstance> instances;
   for (int k = 0; k < count; ++k) {
@@ -67,9 +68,9 @@ void check_family(const ScpLikeSize& size, int count, std::uint64_t seed0) {
   for (int k = 0; k < count; ++k) {
     const QpRunResult& r = results[k];
     KktResiduals res = kkt_residuals(known[k].qp, r);
-    INFO(fmt::format("QP {} (seed {}, {}): status {} it {} objective {:.15g} known {:.15g}; KKT: stat {:.1e} eq {:.1e} "
+    INFO(fmt::format("{} form, QP {} (seed {}, {}): status {} it {} objective {:.15g} known {:.15g}; KKT: stat {:.1e} eq {:.1e} "
                      "ineq {:.1e} compl {:.1e} min z {:.1e} (scale {:.1e})",
-                     k, seed0 + k, k % 2 ? "badly scaled" : "well scaled", qp_status_name(r.status), r.iterations,
+                     form.name, k, seed0 + k, k % 2 ? "badly scaled" : "well scaled", qp_status_name(r.status), r.iterations,
                      r.objective, known[k].objective, res.stationarity, res.equality, res.inequality,
                      res.complementarity, res.min_z, res.scale));
     CHECK(r.status == 0);
@@ -86,9 +87,9 @@ void check_family(const ScpLikeSize& size, int count, std::uint64_t seed0) {
   std::vector<double> times;
   for (const QpRunResult& r : solver.run(timed, 11)) times.push_back(r.solve_time_s);
   std::sort(times.begin(), times.end());
-  std::printf("SCP-like n=%d p=%d m=%d: %d QPs, at most %d iterations; median solve %.0f us; workspace %lld B;"
+  std::printf("%s form (factored dim %d), SCP-like n=%d p=%d m=%d: %d QPs, at most %d iterations; median solve %.0f us; workspace %lld B;"
               " compile %.2f s; nnz(L) %lld\n",
-              pattern.n, pattern.p, pattern.m, count, worst_iterations, times[times.size() / 2] * 1e6,
+              form.name.c_str(), solver.report().factor_dim, pattern.n, pattern.p, pattern.m, count, worst_iterations, times[times.size() / 2] * 1e6,
               solver.workspace_bytes(), solver.compile_seconds(), solver.report().l_nnz);
   fs::remove_all(dir);
 }
@@ -96,7 +97,7 @@ void check_family(const ScpLikeSize& size, int count, std::uint64_t seed0) {
 }  // namespace
 
 TEST_CASE("SCP-like random QPs (inequalities only) reach the known optimum", "[qp][random]") {
-  check_family(ScpLikeSize{}, 30, 1000);
+  for (const NamedKktForm& form : kkt_forms()) check_family(ScpLikeSize{}, 30, 1000, form);
 }
 
 TEST_CASE("SCP-like random QPs with equalities reach the known optimum", "[qp][random]") {
@@ -107,5 +108,5 @@ TEST_CASE("SCP-like random QPs with equalities reach the known optimum", "[qp][r
   size.slacks = 36;
   size.bound_rows = 40;
   size.equalities = 10;
-  check_family(size, 20, 2000);
+  for (const NamedKktForm& form : kkt_forms()) check_family(size, 20, 2000, form);
 }

@@ -149,3 +149,40 @@ TEST_CASE("robustness term: exact outside, bounded and C1 across S = 1", "[runti
   CHECK(lo == Approx(hi).epsilon(1e-7));
   CHECK(gl[0] == Approx(gu[0]).epsilon(1e-6));
 }
+
+TEST_CASE("segment time and clearance rate match finite differences", "[runtime]") {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    double x[8] = {u(rng), u(rng), 10 + u(rng), 3 + u(rng), u(rng), 10 + u(rng), 10 + 2 * u(rng), 10 + 2 * u(rng)};
+    double grad[8];
+    tg_segment_time(&x[0], &x[3], x[6], x[7], grad);
+    for (int l = 0; l < 8; ++l) {
+      double y[8];
+      std::copy(x, x + 8, y);
+      const double h = 1e-6;
+      y[l] += h;
+      const double fp = tg_segment_time(&y[0], &y[3], y[6], y[7], nullptr);
+      y[l] -= 2 * h;
+      const double fm = tg_segment_time(&y[0], &y[3], y[6], y[7], nullptr);
+      check_derivative(grad[l], (fp - fm) / (2 * h), 1e-6);
+    }
+    // moving obstacle: d h(p, t) / dt and d r / dt through the same rule
+    tg_obstacle o{};
+    for (int k = 0; k < 3; ++k) {
+      o.center[k] = 5 * u(rng);
+      o.semi_axes[k] = 6 + 2 * u(rng);
+      o.exponents[k] = 4 + 2 * u(rng);
+      o.velocity[k] = 3 * u(rng);
+    }
+    const double p[3] = {4 * u(rng), 4 * u(rng), 4 * u(rng)}, t = 1 + u(rng), dt = 1e-6;
+    double gh[3], gr[3];
+    const double h0 = tg_obstacle_clearance(&o, p, t, gh);
+    tg_robustness(0.1, h0, gh, gr, nullptr);
+    double g1[3], g2[3];
+    const double hp = tg_obstacle_clearance(&o, p, t + dt, g1), hm = tg_obstacle_clearance(&o, p, t - dt, g2);
+    check_derivative(tg_clearance_rate(&o, gh), (hp - hm) / (2 * dt), 1e-3);
+    const double rp = tg_robustness(0.1, hp, g1, nullptr, nullptr), rm = tg_robustness(0.1, hm, g2, nullptr, nullptr);
+    check_derivative(tg_clearance_rate(&o, gr), (rp - rm) / (2 * dt), 1e-3);
+  }
+}

@@ -57,6 +57,6 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
   // Project targets: >= 99 feasible, median <= 5 SCP iterations, median
   // <= 5 ms, p99 <= 25 ms; not met yet (see docs/scp_subproblem.md). This
   // floor catches regressions of what is measured today.
-  CHECK(feasible >= 45);
+  CHECK(feasible >= 70);
   CHECK(verified == feasible);
 }

@@ -1,6 +1,7 @@
 #include "ipopt/solve_with_ipopt.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <regex>
 
@@ -8,6 +9,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpUtils.hpp>
 
+#include "ipopt/zeroed_stack.hpp"
 #include "ipopt/geometric_nlp.hpp"
 #include "ipopt/ipopt_problem.hpp"
 #include "verify/verifier.hpp"
@@ -70,8 +72,10 @@ IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario,
   for (const auto& o : overrides) set_option(*app, o);
 
   IpoptRun run;
-  Ipopt::ApplicationReturnStatus status = app->Initialize();
-  if (status == Ipopt::Solve_Succeeded) {
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  run_on_zeroed_stack([&] {
+    status = app->Initialize();
+    if (status != Ipopt::Solve_Succeeded) return;
     // Ipopt draws from one process-wide random stream (IpRandom01); reset it
     // so that a scenario's answer does not depend on the solves before it.
     Ipopt::IpResetRandom01();
@@ -79,7 +83,7 @@ IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario,
     status = app->OptimizeTNLP(problem);
     const auto t1 = std::chrono::steady_clock::now();
     run.solve_time_s = std::chrono::duration<double>(t1 - t0).count();
-  }
+  });
   run.return_code = static_cast<int>(status);
   run.status_word = ipopt_status_word(run.return_code);
   if (Ipopt::IsValid(app->Statistics())) run.iterations = app->Statistics()->IterationCount();
@@ -126,8 +130,7 @@ Trajectory trajectory_from_unknowns(const Spec& spec, const Scenario& scenario,
   return traj;
 }
 
-Trajectory solve_with_ipopt(const Spec& spec, const Scenario& scenario) {
-  const IpoptRun run = run_ipopt(spec, scenario);
+Trajectory trajectory_from_run(const Spec& spec, const Scenario& scenario, const IpoptRun& run) {
   Trajectory traj;
   bool geometric = false, verified = false;
   if (run.unknowns.size() == static_cast<size_t>(4 * spec.points)) {
@@ -146,6 +149,28 @@ Trajectory solve_with_ipopt(const Spec& spec, const Scenario& scenario) {
   traj.extra["geometric_feasible"] = geometric;
   traj.extra["evaluation_failures"] = run.evaluation_failures;
   return traj;
+}
+
+Trajectory solve_with_ipopt(const Spec& spec, const Scenario& scenario) {
+  return trajectory_from_run(spec, scenario, run_ipopt(spec, scenario));
+}
+
+nlohmann::json ipopt_run_to_json(const IpoptRun& r) {
+  return {{"return_code", r.return_code}, {"status_word", r.status_word}, {"iterations", r.iterations},
+          {"solve_time_s", r.solve_time_s}, {"objective", std::isfinite(r.objective) ? r.objective : 0.0},
+          {"evaluation_failures", r.evaluation_failures}, {"unknowns", r.unknowns}};
+}
+
+IpoptRun ipopt_run_from_json(const nlohmann::json& j) {
+  IpoptRun r;
+  r.return_code = j.at("return_code").get<int>();
+  r.status_word = j.at("status_word").get<std::string>();
+  r.iterations = j.at("iterations").get<int>();
+  r.solve_time_s = j.at("solve_time_s").get<double>();
+  r.objective = j.at("objective").get<double>();
+  r.evaluation_failures = j.at("evaluation_failures").get<int>();
+  r.unknowns = j.at("unknowns").get<std::vector<double>>();
+  return r;
 }
 
 DerivativeTestResult ipopt_derivative_test(const Spec& spec, const Scenario& scenario,

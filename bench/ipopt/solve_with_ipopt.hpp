@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
 #include "spec/trajectory.hpp"
@@ -34,11 +36,18 @@ IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario,
 Trajectory trajectory_from_unknowns(const Spec& spec, const Scenario& scenario,
                                     const std::vector<double>& unknowns);
 
-// status "feasible" only if Ipopt reports success (Solve_Succeeded or
+// The Trajectory of a run: status "feasible" only if Ipopt reports success (Solve_Succeeded or
 // Solved_To_Acceptable_Level) AND the points pass verify_trajectory (its full
 // verdict); else the Ipopt status word. iterations = Ipopt iterations;
 // extra: ipopt_status, geometric_feasible, evaluation_failures.
+Trajectory trajectory_from_run(const Spec& spec, const Scenario& scenario, const IpoptRun& run);
+// run_ipopt + trajectory_from_run, in this process (see zeroed_stack.hpp on
+// why trajgen_compare runs each solve in a fresh process instead).
 Trajectory solve_with_ipopt(const Spec& spec, const Scenario& scenario);
+
+// A run as JSON (doubles round-trip exactly), for a solve in another process.
+nlohmann::json ipopt_run_to_json(const IpoptRun& run);
+IpoptRun ipopt_run_from_json(const nlohmann::json& j);
 
 // Ipopt's own derivative checker (second order) at the paper's start,
 // its report written to `report_path`.

@@ -88,7 +88,7 @@ std::string chart_svg(const Chart& chart) {
   else
     yt = linear_ticks(yr.lo, yr.hi);
   for (double t : yt) {
-    o << fmt::format("<line x1=\"{}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#ddd\"/>\n", kLeft, py(t), kLeft + pw);
+    o << fmt::format("<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#ddd\"/>\n", kLeft, py(t), kLeft + pw);
     const std::string label = chart.log_y ? fmt::format("{:g}", std::pow(10.0, t)) : fmt::format("{:g}", t);
     o << fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n", kLeft - 6, py(t) + 4, label);
   }

@@ -11,22 +11,25 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (16000 flops) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (5754 flops each),
+ * LDL' factorisation (18921 flops, assembly included) and at most
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (6600 flops each),
  * plus one factorisation for the initial point.
  */
 #ifndef TG_QP_H
 #define TG_QP_H
 
-#define TG_QP_N 71
-#define TG_QP_P 0
+#define TG_QP_N 81
+#define TG_QP_P 10
 #define TG_QP_M 419
-#define TG_QP_P_NNZ 128
-#define TG_QP_A_NNZ 0
-#define TG_QP_G_NNZ 2043
-#define TG_QP_KKT_DIM 490
-#define TG_QP_KKT_NNZ 2590
-#define TG_QP_L_NNZ 2632
+#define TG_QP_P_NNZ 138
+#define TG_QP_A_NNZ 95
+#define TG_QP_G_NNZ 2243
+#define TG_QP_KKT_DIM 510      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "full" (the cheaper one; modelled flops per IPM iteration: full 62276, condensed 63162). */
+#define TG_QP_KKT_FORM "full"
+#define TG_QP_FACTOR_DIM 510   /* dimension of the factored matrix */
+#define TG_QP_KKT_NNZ 2905      /* its upper triangle */
+#define TG_QP_L_NNZ 3045
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -43,20 +46,20 @@ enum {
 };
 
 /* Pattern of the data (read-only tables). */
-extern const int tg_qp_P_colptr[71 + 1];
-extern const int tg_qp_P_rowind[128];
-extern const int tg_qp_A_colptr[71 + 1];
-extern const int tg_qp_A_rowind[1];
-extern const int tg_qp_G_colptr[71 + 1];
-extern const int tg_qp_G_rowind[2043];
+extern const int tg_qp_P_colptr[81 + 1];
+extern const int tg_qp_P_rowind[138];
+extern const int tg_qp_A_colptr[81 + 1];
+extern const int tg_qp_A_rowind[95];
+extern const int tg_qp_G_colptr[81 + 1];
+extern const int tg_qp_G_rowind[2243];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
-  double P[128];  /* upper triangle, pattern tg_qp_P_* */
-  double q[71];
-  double A[1];
-  double b[1];
-  double G[2043];
+  double P[138];  /* upper triangle, pattern tg_qp_P_* */
+  double q[81];
+  double A[95];
+  double b[10];
+  double G[2243];
   double h[419];      /* finite values only */
 } tg_qp_data;
 
@@ -85,23 +88,24 @@ typedef struct {
 
 typedef struct {
   /* Results (original, unscaled problem). */
-  double x[71];
-  double y[1];
+  double x[81];
+  double y[10];
   double z[419];
   double s[419];
-  /* Private scratch below: do not use. */
-  double vals[2171];  /* scaled P, A, G values */
-  double qs[71], bs[1], hs[419];
-  double col_scale[71], row_scale_a[1], row_scale_g[419];
+  /* Private scratch below: do not use. (During a solve x, y, z, s hold the
+   * scaled iterates; they are unscaled on return.) */
+  double vals[2476];  /* scaled P, A, G values */
+  double qs[81], bs[10];
+  double col_scale[81], row_scale_a[10], row_scale_g[419];
+  double inv_col_scale[81], inv_row_scale_a[10], inv_row_scale_g[419];
   double cost_scale;
-  double xs[71], ys[1], zs[419], ss[419];
   double w[419];
-  double Lx[2632], Dinv[490], scatter[490];
-  double rhs[490], sol[490], trial[490], res[490], permuted[490];
-  double rd[71], rp[1], rg[419];
-  double Px[71], Aty[71], Gtz[71], Ax[1], Gx[419];
-  double ds_aff[419], dz_aff[419], ds[419];
+  double Lx[3045], Dinv[510], scatter[510];
+  double rhs[510], sol[510], res[510], permuted[510];
+  double rd[81], rp[10], rg[419];
+  double Px[81], Aty[81], Gtz[81], Ax[10];
   int dynamic_regularisations;
+  int factor_regularised; /* pivots replaced in the last factorisation */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

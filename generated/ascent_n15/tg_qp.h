@@ -11,22 +11,25 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (24455 flops) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (8684 flops each),
+ * LDL' factorisation (28963 flops, assembly included) and at most
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (9974 flops each),
  * plus one factorisation for the initial point.
  */
 #ifndef TG_QP_H
 #define TG_QP_H
 
-#define TG_QP_N 106
-#define TG_QP_P 0
+#define TG_QP_N 121
+#define TG_QP_P 15
 #define TG_QP_M 624
-#define TG_QP_P_NNZ 193
-#define TG_QP_A_NNZ 0
-#define TG_QP_G_NNZ 3078
-#define TG_QP_KKT_DIM 730
-#define TG_QP_KKT_NNZ 3895
-#define TG_QP_L_NNZ 3977
+#define TG_QP_P_NNZ 208
+#define TG_QP_A_NNZ 145
+#define TG_QP_G_NNZ 3378
+#define TG_QP_KKT_DIM 760      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "full" (the cheaper one; modelled flops per IPM iteration: full 94328, condensed 95804). */
+#define TG_QP_KKT_FORM "full"
+#define TG_QP_FACTOR_DIM 760   /* dimension of the factored matrix */
+#define TG_QP_KKT_NNZ 4370      /* its upper triangle */
+#define TG_QP_L_NNZ 4607
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -43,20 +46,20 @@ enum {
 };
 
 /* Pattern of the data (read-only tables). */
-extern const int tg_qp_P_colptr[106 + 1];
-extern const int tg_qp_P_rowind[193];
-extern const int tg_qp_A_colptr[106 + 1];
-extern const int tg_qp_A_rowind[1];
-extern const int tg_qp_G_colptr[106 + 1];
-extern const int tg_qp_G_rowind[3078];
+extern const int tg_qp_P_colptr[121 + 1];
+extern const int tg_qp_P_rowind[208];
+extern const int tg_qp_A_colptr[121 + 1];
+extern const int tg_qp_A_rowind[145];
+extern const int tg_qp_G_colptr[121 + 1];
+extern const int tg_qp_G_rowind[3378];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
-  double P[193];  /* upper triangle, pattern tg_qp_P_* */
-  double q[106];
-  double A[1];
-  double b[1];
-  double G[3078];
+  double P[208];  /* upper triangle, pattern tg_qp_P_* */
+  double q[121];
+  double A[145];
+  double b[15];
+  double G[3378];
   double h[624];      /* finite values only */
 } tg_qp_data;
 
@@ -85,23 +88,24 @@ typedef struct {
 
 typedef struct {
   /* Results (original, unscaled problem). */
-  double x[106];
-  double y[1];
+  double x[121];
+  double y[15];
   double z[624];
   double s[624];
-  /* Private scratch below: do not use. */
-  double vals[3271];  /* scaled P, A, G values */
-  double qs[106], bs[1], hs[624];
-  double col_scale[106], row_scale_a[1], row_scale_g[624];
+  /* Private scratch below: do not use. (During a solve x, y, z, s hold the
+   * scaled iterates; they are unscaled on return.) */
+  double vals[3731];  /* scaled P, A, G values */
+  double qs[121], bs[15];
+  double col_scale[121], row_scale_a[15], row_scale_g[624];
+  double inv_col_scale[121], inv_row_scale_a[15], inv_row_scale_g[624];
   double cost_scale;
-  double xs[106], ys[1], zs[624], ss[624];
   double w[624];
-  double Lx[3977], Dinv[730], scatter[730];
-  double rhs[730], sol[730], trial[730], res[730], permuted[730];
-  double rd[106], rp[1], rg[624];
-  double Px[106], Aty[106], Gtz[106], Ax[1], Gx[624];
-  double ds_aff[624], dz_aff[624], ds[624];
+  double Lx[4607], Dinv[760], scatter[760];
+  double rhs[760], sol[760], res[760], permuted[760];
+  double rd[121], rp[15], rg[624];
+  double Px[121], Aty[121], Gtz[121], Ax[15];
   int dynamic_regularisations;
+  int factor_regularised; /* pivots replaced in the last factorisation */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

@@ -10,16 +10,18 @@
 #define TG_CAPACITY 20
 #define TG_NW 80
 #define TG_N_SLACKS 61
-#define TG_NVAR 141
+#define TG_NVAR 161
 #define TG_NROW 829
-#define TG_CLEARANCE_LOCALS 4
+#define TG_CLEARANCE_LOCALS 5
 #define TG_SEGMENT_ROWS 8
 #define TG_SEGMENT_LOCALS 12
 #define TG_SPACING_LOCALS 10
+#define TG_TIME_LOCALS 10
 /* Variable offsets: x y z v of P_1..P_N, then slacks */
 #define TG_VAR_SLACK_CLEARANCE 80
 #define TG_VAR_SLACK_SEGMENT 100
 #define TG_VAR_SLACK_SPACING 121
+#define TG_VAR_TIME 141
 /* Row offsets in G */
 #define TG_ROW_CLEARANCE 0
 #define TG_ROW_SEGMENT 400
@@ -69,6 +71,7 @@ extern const int tg_layout_clearance_pos[]; /* [N][CAPACITY][CLEARANCE_LOCALS] *
 extern const int tg_layout_segment_pos[];   /* [N+1][SEGMENT_ROWS][SEGMENT_LOCALS] */
 extern const int tg_layout_spacing_pos[];   /* [N][2][SPACING_LOCALS] */
 extern const int tg_layout_slack_pos[];     /* [N_SLACKS] */
+extern const int tg_layout_time_pos[];      /* [N][TIME_LOCALS], in A */
 extern const int tg_layout_lower_pos[];     /* [NW] */
 extern const int tg_layout_upper_pos[];     /* [NW] */
 extern const int tg_layout_p_diag_pos[];    /* [NVAR] */

@@ -11,22 +11,25 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (32910 flops) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (11614 flops each),
+ * LDL' factorisation (39016 flops, assembly included) and at most
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (13350 flops each),
  * plus one factorisation for the initial point.
  */
 #ifndef TG_QP_H
 #define TG_QP_H
 
-#define TG_QP_N 141
-#define TG_QP_P 0
+#define TG_QP_N 161
+#define TG_QP_P 20
 #define TG_QP_M 829
-#define TG_QP_P_NNZ 258
-#define TG_QP_A_NNZ 0
-#define TG_QP_G_NNZ 4113
-#define TG_QP_KKT_DIM 970
-#define TG_QP_KKT_NNZ 5200
-#define TG_QP_L_NNZ 5322
+#define TG_QP_P_NNZ 278
+#define TG_QP_A_NNZ 195
+#define TG_QP_G_NNZ 4513
+#define TG_QP_KKT_DIM 1010      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "full" (the cheaper one; modelled flops per IPM iteration: full 126396, condensed 128492). */
+#define TG_QP_KKT_FORM "full"
+#define TG_QP_FACTOR_DIM 1010   /* dimension of the factored matrix */
+#define TG_QP_KKT_NNZ 5835      /* its upper triangle */
+#define TG_QP_L_NNZ 6170
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -43,20 +46,20 @@ enum {
 };
 
 /* Pattern of the data (read-only tables). */
-extern const int tg_qp_P_colptr[141 + 1];
-extern const int tg_qp_P_rowind[258];
-extern const int tg_qp_A_colptr[141 + 1];
-extern const int tg_qp_A_rowind[1];
-extern const int tg_qp_G_colptr[141 + 1];
-extern const int tg_qp_G_rowind[4113];
+extern const int tg_qp_P_colptr[161 + 1];
+extern const int tg_qp_P_rowind[278];
+extern const int tg_qp_A_colptr[161 + 1];
+extern const int tg_qp_A_rowind[195];
+extern const int tg_qp_G_colptr[161 + 1];
+extern const int tg_qp_G_rowind[4513];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
-  double P[258];  /* upper triangle, pattern tg_qp_P_* */
-  double q[141];
-  double A[1];
-  double b[1];
-  double G[4113];
+  double P[278];  /* upper triangle, pattern tg_qp_P_* */
+  double q[161];
+  double A[195];
+  double b[20];
+  double G[4513];
   double h[829];      /* finite values only */
 } tg_qp_data;
 
@@ -85,23 +88,24 @@ typedef struct {
 
 typedef struct {
   /* Results (original, unscaled problem). */
-  double x[141];
-  double y[1];
+  double x[161];
+  double y[20];
   double z[829];
   double s[829];
-  /* Private scratch below: do not use. */
-  double vals[4371];  /* scaled P, A, G values */
-  double qs[141], bs[1], hs[829];
-  double col_scale[141], row_scale_a[1], row_scale_g[829];
+  /* Private scratch below: do not use. (During a solve x, y, z, s hold the
+   * scaled iterates; they are unscaled on return.) */
+  double vals[4986];  /* scaled P, A, G values */
+  double qs[161], bs[20];
+  double col_scale[161], row_scale_a[20], row_scale_g[829];
+  double inv_col_scale[161], inv_row_scale_a[20], inv_row_scale_g[829];
   double cost_scale;
-  double xs[141], ys[1], zs[829], ss[829];
   double w[829];
-  double Lx[5322], Dinv[970], scatter[970];
-  double rhs[970], sol[970], trial[970], res[970], permuted[970];
-  double rd[141], rp[1], rg[829];
-  double Px[141], Aty[141], Gtz[141], Ax[1], Gx[829];
-  double ds_aff[829], dz_aff[829], ds[829];
+  double Lx[6170], Dinv[1010], scatter[1010];
+  double rhs[1010], sol[1010], res[1010], permuted[1010];
+  double rd[161], rp[20], rg[829];
+  double Px[161], Aty[161], Gtz[161], Ax[20];
   int dynamic_regularisations;
+  int factor_regularised; /* pivots replaced in the last factorisation */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

@@ -11,22 +11,25 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (49820 flops) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (17474 flops each),
+ * LDL' factorisation (59111 flops, assembly included) and at most
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (20100 flops each),
  * plus one factorisation for the initial point.
  */
 #ifndef TG_QP_H
 #define TG_QP_H
 
-#define TG_QP_N 211
-#define TG_QP_P 0
+#define TG_QP_N 241
+#define TG_QP_P 30
 #define TG_QP_M 1239
-#define TG_QP_P_NNZ 388
-#define TG_QP_A_NNZ 0
-#define TG_QP_G_NNZ 6183
-#define TG_QP_KKT_DIM 1450
-#define TG_QP_KKT_NNZ 7810
-#define TG_QP_L_NNZ 8012
+#define TG_QP_P_NNZ 418
+#define TG_QP_A_NNZ 295
+#define TG_QP_G_NNZ 6783
+#define TG_QP_KKT_DIM 1510      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "full" (the cheaper one; modelled flops per IPM iteration: full 190516, condensed 193822). */
+#define TG_QP_KKT_FORM "full"
+#define TG_QP_FACTOR_DIM 1510   /* dimension of the factored matrix */
+#define TG_QP_KKT_NNZ 8765      /* its upper triangle */
+#define TG_QP_L_NNZ 9295
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -43,20 +46,20 @@ enum {
 };
 
 /* Pattern of the data (read-only tables). */
-extern const int tg_qp_P_colptr[211 + 1];
-extern const int tg_qp_P_rowind[388];
-extern const int tg_qp_A_colptr[211 + 1];
-extern const int tg_qp_A_rowind[1];
-extern const int tg_qp_G_colptr[211 + 1];
-extern const int tg_qp_G_rowind[6183];
+extern const int tg_qp_P_colptr[241 + 1];
+extern const int tg_qp_P_rowind[418];
+extern const int tg_qp_A_colptr[241 + 1];
+extern const int tg_qp_A_rowind[295];
+extern const int tg_qp_G_colptr[241 + 1];
+extern const int tg_qp_G_rowind[6783];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
-  double P[388];  /* upper triangle, pattern tg_qp_P_* */
-  double q[211];
-  double A[1];
-  double b[1];
-  double G[6183];
+  double P[418];  /* upper triangle, pattern tg_qp_P_* */
+  double q[241];
+  double A[295];
+  double b[30];
+  double G[6783];
   double h[1239];      /* finite values only */
 } tg_qp_data;
 
@@ -85,23 +88,24 @@ typedef struct {
 
 typedef struct {
   /* Results (original, unscaled problem). */
-  double x[211];
-  double y[1];
+  double x[241];
+  double y[30];
   double z[1239];
   double s[1239];
-  /* Private scratch below: do not use. */
-  double vals[6571];  /* scaled P, A, G values */
-  double qs[211], bs[1], hs[1239];
-  double col_scale[211], row_scale_a[1], row_scale_g[1239];
+  /* Private scratch below: do not use. (During a solve x, y, z, s hold the
+   * scaled iterates; they are unscaled on return.) */
+  double vals[7496];  /* scaled P, A, G values */
+  double qs[241], bs[30];
+  double col_scale[241], row_scale_a[30], row_scale_g[1239];
+  double inv_col_scale[241], inv_row_scale_a[30], inv_row_scale_g[1239];
   double cost_scale;
-  double xs[211], ys[1], zs[1239], ss[1239];
   double w[1239];
-  double Lx[8012], Dinv[1450], scatter[1450];
-  double rhs[1450], sol[1450], trial[1450], res[1450], permuted[1450];
-  double rd[211], rp[1], rg[1239];
-  double Px[211], Aty[211], Gtz[211], Ax[1], Gx[1239];
-  double ds_aff[1239], dz_aff[1239], ds[1239];
+  double Lx[9295], Dinv[1510], scatter[1510];
+  double rhs[1510], sol[1510], res[1510], permuted[1510];
+  double rd[241], rp[30], rg[1239];
+  double Px[241], Aty[241], Gtz[241], Ax[30];
   int dynamic_regularisations;
+  int factor_regularised; /* pivots replaced in the last factorisation */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

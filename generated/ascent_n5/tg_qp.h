@@ -11,22 +11,25 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (7545 flops) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (2824 flops each),
+ * LDL' factorisation (8868 flops, assembly included) and at most
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (3224 flops each),
  * plus one factorisation for the initial point.
  */
 #ifndef TG_QP_H
 #define TG_QP_H
 
-#define TG_QP_N 36
-#define TG_QP_P 0
+#define TG_QP_N 41
+#define TG_QP_P 5
 #define TG_QP_M 214
-#define TG_QP_P_NNZ 63
-#define TG_QP_A_NNZ 0
-#define TG_QP_G_NNZ 1008
-#define TG_QP_KKT_DIM 250
-#define TG_QP_KKT_NNZ 1285
-#define TG_QP_L_NNZ 1287
+#define TG_QP_P_NNZ 68
+#define TG_QP_A_NNZ 45
+#define TG_QP_G_NNZ 1108
+#define TG_QP_KKT_DIM 260      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "full" (the cheaper one; modelled flops per IPM iteration: full 30208, condensed 30474). */
+#define TG_QP_KKT_FORM "full"
+#define TG_QP_FACTOR_DIM 260   /* dimension of the factored matrix */
+#define TG_QP_KKT_NNZ 1440      /* its upper triangle */
+#define TG_QP_L_NNZ 1482
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -43,20 +46,20 @@ enum {
 };
 
 /* Pattern of the data (read-only tables). */
-extern const int tg_qp_P_colptr[36 + 1];
-extern const int tg_qp_P_rowind[63];
-extern const int tg_qp_A_colptr[36 + 1];
-extern const int tg_qp_A_rowind[1];
-extern const int tg_qp_G_colptr[36 + 1];
-extern const int tg_qp_G_rowind[1008];
+extern const int tg_qp_P_colptr[41 + 1];
+extern const int tg_qp_P_rowind[68];
+extern const int tg_qp_A_colptr[41 + 1];
+extern const int tg_qp_A_rowind[45];
+extern const int tg_qp_G_colptr[41 + 1];
+extern const int tg_qp_G_rowind[1108];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
-  double P[63];  /* upper triangle, pattern tg_qp_P_* */
-  double q[36];
-  double A[1];
-  double b[1];
-  double G[1008];
+  double P[68];  /* upper triangle, pattern tg_qp_P_* */
+  double q[41];
+  double A[45];
+  double b[5];
+  double G[1108];
   double h[214];      /* finite values only */
 } tg_qp_data;
 
@@ -85,23 +88,24 @@ typedef struct {
 
 typedef struct {
   /* Results (original, unscaled problem). */
-  double x[36];
-  double y[1];
+  double x[41];
+  double y[5];
   double z[214];
   double s[214];
-  /* Private scratch below: do not use. */
-  double vals[1071];  /* scaled P, A, G values */
-  double qs[36], bs[1], hs[214];
-  double col_scale[36], row_scale_a[1], row_scale_g[214];
+  /* Private scratch below: do not use. (During a solve x, y, z, s hold the
+   * scaled iterates; they are unscaled on return.) */
+  double vals[1221];  /* scaled P, A, G values */
+  double qs[41], bs[5];
+  double col_scale[41], row_scale_a[5], row_scale_g[214];
+  double inv_col_scale[41], inv_row_scale_a[5], inv_row_scale_g[214];
   double cost_scale;
-  double xs[36], ys[1], zs[214], ss[214];
   double w[214];
-  double Lx[1287], Dinv[250], scatter[250];
-  double rhs[250], sol[250], trial[250], res[250], permuted[250];
-  double rd[36], rp[1], rg[214];
-  double Px[36], Aty[36], Gtz[36], Ax[1], Gx[214];
-  double ds_aff[214], dz_aff[214], ds[214];
+  double Lx[1482], Dinv[260], scatter[260];
+  double rhs[260], sol[260], res[260], permuted[260];
+  double rd[41], rp[5], rg[214];
+  double Px[41], Aty[41], Gtz[41], Ax[5];
   int dynamic_regularisations;
+  int factor_regularised; /* pivots replaced in the last factorisation */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

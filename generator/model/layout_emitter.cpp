@@ -64,10 +64,12 @@ void emit_layout(const Spec& spec, const ScpStructure& st, const std::filesystem
   defi("TG_SEGMENT_ROWS", kSegmentRows);
   defi("TG_SEGMENT_LOCALS", kSegmentLocals);
   defi("TG_SPACING_LOCALS", kSpacingLocals);
+  defi("TG_TIME_LOCALS", kTimeLocals);
   h << "/* Variable offsets: x y z v of P_1..P_N, then slacks */\n";
   defi("TG_VAR_SLACK_CLEARANCE", st.slack_clearance);
   defi("TG_VAR_SLACK_SEGMENT", st.slack_segment);
   defi("TG_VAR_SLACK_SPACING", st.slack_spacing);
+  defi("TG_VAR_TIME", st.time);
   h << "/* Row offsets in G */\n";
   defi("TG_ROW_CLEARANCE", st.row_clearance);
   defi("TG_ROW_SEGMENT", st.row_segment);
@@ -110,6 +112,7 @@ void emit_layout(const Spec& spec, const ScpStructure& st, const std::filesystem
        "extern const int tg_layout_segment_pos[];   /* [N+1][SEGMENT_ROWS][SEGMENT_LOCALS] */\n"
        "extern const int tg_layout_spacing_pos[];   /* [N][2][SPACING_LOCALS] */\n"
        "extern const int tg_layout_slack_pos[];     /* [N_SLACKS] */\n"
+       "extern const int tg_layout_time_pos[];      /* [N][TIME_LOCALS], in A */\n"
        "extern const int tg_layout_lower_pos[];     /* [NW] */\n"
        "extern const int tg_layout_upper_pos[];     /* [NW] */\n"
        "extern const int tg_layout_p_diag_pos[];    /* [NVAR] */\n"
@@ -123,6 +126,7 @@ void emit_layout(const Spec& spec, const ScpStructure& st, const std::filesystem
   c += int_table("tg_layout_segment_pos", st.segment_pos);
   c += int_table("tg_layout_spacing_pos", st.spacing_pos);
   c += int_table("tg_layout_slack_pos", st.slack_pos);
+  c += int_table("tg_layout_time_pos", st.time_pos);
   c += int_table("tg_layout_lower_pos", st.lower_pos);
   c += int_table("tg_layout_upper_pos", st.upper_pos);
   c += int_table("tg_layout_p_diag_pos", st.p_diag_pos);

@@ -47,7 +47,8 @@ ScpStructure build_scp_structure(const Spec& spec) {
   s.slack_clearance = nw;
   s.slack_segment = nw + N;
   s.slack_spacing = nw + N + (N + 1);
-  const int n = nw + s.n_slacks();
+  s.time = nw + s.n_slacks();
+  const int n = s.time + N;
 
   s.row_clearance = 0;
   s.row_segment = s.row_clearance + N * cap;
@@ -65,6 +66,7 @@ ScpStructure build_scp_structure(const Spec& spec) {
     return 4 * (k - 1) + c;
   };
 
+  auto tvar = [&](int k) { return k >= 1 && k <= N ? s.time + (k - 1) : -1; };
   // Local variable lists of each row kind, as global indices (-1: fixed).
   std::vector<int> seg_vars(static_cast<size_t>(N + 1) * kSegmentLocals);
   for (int i = 1; i <= N + 1; ++i) {
@@ -95,6 +97,7 @@ ScpStructure build_scp_structure(const Spec& spec) {
       const int row = s.row_clearance + (i - 1) * cap + j;
       for (int c = 0; c < 3; ++c) g.add(row, var(i, c));
       g.add(row, s.slack_clearance + (i - 1));
+      g.add(row, tvar(i));
     }
   for (int i = 1; i <= N + 1; ++i)
     for (int r = 0; r < kSegmentRows; ++r)
@@ -124,14 +127,34 @@ ScpStructure build_scp_structure(const Spec& spec) {
     for (int a = 0; a < 3; ++a)
       for (int b = a; b < 3; ++b) p.add(var(i, a), var(i, b));
 
+  // Time equations, row i-1: locals P_{i-1}, P_i, v_{i-1}, v_i, t_{i-1}, t_i.
+  std::vector<int> time_vars(static_cast<size_t>(N) * kTimeLocals);
+  PatternBuilder a(N, n);
+  for (int i = 1; i <= N; ++i) {
+    int* v = &time_vars[static_cast<size_t>(i - 1) * kTimeLocals];
+    for (int c = 0; c < 3; ++c) {
+      v[c] = var(i - 1, c);
+      v[3 + c] = var(i, c);
+    }
+    v[6] = var(i - 1, 3);
+    v[7] = var(i, 3);
+    v[8] = tvar(i - 1);
+    v[9] = tvar(i);
+    for (int l = 0; l < kTimeLocals; ++l)
+      if (v[l] >= 0) a.add(i - 1, v[l]);
+  }
+
   s.pattern.n = n;
-  s.pattern.p = 0;
+  s.pattern.p = N;
   s.pattern.m = m;
   s.pattern.G = g.freeze();
   s.pattern.P = p.freeze();
-  s.pattern.A.rows = 0;
-  s.pattern.A.cols = n;
-  s.pattern.A.colptr.assign(static_cast<size_t>(n) + 1, 0);
+  s.pattern.A = a.freeze();
+  for (int i = 1; i <= N; ++i)
+    for (int l = 0; l < kTimeLocals; ++l) {
+      const int col = time_vars[static_cast<size_t>(i - 1) * kTimeLocals + l];
+      s.time_pos.push_back(col < 0 ? -1 : a.position(i - 1, col));
+    }
 
   auto gpos = [&](int row, int col) { return col < 0 ? -1 : g.position(row, col); };
   for (int i = 1; i <= N; ++i)
@@ -139,6 +162,7 @@ ScpStructure build_scp_structure(const Spec& spec) {
       const int row = s.row_clearance + (i - 1) * cap + j;
       for (int c = 0; c < 3; ++c) s.clearance_pos.push_back(gpos(row, var(i, c)));
       s.clearance_pos.push_back(gpos(row, s.slack_clearance + (i - 1)));
+      s.clearance_pos.push_back(gpos(row, tvar(i)));
     }
   for (int i = 1; i <= N + 1; ++i)
     for (int r = 0; r < kSegmentRows; ++r)

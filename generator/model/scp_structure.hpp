@@ -15,18 +15,24 @@ inline constexpr int kSegmentLocals = 12;
 inline constexpr int kSegmentRows = 8;
 // Local variables of a spacing row: P_{i-1}, P_i, P_{i+1}, slack.
 inline constexpr int kSpacingLocals = 10;
-// Local variables of a clearance row: x_i, y_i, z_i, slack of point i.
-inline constexpr int kClearanceLocals = 4;
+// Local variables of a clearance row: x_i, y_i, z_i, slack of point i, t_i.
+inline constexpr int kClearanceLocals = 5;
+// Local variables of a time equation t_i - t_{i-1} = dt_i (Eq. 13):
+// P_{i-1}, P_i, v_{i-1}, v_i, t_{i-1}, t_i.
+inline constexpr int kTimeLocals = 10;
 
 struct ScpStructure {
   int points = 0;    // N
   int capacity = 0;  // obstacle slots per point
   QpPattern pattern;
 
-  // Variable offsets: 4 per point (x y z v), then slacks.
+  // Variable offsets: 4 per point (x y z v), then slacks, then times t_i.
+  // A holds the N linearised time equations (so moving obstacles see how
+  // every point and speed moves t_i, with a banded pattern).
   int slack_clearance = 0;  // N slacks, one per point
   int slack_segment = 0;    // N+1 slacks, one per segment
   int slack_spacing = 0;    // N slacks, one per spacing equation
+  int time = 0;             // N times t_1..t_N, after the slacks
   // Row offsets in G.
   int row_clearance = 0;  // N * capacity, point-major
   int row_segment = 0;    // (N+1) * kSegmentRows
@@ -42,6 +48,7 @@ struct ScpStructure {
   std::vector<int> segment_pos;    // [N+1][kSegmentRows][kSegmentLocals]
   std::vector<int> spacing_pos;    // [N][2][kSpacingLocals]
   std::vector<int> slack_pos;      // [n_slacks]
+  std::vector<int> time_pos;       // [N][kTimeLocals], positions in the A value array
   std::vector<int> lower_pos;      // [4N]
   std::vector<int> upper_pos;      // [4N]
   // Positions in the P value array (upper triangle).

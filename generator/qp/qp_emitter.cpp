@@ -4,6 +4,7 @@
 #include <cctype>
 #include <fstream>
 #include <fmt/format.h>
+#include "qp/condensed_structure.hpp"
 #include "qp/kkt_structure.hpp"
 #include "qp/template_fill.hpp"
 #include "spec/spec.hpp"
@@ -33,19 +34,28 @@ std::string upper(std::string s) {
 std::string alloc(long long count) { return std::to_string(std::max(count, 1LL)); }
 
 // sizeof(workspace) as the C compiler will lay it out (doubles and ints only).
-long long workspace_bytes(const QpPattern& qp, const KktStructure& kkt, const SymbolicLdl& s) {
+long long workspace_bytes(const QpPattern& qp, int dim, bool condensed, int factor_dim, long long factor_nnz,
+                          long long l_nnz, long long eliminated) {
   auto a = [](long long c) { return std::max(c, 1LL); };
-  long long n = a(qp.n), p = a(qp.p), m = a(qp.m), dim = kkt.dim;
-  long long doubles = n + p + 2 * m                       // x y z s
-                      + a(static_cast<long long>(qp.P.nnz()) + qp.A.nnz() + qp.G.nnz()) + n + p + m  // scaled data
+  long long n = a(qp.n), p = a(qp.p), m = a(qp.m);
+  long long doubles = n + p + 2 * m                       // x y z s (the scaled iterates during a solve)
+                      + a(static_cast<long long>(qp.P.nnz()) + qp.A.nnz() + qp.G.nnz()) + n + p  // scaled data
                       + 2 * (n + p + m) + 1               // scales and inverses
-                      + n + p + 2 * m + m                 // scaled iterate, w
-                      + a(s.l_nnz()) + 2 * dim            // Lx Dinv scatter
-                      + 5 * dim                           // rhs sol trial res permuted
-                      + n + p + m + 3 * n + p + m         // residuals, products
-                      + 3 * m;                            // ds_aff dz_aff ds
-  long long bytes = doubles * 8 + 4;
+                      + m                                 // w = S/Z
+                      + a(l_nnz) + factor_dim             // Lx Dinv
+                      + (condensed ? factor_dim + factor_nnz + 2 * a(eliminated) : 0)  // scatter H W wbz
+                      + 4 * dim                           // rhs sol res permuted
+                      + n + p + m + 3 * n + p;            // residuals, products
+  long long bytes = doubles * 8 + 2 * 4;                  // + two ints
   return (bytes + 7) / 8 * 8;
+}
+
+// Work per IPM iteration: one factorisation and, measured, ~2.5 solves of
+// the full system, each followed by a product with the full KKT matrix.
+constexpr double kSolvesPerIteration = 2.5;
+
+long long kkt_multiply_flops(const QpPattern& qp) {
+  return 2LL * (2 * qp.P.nnz() + 2 * qp.A.nnz() + 2 * qp.G.nnz()) + 2LL * qp.m;
 }
 
 }  // namespace
@@ -61,17 +71,67 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   if (!(options.tolerance > 0 && options.tolerance < 1))
     throw InputError(fmt::format("tolerance: must be in (0, 1), got {}", options.tolerance));
 
+  // Both forms are analysed; the emitted one is chosen by the flop model.
   const std::vector<int> perm = kkt_ordering(pattern, KktOrdering::amd);
-  const KktStructure kkt = build_kkt_structure(pattern, perm);
-  const SymbolicLdl sym = symbolic_ldl(kkt);
-
+  const KktStructure full = build_kkt_structure(pattern, perm);
+  const SymbolicLdl full_sym = symbolic_ldl(full);
+  const long long mult = kkt_multiply_flops(pattern);
+  auto full_cost = full_sym.factor_flops + static_cast<long long>(kSolvesPerIteration * (full_sym.solve_flops + mult));
+  auto condensed_solve_flops = [](const CondensedStructure& c, const SymbolicLdl& s) {
+    return s.solve_flops + 4 * c.elim_g_nnz() + 3 * static_cast<long long>(c.elim_rows.size());
+  };
+  auto condensed_cost = [&](const CondensedStructure& c, const SymbolicLdl& s) {
+    return c.assembly_flops + s.factor_flops +
+           static_cast<long long>(kSolvesPerIteration * (condensed_solve_flops(c, s) + mult));
+  };
+  // Candidate row limits: every distinct row length of G (automatic) or the one asked for.
+  std::vector<int> limits;
+  if (options.kkt_form == KktForm::condensed) {
+    limits.push_back(options.condense_max_row_nnz);
+  } else if (options.kkt_form == KktForm::automatic) {
+    std::vector<int> row_nnz(pattern.m, 0);
+    for (int r : pattern.G.rowind) row_nnz[r]++;
+    std::sort(row_nnz.begin(), row_nnz.end());
+    row_nnz.erase(std::unique(row_nnz.begin(), row_nnz.end()), row_nnz.end());
+    for (int r : row_nnz)
+      if (r > 0) limits.push_back(r);
+  }
+  CondensedStructure cond;
+  SymbolicLdl cond_sym;
+  long long best_condensed = -1;
+  int best_limit = 0;
+  for (int limit : limits) {
+    CondensedStructure c = build_condensed_structure(pattern, KktOrdering::amd, limit);
+    SymbolicLdl s = symbolic_ldl(c.kkt);
+    const long long cost = condensed_cost(c, s);
+    if (best_condensed < 0 || cost < best_condensed) {
+      best_condensed = cost;
+      cond = std::move(c);
+      cond_sym = std::move(s);
+      best_limit = limit;
+    }
+  }
   FactorReport report;
-  report.kkt_dim = kkt.dim;
+  report.full_iteration_flops = full_cost;
+  report.condensed_iteration_flops = best_condensed;
+  const bool condensed = options.kkt_form == KktForm::condensed ||
+                         (options.kkt_form == KktForm::automatic && best_condensed >= 0 && best_condensed < full_cost);
+  const KktStructure& kkt = condensed ? cond.kkt : full;
+  const SymbolicLdl& sym = condensed ? cond_sym : full_sym;
+  const int dim = pattern.n + pattern.p + pattern.m;
+  const long long eliminated = condensed ? static_cast<long long>(cond.elim_rows.size()) : 0;
+
+  report.kkt_dim = dim;
+  report.kkt_form = condensed ? "condensed" : "full";
+  report.eliminated_rows = static_cast<int>(eliminated);
+  report.eliminated_max_row_nnz = condensed ? best_limit : 0;
+  report.factor_dim = kkt.dim;
   report.kkt_nnz = kkt.nnz();
   report.l_nnz = sym.l_nnz();
-  report.factor_flops = sym.factor_flops;
-  report.solve_flops = sym.solve_flops;
-  report.workspace_bytes = workspace_bytes(pattern, kkt, sym);
+  report.assembly_flops = condensed ? cond.assembly_flops : 0;
+  report.factor_flops = sym.factor_flops + report.assembly_flops;
+  report.solve_flops = condensed ? condensed_solve_flops(cond, cond_sym) : sym.solve_flops;
+  report.workspace_bytes = workspace_bytes(pattern, dim, condensed, kkt.dim, kkt.nnz(), sym.l_nnz(), eliminated);
   report.ordering = ordering_name(KktOrdering::amd);
 
   const std::string pl = options.prefix, pu = upper(options.prefix);
@@ -92,19 +152,25 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   v["P_NNZ_ALLOC"] = alloc(pattern.P.nnz());
   v["A_NNZ_ALLOC"] = alloc(pattern.A.nnz());
   v["G_NNZ_ALLOC"] = alloc(pattern.G.nnz());
-  v["KKT_DIM"] = std::to_string(kkt.dim);
-  v["KKT_NNZ"] = std::to_string(kkt.nnz());
+  v["KKT_DIM"] = std::to_string(dim);
+  v["FACTOR_DIM"] = std::to_string(kkt.dim);
+  v["FACTOR_NNZ"] = std::to_string(kkt.nnz());
+  v["KKT_FORM"] = report.kkt_form;
+  v["KKT_FORM_WHY"] = fmt::format(
+      "{}; modelled flops per IPM iteration: full {}, condensed {}{}",
+      options.kkt_form == KktForm::automatic ? "the cheaper one" : "chosen by the caller", full_cost, best_condensed,
+      condensed ? fmt::format(" with {} rows of at most {} entries eliminated", eliminated, best_limit) : "");
   v["L_NNZ"] = std::to_string(sym.l_nnz());
   v["L_NNZ_ALLOC"] = alloc(sym.l_nnz());
-  v["FACTOR_FLOPS"] = std::to_string(sym.factor_flops);
-  v["SOLVE_FLOPS"] = std::to_string(sym.solve_flops);
+  v["FACTOR_FLOPS"] = std::to_string(report.factor_flops);
+  v["SOLVE_FLOPS"] = std::to_string(report.solve_flops);
   v["MAX_ITERATIONS_BOUND"] = std::to_string(kMaxIterationsBound);
   v["DEFAULT_MAX_ITERATIONS"] = std::to_string(options.max_iterations);
   v["DEFAULT_TOL_ABS"] = c_double(options.tolerance);
   v["DEFAULT_TOL_REL"] = c_double(options.tolerance);
   v["DEFAULT_TOL_INFEAS"] = c_double(1e-8);
   v["ORDERING"] = report.ordering;
-  v["IDX_T"] = kkt.dim <= 65535 ? "unsigned short" : "int";
+  v["IDX_T"] = dim <= 65535 ? "unsigned short" : "int";  // perm holds full KKT indices
   v["P_COLPTR"] = c_int_array(pattern.P.colptr);
   v["P_ROWIND"] = c_int_array(pattern.P.rowind);
   v["A_COLPTR"] = c_int_array(pattern.A.colptr);
@@ -114,7 +180,34 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   v["KKT_PERM"] = c_int_array(kkt.perm);
   v["KKT_COLPTR"] = c_int_array(kkt.colptr);
   v["KKT_ROWIND"] = c_int_array(kkt.rowind);
-  {
+  if (condensed) {
+    std::vector<int> kept_val, kept_pos;
+    for (int k = 0; k < pattern.G.nnz(); ++k)
+      if (kkt.G_to_kkt[k] >= 0) {
+        kept_val.push_back(k);
+        kept_pos.push_back(kkt.G_to_kkt[k]);
+      }
+    v["P_TO_H"] = c_int_array(kkt.P_to_kkt);
+    v["A_TO_H"] = c_int_array(kkt.A_to_kkt);
+    v["KEPT_NNZ"] = std::to_string(kept_val.size());
+    v["KEPT_NNZ_ALLOC"] = alloc(static_cast<long long>(kept_val.size()));
+    v["KEPT_VAL"] = c_int_array(kept_val);
+    v["KEPT_POS"] = c_int_array(kept_pos);
+    v["ELIM_COUNT"] = std::to_string(eliminated);
+    v["ELIM_MAX_NNZ"] = std::to_string(best_limit);
+    v["ELIM_ALLOC"] = alloc(eliminated);
+    v["ELIM_NNZ_ALLOC"] = alloc(cond.elim_g_nnz());
+    v["ELIM_ROW"] = c_int_array(cond.elim_rows);
+    v["ELIM_PTR"] = c_int_array(cond.g_ptr);
+    v["ELIM_VAL"] = c_int_array(cond.g_val);
+    v["ELIM_COL"] = c_int_array(cond.g_col);
+    v["PAIR_POS"] = c_int_array(cond.pair_pos);
+    v["PAIRS_ALLOC"] = alloc(static_cast<long long>(cond.pair_pos.size()));
+    v["FACTOR_WORKSPACE"] = fmt::format(
+        "  double Lx[{}], Dinv[{}], scatter[{}];\n"
+        "  double H[{}], W[{}], wbz[{}]; /* condensed matrix; per eliminated row: W, W b */",
+        alloc(sym.l_nnz()), kkt.dim, kkt.dim, kkt.nnz(), alloc(eliminated), alloc(eliminated));
+  } else {
     // Where each KKT entry's value comes from in the concatenated scaled data.
     std::vector<int> value(kkt.nnz(), -1);
     const int pn = pattern.P.nnz(), an = pattern.A.nnz();
@@ -122,6 +215,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
     for (int k = 0; k < an; ++k) value[kkt.A_to_kkt[k]] = pn + k;
     for (int k = 0; k < pattern.G.nnz(); ++k) value[kkt.G_to_kkt[k]] = pn + an + k;
     v["KKT_VALUE"] = c_int_array(value);
+    v["FACTOR_WORKSPACE"] = fmt::format("  double Lx[{}], Dinv[{}];", alloc(sym.l_nnz()), kkt.dim);
   }
   v["VALS_ALLOC"] = alloc(static_cast<long long>(pattern.P.nnz()) + pattern.A.nnz() + pattern.G.nnz());
   v["L_COLPTR"] = c_int_array(sym.L_colptr);
@@ -132,6 +226,13 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
 
   std::filesystem::create_directories(dir);
   write_file(dir / (pl + ".h"), fill_template(read_template("tg_qp.h.in"), v, "tg_qp.h.in"));
+  // The form's tables and KKT functions are filled first, then placed in the main template.
+  const std::string form = condensed ? "condensed" : "full";
+  for (const char* part : {"tables", "kkt"}) {
+    const std::string name = fmt::format("tg_qp_{}_{}.c.in", form, part);
+    v[std::string("FORM_") + (part == std::string("tables") ? "TABLES" : "FUNCTIONS")] =
+        fill_template(read_template(name), v, name);
+  }
   write_file(dir / (pl + ".c"), fill_template(read_template("tg_qp.c.in"), v, "tg_qp.c.in"));
   return report;
 }

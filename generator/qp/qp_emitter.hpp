@@ -6,22 +6,40 @@
 
 namespace trajgen {
 
+// Which KKT system the emitted solver factors (docs/qp_solver.md):
+// full: the quasi-definite system of dimension n + p + m; condensed: the
+// rows of G with at most condense_max_row_nnz entries eliminated (all rows
+// by default: dimension n + p, H = P + G'WG assembled every iteration);
+// automatic: of full and condensed with every possible row limit, the one
+// with the fewest modelled flops per IPM iteration.
+enum class KktForm { automatic, full, condensed };
+
 struct EmitOptions {
   std::string prefix = "tg_qp";    // every exported C name starts with it
   int max_iterations = 40;         // default of the settings struct
   double tolerance = 1e-9;         // default relative tolerance
   std::string origin;              // one line naming what the code was made from
+  KktForm kkt_form = KktForm::automatic;
+  int condense_max_row_nnz = 1 << 30;  // condensed only: rows with more entries stay in the KKT
 };
 
 // What the symbolic analysis found; written to report.json by `generate`.
 struct FactorReport {
-  int kkt_dim = 0;
-  long long kkt_nnz = 0;       // upper triangle incl. diagonal
+  int kkt_dim = 0;             // n + p + m
+  long long kkt_nnz = 0;       // upper triangle incl. diagonal of the factored matrix
   long long l_nnz = 0;         // strictly lower factor entries
-  long long factor_flops = 0;  // multiply-adds + divisions per factorisation
-  long long solve_flops = 0;   // per triangular solve pair
+  long long factor_flops = 0;  // multiply-adds + divisions per factorisation (+ assembly)
+  long long solve_flops = 0;   // per solve of the full KKT system (incl. G products if condensed)
   long long workspace_bytes = 0;  // sizeof(workspace), computed from the arrays
   std::string ordering;        // e.g. "amd"
+  std::string kkt_form;        // "full" or "condensed": the form emitted
+  int eliminated_rows = 0;     // condensed: rows of G eliminated
+  int eliminated_max_row_nnz = 0;  // condensed: the row limit used
+  int factor_dim = 0;          // dimension of the factored matrix
+  long long assembly_flops = 0;  // condensed: G'WG per iteration (in factor_flops too)
+  // Model of the work per IPM iteration (one factorisation, ~2.5 solves with
+  // their KKT products) for both forms; the automatic choice takes the smaller.
+  long long full_iteration_flops = 0, condensed_iteration_flops = 0;
 };
 
 // Builds KKT structure, ordering and symbolic factor for the pattern and
