@@ -1163,22 +1163,20 @@ static void mul_P(const tg_qp_workspace *work, const double *v, double *out) {
     }
 }
 
-/* out = M v, and out_t = M' u, for M = A or G in CSC. */
-static void mul_csc(const int *colptr, const int *rowind, const double *val, int rows,
-                    const double *v, double *out) {
+/* out = M v and out_t = M' u (M = A or G in CSC) in one pass over M. */
+static void mul_csc_both(const int *colptr, const int *rowind, const double *val, int rows,
+                         const double *v, double *out, const double *u, double *out_t) {
   int j, k;
   for (k = 0; k < rows; ++k) out[k] = 0.0;
-  for (j = 0; j < NX; ++j)
-    for (k = colptr[j]; k < colptr[j + 1]; ++k) out[rowind[k]] += val[k] * v[j];
-}
-
-static void mul_csc_t(const int *colptr, const int *rowind, const double *val,
-                      const double *u, double *out) {
-  int j, k;
   for (j = 0; j < NX; ++j) {
+    const double vj = v[j];
     double t = 0.0;
-    for (k = colptr[j]; k < colptr[j + 1]; ++k) t += val[k] * u[rowind[k]];
-    out[j] = t;
+    for (k = colptr[j]; k < colptr[j + 1]; ++k) {
+      const int r = rowind[k];
+      t += val[k] * u[r];
+      out[r] += val[k] * vj;
+    }
+    out_t[j] = t;
   }
 }
 
@@ -1281,13 +1279,13 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
   const double reg = settings->static_reg;
   /* Distinct arrays of the workspace: restrict lets the compiler keep
    * values in registers across the stores of the inner loop. */
-  double *restrict y = work->scatter;
+  double *restrict y = work->permuted; /* scratch of the solves, free during factor */
   double *restrict Lx = work->Lx;
   double *restrict Dinv = work->Dinv;
   const double *restrict vals = work->vals;
   const double *restrict w = work->w;
   int k, t, q, regularised = 0;
-  memset(y, 0, sizeof(work->scatter));
+  memset(y, 0, sizeof(work->permuted));
   for (k = 0; k < FDIM; ++k) {
     int orig = kkt_perm[k], diag = kkt_colptr[k + 1] - 1;
     double d = orig < NX ? reg : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg);
@@ -1338,19 +1336,24 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
 
 /* out = K v with the unregularised KKT matrix (the one refinement aims at). */
 static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
-  int i;
+  int i, j, k;
   mul_P(work, v, out);
-  {
-    int j, k;
-    for (j = 0; j < NX; ++j) {
-      double t = out[j];
-      for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) t += AS(work)[k] * v[NX + tg_qp_A_rowind[k]];
-      for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) t += GS(work)[k] * v[NX + NY + tg_qp_G_rowind[k]];
-      out[j] = t;
+  for (i = 0; i < NY + NZ; ++i) out[NX + i] = 0.0;
+  for (j = 0; j < NX; ++j) {
+    const double vj = v[j];
+    double t = out[j];
+    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
+      const int r = NX + tg_qp_A_rowind[k];
+      t += AS(work)[k] * v[r];
+      out[r] += AS(work)[k] * vj;
     }
+    for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
+      const int r = NX + NY + tg_qp_G_rowind[k];
+      t += GS(work)[k] * v[r];
+      out[r] += GS(work)[k] * vj;
+    }
+    out[j] = t;
   }
-  mul_csc(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), NY, v, out + NX);
-  mul_csc(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), NZ, v, out + NX + NY);
   for (i = 0; i < NZ; ++i) out[NX + NY + i] -= work->w[i] * v[NX + NY + i];
 }
 
@@ -1452,10 +1455,8 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   for (iter = 0; iter <= TG_QP_MAX_ITERATIONS_BOUND; ++iter) {
     double pres, dres, pnorm, dnorm, gap, pobj, xpx;
     mul_P(work, xs, work->Px);
-    mul_csc_t(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), ys, work->Aty);
-    mul_csc_t(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), zs, work->Gtz);
-    mul_csc(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), NY, xs, work->Ax);
-    mul_csc(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), NZ, xs, rg); /* Gx for now */
+    mul_csc_both(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), NY, xs, work->Ax, ys, work->Aty);
+    mul_csc_both(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), NZ, xs, rg, zs, work->Gtz); /* rg = Gx for now */
     for (i = 0; i < NX; ++i) work->rd[i] = work->Px[i] + work->qs[i] + work->Aty[i] + work->Gtz[i];
     for (i = 0; i < NY; ++i) work->rp[i] = work->Ax[i] - work->bs[i];
     /* Tests in the units of the original problem. */

@@ -100,7 +100,7 @@ typedef struct {
   double inv_col_scale[81], inv_row_scale_a[10], inv_row_scale_g[419];
   double cost_scale;
   double w[419];
-  double Lx[3045], Dinv[510], scatter[510];
+  double Lx[3045], Dinv[510];
   double rhs[510], sol[510], res[510], permuted[510];
   double rd[81], rp[10], rg[419];
   double Px[81], Aty[81], Gtz[81], Ax[10];

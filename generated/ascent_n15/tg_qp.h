@@ -100,7 +100,7 @@ typedef struct {
   double inv_col_scale[121], inv_row_scale_a[15], inv_row_scale_g[624];
   double cost_scale;
   double w[624];
-  double Lx[4607], Dinv[760], scatter[760];
+  double Lx[4607], Dinv[760];
   double rhs[760], sol[760], res[760], permuted[760];
   double rd[121], rp[15], rg[624];
   double Px[121], Aty[121], Gtz[121], Ax[15];

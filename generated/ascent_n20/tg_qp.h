@@ -100,7 +100,7 @@ typedef struct {
   double inv_col_scale[161], inv_row_scale_a[20], inv_row_scale_g[829];
   double cost_scale;
   double w[829];
-  double Lx[6170], Dinv[1010], scatter[1010];
+  double Lx[6170], Dinv[1010];
   double rhs[1010], sol[1010], res[1010], permuted[1010];
   double rd[161], rp[20], rg[829];
   double Px[161], Aty[161], Gtz[161], Ax[20];

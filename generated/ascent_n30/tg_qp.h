@@ -100,7 +100,7 @@ typedef struct {
   double inv_col_scale[241], inv_row_scale_a[30], inv_row_scale_g[1239];
   double cost_scale;
   double w[1239];
-  double Lx[9295], Dinv[1510], scatter[1510];
+  double Lx[9295], Dinv[1510];
   double rhs[1510], sol[1510], res[1510], permuted[1510];
   double rd[241], rp[30], rg[1239];
   double Px[241], Aty[241], Gtz[241], Ax[30];

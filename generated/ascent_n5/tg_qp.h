@@ -100,7 +100,7 @@ typedef struct {
   double inv_col_scale[41], inv_row_scale_a[5], inv_row_scale_g[214];
   double cost_scale;
   double w[214];
-  double Lx[1482], Dinv[260], scatter[260];
+  double Lx[1482], Dinv[260];
   double rhs[260], sol[260], res[260], permuted[260];
   double rd[41], rp[5], rg[214];
   double Px[41], Aty[41], Gtz[41], Ax[5];
