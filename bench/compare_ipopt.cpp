@@ -3,6 +3,8 @@
 // independent verifier (problem.md Sec. 5; docs/benchmarks.md).
 #include <unistd.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -272,9 +274,30 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
   return 0;
 }
 
+// Does the paper's start (straight line, v = v_min, times by Eq. 13) violate
+// some clearance? Then the scenario asks for collision avoidance.
+bool start_collides(const Spec& spec, const Scenario& sc) {
+  const int n = spec.points;
+  double t = 0, v_prev = sc.v0;
+  std::array<double, 3> prev = {sc.x0, sc.y0, sc.z0};
+  for (int i = 1; i <= n; ++i) {
+    const double f = static_cast<double>(i) / (n + 1);
+    const std::array<double, 3> p = {sc.x0 + f * (sc.xg - sc.x0), sc.y0 + f * (sc.yg - sc.y0),
+                                     sc.z0 + f * (sc.zg - sc.z0)};
+    const double ds = std::hypot(p[0] - prev[0], p[1] - prev[1], p[2] - prev[2]);
+    t += 2 * ds / (v_prev + spec.state_bounds.v.lo);
+    for (const Obstacle& o : sc.obstacles)
+      if (obstacle_clearance(o, p, t) < spec.clearance) return true;
+    prev = p;
+    v_prev = spec.state_bounds.v.lo;
+  }
+  return false;
+}
+
 // The fixed Table-7 set: seed s's Monte Carlo draw keeps its first two
 // stationary and first two moving obstacles; draws whose start or goal is
-// then blocked are skipped (so the set depends on S and N only).
+// then blocked, or whose straight-line start collides with none of the four
+// (nothing to avoid), are skipped. The set depends on S, the count and N.
 std::vector<Scenario> table7_scenarios(const Spec& spec, unsigned long long seed0, int count,
                                        std::vector<unsigned long long>& seeds) {
   std::vector<Scenario> set;
@@ -289,6 +312,7 @@ std::vector<Scenario> table7_scenarios(const Spec& spec, unsigned long long seed
     } catch (const InputError&) {
       continue;
     }
+    if (!start_collides(spec, sc)) continue;
     set.push_back(sc);
     seeds.push_back(s);
   }
@@ -304,7 +328,8 @@ int table7(const ParsedArgs& a, std::ostream& out) {
   struct PaperRow { int n, iterations; double ms, cost; };
   const PaperRow paper[] = {{5, 6, 4.5, 5185.9}, {10, 8, 18.1, 3314.6}, {15, 8, 35.2, 1344.4},
                             {20, 8, 75.4, 1009.3}, {30, 10, 261.1, 767.0}};
-  out << fmt::format("Table 7: {} scenarios, 2 stationary + 2 moving obstacles (seeds from {}); medians;\n"
+  out << fmt::format("Table 7: {} scenarios, 2 stationary + 2 moving obstacles, the straight-line start\n"
+                     "colliding (seeds from {}); medians over all runs (J_G: over verified ones);\n"
                      "J_G here uses (z - z_d)^2 (problem.md Sec. 3), the paper's cost column does not.\n",
                      count, seed0);
   out << fmt::format("{:>3} | {:>5} {:>7} {:>7} | {:>6} {:>5} {:>8} {:>7} | {:>6} {:>5} {:>8} {:>7} | {:>7}\n",

@@ -77,39 +77,39 @@ TEST_CASE("emitted solver is strict C99 and calls only memcpy/memset", "[qp][emi
   size.equalities = 2;
   QpPattern pattern = scp_like_pattern(size);
   for (const NamedKktForm& form : kkt_forms()) {
-  INFO(form.name << " form");
-  fs::path dir = make_temp_dir("trajgen-test-emit");
-  emit_qp_solver(pattern, form.options, dir);
-  for (const std::string cc : {"gcc", "clang"}) {
-    if (!have(cc)) {
-      WARN(cc << " not found; skipped");
-      continue;
-    }
-    for (const std::string opt : {"-O0", "-O2"}) {
-      fs::path obj = dir / (cc + opt + ".o");
-      std::string err;
-      int rc = run_logged(cc + " -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion -Wno-sign-conversion " +
-                              opt + " -c '" + (dir / "tg_qp.c").string() + "' -o '" + obj.string() + "'",
-                          dir / "cc.log", &err);
-      INFO(cc << " " << opt << ": " << err << "\n" << slurp(dir / "cc.log"));
-      REQUIRE(rc == 0);
-      rc = run_logged("nm -u '" + obj.string() + "'", dir / "nm.txt", &err);
-      REQUIRE(rc == 0);
-      std::istringstream nm(slurp(dir / "nm.txt"));
-      std::string kind, symbol;
-      while (nm >> kind >> symbol) {
-        INFO(cc << " " << opt << " needs " << symbol);
-        CHECK((symbol == "memcpy" || symbol == "memset"));
+    INFO(form.name << " form");
+    fs::path dir = make_temp_dir("trajgen-test-emit");
+    emit_qp_solver(pattern, form.options, dir);
+    for (const std::string cc : {"gcc", "clang"}) {
+      if (!have(cc)) {
+        WARN(cc << " not found; skipped");
+        continue;
+      }
+      for (const std::string opt : {"-O0", "-O2"}) {
+        fs::path obj = dir / (cc + opt + ".o");
+        std::string err;
+        int rc = run_logged(cc + " -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion -Wno-sign-conversion " +
+                                opt + " -c '" + (dir / "tg_qp.c").string() + "' -o '" + obj.string() + "'",
+                            dir / "cc.log", &err);
+        INFO(cc << " " << opt << ": " << err << "\n" << slurp(dir / "cc.log"));
+        REQUIRE(rc == 0);
+        rc = run_logged("nm -u '" + obj.string() + "'", dir / "nm.txt", &err);
+        REQUIRE(rc == 0);
+        std::istringstream nm(slurp(dir / "nm.txt"));
+        std::string kind, symbol;
+        while (nm >> kind >> symbol) {
+          INFO(cc << " " << opt << " needs " << symbol);
+          CHECK((symbol == "memcpy" || symbol == "memset"));
+        }
       }
     }
-  }
-  // The header alone compiles as C99 too (a user includes it first).
-  std::ofstream(dir / "only_header.c") << "#include \"tg_qp.h\"\nint main(void) { tg_qp_workspace w; (void)w; return 0; }\n";
-  std::string err;
-  CHECK(run_logged("cc -std=c99 -Wall -Wextra -Wpedantic -Werror -I'" + dir.string() + "' -c '" +
-                       (dir / "only_header.c").string() + "' -o '" + (dir / "h.o").string() + "'",
-                   dir / "h.log", &err) == 0);
-  fs::remove_all(dir);
+    // The header alone compiles as C99 too (a user includes it first).
+    std::ofstream(dir / "only_header.c") << "#include \"tg_qp.h\"\nint main(void) { tg_qp_workspace w; (void)w; return 0; }\n";
+    std::string err;
+    CHECK(run_logged("cc -std=c99 -Wall -Wextra -Wpedantic -Werror -I'" + dir.string() + "' -c '" +
+                         (dir / "only_header.c").string() + "' -o '" + (dir / "h.o").string() + "'",
+                     dir / "h.log", &err) == 0);
+    fs::remove_all(dir);
   }
 }
 
