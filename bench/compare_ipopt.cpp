@@ -179,15 +179,20 @@ void write_pictures(const std::string& dir, const std::string& tag, const std::v
   const std::string tg_color = "#1f77b4", ip_color = "#d62728";
   std::vector<double> x;
   for (auto s : seeds) x.push_back(static_cast<double>(s));
-  auto times_ms = [](const Column& c) {
+  // Verified answers filled, the others open (failures are fast or slow too).
+  auto times_ms = [&](const Column& c, bool verified) {
     std::vector<double> v;
-    for (const auto& r : c.runs) v.push_back(1e3 * r.time_s);
+    for (const auto& r : c.runs) v.push_back(r.verified == verified ? 1e3 * r.time_s : NAN);
     return v;
   };
   bench::Chart time_chart{fmt::format("Solve time per scenario ({})", tag), "scenario seed", "solve time [ms]",
                           true, false, {}};
-  if (have_trajgen) time_chart.series.push_back({"trajgen", tg_color, x, times_ms(tg), false});
-  time_chart.series.push_back({"Ipopt", ip_color, x, times_ms(ip), false});
+  if (have_trajgen) {
+    time_chart.series.push_back({"trajgen verified", tg_color, x, times_ms(tg, true), false, false});
+    time_chart.series.push_back({"trajgen not", tg_color, x, times_ms(tg, false), false, true});
+  }
+  time_chart.series.push_back({"Ipopt verified", ip_color, x, times_ms(ip, true), false, false});
+  time_chart.series.push_back({"Ipopt not", ip_color, x, times_ms(ip, false), false, true});
   bench::write_chart_svg(dir + "/" + tag + "_time.svg", time_chart);
   if (have_trajgen) {
     bench::Chart cost_chart{fmt::format("J_G where both are verified ({})", tag), "trajgen J_G", "Ipopt J_G",

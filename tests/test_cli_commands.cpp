@@ -2,9 +2,6 @@
 // half-written, a full solve verified by check, and same input -> same bytes.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,26 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_cli_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-Run run(const std::string& arguments) {
-  const std::string cmd = std::string(TRAJGEN_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buf[4096];
-  size_t got;
-  while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, got);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using cli_test::Run;
+Run run(const std::string& arguments) { return cli_test::trajgen(arguments); }
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("trajgen_cli_test_" + name);

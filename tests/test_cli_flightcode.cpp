@@ -2,12 +2,11 @@
 // clang, cppcheck, and a run under AddressSanitizer + UBSan.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+
+#include "test_cli_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -15,21 +14,8 @@ namespace {
 
 std::string source(const std::string& rel) { return std::string(TRAJGEN_SOURCE_DIR) + "/" + rel; }
 
-struct Run {
-  int exit_code;
-  std::string output;
-};
-
-Run sh(const std::string& cmd) {
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buf[4096];
-  size_t got;
-  while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, got);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using cli_test::Run;
+using cli_test::sh;
 
 bool have(const std::string& tool) { return sh("command -v " + tool + " >/dev/null").exit_code == 0; }
 

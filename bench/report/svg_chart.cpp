@@ -108,7 +108,10 @@ std::string chart_svg(const Chart& chart) {
       if (!usable(s.x[k], s.y[k])) continue;
       const double x = px(s.x[k]), y = py(ty(s.y[k]));
       if (s.connect) poly += fmt::format("{:.1f},{:.1f} ", x, y);
-      o << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"{}\" fill-opacity=\"0.75\"/>\n", x, y, s.color);
+      if (s.hollow)
+        o << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"none\" stroke=\"{}\"/>\n", x, y, s.color);
+      else
+        o << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"{}\" fill-opacity=\"0.75\"/>\n", x, y, s.color);
     }
     if (!poly.empty())
       o << fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\"/>\n", poly, s.color);
@@ -116,7 +119,8 @@ std::string chart_svg(const Chart& chart) {
   // Legend.
   double ly = kTop + 10;
   for (const auto& s : chart.series) {
-    o << fmt::format("<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"{}\"/>\n", kLeft + pw + 14, ly, s.color);
+    o << fmt::format("<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"{}\" stroke=\"{}\"/>\n",
+                     kLeft + pw + 14, ly, s.hollow ? "none" : s.color, s.color);
     o << fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", kLeft + pw + 32, ly + 11, escape(s.name));
     ly += 20;
   }

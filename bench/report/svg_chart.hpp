@@ -12,6 +12,7 @@ struct ChartSeries {
   std::string color;          // CSS colour
   std::vector<double> x, y;   // non-finite values (and y <= 0 on a log axis) are skipped
   bool connect = false;       // draw a polyline through the points
+  bool hollow = false;        // open markers (e.g. answers that did not verify)
 };
 
 struct Chart {
