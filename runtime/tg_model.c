@@ -229,6 +229,35 @@ double tg_obstacle_clearance(const tg_obstacle *obs, const double p[3], double t
   return h;
 }
 
+int tg_clearance_exit(const tg_obstacle *obs, const double p[3], double t, const double u[3],
+                      double level, double q[3], double normal[3]) {
+  double lo = 0.0, hi, x[3], g[3], len = 0.0;
+  int k, it;
+  hi = obs->semi_axes[0];
+  if (obs->semi_axes[1] > hi) hi = obs->semi_axes[1];
+  if (obs->semi_axes[2] > hi) hi = obs->semi_axes[2];
+  hi *= 4.0;
+  for (it = 0; it < 4; ++it) { /* bracket: the far end must be outside */
+    for (k = 0; k < 3; ++k) x[k] = p[k] + hi * u[k];
+    if (tg_obstacle_clearance(obs, x, t, NULL) >= level) break;
+    lo = hi;
+    hi *= 2.0;
+  }
+  if (it == 4) return 0;
+  for (it = 0; it < 40; ++it) { /* ~1e-10 of the bracket */
+    const double mid = 0.5 * (lo + hi);
+    for (k = 0; k < 3; ++k) x[k] = p[k] + mid * u[k];
+    if (tg_obstacle_clearance(obs, x, t, NULL) >= level) hi = mid; else lo = mid;
+  }
+  for (k = 0; k < 3; ++k) q[k] = p[k] + hi * u[k];
+  tg_obstacle_clearance(obs, q, t, g);
+  for (k = 0; k < 3; ++k) len += g[k] * g[k];
+  if (!(len > 0.0)) return 0;
+  len = sqrt(len);
+  for (k = 0; k < 3; ++k) normal[k] = g[k] / len;
+  return 1;
+}
+
 double tg_robustness(double weight, double h, const double grad_h[3], double grad[3],
                      double hess[9]) {
   const double e = 2.71828182845904523536;

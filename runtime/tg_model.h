@@ -69,6 +69,16 @@ double tg_clearance_rate(const tg_obstacle *obs, const double grad_h[3]);
  * fixed (grad may be NULL). */
 double tg_obstacle_clearance(const tg_obstacle *obs, const double p[3], double t, double grad[3]);
 
+/* For p inside the level set {h < level} at time t: walk from p along the
+ * unit direction u to the level set (bisection; the end kept is on or just
+ * outside it, so the half-space below is conservative). q = exit point,
+ * normal = unit outward normal of the level set at q. Since the level set
+ * is convex, every point of {normal . (x - q) >= 0} has h >= level: a
+ * linear clearance constraint that is valid however deep p is. Returns 0
+ * (q, normal untouched) when no exit is found within a few obstacle sizes. */
+int tg_clearance_exit(const tg_obstacle *obs, const double p[3], double t, const double u[3],
+                      double level, double q[3], double normal[3]);
+
 /* Robustness term of one obstacle, phi(S) = weight (exp(1/S) - 1) for S >= 1,
  * extended below S = 1 by its quadratic Taylor polynomial in S (same value,
  * slope and curvature at S = 1; feasible points have S >= e^eps_s > 1, so the

@@ -9,12 +9,32 @@
 #include "tg_qp.h"
 #include "tg_recover.h"
 #include "tg_runtime.h"
+#ifdef TG_SCP_TRACE
+#include <stdio.h>
+#define TRACE(...) fprintf(stderr, __VA_ARGS__)
+#else
+#define TRACE(...) ((void)0)
+#endif
 
 #define TG_NT (TG_N + 2) /* points P_0 ... P_{N+1} */
 /* An attempt that is still clearly infeasible after this many QPs restarts. */
 /* Trust-radius factor after a step that needed the second-order correction. */
 #ifndef TG_SOC_SHRINK
 #define TG_SOC_SHRINK 0.65
+#endif
+/* Below this worst violation the loop tries feasibility projections; each
+ * must cut the violation by TG_POLISH_FACTOR to be kept. */
+#ifndef TG_POLISH_START
+#define TG_POLISH_START 1e-2
+#endif
+#ifndef TG_POLISH_FACTOR
+#define TG_POLISH_FACTOR 0.5
+#endif
+#ifndef TG_POLISH_PROXIMAL
+#define TG_POLISH_PROXIMAL 1.0
+#endif
+#ifndef TG_FREE_STEPS
+#define TG_FREE_STEPS 1
 #endif
 #ifndef TG_STALL_ITERATIONS
 #define TG_STALL_ITERATIONS 10
@@ -37,7 +57,9 @@ typedef struct {
   tg_qp_settings qp_settings;
   double pts[3 * TG_NT], v[TG_NT];   /* current iterate, start and goal included */
   double tpts[3 * TG_NT], tv[TG_NT]; /* trial point */
-  double bpts[3 * TG_NT], bv[TG_NT]; /* best point of all attempts */
+  double bpts[3 * TG_NT], bv[TG_NT]; /* least violating point of all attempts */
+  double fpts[3 * TG_NT], fv[TG_NT]; /* cheapest point that passed the final check */
+  tg_point check_points[TG_NT];      /* scratch of that check */
   double t[TG_NT];                   /* times of the current iterate (frozen in the QP) */
   double t_keep[TG_NT];
   double scratch_t[TG_NT];
@@ -101,7 +123,7 @@ void tg_default_settings(tg_scp_settings *s) {
   s->trust_radius_max = 4.0 * TG_SCP_TRUST_RADIUS;
   s->penalty = TG_SCP_PENALTY;
   s->feasibility_tolerance = TG_SCP_TOLERANCE;
-  s->optimality_tolerance = 1e-4;
+  s->optimality_tolerance = 1e-3;
   s->proximal = 1e-2;
   s->clearance_margin = 1e-4;
   s->second_order_correction = 1;
@@ -115,11 +137,76 @@ static int var_index(int k, int c) {
   return 4 * (k - 1) + c;
 }
 
+/* Clearance row of point i inside obstacle obs, as g . P - dh_dt t >= rhs'
+ * (written like the linearised h): the tangent half-space of the level set
+ * h = eps where the point leaves it moving perpendicular to the path, in
+ * the direction the obstacle's h grows fastest. Linearising h itself deep
+ * inside a high-exponent obstacle says almost nothing about where its
+ * surface is (the ratio test then keeps the steps short); the half-space
+ * is exact on the surface, conservative off it, and the perpendicular
+ * direction is the same for every point of a straight path through the
+ * obstacle, so the path is pushed to one side as a whole instead of being
+ * squeezed along itself. Scaled so the row's value at the iterate equals
+ * the true violation eps - h0 (the merit's measure). Returns 0 when no exit
+ * is found (the caller then linearises h). */
+static int exit_halfspace(const tg_obstacle *obs, const double *pts, int i, double t, double eps,
+                          double h0, double g[3], double *dh_dt, double *rhs) {
+  const double *p = &pts[3 * i];
+  double tau[3], u[3], q[3], n[3], tt = 0.0, uu = 0.0, un = 0.0, depth = 0.0, scale;
+  int k;
+  for (k = 0; k < 3; ++k) {
+    tau[k] = pts[3 * (i + 1) + k] - pts[3 * (i - 1) + k];
+    tt += tau[k] * tau[k];
+  }
+  if (!(tt > 0.0)) return 0;
+  for (k = 0; k < 3; ++k) un += g[k] * tau[k];
+  for (k = 0; k < 3; ++k) {
+    u[k] = g[k] - un / tt * tau[k];
+    uu += u[k] * u[k];
+  }
+  if (!(uu > 1e-24)) return 0;
+  uu = sqrt(uu);
+  for (k = 0; k < 3; ++k) u[k] /= uu;
+  if (!tg_clearance_exit(obs, p, t, u, eps, q, n)) return 0;
+  for (k = 0; k < 3; ++k) depth += n[k] * (q[k] - p[k]);
+  if (!(depth > 1e-9)) return 0;
+  scale = (eps - h0) / depth;
+  *rhs = 0.0;
+  for (k = 0; k < 3; ++k) {
+    g[k] = scale * n[k];
+    *rhs -= g[k] * q[k];
+  }
+  *dh_dt = tg_clearance_rate(obs, g);
+  return 1;
+}
+
+#ifdef TG_SCP_TRACE
+static void trace_groups(const char *tag, const tg_params *prm, const tg_scenario *sc, const double *pts, const double *vv) {
+  double t[TG_NT], clr = 0.0, sp = 0.0, seg[TG_SEG_ROWS] = {0};
+  int i, j, r;
+  tg_point_times(pts, vv, TG_NT, t);
+  for (i = 1; i <= TG_N; ++i) {
+    double g = 0.0;
+    for (j = 0; j < sc->n_obstacles; ++j) g = max2(g, prm->eps_s - tg_obstacle_clearance(&sc->obstacles[j], &pts[3*i], t[i], NULL));
+    clr += g;
+    sp += fabs(tg_spacing(&pts[3*(i-1)], &pts[3*i], &pts[3*(i+1)], NULL));
+  }
+  for (i = 1; i <= TG_N + 1; ++i) {
+    double g[TG_SEG_ROWS];
+    tg_segment_constraints(prm, i >= 2 ? &pts[3*(i-2)] : NULL, &pts[3*(i-1)], &pts[3*i], vv[i-1], vv[i], sc->start[4], sc->start[5], g, NULL, NULL);
+    for (r = 0; r < TG_SEG_ROWS; ++r) seg[r] += max2(0.0, g[r]);
+  }
+  TRACE("   %s clr %.3g spacing %.3g seg", tag, clr, sp);
+  for (r = 0; r < TG_SEG_ROWS; ++r) TRACE(" %.3g", seg[r]);
+  TRACE("\n");
+}
+#endif
+
 /* The QP of one SCP step linearised at (pts, vv) with t frozen at ws->t
  * (recomputed from (pts, vv) first when refresh_times). */
 static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, const double *vv,
                      int refresh_times, const tg_params *prm, const tg_scenario *sc,
-                     double radius, double mu, double rho, double margin) {
+                     double radius, double mu, double rho, double margin, double cs) {
   /* The QP asks for a little more clearance than the check: the time lag of
    * moving obstacles (t frozen in the model) then errs on the safe side. */
   const double eps = prm->eps_s + margin;
@@ -136,10 +223,10 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
       d->q[x] -= mu * w0;
     }
   for (i = 1; i <= TG_N; ++i) {
-    d->P[tg_layout_p_diag_pos[var_index(i, 1)]] += 2.0 * prm->beta;
-    d->q[var_index(i, 1)] -= 2.0 * prm->beta * sc->reference[0];
-    d->P[tg_layout_p_diag_pos[var_index(i, 2)]] += 2.0 * prm->eta;
-    d->q[var_index(i, 2)] -= 2.0 * prm->eta * sc->reference[1];
+    d->P[tg_layout_p_diag_pos[var_index(i, 1)]] += cs * 2.0 * prm->beta;
+    d->q[var_index(i, 1)] -= cs * 2.0 * prm->beta * sc->reference[0];
+    d->P[tg_layout_p_diag_pos[var_index(i, 2)]] += cs * 2.0 * prm->eta;
+    d->q[var_index(i, 2)] -= cs * 2.0 * prm->eta * sc->reference[1];
   }
   /* Segment k carries 2 kappa |d_k|^2 / 2 of the cost and, SQP-style, the
    * curvature the spacing equations give the Lagrangian with the last QP's
@@ -152,9 +239,10 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
     const double lam_next = i <= TG_N ? ws->lambda[i - 1] : 0.0;
     double omega = 2.0 * (lam_prev - lam_next);
     if (2.0 * prm->kappa + omega < 0.2 * prm->kappa) omega = -1.8 * prm->kappa;
+    omega *= cs;
     for (c = 0; c < 3; ++c) {
       const int xa = var_index(i - 1, c), xb = var_index(i, c);
-      const double weight = 2.0 * prm->kappa + omega;
+      const double weight = cs * 2.0 * prm->kappa + omega;
       const double d0 = pts[3 * i + c] - pts[3 * (i - 1) + c];
       if (xa >= 0) d->P[tg_layout_p_diag_pos[xa]] += weight;
       if (xb >= 0) d->P[tg_layout_p_diag_pos[xb]] += weight;
@@ -181,7 +269,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
         continue;
       }
       h0 = tg_obstacle_clearance(&sc->obstacles[j], p, ws->t[i], gh);
-      tg_robustness(prm->robustness, h0, gh, gr, hr);
+      tg_robustness(cs * prm->robustness, h0, gh, gr, hr);
       /* h moves with t through the obstacle's centre: dh/dt = -grad h . v_o */
       dh_dt = tg_clearance_rate(&sc->obstacles[j], gh);
       d->q[TG_VAR_TIME + i - 1] += tg_clearance_rate(&sc->obstacles[j], gr); /* dr/dt, same rule */
@@ -194,11 +282,13 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
       /* Outside the clearance, linearise S >= e^eps_s (S convex: the
        * linearisation is conservative, a clear point stays clear at frozen
        * t); inside, linearise h = ln S >= eps_s (well scaled when deep). */
-      rhs = h0 >= eps ? 1.0 - exp(eps - h0) : h0 - eps;
-      for (a = 0; a < 3; ++a) {
-        d->G[pos[a]] = -gh[a];
-        rhs -= gh[a] * p[a];
+      if (h0 < eps && exit_halfspace(&sc->obstacles[j], pts, i, ws->t[i], eps, h0, gh, &dh_dt, &rhs)) {
+        /* inside: the tangent half-space at the exit point (see exit_halfspace) */
+      } else {
+        rhs = h0 >= eps ? 1.0 - exp(eps - h0) : h0 - eps;
+        for (a = 0; a < 3; ++a) rhs -= gh[a] * p[a];
       }
+      for (a = 0; a < 3; ++a) d->G[pos[a]] = -gh[a];
       d->G[pos[3]] = -1.0;
       d->G[pos[4]] = -dh_dt;
       d->h[row] = rhs - dh_dt * ws->t[i];
@@ -444,6 +534,26 @@ static int controls_within_bounds(const tg_point *pts) {
   return 1;
 }
 
+/* The final check (formats.md tolerance plus the recovered controls) of
+ * the point (pts, vv) whose evaluation is e: the only ground for "feasible". */
+static int passes_final_check(tg_scp_workspace *ws, const tg_scenario *sc, const double *pts,
+                              const double *vv, const tg_evaluation *e) {
+  tg_vehicle veh;
+  int i;
+  if (!(e->worst <= 1e-6)) return 0;
+  memset(ws->check_points, 0, sizeof ws->check_points);
+  for (i = 0; i < TG_NT; ++i) {
+    ws->check_points[i].x = pts[3 * i];
+    ws->check_points[i].y = pts[3 * i + 1];
+    ws->check_points[i].z = pts[3 * i + 2];
+    ws->check_points[i].v = vv[i];
+  }
+  tg_spec_vehicle(&veh);
+  if (tg_recover(ws->check_points, TG_NT, &veh, sc->start[4], sc->start[5]) != TG_RECOVER_OK)
+    return 0;
+  return controls_within_bounds(ws->check_points);
+}
+
 int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings *settings,
                   const tg_scenario *sc, tg_point *points, tg_solve_info *info,
                   tg_qp_observer observer, void *ctx) {
@@ -455,7 +565,8 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   double radius, merit;
   int it, status = TG_STATUS_ITERATION_LIMIT, qp_iterations = 0, iterations = 0, recovered, i;
   int stopped = 0, attempt = 0, attempt_iterations = 0, slow = 0;
-  double best_worst;
+  double best_worst, feasible_cost = 0.0;
+  int have_feasible = 0, polish = 1;
 
   if (info) memset(info, 0, sizeof *info);
   if (!ws || workspace_bytes < sizeof(tg_scp_workspace) || (size_t)ws % sizeof(double) != 0 ||
@@ -476,122 +587,168 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   memcpy(ws->bv, ws->v, sizeof ws->v);
   tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
   best_worst = truth.worst;
+  if (passes_final_check(ws, sc, ws->pts, ws->v, &truth)) {
+    have_feasible = 1;
+    feasible_cost = truth.cost;
+    memcpy(ws->fpts, ws->pts, sizeof ws->pts);
+    memcpy(ws->fv, ws->v, sizeof ws->v);
+  }
 
   for (it = 0; iterations < set.max_iterations && !stopped; ++it) {
-    double pred, ared = 0.0, step = 0.0, obj_x, obj_w, ratio;
+    double pred = 0.0, ared = 0.0, step = 0.0, obj_x, obj_w, ratio;
     int ok = 1, qs, stalled = 0, soc_used = 0;
-    assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, radius, set.proximal, set.penalty,
-             set.clearance_margin);
-    /* The merit at the iterate's true times (the QP models how t moves). */
-    tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, ws->t, &cur);
-    merit = cur.cost + set.penalty * cur.l1;
-    qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
-    ++iterations;
-    ++attempt_iterations;
-    qp_iterations += qinfo.iterations;
-    if (observer)
-      observer(ctx, ws->data.P, ws->data.q, ws->data.A, ws->data.b, ws->data.G, ws->data.h,
-               ws->qp.x, qs);
-    if (qs != TG_QP_SOLVED && qs != TG_QP_MAX_ITERATIONS) ok = 0;
-    for (i = 0; i < TG_QP_N && ok; ++i) if (!finite(ws->qp.x[i])) ok = 0;
-    if (!ok) {
-      radius *= 0.25;
-      if (radius < set.trust_radius_min) { status = TG_STATUS_QP_FAILURE; stalled = 1; }
-    } else {
-      for (i = 0; i < TG_N; ++i)
-        ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
-      /* Trial point and the model's predicted decrease of the merit. */
-      step = take_trial(ws);
-      obj_x = qp_objective(&ws->data, ws->qp.x);
-      {
-        /* the same objective at the iterate with zero slacks */
-        double *at_w = ws->scratch_x;
-        memcpy(at_w, ws->qp.x, sizeof ws->scratch_x);
-        for (i = 1; i <= TG_N; ++i) {
-          int c;
-          for (c = 0; c < 3; ++c) at_w[var_index(i, c)] = ws->pts[3 * i + c];
-          at_w[var_index(i, 3)] = ws->v[i];
-        }
-        for (i = TG_NW; i < TG_QP_N; ++i) at_w[i] = 0.0;
-        for (i = 1; i <= TG_N; ++i) at_w[TG_VAR_TIME + i - 1] = ws->t[i];
-        obj_w = qp_objective(&ws->data, at_w);
+    if (polish && truth.worst <= TG_POLISH_START) {
+      /* Nearly feasible: a feasibility projection (cost off, proximal only)
+       * is Gauss-Newton on the constraints and converges fast; the cost's
+       * pull is what keeps the plain SCP steps long and their linearisation
+       * errors large near the end. Kept while it cuts the worst violation. */
+      assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, max2(radius, 1.0), TG_POLISH_PROXIMAL,
+               set.penalty, set.clearance_margin, 0.0);
+      qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
+      ++iterations;
+      ++attempt_iterations;
+      qp_iterations += qinfo.iterations;
+      if (observer)
+        observer(ctx, ws->data.P, ws->data.q, ws->data.A, ws->data.b, ws->data.G, ws->data.h,
+                 ws->qp.x, qs);
+      if (qs != TG_QP_SOLVED && qs != TG_QP_MAX_ITERATIONS) ok = 0;
+      for (i = 0; i < TG_QP_N && ok; ++i) if (!finite(ws->qp.x[i])) ok = 0;
+      if (ok) {
+        step = take_trial(ws);
+        tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
+        ok = finite(trial.cost) && trial.worst < TG_POLISH_FACTOR * truth.worst;
       }
-      pred = set.penalty * cur.l1 - (obj_x - obj_w);
-      tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
-      ared = merit - (trial.cost + set.penalty * trial.l1);
-      /* Until feasible, only a much smaller predicted decrease means "stuck". */
-      if (pred <= (cur.worst <= set.feasibility_tolerance ? 1.0 : 1e-4) *
-                      set.optimality_tolerance * (1.0 + fabs(merit))) {
-        /* The model sees no useful decrease: stationary for the merit. Take
-         * the step if it does not hurt (it may finish off feasibility). */
-        if (ared >= 0.0 && finite(trial.cost)) {
-          memcpy(ws->pts, ws->tpts, sizeof ws->pts);
-          memcpy(ws->v, ws->tv, sizeof ws->v);
-        }
-        tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
+      if (ok) {
+        memcpy(ws->pts, ws->tpts, sizeof ws->pts);
+        memcpy(ws->v, ws->tv, sizeof ws->v);
+        truth = trial;
         if (truth.worst <= set.feasibility_tolerance) { status = TG_STATUS_FEASIBLE; stopped = 1; }
-        else if (step <= set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stalled = 1; }
-        else radius = max2(0.5 * step, set.trust_radius_min);
       } else {
-        ratio = ared / pred;
-        if (!(ratio >= 0.1 && finite(trial.cost)) && iterations < set.max_iterations &&
-            set.second_order_correction) {
-          /* Second-order correction: the same QP with each row shifted by
-           * its linearisation error at the trial point (curved spacing and
-           * angle rows otherwise reject good steps, the Maratos effect). */
-          int qs2;
-          soc_used = 1;
-          /* linearised rows at the QP's answer (its own linearised times) */
-          memcpy(ws->scratch_x, ws->qp.x, sizeof ws->scratch_x);
-          for (i = TG_NW; i < TG_NW + TG_N_SLACKS; ++i) ws->scratch_x[i] = 0.0;
-          row_values(&ws->data, ws->scratch_x, ws->row_lin);
-          /* true rows at the trial point and its true times */
-          memcpy(ws->t_keep, ws->t, sizeof ws->t);
-          assemble(ws, &ws->soc, ws->tpts, ws->tv, 1, &prm, sc, radius, set.proximal,
-                   set.penalty, set.clearance_margin);
-          point_to_x(ws->tpts, ws->tv, ws->scratch_x);
-          for (i = 1; i <= TG_N; ++i) ws->scratch_x[TG_VAR_TIME + i - 1] = ws->t[i];
-          memcpy(ws->t, ws->t_keep, sizeof ws->t);
-          row_values(&ws->soc, ws->scratch_x, ws->row_true);
-          memcpy(&ws->soc, &ws->data, sizeof ws->soc);
-          for (i = 0; i < TG_ROW_SLACK; ++i) ws->soc.h[i] -= ws->row_true[i] - ws->row_lin[i];
-          qs2 = tg_qp_solve(&ws->qp, &ws->soc, &ws->qp_settings, &qinfo);
-          ++iterations;
-          ++attempt_iterations;
-          qp_iterations += qinfo.iterations;
-          if (observer)
-            observer(ctx, ws->soc.P, ws->soc.q, ws->soc.A, ws->soc.b, ws->soc.G, ws->soc.h,
-                     ws->qp.x, qs2);
-          if (qs2 == TG_QP_SOLVED || qs2 == TG_QP_MAX_ITERATIONS) {
-            int fin = 1;
-            for (i = 0; i < TG_QP_N; ++i) if (!finite(ws->qp.x[i])) fin = 0;
-            if (fin) {
-              double step2 = take_trial(ws);
-              tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
-              ared = merit - (trial.cost + set.penalty * trial.l1);
-              ratio = ared / pred;
-              step = max2(step, step2);
+        polish = 0; /* back to the plain SCP for this attempt */
+        ok = 1;
+      }
+      cur = truth;
+    } else {
+      assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, radius, set.proximal, set.penalty,
+               set.clearance_margin, 1.0);
+      /* The merit at the iterate's true times (the QP models how t moves). */
+      tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, ws->t, &cur);
+      merit = cur.cost + set.penalty * cur.l1;
+      qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
+      ++iterations;
+      ++attempt_iterations;
+      qp_iterations += qinfo.iterations;
+      if (observer)
+        observer(ctx, ws->data.P, ws->data.q, ws->data.A, ws->data.b, ws->data.G, ws->data.h,
+                 ws->qp.x, qs);
+      if (qs != TG_QP_SOLVED && qs != TG_QP_MAX_ITERATIONS) ok = 0;
+      for (i = 0; i < TG_QP_N && ok; ++i) if (!finite(ws->qp.x[i])) ok = 0;
+      if (!ok) {
+        radius *= 0.25;
+        if (radius < set.trust_radius_min) { status = TG_STATUS_QP_FAILURE; stalled = 1; }
+      } else {
+        for (i = 0; i < TG_N; ++i)
+          ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
+        /* Trial point and the model's predicted decrease of the merit. */
+        step = take_trial(ws);
+        obj_x = qp_objective(&ws->data, ws->qp.x);
+        {
+          /* the same objective at the iterate with zero slacks */
+          double *at_w = ws->scratch_x;
+          memcpy(at_w, ws->qp.x, sizeof ws->scratch_x);
+          for (i = 1; i <= TG_N; ++i) {
+            int c;
+            for (c = 0; c < 3; ++c) at_w[var_index(i, c)] = ws->pts[3 * i + c];
+            at_w[var_index(i, 3)] = ws->v[i];
+          }
+          for (i = TG_NW; i < TG_QP_N; ++i) at_w[i] = 0.0;
+          for (i = 1; i <= TG_N; ++i) at_w[TG_VAR_TIME + i - 1] = ws->t[i];
+          obj_w = qp_objective(&ws->data, at_w);
+        }
+        pred = set.penalty * cur.l1 - (obj_x - obj_w);
+        tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
+        ared = merit - (trial.cost + set.penalty * trial.l1);
+        /* Until feasible, only a much smaller predicted decrease means "stuck". */
+        if (pred <= (cur.worst <= set.feasibility_tolerance ? 1.0 : 1e-4) *
+                        set.optimality_tolerance * (1.0 + fabs(merit))) {
+          /* The model sees no useful decrease: stationary for the merit. Take
+           * the step if it does not hurt (it may finish off feasibility). */
+          if (ared >= 0.0 && finite(trial.cost)) {
+            memcpy(ws->pts, ws->tpts, sizeof ws->pts);
+            memcpy(ws->v, ws->tv, sizeof ws->v);
+          }
+          tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
+          if (truth.worst <= set.feasibility_tolerance) { status = TG_STATUS_FEASIBLE; stopped = 1; }
+          else if (step <= set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stalled = 1; }
+          else radius = max2(0.5 * step, set.trust_radius_min);
+        } else {
+          ratio = ared / pred;
+          const int free_step = attempt_iterations <= TG_FREE_STEPS;
+          if (!(ratio >= 0.1 && finite(trial.cost)) && !free_step && iterations < set.max_iterations &&
+              set.second_order_correction) {
+            /* Second-order correction: the same QP with each row shifted by
+             * its linearisation error at the trial point (curved spacing and
+             * angle rows otherwise reject good steps, the Maratos effect). */
+            int qs2;
+            soc_used = 1;
+            /* linearised rows at the QP's answer (its own linearised times) */
+            memcpy(ws->scratch_x, ws->qp.x, sizeof ws->scratch_x);
+            for (i = TG_NW; i < TG_NW + TG_N_SLACKS; ++i) ws->scratch_x[i] = 0.0;
+            row_values(&ws->data, ws->scratch_x, ws->row_lin);
+            /* true rows at the trial point and its true times */
+            memcpy(ws->t_keep, ws->t, sizeof ws->t);
+            assemble(ws, &ws->soc, ws->tpts, ws->tv, 1, &prm, sc, radius, set.proximal,
+                     set.penalty, set.clearance_margin, 1.0);
+            point_to_x(ws->tpts, ws->tv, ws->scratch_x);
+            for (i = 1; i <= TG_N; ++i) ws->scratch_x[TG_VAR_TIME + i - 1] = ws->t[i];
+            memcpy(ws->t, ws->t_keep, sizeof ws->t);
+            row_values(&ws->soc, ws->scratch_x, ws->row_true);
+            memcpy(&ws->soc, &ws->data, sizeof ws->soc);
+            for (i = 0; i < TG_ROW_SLACK; ++i) ws->soc.h[i] -= ws->row_true[i] - ws->row_lin[i];
+            qs2 = tg_qp_solve(&ws->qp, &ws->soc, &ws->qp_settings, &qinfo);
+            ++iterations;
+            ++attempt_iterations;
+            qp_iterations += qinfo.iterations;
+            if (observer)
+              observer(ctx, ws->soc.P, ws->soc.q, ws->soc.A, ws->soc.b, ws->soc.G, ws->soc.h,
+                       ws->qp.x, qs2);
+            if (qs2 == TG_QP_SOLVED || qs2 == TG_QP_MAX_ITERATIONS) {
+              int fin = 1;
+              for (i = 0; i < TG_QP_N; ++i) if (!finite(ws->qp.x[i])) fin = 0;
+              if (fin) {
+                double step2 = take_trial(ws);
+                tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
+                ared = merit - (trial.cost + set.penalty * trial.l1);
+                ratio = ared / pred;
+                step = max2(step, step2);
+              }
             }
           }
-        }
-        if (ratio >= 0.1 && finite(trial.cost)) {
-          memcpy(ws->pts, ws->tpts, sizeof ws->pts);
-          memcpy(ws->v, ws->tv, sizeof ws->v);
-          if (soc_used) radius *= TG_SOC_SHRINK; /* the plain step failed: model trusted too far */
-          else if (ratio > 0.75 && step > 0.9 * radius) radius = min2(2.0 * radius, set.trust_radius_max);
-          else if (ratio < 0.25) radius = 0.5 * radius;
-          tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
-          if (truth.worst <= set.feasibility_tolerance &&
-              ared <= set.optimality_tolerance * (1.0 + fabs(merit))) {
-            status = TG_STATUS_FEASIBLE;
-            stopped = 1;
+          if ((ratio >= 0.1 || free_step) && finite(trial.cost)) {
+            memcpy(ws->pts, ws->tpts, sizeof ws->pts);
+            memcpy(ws->v, ws->tv, sizeof ws->v);
+            if (soc_used) radius *= TG_SOC_SHRINK; /* the plain step failed: model trusted too far */
+            else if (ratio > 0.75 && step > 0.9 * radius) radius = min2(2.0 * radius, set.trust_radius_max);
+            else if (ratio < 0.25) radius = 0.5 * radius;
+            tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
+            if (truth.worst <= set.feasibility_tolerance &&
+                (ared <= set.optimality_tolerance * (1.0 + fabs(merit)) || step <= 1e-3)) {
+              status = TG_STATUS_FEASIBLE;
+              stopped = 1;
+            }
+          } else {
+            radius = 0.25 * min2(radius, step);
+            if (radius < set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stalled = 1; }
           }
-        } else {
-          radius = 0.25 * min2(radius, step);
-          if (radius < set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stalled = 1; }
         }
       }
     }
+#ifdef TG_SCP_TRACE
+    trace_groups("cur  ", &prm, sc, ws->pts, ws->v);
+    if (ok) trace_groups("trial", &prm, sc, ws->tpts, ws->tv);
+#endif
+    TRACE("it %2d att %d qs %d radius %.3g step %.3g pred %.4g ared %.4g soc %d merit %.6g l1 %.3g worst %.3g cost %.5g -> worst %.3g\n",
+          iterations, attempt, qs, radius, step, pred, ared, soc_used, merit, cur.l1, cur.worst, cur.cost, truth.worst);
     /* Slow progress while clearly infeasible: a local minimum of the violation. */
     if (ok && truth.worst > 1e-2 && !(ared > TG_SLOW_PROGRESS * set.penalty * cur.l1)) ++slow;
     else slow = 0;
@@ -599,11 +756,21 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         (attempt_iterations >= TG_STALL_ITERATIONS || slow >= 3 ||
          radius < 1e-3 * set.trust_radius))
       stalled = 1;
+    /* Remember the cheapest iterate that passes the final check: whatever
+     * happens later, the solve can honestly return it as feasible. */
+    if (truth.worst <= 1e-6 && (!have_feasible || truth.cost < feasible_cost) &&
+        passes_final_check(ws, sc, ws->pts, ws->v, &truth)) {
+      have_feasible = 1;
+      feasible_cost = truth.cost;
+      memcpy(ws->fpts, ws->pts, sizeof ws->pts);
+      memcpy(ws->fv, ws->v, sizeof ws->v);
+    }
     if (truth.worst < best_worst) {
       best_worst = truth.worst;
       memcpy(ws->bpts, ws->pts, sizeof ws->pts);
       memcpy(ws->bv, ws->v, sizeof ws->v);
     }
+    if (stalled && !stopped && have_feasible) stopped = 1; /* no restart once feasible */
     if (stalled && !stopped) {
       /* Stuck in a local minimum of the violation: start over around
        * another side of the obstacles, keeping the best point so far. */
@@ -611,6 +778,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         ++attempt;
         attempt_iterations = 0;
         slow = 0;
+        polish = 1;
         initial_point(ws, sc, ws->shape_order[attempt]);
         memset(ws->lambda, 0, sizeof ws->lambda);
         radius = set.trust_radius;
@@ -621,7 +789,10 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
       }
     }
   }
-  if (!(status == TG_STATUS_FEASIBLE && stopped)) { /* return the best point seen */
+  if (have_feasible) { /* the cheapest verified point seen */
+    memcpy(ws->pts, ws->fpts, sizeof ws->pts);
+    memcpy(ws->v, ws->fv, sizeof ws->v);
+  } else if (!(status == TG_STATUS_FEASIBLE && stopped)) { /* the least violating point */
     tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
     if (best_worst < truth.worst) {
       memcpy(ws->pts, ws->bpts, sizeof ws->pts);

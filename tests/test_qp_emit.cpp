@@ -141,7 +141,7 @@ TEST_CASE("emission is deterministic and results are bit-identical", "[qp][emit]
   }
 }
 
-TEST_CASE("the KKT form is chosen by modelled flops and reported", "[qp][emit]") {
+TEST_CASE("the KKT form is chosen by modelled instructions and reported", "[qp][emit]") {
   // The SCP-sized pattern (n 211, m 1241) and one whose G rows are all short
   // (bounds only).
   QpPattern scp = scp_like_pattern(ScpLikeSize{});
@@ -152,10 +152,14 @@ TEST_CASE("the KKT form is chosen by modelled flops and reported", "[qp][emit]")
   for (const QpPattern* pattern : {&scp, &bounds}) {
     fs::path dir = make_temp_dir("trajgen-test-form");
     FactorReport r = emit_qp_solver(*pattern, EmitOptions{}, dir);
-    INFO("form " << r.kkt_form << ": modelled full " << r.full_iteration_flops << ", condensed "
-                 << r.condensed_iteration_flops);
-    REQUIRE(r.condensed_iteration_flops > 0);
-    CHECK(r.kkt_form == (r.condensed_iteration_flops < r.full_iteration_flops ? "condensed" : "full"));
+    INFO("form " << r.kkt_form << ": modelled instructions full " << r.full_iteration_instructions
+                 << ", condensed " << r.condensed_iteration_instructions);
+    REQUIRE(r.condensed_iteration_instructions > 0);
+    REQUIRE(r.full_iteration_instructions > 0);
+    // The form emitted is within the 5 % tie of the fewest modelled instructions.
+    const long long chosen =
+        r.kkt_form == "full" ? r.full_iteration_instructions : r.condensed_iteration_instructions;
+    CHECK(chosen <= 1.05 * std::min(r.full_iteration_instructions, r.condensed_iteration_instructions));
     CHECK(r.kkt_dim == pattern->n + pattern->p + pattern->m);
     if (r.kkt_form == "condensed") {
       CHECK(r.factor_dim == r.kkt_dim - r.eliminated_rows);

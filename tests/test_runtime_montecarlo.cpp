@@ -14,10 +14,11 @@ using namespace trajgen;
 TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
   const Spec spec = rt_test::default_spec();
   REQUIRE(tg_points() == spec.points);
-  const int runs = 100;
+  const int first = std::getenv("TG_SEED") ? std::atoi(std::getenv("TG_SEED")) : 1;
+  const int runs = std::getenv("TG_RUNS") ? std::atoi(std::getenv("TG_RUNS")) : 100;
   int feasible = 0, verified = 0;
   std::vector<double> times, iters;
-  for (int seed = 1; seed <= runs; ++seed) {
+  for (int seed = first; seed < first + runs; ++seed) {
     const Scenario s = random_scenario_valid(static_cast<unsigned long long>(seed), spec);
     rt_test::CScenario c = rt_test::to_c(s);
     if (std::getenv("TG_STILL"))  // experiment: the same draw with every obstacle stopped
@@ -31,6 +32,8 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
     if (const char* e = std::getenv("TG_MAX_IT")) set.max_iterations = std::atoi(e);
     if (const char* e = std::getenv("TG_PENALTY")) set.penalty = std::atof(e);
     if (const char* e = std::getenv("TG_RADIUS")) set.trust_radius = std::atof(e);
+    if (const char* e = std::getenv("TG_PROXIMAL")) set.proximal = std::atof(e);
+    if (const char* e = std::getenv("TG_OPT_TOL")) set.optimality_tolerance = std::atof(e);
     const int status = tg_solve_with(ws.data(), ws.size() * sizeof(double), &set, &c.sc, pts.data(),
                                      &info, nullptr, nullptr);
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -40,13 +40,14 @@ long long workspace_bytes(const QpPattern& qp, int dim, bool condensed, int fact
   long long n = a(qp.n), p = a(qp.p), m = a(qp.m);
   long long doubles = n + p + 2 * m                       // x y z s (the scaled iterates during a solve)
                       + a(static_cast<long long>(qp.P.nnz()) + qp.A.nnz() + qp.G.nnz()) + n + p  // scaled data
-                      + 2 * (n + p + m) + 1               // scales and inverses
+                      + 1                                 // cost scale
                       + m                                 // w = S/Z
                       + a(l_nnz) + factor_dim             // Lx Dinv
                       + (condensed ? factor_dim + factor_nnz + 2 * a(eliminated) : 0)  // scatter H W wbz
                       + 4 * dim                           // rhs sol res permuted
-                      + n + p + m + 3 * n + p;            // residuals, products
-  long long bytes = doubles * 8 + 2 * 4;                  // + two ints
+                      + m + 3 * n;                        // r_g, P x, A'y, G'z
+  long long bytes = doubles * 8 + 2 * (n + p + m) * 4     // + Ruiz scales and inverses (floats)
+                    + 2 * 4;                              // + two ints
   return (bytes + 7) / 8 * 8;
 }
 
@@ -57,6 +58,20 @@ constexpr double kSolvesPerIteration = 2.5;
 long long kkt_multiply_flops(const QpPattern& qp) {
   return 2LL * (2 * qp.P.nnz() + 2 * qp.A.nnz() + 2 * qp.G.nnz()) + 2LL * qp.m;
 }
+
+// Instructions per counted flop of the emitted loops (gcc 12 -O2, callgrind
+// on the ascent_n30 subproblems, docs/qp_solver.md): up-looking LDL' 12,
+// G'WG assembly 8, triangular solves 10, G products of a condensed solve 5.
+// Two solves per iteration (the residual check is normally skipped).
+long long modelled_instructions(long long ldl_flops, long long assembly_flops, long long lsolve_flops,
+                                long long gprod_flops) {
+  return 12 * ldl_flops + 8 * assembly_flops + 2 * (10 * lsolve_flops + 5 * gprod_flops);
+}
+
+// Forms whose modelled instructions are within this factor of the best count
+// as equal; of those the smallest workspace wins (less memory traffic: the
+// condensed form measured ~15 % faster at equal instruction counts).
+constexpr double kInstructionTie = 1.05;
 
 }  // namespace
 
@@ -71,19 +86,24 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   if (!(options.tolerance > 0 && options.tolerance < 1))
     throw InputError(fmt::format("tolerance: must be in (0, 1), got {}", options.tolerance));
 
-  // Both forms are analysed; the emitted one is chosen by the flop model.
+  // Both forms are analysed; the emitted one is chosen by modelled instructions.
+  const int dim = pattern.n + pattern.p + pattern.m;
   const std::vector<int> perm = kkt_ordering(pattern, KktOrdering::amd);
   const KktStructure full = build_kkt_structure(pattern, perm);
   const SymbolicLdl full_sym = symbolic_ldl(full);
   const long long mult = kkt_multiply_flops(pattern);
-  auto full_cost = full_sym.factor_flops + static_cast<long long>(kSolvesPerIteration * (full_sym.solve_flops + mult));
-  auto condensed_solve_flops = [](const CondensedStructure& c, const SymbolicLdl& s) {
-    return s.solve_flops + 4 * c.elim_g_nnz() + 3 * static_cast<long long>(c.elim_rows.size());
+  auto condensed_gprod_flops = [](const CondensedStructure& c) {
+    return 4 * c.elim_g_nnz() + 3 * static_cast<long long>(c.elim_rows.size());
   };
-  auto condensed_cost = [&](const CondensedStructure& c, const SymbolicLdl& s) {
-    return c.assembly_flops + s.factor_flops +
-           static_cast<long long>(kSolvesPerIteration * (condensed_solve_flops(c, s) + mult));
+  struct Candidate {
+    int limit = -1;  // -1: the full form
+    long long flops = 0, instructions = 0, workspace = 0;
   };
+  Candidate full_candidate;
+  full_candidate.flops =
+      full_sym.factor_flops + static_cast<long long>(kSolvesPerIteration * (full_sym.solve_flops + mult));
+  full_candidate.instructions = modelled_instructions(full_sym.factor_flops, 0, full_sym.solve_flops, 0);
+  full_candidate.workspace = workspace_bytes(pattern, dim, false, full.dim, full.nnz(), full_sym.l_nnz(), 0);
   // Candidate row limits: every distinct row length of G (automatic) or the one asked for.
   std::vector<int> limits;
   if (options.kkt_form == KktForm::condensed) {
@@ -96,29 +116,54 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
     for (int r : row_nnz)
       if (r > 0) limits.push_back(r);
   }
+  std::vector<Candidate> condensed_candidates;
+  for (int limit : limits) {
+    const CondensedStructure c = build_condensed_structure(pattern, KktOrdering::amd, limit);
+    const SymbolicLdl s = symbolic_ldl(c.kkt);
+    Candidate k;
+    k.limit = limit;
+    k.flops = c.assembly_flops + s.factor_flops +
+              static_cast<long long>(kSolvesPerIteration * (s.solve_flops + condensed_gprod_flops(c) + mult));
+    k.instructions = modelled_instructions(s.factor_flops, c.assembly_flops, s.solve_flops, condensed_gprod_flops(c));
+    k.workspace = workspace_bytes(pattern, dim, true, c.kkt.dim, c.kkt.nnz(), s.l_nnz(),
+                                  static_cast<long long>(c.elim_rows.size()));
+    condensed_candidates.push_back(k);
+  }
+  // Fewest modelled instructions; near-ties go to the smaller workspace.
+  auto pick = [](const std::vector<Candidate>& all) {
+    long long best = -1;
+    for (const Candidate& k : all)
+      if (best < 0 || k.instructions < best) best = k.instructions;
+    const Candidate* chosen = nullptr;
+    for (const Candidate& k : all)
+      if (k.instructions <= kInstructionTie * static_cast<double>(best) &&
+          (!chosen || k.workspace < chosen->workspace))
+        chosen = &k;
+    return chosen ? *chosen : Candidate{};
+  };
+  const Candidate best_condensed = pick(condensed_candidates);
+  std::vector<Candidate> all = condensed_candidates;
+  all.insert(all.begin(), full_candidate);
+  const Candidate chosen = options.kkt_form == KktForm::full        ? full_candidate
+                           : options.kkt_form == KktForm::condensed ? best_condensed
+                                                                    : pick(all);
+  const bool condensed = chosen.limit >= 0;
+  const int best_limit = condensed ? chosen.limit : 0;
   CondensedStructure cond;
   SymbolicLdl cond_sym;
-  long long best_condensed = -1;
-  int best_limit = 0;
-  for (int limit : limits) {
-    CondensedStructure c = build_condensed_structure(pattern, KktOrdering::amd, limit);
-    SymbolicLdl s = symbolic_ldl(c.kkt);
-    const long long cost = condensed_cost(c, s);
-    if (best_condensed < 0 || cost < best_condensed) {
-      best_condensed = cost;
-      cond = std::move(c);
-      cond_sym = std::move(s);
-      best_limit = limit;
-    }
+  if (condensed) {
+    cond = build_condensed_structure(pattern, KktOrdering::amd, chosen.limit);
+    cond_sym = symbolic_ldl(cond.kkt);
   }
   FactorReport report;
-  report.full_iteration_flops = full_cost;
-  report.condensed_iteration_flops = best_condensed;
-  const bool condensed = options.kkt_form == KktForm::condensed ||
-                         (options.kkt_form == KktForm::automatic && best_condensed >= 0 && best_condensed < full_cost);
+  report.full_iteration_flops = full_candidate.flops;
+  report.full_iteration_instructions = full_candidate.instructions;
+  if (!condensed_candidates.empty()) {
+    report.condensed_iteration_flops = best_condensed.flops;
+    report.condensed_iteration_instructions = best_condensed.instructions;
+  }
   const KktStructure& kkt = condensed ? cond.kkt : full;
   const SymbolicLdl& sym = condensed ? cond_sym : full_sym;
-  const int dim = pattern.n + pattern.p + pattern.m;
   const long long eliminated = condensed ? static_cast<long long>(cond.elim_rows.size()) : 0;
 
   report.kkt_dim = dim;
@@ -130,7 +175,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   report.l_nnz = sym.l_nnz();
   report.assembly_flops = condensed ? cond.assembly_flops : 0;
   report.factor_flops = sym.factor_flops + report.assembly_flops;
-  report.solve_flops = condensed ? condensed_solve_flops(cond, cond_sym) : sym.solve_flops;
+  report.solve_flops = condensed ? cond_sym.solve_flops + condensed_gprod_flops(cond) : sym.solve_flops;
   report.workspace_bytes = workspace_bytes(pattern, dim, condensed, kkt.dim, kkt.nnz(), sym.l_nnz(), eliminated);
   report.ordering = ordering_name(KktOrdering::amd);
 
@@ -157,9 +202,10 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   v["FACTOR_NNZ"] = std::to_string(kkt.nnz());
   v["KKT_FORM"] = report.kkt_form;
   v["KKT_FORM_WHY"] = fmt::format(
-      "{}; modelled flops per IPM iteration: full {}, condensed {}{}",
-      options.kkt_form == KktForm::automatic ? "the cheaper one" : "chosen by the caller", full_cost, best_condensed,
-      condensed ? fmt::format(" with {} rows of at most {} entries eliminated", eliminated, best_limit) : "");
+      "{}; modelled per IPM iteration: full {} flops / {} instructions, condensed {} / {}{}",
+      options.kkt_form == KktForm::automatic ? "the cheaper one" : "chosen by the caller", report.full_iteration_flops,
+      report.full_iteration_instructions, report.condensed_iteration_flops, report.condensed_iteration_instructions,
+      condensed ? fmt::format("; {} rows of at most {} entries eliminated", eliminated, best_limit) : "");
   v["L_NNZ"] = std::to_string(sym.l_nnz());
   v["L_NNZ_ALLOC"] = alloc(sym.l_nnz());
   v["FACTOR_FLOPS"] = std::to_string(report.factor_flops);

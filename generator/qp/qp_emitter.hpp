@@ -11,7 +11,8 @@ namespace trajgen {
 // rows of G with at most condense_max_row_nnz entries eliminated (all rows
 // by default: dimension n + p, H = P + G'WG assembled every iteration);
 // automatic: of full and condensed with every possible row limit, the one
-// with the fewest modelled flops per IPM iteration.
+// with the fewest modelled instructions per IPM iteration (near-ties: the
+// smaller workspace).
 enum class KktForm { automatic, full, condensed };
 
 struct EmitOptions {
@@ -37,9 +38,13 @@ struct FactorReport {
   int eliminated_max_row_nnz = 0;  // condensed: the row limit used
   int factor_dim = 0;          // dimension of the factored matrix
   long long assembly_flops = 0;  // condensed: G'WG per iteration (in factor_flops too)
-  // Model of the work per IPM iteration (one factorisation, ~2.5 solves with
-  // their KKT products) for both forms; the automatic choice takes the smaller.
+  // Models of the work per IPM iteration for both forms (condensed: the best
+  // row limit; 0 when not analysed): flops (one factorisation, ~2.5 solves
+  // with their KKT products) and instructions (calibrated by callgrind). The
+  // automatic choice takes the fewest instructions, near-ties (5 %) going to
+  // the smaller workspace.
   long long full_iteration_flops = 0, condensed_iteration_flops = 0;
+  long long full_iteration_instructions = 0, condensed_iteration_instructions = 0;
 };
 
 // Builds KKT structure, ordering and symbolic factor for the pattern and
