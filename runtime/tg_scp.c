@@ -9,15 +9,8 @@
 #include "tg_qp.h"
 #include "tg_recover.h"
 #include "tg_runtime.h"
-#ifdef TG_SCP_TRACE
-#include <stdio.h>
-#define TRACE(...) fprintf(stderr, __VA_ARGS__)
-#else
-#define TRACE(...) ((void)0)
-#endif
 
 #define TG_NT (TG_N + 2) /* points P_0 ... P_{N+1} */
-/* An attempt that is still clearly infeasible after this many QPs restarts. */
 /* Trust-radius factor after a step that needed the second-order correction. */
 #ifndef TG_SOC_SHRINK
 #define TG_SOC_SHRINK 0.65
@@ -25,19 +18,33 @@
 /* Below this worst violation the loop tries feasibility projections; each
  * must cut the violation by TG_POLISH_FACTOR to be kept. */
 #ifndef TG_POLISH_START
-#define TG_POLISH_START 1e-2
+#define TG_POLISH_START 0.3
 #endif
 #ifndef TG_POLISH_FACTOR
 #define TG_POLISH_FACTOR 0.5
 #endif
+/* Share of the cost kept in a projection (0: pure feasibility; 0.2 made
+ * the projections fail and cost 5 feasible solves in 30). */
+#ifndef TG_POLISH_COST
+#define TG_POLISH_COST 0.0
+#endif
 #ifndef TG_POLISH_PROXIMAL
 #define TG_POLISH_PROXIMAL 1.0
 #endif
+/* The first QPs of an attempt are taken without the ratio test (the
+ * paper's full steps): the first step moves the path out of the obstacles
+ * through the exit half-spaces and its spacing errors, which the l1 merit
+ * would reject, are what the next steps remove. */
 #ifndef TG_FREE_STEPS
-#define TG_FREE_STEPS 1
+#define TG_FREE_STEPS 2
 #endif
+/* An attempt that is still clearly infeasible after this many QPs restarts. */
+#ifndef TG_FLAT_WINDOW
+#define TG_FLAT_WINDOW 2
+#endif
+#define TG_FLAT_WINDOW_SLOTS 8 /* >= TG_FLAT_WINDOW */
 #ifndef TG_STALL_ITERATIONS
-#define TG_STALL_ITERATIONS 10
+#define TG_STALL_ITERATIONS 8
 #endif
 /* An accepted step that removes less than this share of the penalised
  * violation counts as slow; three in a row is a stall. */
@@ -48,7 +55,9 @@
 #define TG_LATERAL_SHAPES 7
 #define TG_VERTICAL_SHAPES 3
 #define TG_START_SHAPES (TG_LATERAL_SHAPES * TG_VERTICAL_SHAPES)
+#ifndef TG_MAX_ATTEMPTS
 #define TG_MAX_ATTEMPTS 6
+#endif
 
 /* The runtime's whole state: caller-owned through tg_solve_with. */
 typedef struct {
@@ -179,28 +188,6 @@ static int exit_halfspace(const tg_obstacle *obs, const double *pts, int i, doub
   *dh_dt = tg_clearance_rate(obs, g);
   return 1;
 }
-
-#ifdef TG_SCP_TRACE
-static void trace_groups(const char *tag, const tg_params *prm, const tg_scenario *sc, const double *pts, const double *vv) {
-  double t[TG_NT], clr = 0.0, sp = 0.0, seg[TG_SEG_ROWS] = {0};
-  int i, j, r;
-  tg_point_times(pts, vv, TG_NT, t);
-  for (i = 1; i <= TG_N; ++i) {
-    double g = 0.0;
-    for (j = 0; j < sc->n_obstacles; ++j) g = max2(g, prm->eps_s - tg_obstacle_clearance(&sc->obstacles[j], &pts[3*i], t[i], NULL));
-    clr += g;
-    sp += fabs(tg_spacing(&pts[3*(i-1)], &pts[3*i], &pts[3*(i+1)], NULL));
-  }
-  for (i = 1; i <= TG_N + 1; ++i) {
-    double g[TG_SEG_ROWS];
-    tg_segment_constraints(prm, i >= 2 ? &pts[3*(i-2)] : NULL, &pts[3*(i-1)], &pts[3*i], vv[i-1], vv[i], sc->start[4], sc->start[5], g, NULL, NULL);
-    for (r = 0; r < TG_SEG_ROWS; ++r) seg[r] += max2(0.0, g[r]);
-  }
-  TRACE("   %s clr %.3g spacing %.3g seg", tag, clr, sp);
-  for (r = 0; r < TG_SEG_ROWS; ++r) TRACE(" %.3g", seg[r]);
-  TRACE("\n");
-}
-#endif
 
 /* The QP of one SCP step linearised at (pts, vv) with t frozen at ws->t
  * (recomputed from (pts, vv) first when refresh_times). */
@@ -562,11 +549,13 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   tg_params prm;
   tg_evaluation cur, trial, truth;
   tg_qp_info qinfo;
-  double radius, merit;
+  double radius, merit = 0.0;
   int it, status = TG_STATUS_ITERATION_LIMIT, qp_iterations = 0, iterations = 0, recovered, i;
   int stopped = 0, attempt = 0, attempt_iterations = 0, slow = 0;
   double best_worst, feasible_cost = 0.0;
   int have_feasible = 0, polish = 1;
+  double polish_failed_at = 0.0, worst_history[TG_FLAT_WINDOW_SLOTS];
+  int flat = 0, attempt_steps = 0; /* loop passes of this attempt */
 
   if (info) memset(info, 0, sizeof *info);
   if (!ws || workspace_bytes < sizeof(tg_scp_workspace) || (size_t)ws % sizeof(double) != 0 ||
@@ -597,13 +586,14 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   for (it = 0; iterations < set.max_iterations && !stopped; ++it) {
     double pred = 0.0, ared = 0.0, step = 0.0, obj_x, obj_w, ratio;
     int ok = 1, qs, stalled = 0, soc_used = 0;
+    if (!polish && truth.worst < 0.5 * polish_failed_at) polish = 1;
     if (polish && truth.worst <= TG_POLISH_START) {
       /* Nearly feasible: a feasibility projection (cost off, proximal only)
        * is Gauss-Newton on the constraints and converges fast; the cost's
        * pull is what keeps the plain SCP steps long and their linearisation
        * errors large near the end. Kept while it cuts the worst violation. */
       assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, max2(radius, 1.0), TG_POLISH_PROXIMAL,
-               set.penalty, set.clearance_margin, 0.0);
+               set.penalty, set.clearance_margin, TG_POLISH_COST);
       qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
       ++iterations;
       ++attempt_iterations;
@@ -622,9 +612,17 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         memcpy(ws->pts, ws->tpts, sizeof ws->pts);
         memcpy(ws->v, ws->tv, sizeof ws->v);
         truth = trial;
-        if (truth.worst <= set.feasibility_tolerance) { status = TG_STATUS_FEASIBLE; stopped = 1; }
+        /* Feasibility is the claim: stop once the final check passes with
+         * half its tolerance to spare (the projection's next step would
+         * only shave the last digits). */
+        if (truth.worst <= set.feasibility_tolerance ||
+            (truth.worst <= 0.5e-6 && passes_final_check(ws, sc, ws->pts, ws->v, &truth))) {
+          status = TG_STATUS_FEASIBLE;
+          stopped = 1;
+        }
       } else {
-        polish = 0; /* back to the plain SCP for this attempt */
+        polish = 0; /* back to the plain SCP until the violation halves */
+        polish_failed_at = truth.worst;
         ok = 1;
       }
       cur = truth;
@@ -743,17 +741,19 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         }
       }
     }
-#ifdef TG_SCP_TRACE
-    trace_groups("cur  ", &prm, sc, ws->pts, ws->v);
-    if (ok) trace_groups("trial", &prm, sc, ws->tpts, ws->tv);
-#endif
-    TRACE("it %2d att %d qs %d radius %.3g step %.3g pred %.4g ared %.4g soc %d merit %.6g l1 %.3g worst %.3g cost %.5g -> worst %.3g\n",
-          iterations, attempt, qs, radius, step, pred, ared, soc_used, merit, cur.l1, cur.worst, cur.cost, truth.worst);
     /* Slow progress while clearly infeasible: a local minimum of the violation. */
     if (ok && truth.worst > 1e-2 && !(ared > TG_SLOW_PROGRESS * set.penalty * cur.l1)) ++slow;
     else slow = 0;
+    /* The worst violation of an attempt that will get there falls fast
+     * (measured: by half or more per QP); one that has not fallen by 10%
+     * over TG_FLAT_WINDOW QPs sits in a local minimum. */
+    if (attempt_steps >= TG_FLAT_WINDOW && truth.worst > 1e-2 &&
+        truth.worst > 0.9 * worst_history[(attempt_steps - TG_FLAT_WINDOW) % TG_FLAT_WINDOW_SLOTS])
+      ++flat;
+    worst_history[attempt_steps % TG_FLAT_WINDOW_SLOTS] = truth.worst;
+    ++attempt_steps;
     if (!stopped && truth.worst > 1e-2 &&
-        (attempt_iterations >= TG_STALL_ITERATIONS || slow >= 3 ||
+        (attempt_iterations >= TG_STALL_ITERATIONS || slow >= 3 || flat > 0 ||
          radius < 1e-3 * set.trust_radius))
       stalled = 1;
     /* Remember the cheapest iterate that passes the final check: whatever
@@ -778,6 +778,8 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         ++attempt;
         attempt_iterations = 0;
         slow = 0;
+        flat = 0;
+        attempt_steps = 0;
         polish = 1;
         initial_point(ws, sc, ws->shape_order[attempt]);
         memset(ws->lambda, 0, sizeof ws->lambda);

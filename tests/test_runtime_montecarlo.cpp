@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include "test_runtime_support.hpp"
+#include "verify/svg_plot.hpp"
 
 using namespace trajgen;
 
@@ -46,6 +48,9 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
       CHECK(rep.feasible);  // a feasible claim must survive the independent check
       if (rep.feasible) ++verified;
     }
+    if (std::getenv("TG_PLOT"))  // experiment: pictures of every solve
+      write_svg_plot(std::string(std::getenv("TG_PLOT")) + "/seed" + std::to_string(seed) + ".svg", spec, s,
+                     rt_test::to_trajectory(pts, info));
     if (std::getenv("TG_VERBOSE"))
       std::printf("seed %3d %-16s it %2d qp %4d cost %9.3f viol %.2e %.2f ms verify %d\n", seed,
                   tg_status_name(status), info.iterations, info.qp_iterations, info.cost,
@@ -60,6 +65,6 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
   // Project targets: >= 99 feasible, median <= 5 SCP iterations, median
   // <= 5 ms, p99 <= 25 ms; not met yet (see docs/scp_subproblem.md). This
   // floor catches regressions of what is measured today.
-  CHECK(feasible >= 70);
+  CHECK(feasible >= 88);
   CHECK(verified == feasible);
 }

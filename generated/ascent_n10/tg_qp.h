@@ -11,8 +11,8 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (18921 flops, assembly included) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (6600 flops each),
+ * LDL' factorisation (26663 flops, assembly included) and at most
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (11734 flops each),
  * plus one factorisation for the initial point.
  */
 #ifndef TG_QP_H
@@ -25,11 +25,11 @@
 #define TG_QP_A_NNZ 95
 #define TG_QP_G_NNZ 2243
 #define TG_QP_KKT_DIM 510      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "full" (the cheaper one; modelled flops per IPM iteration: full 62276, condensed 63162). */
-#define TG_QP_KKT_FORM "full"
-#define TG_QP_FACTOR_DIM 510   /* dimension of the factored matrix */
-#define TG_QP_KKT_NNZ 2905      /* its upper triangle */
-#define TG_QP_L_NNZ 3045
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 62276 flops / 359052 instructions, condensed 82853 / 362794; 419 rows of at most 12 entries eliminated). */
+#define TG_QP_KKT_FORM "condensed"
+#define TG_QP_FACTOR_DIM 91   /* dimension of the factored matrix */
+#define TG_QP_KKT_NNZ 747      /* its upper triangle */
+#define TG_QP_L_NNZ 707
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -96,14 +96,16 @@ typedef struct {
    * scaled iterates; they are unscaled on return.) */
   double vals[2476];  /* scaled P, A, G values */
   double qs[81], bs[10];
-  double col_scale[81], row_scale_a[10], row_scale_g[419];
-  double inv_col_scale[81], inv_row_scale_a[10], inv_row_scale_g[419];
   double cost_scale;
   double w[419];
-  double Lx[3045], Dinv[510];
+  double Lx[707], Dinv[91], scatter[91];
+  double H[747], W[419], wbz[419]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[510], sol[510], res[510], permuted[510];
-  double rd[81], rp[10], rg[419];
-  double Px[81], Aty[81], Gtz[81], Ax[10];
+  double rg[419];  /* G x + s - h (r_d and r_p live in rhs) */
+  double Px[81], Aty[81], Gtz[81];
+  /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
+  float col_scale[81], row_scale_a[10], row_scale_g[419];
+  float inv_col_scale[81], inv_row_scale_a[10], inv_row_scale_g[419];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
 } tg_qp_workspace;

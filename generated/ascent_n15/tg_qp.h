@@ -11,8 +11,8 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (28963 flops, assembly included) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (9974 flops each),
+ * LDL' factorisation (40880 flops, assembly included) and at most
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (17708 flops each),
  * plus one factorisation for the initial point.
  */
 #ifndef TG_QP_H
@@ -25,11 +25,11 @@
 #define TG_QP_A_NNZ 145
 #define TG_QP_G_NNZ 3378
 #define TG_QP_KKT_DIM 760      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "full" (the cheaper one; modelled flops per IPM iteration: full 94328, condensed 95804). */
-#define TG_QP_KKT_FORM "full"
-#define TG_QP_FACTOR_DIM 760   /* dimension of the factored matrix */
-#define TG_QP_KKT_NNZ 4370      /* its upper triangle */
-#define TG_QP_L_NNZ 4607
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 94328 flops / 547036 instructions, condensed 125580 / 554168; 624 rows of at most 12 entries eliminated). */
+#define TG_QP_KKT_FORM "condensed"
+#define TG_QP_FACTOR_DIM 136   /* dimension of the factored matrix */
+#define TG_QP_KKT_NNZ 1147      /* its upper triangle */
+#define TG_QP_L_NNZ 1094
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -96,14 +96,16 @@ typedef struct {
    * scaled iterates; they are unscaled on return.) */
   double vals[3731];  /* scaled P, A, G values */
   double qs[121], bs[15];
-  double col_scale[121], row_scale_a[15], row_scale_g[624];
-  double inv_col_scale[121], inv_row_scale_a[15], inv_row_scale_g[624];
   double cost_scale;
   double w[624];
-  double Lx[4607], Dinv[760];
+  double Lx[1094], Dinv[136], scatter[136];
+  double H[1147], W[624], wbz[624]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[760], sol[760], res[760], permuted[760];
-  double rd[121], rp[15], rg[624];
-  double Px[121], Aty[121], Gtz[121], Ax[15];
+  double rg[624];  /* G x + s - h (r_d and r_p live in rhs) */
+  double Px[121], Aty[121], Gtz[121];
+  /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
+  float col_scale[121], row_scale_a[15], row_scale_g[624];
+  float inv_col_scale[121], inv_row_scale_a[15], inv_row_scale_g[624];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
 } tg_qp_workspace;

@@ -11,8 +11,8 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (39016 flops, assembly included) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (13350 flops each),
+ * LDL' factorisation (55108 flops, assembly included) and at most
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (23684 flops each),
  * plus one factorisation for the initial point.
  */
 #ifndef TG_QP_H
@@ -25,11 +25,11 @@
 #define TG_QP_A_NNZ 195
 #define TG_QP_G_NNZ 4513
 #define TG_QP_KKT_DIM 1010      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "full" (the cheaper one; modelled flops per IPM iteration: full 126396, condensed 128492). */
-#define TG_QP_KKT_FORM "full"
-#define TG_QP_FACTOR_DIM 1010   /* dimension of the factored matrix */
-#define TG_QP_KKT_NNZ 5835      /* its upper triangle */
-#define TG_QP_L_NNZ 6170
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 126396 flops / 735192 instructions, condensed 168323 / 745714; 829 rows of at most 12 entries eliminated). */
+#define TG_QP_KKT_FORM "condensed"
+#define TG_QP_FACTOR_DIM 181   /* dimension of the factored matrix */
+#define TG_QP_KKT_NNZ 1547      /* its upper triangle */
+#define TG_QP_L_NNZ 1482
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -96,14 +96,16 @@ typedef struct {
    * scaled iterates; they are unscaled on return.) */
   double vals[4986];  /* scaled P, A, G values */
   double qs[161], bs[20];
-  double col_scale[161], row_scale_a[20], row_scale_g[829];
-  double inv_col_scale[161], inv_row_scale_a[20], inv_row_scale_g[829];
   double cost_scale;
   double w[829];
-  double Lx[6170], Dinv[1010];
+  double Lx[1482], Dinv[181], scatter[181];
+  double H[1547], W[829], wbz[829]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[1010], sol[1010], res[1010], permuted[1010];
-  double rd[161], rp[20], rg[829];
-  double Px[161], Aty[161], Gtz[161], Ax[20];
+  double rg[829];  /* G x + s - h (r_d and r_p live in rhs) */
+  double Px[161], Aty[161], Gtz[161];
+  /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
+  float col_scale[161], row_scale_a[20], row_scale_g[829];
+  float inv_col_scale[161], inv_row_scale_a[20], inv_row_scale_g[829];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
 } tg_qp_workspace;

@@ -11,8 +11,8 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (59111 flops, assembly included) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (20100 flops each),
+ * LDL' factorisation (83553 flops, assembly included) and at most
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (35634 flops each),
  * plus one factorisation for the initial point.
  */
 #ifndef TG_QP_H
@@ -25,11 +25,11 @@
 #define TG_QP_A_NNZ 295
 #define TG_QP_G_NNZ 6783
 #define TG_QP_KKT_DIM 1510      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "full" (the cheaper one; modelled flops per IPM iteration: full 190516, condensed 193822). */
-#define TG_QP_KKT_FORM "full"
-#define TG_QP_FACTOR_DIM 1510   /* dimension of the factored matrix */
-#define TG_QP_KKT_NNZ 8765      /* its upper triangle */
-#define TG_QP_L_NNZ 9295
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 190516 flops / 1111332 instructions, condensed 253793 / 1128634; 1239 rows of at most 12 entries eliminated). */
+#define TG_QP_KKT_FORM "condensed"
+#define TG_QP_FACTOR_DIM 271   /* dimension of the factored matrix */
+#define TG_QP_KKT_NNZ 2347      /* its upper triangle */
+#define TG_QP_L_NNZ 2257
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -96,14 +96,16 @@ typedef struct {
    * scaled iterates; they are unscaled on return.) */
   double vals[7496];  /* scaled P, A, G values */
   double qs[241], bs[30];
-  double col_scale[241], row_scale_a[30], row_scale_g[1239];
-  double inv_col_scale[241], inv_row_scale_a[30], inv_row_scale_g[1239];
   double cost_scale;
   double w[1239];
-  double Lx[9295], Dinv[1510];
+  double Lx[2257], Dinv[271], scatter[271];
+  double H[2347], W[1239], wbz[1239]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[1510], sol[1510], res[1510], permuted[1510];
-  double rd[241], rp[30], rg[1239];
-  double Px[241], Aty[241], Gtz[241], Ax[30];
+  double rg[1239];  /* G x + s - h (r_d and r_p live in rhs) */
+  double Px[241], Aty[241], Gtz[241];
+  /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
+  float col_scale[241], row_scale_a[30], row_scale_g[1239];
+  float inv_col_scale[241], inv_row_scale_a[30], inv_row_scale_g[1239];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
 } tg_qp_workspace;

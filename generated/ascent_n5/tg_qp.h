@@ -11,8 +11,8 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (8868 flops, assembly included) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (3224 flops each),
+ * LDL' factorisation (12435 flops, assembly included) and at most
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (5758 flops each),
  * plus one factorisation for the initial point.
  */
 #ifndef TG_QP_H
@@ -25,11 +25,11 @@
 #define TG_QP_A_NNZ 45
 #define TG_QP_G_NNZ 1108
 #define TG_QP_KKT_DIM 260      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "full" (the cheaper one; modelled flops per IPM iteration: full 30208, condensed 30474). */
-#define TG_QP_KKT_FORM "full"
-#define TG_QP_FACTOR_DIM 260   /* dimension of the factored matrix */
-#define TG_QP_KKT_NNZ 1440      /* its upper triangle */
-#define TG_QP_L_NNZ 1482
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 30208 flops / 170896 instructions, condensed 40110 / 171248; 214 rows of at most 12 entries eliminated). */
+#define TG_QP_KKT_FORM "condensed"
+#define TG_QP_FACTOR_DIM 46   /* dimension of the factored matrix */
+#define TG_QP_KKT_NNZ 347      /* its upper triangle */
+#define TG_QP_L_NNZ 319
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -96,14 +96,16 @@ typedef struct {
    * scaled iterates; they are unscaled on return.) */
   double vals[1221];  /* scaled P, A, G values */
   double qs[41], bs[5];
-  double col_scale[41], row_scale_a[5], row_scale_g[214];
-  double inv_col_scale[41], inv_row_scale_a[5], inv_row_scale_g[214];
   double cost_scale;
   double w[214];
-  double Lx[1482], Dinv[260];
+  double Lx[319], Dinv[46], scatter[46];
+  double H[347], W[214], wbz[214]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[260], sol[260], res[260], permuted[260];
-  double rd[41], rp[5], rg[214];
-  double Px[41], Aty[41], Gtz[41], Ax[5];
+  double rg[214];  /* G x + s - h (r_d and r_p live in rhs) */
+  double Px[41], Aty[41], Gtz[41];
+  /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
+  float col_scale[41], row_scale_a[5], row_scale_g[214];
+  float inv_col_scale[41], inv_row_scale_a[5], inv_row_scale_g[214];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
 } tg_qp_workspace;
