@@ -35,6 +35,14 @@
  * paper's full steps): the first step moves the path out of the obstacles
  * through the exit half-spaces and its spacing errors, which the l1 merit
  * would reject, are what the next steps remove. */
+/* Cost passes after the first verified point (each: one plain step and
+ * its projections) and the trust radius of their plain step, m. */
+#ifndef TG_COST_PASSES
+#define TG_COST_PASSES 0
+#endif
+#ifndef TG_COST_RADIUS
+#define TG_COST_RADIUS 2.0
+#endif
 #ifndef TG_FREE_STEPS
 #define TG_FREE_STEPS 2
 #endif
@@ -556,6 +564,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   int have_feasible = 0, polish = 1;
   double polish_failed_at = 0.0, worst_history[TG_FLAT_WINDOW_SLOTS];
   int flat = 0, attempt_steps = 0; /* loop passes of this attempt */
+  int cost_passes = TG_COST_PASSES, cost_step = 0, cost_phase = 0;
 
   if (info) memset(info, 0, sizeof *info);
   if (!ws || workspace_bytes < sizeof(tg_scp_workspace) || (size_t)ws % sizeof(double) != 0 ||
@@ -587,6 +596,34 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
     double pred = 0.0, ared = 0.0, step = 0.0, obj_x, obj_w, ratio;
     int ok = 1, qs, stalled = 0, soc_used = 0;
     if (!polish && truth.worst < 0.5 * polish_failed_at) polish = 1;
+    if (cost_phase && !cost_step && !(polish && truth.worst <= TG_POLISH_START)) break;
+    if (cost_step) {
+      /* Cost pass: one plain step for the cost from the verified point
+       * (short radius, no ratio test), then projections back onto the
+       * constraints; the cheapest verified point is what gets returned. */
+      cost_step = 0;
+      assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, min2(radius, TG_COST_RADIUS),
+               set.proximal, set.penalty, set.clearance_margin, 1.0);
+      qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
+      ++iterations;
+      ++attempt_iterations;
+      qp_iterations += qinfo.iterations;
+      if (observer)
+        observer(ctx, ws->data.P, ws->data.q, ws->data.A, ws->data.b, ws->data.G, ws->data.h,
+                 ws->qp.x, qs);
+      if (qs != TG_QP_SOLVED && qs != TG_QP_MAX_ITERATIONS) break;
+      for (i = 0; i < TG_QP_N; ++i) if (!finite(ws->qp.x[i])) break;
+      if (i < TG_QP_N) break;
+      for (i = 0; i < TG_N; ++i)
+        ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
+      take_trial(ws);
+      memcpy(ws->pts, ws->tpts, sizeof ws->pts);
+      memcpy(ws->v, ws->tv, sizeof ws->v);
+      tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
+      polish = 1;
+      status = TG_STATUS_ITERATION_LIMIT;
+      continue;
+    }
     if (polish && truth.worst <= TG_POLISH_START) {
       /* Nearly feasible: a feasibility projection (cost off, proximal only)
        * is Gauss-Newton on the constraints and converges fast; the cost's
@@ -618,7 +655,13 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         if (truth.worst <= set.feasibility_tolerance ||
             (truth.worst <= 0.5e-6 && passes_final_check(ws, sc, ws->pts, ws->v, &truth))) {
           status = TG_STATUS_FEASIBLE;
-          stopped = 1;
+          if (cost_passes > 0 && iterations + 2 < set.max_iterations) {
+            --cost_passes;
+            cost_step = 1;
+            cost_phase = 1;
+          } else {
+            stopped = 1;
+          }
         }
       } else {
         polish = 0; /* back to the plain SCP until the violation halves */
