@@ -63,8 +63,10 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
               "solve median %.2f ms, p99 %.2f ms, max %.2f ms\n",
               feasible, runs, verified, iters[runs / 2], median_ms, p99_ms, 1e3 * times.back());
   // Project targets: >= 99 feasible, median <= 5 SCP iterations, median
-  // <= 5 ms, p99 <= 25 ms; not met yet (see docs/scp_subproblem.md). This
-  // floor catches regressions of what is measured today.
-  CHECK(feasible >= 88);
+  // <= 5 ms, p99 <= 25 ms. Measured (docs/scp_subproblem.md): 94/100, median
+  // 4 QP solves; these floors (with a margin) catch regressions. Iterations
+  // are deterministic, so they may be asserted; times are only printed.
+  CHECK(feasible >= 90);
+  CHECK(iters[iters.size() / 2] <= 5);
   CHECK(verified == feasible);
 }

@@ -2739,9 +2739,14 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   inv_c = 1.0 / work->cost_scale;
   hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is h_i row_scale_g_i (exact) */
 
-  /* Initial point (CVXOPT): minimise 1/2 x'Px + q'x + 1/2|s|^2 s.t. Ax = b,
-   * Gx + s = h, i.e. one solve with S/Z = I; then shift s and z into the
-   * positive orthant. */
+  /* Initial point. One factorisation with S/Z = I serves two solves (as in
+   * ECOS): the primal part (rhs [0; b; h]) is min 1/2 x'Px + 1/2|s|^2 s.t.
+   * Ax = b, Gx + s = h and gives s; the dual part (rhs [-q; 0; 0]) gives z,
+   * a least-squares estimate of the multipliers. By linearity the two add up
+   * to one solve with rhs [-q; b; h], which gives x and y. Then s and z are
+   * made positive and balanced as in Mehrotra (1992): unlike CVXOPT's start
+   * (z = -s, shifted), z does not inherit the magnitude of far rows' slacks,
+   * which made the starting gap ~1e8 on the SCP subproblems. */
   for (i = 0; i < NZ; ++i) w[i] = 1.0;
   factor(work, settings);
   for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
@@ -2751,17 +2756,30 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   memcpy(xs, sol, sizeof(double) * NX);
   memcpy(ys, sol + NX, sizeof(double) * NY);
   if (NZ > 0) {
-    double shift_s = -1e300, shift_z = -1e300;
+    double shift_s = 0.0, shift_z = 0.0, sz = 0.0, sum_s = 0.0, sum_z = 0.0;
+    for (i = 0; i < NZ; ++i) ss[i] = sol[NX + NY + i]; /* Gx - h of the combined solve, for now */
+    for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
+    for (i = NX; i < DIM; ++i) rhs[i] = 0.0;
+    kkt_solve(work, refine, settings->static_reg);
     for (i = 0; i < NZ; ++i) {
-      double zi = sol[NX + NY + i];
-      ss[i] = -zi;
-      zs[i] = zi;
-      shift_s = max_value(shift_s, zi);
-      shift_z = max_value(shift_z, -zi);
+      zs[i] = sol[NX + NY + i];
+      ss[i] = zs[i] - ss[i]; /* h - Gx of the primal part */
+      shift_s = max_value(shift_s, -1.5 * ss[i]);
+      shift_z = max_value(shift_z, -1.5 * zs[i]);
     }
     for (i = 0; i < NZ; ++i) {
-      if (shift_s >= 0.0) ss[i] += 1.0 + shift_s;
-      if (shift_z >= 0.0) zs[i] += 1.0 + shift_z;
+      ss[i] += shift_s;
+      zs[i] += shift_z;
+      sz += ss[i] * zs[i];
+      sum_s += ss[i];
+      sum_z += zs[i];
+    }
+    /* Balancing shifts: s'z is shared evenly, and no entry stays at 0. */
+    shift_s = sz > 0.0 ? 0.5 * sz / sum_z : 1.0;
+    shift_z = sz > 0.0 ? 0.5 * sz / sum_s : 1.0;
+    for (i = 0; i < NZ; ++i) {
+      ss[i] += shift_s;
+      zs[i] += shift_z;
     }
   }
   /* The first-iteration convergence test sees no previous direction. */
