@@ -36,6 +36,8 @@ typedef struct {
   double clearance_margin;      /* the QP asks for h >= eps_s + margin */
   int second_order_correction;  /* 1: re-solve a rejected step with corrected rows */
   int qp_max_iterations;        /* per QP, clipped by the solver */
+  int cost_passes;              /* extra cost-improving passes after the first verified
+                                   point (0: return it; each pass costs ~2 QPs) */
 } tg_scp_settings;
 
 int tg_points(void);            /* N */

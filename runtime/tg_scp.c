@@ -145,6 +145,7 @@ void tg_default_settings(tg_scp_settings *s) {
   s->clearance_margin = 1e-4;
   s->second_order_correction = 1;
   s->qp_max_iterations = 0; /* 0: the solver's default */
+  s->cost_passes = TG_COST_PASSES;
 }
 
 /* QP variable of coordinate c (x y z v) of point k; -1 for fixed data. */
@@ -564,7 +565,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   int have_feasible = 0, polish = 1;
   double polish_failed_at = 0.0, worst_history[TG_FLAT_WINDOW_SLOTS];
   int flat = 0, attempt_steps = 0; /* loop passes of this attempt */
-  int cost_passes = TG_COST_PASSES, cost_step = 0, cost_phase = 0;
+  int cost_passes, cost_step = 0, cost_phase = 0;
 
   if (info) memset(info, 0, sizeof *info);
   if (!ws || workspace_bytes < sizeof(tg_scp_workspace) || (size_t)ws % sizeof(double) != 0 ||
@@ -573,6 +574,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
     return TG_STATUS_BAD_INPUT;
   }
   if (settings) set = *settings; else tg_default_settings(&set);
+  cost_passes = set.cost_passes < 0 ? 0 : (set.cost_passes > 8 ? 8 : set.cost_passes);
   spec_params(&prm);
   tg_qp_default_settings(&ws->qp_settings);
   if (set.qp_max_iterations > 0) ws->qp_settings.max_iterations = set.qp_max_iterations;

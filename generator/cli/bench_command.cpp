@@ -26,7 +26,8 @@ const char* kBenchHelp =
     "Solves N (default 100) seeded Monte Carlo scenarios (problem.md Sec. 5; seeds\n"
     "S, S+1, ...; default S = 1), verifies every answer with the independent checker,\n"
     "and reports verified-feasible count, SCP iterations, solve-time percentiles,\n"
-    "J_G and the flyability deviation Ad. --json FILE also writes per-scenario rows.\n";
+    "J_G and the flyability deviation Ad. --json FILE also writes per-scenario rows.\n"
+    "Settings:\n";
 
 // Nearest-rank percentile of an unsorted sample.
 double percentile(std::vector<double> v, double p) {
@@ -39,9 +40,10 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace
 
 int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
-  const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json"}, {"--help", "-h"});
+  const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--cost-passes", "--max-iterations"},
+                                    {"--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
-    out << kBenchHelp;
+    out << kBenchHelp << kSettingsHelp;
     return 0;
   }
   if (a.positional.size() != 1) {
@@ -53,6 +55,7 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   if (count < 1) throw UsageError("--count must be at least 1");
   const Spec spec = load_spec(a.positional[0]);
   const RuntimeLibrary runtime(spec);
+  const tg_scp_settings settings = settings_from_args(runtime, a);
 
   std::vector<double> times, iterations, costs, ad_mean, ad_max;
   int verified = 0, claimed = 0, refuted = 0;
@@ -60,7 +63,7 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   for (int i = 0; i < count; ++i) {
     const unsigned long long seed = seed0 + static_cast<unsigned long long>(i);
     const Scenario scenario = random_scenario_valid(seed, spec);
-    const Trajectory traj = solve_scenario(runtime, scenario, nullptr);
+    const Trajectory traj = solve_scenario(runtime, scenario, settings, nullptr);
     const VerifyReport report = verify_trajectory(spec, scenario, traj);
     const bool claims = traj.status == "feasible";
     claimed += claims;

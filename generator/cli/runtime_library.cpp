@@ -126,7 +126,10 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
   if (!handle_) throw std::runtime_error(fmt::format("cannot load {}: {}", path_.string(), dlerror()));
   points_ = symbol<int (*)(void)>(handle_, "tg_points", path_);
   capacity_ = symbol<int (*)(void)>(handle_, "tg_obstacle_capacity", path_);
-  solve_ = symbol<decltype(solve_)>(handle_, "tg_solve", path_);
+  default_settings_ = symbol<decltype(default_settings_)>(handle_, "tg_default_settings", path_);
+  workspace_size_ = symbol<decltype(workspace_size_)>(handle_, "tg_workspace_size", path_);
+  solve_with_ = symbol<decltype(solve_with_)>(handle_, "tg_solve_with", path_);
+  workspace_.assign(workspace_size_() / sizeof(double) + 1, 0.0);
   status_name_ = symbol<const char* (*)(int)>(handle_, "tg_status_name", path_);
   if (points_() != spec.points || capacity_() != spec.obstacle_capacity)
     throw std::runtime_error(path_.string() + ": was built for another spec");

@@ -8,9 +8,9 @@
 
 #include "spec/spec.hpp"
 
-extern "C" {
-#include "tg_types.h"
-}
+#include <vector>
+
+#include "tg_runtime.h"
 
 namespace trajgen {
 
@@ -25,9 +25,16 @@ class RuntimeLibrary {
 
   int points() const { return points_(); }
   int obstacle_capacity() const { return capacity_(); }
-  int solve(const tg_scenario* scenario, tg_point* points, tg_solve_info* info,
-            tg_qp_observer observer, void* ctx) const {
-    return solve_(scenario, points, info, observer, ctx);
+  tg_scp_settings default_settings() const {
+    tg_scp_settings s{};
+    default_settings_(&s);
+    return s;
+  }
+  // Solves in this object's own workspace (so not from two threads at once).
+  int solve(const tg_scenario* scenario, const tg_scp_settings& settings, tg_point* points,
+            tg_solve_info* info, tg_qp_observer observer, void* ctx) const {
+    return solve_with_(workspace_.data(), workspace_.size() * sizeof(double), &settings, scenario,
+                       points, info, observer, ctx);
   }
   std::string status_name(int status) const { return status_name_(status); }
   const std::filesystem::path& library_path() const { return path_; }
@@ -37,7 +44,11 @@ class RuntimeLibrary {
   std::filesystem::path path_;
   int (*points_)(void) = nullptr;
   int (*capacity_)(void) = nullptr;
-  int (*solve_)(const tg_scenario*, tg_point*, tg_solve_info*, tg_qp_observer, void*) = nullptr;
+  void (*default_settings_)(tg_scp_settings*) = nullptr;
+  size_t (*workspace_size_)(void) = nullptr;
+  int (*solve_with_)(void*, size_t, const tg_scp_settings*, const tg_scenario*, tg_point*,
+                     tg_solve_info*, tg_qp_observer, void*) = nullptr;
+  mutable std::vector<double> workspace_;  // caller-owned memory of tg_solve_with
   const char* (*status_name_)(int) = nullptr;
 };
 

@@ -28,14 +28,16 @@ const char* kSolveHelp =
     "  -o FILE          write the trajectory to FILE (atomically)\n"
     "  --dump-qp DIR    write every SCP subproblem solved as a QP instance DIR/qp_NNN.json\n"
     "  --plot FILE.svg  draw top and side views of the result\n"
-    "Exit status: 0 when the status is \"feasible\", 1 for any other status, 2 on bad input.\n";
+    "Exit status: 0 when the status is \"feasible\", 1 for any other status, 2 on bad input.\n"
+    "Settings:\n";
 
 }  // namespace
 
 int run_solve_command(const Args& args, std::ostream& out, std::ostream& err) {
-  const ParsedArgs a = parse_args(args, {"-o", "--dump-qp", "--plot"}, {"--help", "-h"});
+  const ParsedArgs a = parse_args(args, {"-o", "--dump-qp", "--plot", "--cost-passes", "--max-iterations"},
+                                    {"--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
-    out << kSolveHelp;
+    out << kSolveHelp << kSettingsHelp;
     return 0;
   }
   if (a.positional.size() != 2) {
@@ -55,7 +57,7 @@ int run_solve_command(const Args& args, std::ostream& out, std::ostream& err) {
   const RuntimeLibrary runtime(spec);
   std::unique_ptr<QpDumper> dumper;
   if (a.has("--dump-qp")) dumper = std::make_unique<QpDumper>(spec, a.value("--dump-qp"));
-  const Trajectory traj = solve_scenario(runtime, scenario, dumper.get());
+  const Trajectory traj = solve_scenario(runtime, scenario, settings_from_args(runtime, a), dumper.get());
 
   const nlohmann::json j = trajectory_to_json(traj);
   if (a.has("-o"))

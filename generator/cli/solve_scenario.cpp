@@ -31,6 +31,11 @@ TrajectoryPoint from_c(const tg_point& p) {
 
 Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenario,
                           QpDumper* dumper) {
+  return solve_scenario(runtime, scenario, runtime.default_settings(), dumper);
+}
+
+Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenario,
+                          const tg_scp_settings& settings, QpDumper* dumper) {
   std::vector<tg_obstacle> obstacles;
   for (const auto& o : scenario.obstacles) obstacles.push_back(to_c(o));
   tg_scenario sc{};
@@ -44,7 +49,7 @@ Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenari
   std::vector<tg_point> points(static_cast<size_t>(runtime.points() + 2));
   tg_solve_info info{};
   const auto t0 = std::chrono::steady_clock::now();
-  const int status = runtime.solve(&sc, points.data(), &info,
+  const int status = runtime.solve(&sc, settings, points.data(), &info,
                                    dumper ? &QpDumper::observe : nullptr, dumper);
   const auto t1 = std::chrono::steady_clock::now();
 
@@ -57,6 +62,27 @@ Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenari
   traj.extra["qp_iterations"] = info.qp_iterations;
   traj.extra["max_violation"] = info.max_violation;
   return traj;
+}
+
+tg_scp_settings settings_from_args(const RuntimeLibrary& runtime, const ParsedArgs& args) {
+  tg_scp_settings settings = runtime.default_settings();
+  auto whole_number = [&](const std::string& option, int lo, int hi) {
+    const std::string text = args.value(option);
+    size_t used = 0;
+    int value = 0;
+    try {
+      value = std::stoi(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != text.size() || text.empty() || value < lo || value > hi)
+      throw UsageError(option + " takes a whole number from " + std::to_string(lo) + " to " +
+                       std::to_string(hi) + " (got '" + text + "')");
+    return value;
+  };
+  if (args.has("--cost-passes")) settings.cost_passes = whole_number("--cost-passes", 0, 8);
+  if (args.has("--max-iterations")) settings.max_iterations = whole_number("--max-iterations", 1, 1000);
+  return settings;
 }
 
 }  // namespace trajgen

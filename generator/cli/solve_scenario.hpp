@@ -1,5 +1,6 @@
 // One solve through the loaded runtime: Scenario in, Trajectory out.
 #pragma once
+#include "cli/arguments.hpp"
 #include "cli/qp_dump.hpp"
 #include "cli/runtime_library.hpp"
 #include "spec/scenario.hpp"
@@ -7,8 +8,19 @@
 
 namespace trajgen {
 
-// dumper may be null. solve_time_s is the wall time of tg_solve alone.
+// dumper may be null. solve_time_s is the wall time of the runtime's solve
+// alone. Without settings, the spec's defaults.
 Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenario,
                           QpDumper* dumper);
+Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenario,
+                          const tg_scp_settings& settings, QpDumper* dumper);
+
+// The spec's default settings with the options --cost-passes K and
+// --max-iterations K applied (shared by solve and bench).
+tg_scp_settings settings_from_args(const RuntimeLibrary& runtime, const ParsedArgs& args);
+inline const char* kSettingsHelp =
+    "  --cost-passes K     after the first verified point, K passes that lower the cost\n"
+    "                      (default 0: return it; each pass costs about two QP solves)\n"
+    "  --max-iterations K  QP solves allowed in all (default: the spec's scp.max_iterations)\n";
 
 }  // namespace trajgen
