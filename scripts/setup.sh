@@ -15,5 +15,7 @@ if [ -n "$missing" ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $missing >/dev/null
 fi
 build_dir=${TRAJGEN_BUILD_DIR:-build}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Benchmarks (Ipopt peer, Google Benchmark) are built too, so that their
+# tests run with the others.
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DTRAJGEN_BUILD_BENCH=ON >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
