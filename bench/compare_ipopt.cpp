@@ -47,7 +47,8 @@ const char* kHelp =
     "--ipopt-only skips trajgen (when its runtime is not available).\n"
     "Each Ipopt solve runs in a fresh process (this program, --ipopt-worker) so that its\n"
     "answer does not depend on earlier solves (bench/ipopt/zeroed_stack.hpp); --in-process\n"
-    "solves in this process instead.\n";
+    "solves in this process instead.\n"
+    "trajgen's settings (the spec's defaults unless given):\n";
 
 // Set by main: how Ipopt solves are run, and this program's path, resolved
 // once at start (a rebuild during a long run must not break the workers).
@@ -221,7 +222,11 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
   const bool have_trajgen = !a.has("--ipopt-only");
   const Spec spec = load_spec(a.positional[0]);
   std::unique_ptr<RuntimeLibrary> runtime;
-  if (have_trajgen) runtime = std::make_unique<RuntimeLibrary>(spec);
+  tg_scp_settings settings{};
+  if (have_trajgen) {
+    runtime = std::make_unique<RuntimeLibrary>(spec);
+    settings = settings_from_args(*runtime, a);
+  }
 
   Column tg, ip;
   std::vector<unsigned long long> seeds;
@@ -232,7 +237,7 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
     seeds.push_back(seed);
     nlohmann::json row = {{"seed", seed}, {"obstacles", scenario.obstacles.size()}};
     if (have_trajgen) {
-      tg.runs.push_back(assess(spec, scenario, solve_scenario(*runtime, scenario, nullptr)));
+      tg.runs.push_back(assess(spec, scenario, solve_scenario(*runtime, scenario, settings, nullptr)));
       row["trajgen"] = to_json(tg.runs.back());
     }
     ip.runs.push_back(assess(spec, scenario, solve_ipopt(a.positional[0], spec, scenario)));
@@ -348,10 +353,14 @@ int table7(const ParsedArgs& a, std::ostream& out) {
     seeds.clear();
     const std::vector<Scenario> set = table7_scenarios(spec, seed0, count, seeds);
     std::unique_ptr<RuntimeLibrary> runtime;
-    if (have_trajgen) runtime = std::make_unique<RuntimeLibrary>(spec);
+    tg_scp_settings settings{};
+    if (have_trajgen) {
+      runtime = std::make_unique<RuntimeLibrary>(spec);
+      settings = settings_from_args(*runtime, a);
+    }
     Column tg, ip;
     for (const Scenario& sc : set) {
-      if (have_trajgen) tg.runs.push_back(assess(spec, sc, solve_scenario(*runtime, sc, nullptr)));
+      if (have_trajgen) tg.runs.push_back(assess(spec, sc, solve_scenario(*runtime, sc, settings, nullptr)));
       ip.runs.push_back(assess(spec, sc, solve_ipopt(spec_path, spec, sc)));
     }
     const auto tr = ratios(tg, ip, &Outcome::time_s);
@@ -393,10 +402,10 @@ int table7(const ParsedArgs& a, std::ostream& out) {
 int main(int argc, char** argv) {
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);
-    const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--svg-dir"},
+    const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--svg-dir", "--cost-passes", "--max-iterations"},
                                     {"--table7", "--ipopt-only", "--in-process", "--ipopt-worker", "--help", "-h"});
     if (a.has("--help") || a.has("-h")) {
-      std::cout << kHelp;
+      std::cout << kHelp << kSettingsHelp;
       return 0;
     }
     g_in_process = a.has("--in-process");
