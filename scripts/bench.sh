@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Every benchmark of docs/benchmarks.md, as run for it: set-up and build, then
+# the generator benchmark, the runtime's Monte Carlo, the comparison with
+# Ipopt (Monte Carlo and the paper's Table 7) and the micro benchmarks.
+# Results go to bench/results/, pictures to docs/img/. Takes ~15 min on 2 cores.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/setup.sh >/dev/null
+b=${TRAJGEN_BUILD_DIR:-build}
+r=bench/results
+mkdir -p "$r" docs/img
+specs="problems/ascent_n5.json problems/ascent_n10.json problems/ascent_n15.json problems/ascent_n20.json problems/ascent_n30.json"
+
+echo "== generator (bench-qp)"
+"$b/trajgen" bench-qp $specs --scenarios 10 --repeats 5 | tee "$r/generator.txt"
+
+echo "== runtime Monte Carlo (feasibility first, then with 2 cost passes)"
+"$b/trajgen" bench problems/ascent_n30.json --count 100 --json "$r/runtime_montecarlo.json" | tee "$r/runtime_montecarlo.txt"
+"$b/trajgen" bench problems/ascent_n30.json --count 100 --cost-passes 2 --json "$r/runtime_montecarlo_cost2.json" \
+  | tee "$r/runtime_montecarlo_cost2.txt"
+
+if [ -x "$b/bench/trajgen_compare" ]; then
+  echo "== trajgen vs Ipopt, Monte Carlo"
+  "$b/bench/trajgen_compare" problems/ascent_n30.json --count 100 --seed 1 \
+    --json "$r/montecarlo_ascent_n30.json" --svg-dir docs/img | tee "$r/montecarlo_ascent_n30.txt"
+  "$b/bench/trajgen_compare" problems/ascent_n30.json --count 100 --seed 1 --cost-passes 2 \
+    --json "$r/montecarlo_ascent_n30_cost2.json" | tee "$r/montecarlo_ascent_n30_cost2.txt"
+  echo "== Table 7 sweep"
+  "$b/bench/trajgen_compare" --table7 problems --count 20 --seed 1 --json "$r/table7.json" | tee "$r/table7.txt"
+fi
+
+for s in ascent_n5 ascent_n10 ascent_n15 ascent_n20 ascent_n30; do
+  if [ -x "$b/bench/trajgen_micro_bench_$s" ]; then
+    echo "== micro $s"
+    "$b/bench/trajgen_micro_bench_$s" --benchmark_min_time=0.5 | tee "$r/micro_$s.txt"
+  fi
+done
