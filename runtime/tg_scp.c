@@ -63,8 +63,10 @@
 #define TG_LATERAL_SHAPES 7
 #define TG_VERTICAL_SHAPES 3
 #define TG_START_SHAPES (TG_LATERAL_SHAPES * TG_VERTICAL_SHAPES)
+/* 10 attempts (was 6): the dense fields (seeds 29, 59, 84) are solved by
+ * their 7th-10th shape; the easy ones never restart, so the median is unchanged. */
 #ifndef TG_MAX_ATTEMPTS
-#define TG_MAX_ATTEMPTS 6
+#define TG_MAX_ATTEMPTS 10
 #endif
 
 /* The runtime's whole state: caller-owned through tg_solve_with. */

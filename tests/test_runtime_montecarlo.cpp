@@ -31,6 +31,8 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
     static std::vector<double> ws(tg_workspace_size() / sizeof(double) + 1);
     tg_scp_settings set;
     tg_default_settings(&set);
+    // The spec's budget, not the compiled layout's: generated/ may lag the spec.
+    set.max_iterations = spec.scp.max_iterations;
     if (const char* e = std::getenv("TG_MAX_IT")) set.max_iterations = std::atoi(e);
     if (const char* e = std::getenv("TG_PENALTY")) set.penalty = std::atof(e);
     if (const char* e = std::getenv("TG_RADIUS")) set.trust_radius = std::atof(e);
@@ -63,10 +65,10 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
               "solve median %.2f ms, p99 %.2f ms, max %.2f ms\n",
               feasible, runs, verified, iters[runs / 2], median_ms, p99_ms, 1e3 * times.back());
   // Project targets: >= 99 feasible, median <= 5 SCP iterations, median
-  // <= 5 ms, p99 <= 25 ms. Measured (docs/scp_subproblem.md): 94/100, median
+  // <= 5 ms, p99 <= 25 ms. Measured (docs/scp_subproblem.md): 99/100, median
   // 4 QP solves; these floors (with a margin) catch regressions. Iterations
   // are deterministic, so they may be asserted; times are only printed.
-  CHECK(feasible >= 90);
+  CHECK(feasible >= 97);
   CHECK(iters[iters.size() / 2] <= 5);
   CHECK(verified == feasible);
 }
