@@ -13,7 +13,7 @@
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
  * LDL' factorisation (55108 flops, assembly included) and at most
  * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (23684 flops each),
- * plus one factorisation for the initial point.
+ * plus one factorisation and two solves for the initial point.
  */
 #ifndef TG_QP_H
 #define TG_QP_H
