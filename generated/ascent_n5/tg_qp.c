@@ -593,7 +593,8 @@ static double dot(const double *a, const double *b, int count) {
   return r;
 }
 
-/* A power of two near 1/sqrt(v), v > 0 finite: keeps scaled data exact. */
+/* A power of two near the inverse square root of v, v > 0 finite: keeps
+ * scaled data exact. */
 static double pow2_inv_sqrt(double v) {
   double d = 1.0;
   int i;
