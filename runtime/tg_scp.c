@@ -552,6 +552,24 @@ static int passes_final_check(tg_scp_workspace *ws, const tg_scenario *sc, const
   return controls_within_bounds(ws->check_points);
 }
 
+/* One QP solve of the loop, counted and shown to the observer. Returns the
+ * solver's status; *usable is 1 when the answer can be stepped to (solved,
+ * or stopped at its iteration limit, and finite). */
+static int solve_counted(tg_scp_workspace *ws, const tg_qp_data *data, tg_qp_info *qinfo,
+                         int *iterations, int *attempt_iterations, int *qp_iterations,
+                         tg_qp_observer observer, void *ctx, int *usable) {
+  int i;
+  const int qs = tg_qp_solve(&ws->qp, data, &ws->qp_settings, qinfo);
+  ++*iterations;
+  ++*attempt_iterations;
+  *qp_iterations += qinfo->iterations;
+  if (observer) observer(ctx, data->P, data->q, data->A, data->b, data->G, data->h, ws->qp.x, qs);
+  *usable = qs == TG_QP_SOLVED || qs == TG_QP_MAX_ITERATIONS;
+  for (i = 0; i < TG_QP_N && *usable; ++i)
+    if (!finite(ws->qp.x[i])) *usable = 0;
+  return qs;
+}
+
 int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings *settings,
                   const tg_scenario *sc, tg_point *points, tg_solve_info *info,
                   tg_qp_observer observer, void *ctx) {
@@ -598,7 +616,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
 
   for (it = 0; iterations < set.max_iterations && !stopped; ++it) {
     double pred = 0.0, ared = 0.0, step = 0.0, obj_x, obj_w, ratio;
-    int ok = 1, qs, stalled = 0, soc_used = 0;
+    int ok = 1, stalled = 0, soc_used = 0;
     if (!polish && truth.worst < 0.5 * polish_failed_at) polish = 1;
     if (cost_phase && !cost_step && !(polish && truth.worst <= TG_POLISH_START)) break;
     if (cost_step) {
@@ -608,16 +626,9 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
       cost_step = 0;
       assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, min2(radius, TG_COST_RADIUS),
                set.proximal, set.penalty, set.clearance_margin, 1.0);
-      qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
-      ++iterations;
-      ++attempt_iterations;
-      qp_iterations += qinfo.iterations;
-      if (observer)
-        observer(ctx, ws->data.P, ws->data.q, ws->data.A, ws->data.b, ws->data.G, ws->data.h,
-                 ws->qp.x, qs);
-      if (qs != TG_QP_SOLVED && qs != TG_QP_MAX_ITERATIONS) break;
-      for (i = 0; i < TG_QP_N; ++i) if (!finite(ws->qp.x[i])) break;
-      if (i < TG_QP_N) break;
+      solve_counted(ws, &ws->data, &qinfo, &iterations, &attempt_iterations, &qp_iterations, observer,
+                    ctx, &ok);
+      if (!ok) break;
       for (i = 0; i < TG_N; ++i)
         ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
       take_trial(ws);
@@ -635,15 +646,8 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
        * errors large near the end. Kept while it cuts the worst violation. */
       assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, max2(radius, 1.0), TG_POLISH_PROXIMAL,
                set.penalty, set.clearance_margin, TG_POLISH_COST);
-      qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
-      ++iterations;
-      ++attempt_iterations;
-      qp_iterations += qinfo.iterations;
-      if (observer)
-        observer(ctx, ws->data.P, ws->data.q, ws->data.A, ws->data.b, ws->data.G, ws->data.h,
-                 ws->qp.x, qs);
-      if (qs != TG_QP_SOLVED && qs != TG_QP_MAX_ITERATIONS) ok = 0;
-      for (i = 0; i < TG_QP_N && ok; ++i) if (!finite(ws->qp.x[i])) ok = 0;
+      solve_counted(ws, &ws->data, &qinfo, &iterations, &attempt_iterations, &qp_iterations,
+                    observer, ctx, &ok);
       if (ok) {
         step = take_trial(ws);
         tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
@@ -679,15 +683,8 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
       /* The merit at the iterate's true times (the QP models how t moves). */
       tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, ws->t, &cur);
       merit = cur.cost + set.penalty * cur.l1;
-      qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &qinfo);
-      ++iterations;
-      ++attempt_iterations;
-      qp_iterations += qinfo.iterations;
-      if (observer)
-        observer(ctx, ws->data.P, ws->data.q, ws->data.A, ws->data.b, ws->data.G, ws->data.h,
-                 ws->qp.x, qs);
-      if (qs != TG_QP_SOLVED && qs != TG_QP_MAX_ITERATIONS) ok = 0;
-      for (i = 0; i < TG_QP_N && ok; ++i) if (!finite(ws->qp.x[i])) ok = 0;
+      solve_counted(ws, &ws->data, &qinfo, &iterations, &attempt_iterations, &qp_iterations,
+                    observer, ctx, &ok);
       if (!ok) {
         radius *= 0.25;
         if (radius < set.trust_radius_min) { status = TG_STATUS_QP_FAILURE; stalled = 1; }
@@ -750,13 +747,9 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
             row_values(&ws->soc, ws->scratch_x, ws->row_true);
             memcpy(&ws->soc, &ws->data, sizeof ws->soc);
             for (i = 0; i < TG_ROW_SLACK; ++i) ws->soc.h[i] -= ws->row_true[i] - ws->row_lin[i];
-            qs2 = tg_qp_solve(&ws->qp, &ws->soc, &ws->qp_settings, &qinfo);
-            ++iterations;
-            ++attempt_iterations;
-            qp_iterations += qinfo.iterations;
-            if (observer)
-              observer(ctx, ws->soc.P, ws->soc.q, ws->soc.A, ws->soc.b, ws->soc.G, ws->soc.h,
-                       ws->qp.x, qs2);
+            int usable2;
+            qs2 = solve_counted(ws, &ws->soc, &qinfo, &iterations, &attempt_iterations, &qp_iterations,
+                                observer, ctx, &usable2);
             if (qs2 == TG_QP_SOLVED || qs2 == TG_QP_MAX_ITERATIONS) {
               int fin = 1;
               for (i = 0; i < TG_QP_N; ++i) if (!finite(ws->qp.x[i])) fin = 0;
