@@ -2,6 +2,7 @@
 // memcpy/memset, deterministic emission and bit-identical results; plus the
 // readers and the `qp` command.
 #include <catch2/catch.hpp>
+#include "test_qp_data.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -269,7 +270,7 @@ TEST_CASE("QP JSON round trip and field errors", "[qp][reader]") {
 TEST_CASE("qp command solves a QPS file and prints one JSON line", "[qp][command]") {
   fs::path dir = make_temp_dir("trajgen-test-cmd");
   std::ostringstream out, err;
-  int rc = run_qp_command({"/work/shared/data/maros_meszaros/HS21.SIF", "--emit", (dir / "hs21").string()}, out, err);
+  int rc = run_qp_command({(maros_meszaros_dir() / "HS21.SIF").string(), "--emit", (dir / "hs21").string()}, out, err);
   INFO(err.str());
   REQUIRE(rc == 0);
   nlohmann::json line = nlohmann::json::parse(out.str());
@@ -280,7 +281,7 @@ TEST_CASE("qp command solves a QPS file and prints one JSON line", "[qp][command
   CHECK(fs::exists(dir / "hs21" / "tg_qp.c"));
   // The same QP as JSON, found by content (no extension).
   {
-    std::istringstream in(slurp("/work/shared/data/maros_meszaros/HS21.SIF"));
+    std::istringstream in(slurp(maros_meszaros_dir() / "HS21.SIF"));
     QpInstance qp = read_qps(in, "HS21");
     std::ofstream(dir / "hs21_dump") << qp_to_json(qp).dump();
   }

@@ -1,6 +1,7 @@
 // Every Maros-Meszaros instance of reference.csv solved by a solver emitted
 // for its own sparsity, compared with the published optimum.
 #include <catch2/catch.hpp>
+#include "test_qp_data.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -39,7 +40,8 @@ std::vector<Reference> references(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("Maros-Meszaros instances reach the reference objective", "[qp][maros]") {
-  const fs::path data = "/work/shared/data/maros_meszaros";
+  const fs::path data = maros_meszaros_dir();
+  INFO("Maros-Meszaros data: " << data.string());
   auto refs = references(data);
   REQUIRE(refs.size() >= 20);
   fs::path root = make_temp_dir("trajgen-test-maros");
