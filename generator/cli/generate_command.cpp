@@ -44,11 +44,12 @@ int run_generate_command(const Args& args, std::ostream& out, std::ostream& err)
     report = generate_problem(spec, dir);
   });
   out << fmt::format(
-      "{}: wrote {}\n  QP: n {} p {} m {} (nnz P {} A {} G {}); KKT dim {}, nnz(L) {}, "
-      "{} flops per factorisation, {} per solve; workspace {} bytes; ordering {}\n",
+      "{}: wrote {}\n  QP: n {} p {} m {} (nnz P {} A {} G {}); KKT dim {}, factored {} form of "
+      "dim {}, nnz(L) {}, {} flops per factorisation, {} per solve; workspace {} bytes; ordering {}\n",
       spec.name, a.value("-o"), report.n, report.p, report.m, report.p_nnz, report.a_nnz, report.g_nnz,
-      report.factor.kkt_dim, report.factor.l_nnz, report.factor.factor_flops, report.factor.solve_flops,
-      report.factor.workspace_bytes, report.factor.ordering);
+      report.factor.kkt_dim, report.factor.kkt_form, report.factor.factor_dim, report.factor.l_nnz,
+      report.factor.factor_flops, report.factor.solve_flops, report.factor.workspace_bytes,
+      report.factor.ordering);
   return 0;
 }
 
