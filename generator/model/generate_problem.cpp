@@ -43,7 +43,10 @@ GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& d
   j["A_nnz"] = r.a_nnz;
   j["G_nnz"] = r.g_nnz;
   j["kkt_dim"] = r.factor.kkt_dim;
-  j["kkt_nnz"] = r.factor.kkt_nnz;
+  j["kkt_form"] = r.factor.kkt_form;            // which Newton system is factored
+  j["factor_dim"] = r.factor.factor_dim;        // its dimension
+  j["eliminated_rows"] = r.factor.eliminated_rows;
+  j["kkt_nnz"] = r.factor.kkt_nnz;              // of the factored matrix
   j["l_nnz"] = r.factor.l_nnz;
   j["factor_flops"] = r.factor.factor_flops;
   j["solve_flops"] = r.factor.solve_flops;
