@@ -74,9 +74,9 @@ int run_bench_qp_command(const Args& args, std::ostream& out, std::ostream& err)
   const int repeats = std::stoi(a.value("--repeats", "5"));
   const fs::path work = fs::temp_directory_path() / fmt::format("trajgen_bench_qp_{}", ::getpid());
 
-  out << fmt::format("{:<12} {:>8} {:>9} {:>9} {:>10} {:>7} {:>8} {:>9} {:>6} {:>7} {:>9} {:>9}\n", "spec",
-                     "gen_ms", "cc_O2_s", "text_KiB", "work_KiB", "kkt", "nnz_L", "flops_f", "QPs",
-                     "it_med", "t_med_us", "t_p90_us");
+  out << fmt::format("{:<12} {:>8} {:>9} {:>9} {:>10} {:>7} {:>10} {:>8} {:>9} {:>6} {:>7} {:>9} {:>9}\n",
+                     "spec", "gen_ms", "cc_O2_s", "text_KiB", "work_KiB", "kkt", "factored", "nnz_L",
+                     "flops_f", "QPs", "it_med", "t_med_us", "t_p90_us");
   for (const auto& spec_path : a.positional) {
     const Spec spec = load_spec(spec_path);
     const fs::path dir = work / spec.name;
@@ -115,10 +115,12 @@ int run_bench_qp_command(const Args& args, std::ostream& out, std::ostream& err)
     }
     std::sort(times.begin(), times.end());
     const double p90 = times.empty() ? 0.0 : times[std::min(times.size() - 1, times.size() * 9 / 10)];
-    out << fmt::format("{:<12} {:>8.2f} {:>9.2f} {:>9.1f} {:>10.1f} {:>7} {:>8} {:>9} {:>6} {:>7} {:>9.1f} {:>9.1f}\n",
+    out << fmt::format("{:<12} {:>8.2f} {:>9.2f} {:>9.1f} {:>10.1f} {:>7} {:>10} {:>8} {:>9} {:>6} {:>7} {:>9.1f} {:>9.1f}\n",
                        spec.name, 1e3 * median(gen_times), median(cc_times),
                        text_bytes(dir / "tg_qp.o") / 1024.0, report.factor.workspace_bytes / 1024.0,
-                       report.factor.kkt_dim, report.factor.l_nnz, report.factor.factor_flops,
+                       report.factor.kkt_dim,
+                       fmt::format("{}:{}", report.factor.kkt_form.substr(0, 4), report.factor.factor_dim),
+                       report.factor.l_nnz, report.factor.factor_flops,
                        results.size(), median(its), 1e6 * median(times), 1e6 * p90);
   }
   fs::remove_all(work);
