@@ -58,6 +58,13 @@ std::string compiler() {
   return (cc && *cc) ? cc : "cc";
 }
 
+// Optimisation flags for the runtime's shared object: $TRAJGEN_CFLAGS, else
+// -O2 (what the benchmarks quote).
+std::string optimisation_flags() {
+  const char* f = std::getenv("TRAJGEN_CFLAGS");
+  return (f && *f) ? f : "-O2";
+}
+
 template <typename F>
 F symbol(void* handle, const char* name, const fs::path& path) {
   void* s = dlsym(handle, name);
@@ -91,7 +98,7 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
   generate_problem(spec, staging / "generated");
 
   unsigned long long h = 14695981039346656037ULL;
-  hash_bytes(h, compiler());
+  hash_bytes(h, compiler() + " " + optimisation_flags());
   const auto generated = sorted_files(staging / "generated", {".c", ".h"});
   const auto runtime = sorted_files(runtime_dir, {".c", ".h"});
   for (const auto& f : generated) hash_bytes(h, f.filename().string() + read_file(f));
@@ -100,7 +107,7 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
   path_ = entry / "libtg_runtime.so";
 
   if (!fs::exists(path_)) {
-    std::string cmd = compiler() + " -std=c99 -O2 -fPIC -shared";
+    std::string cmd = compiler() + " -std=c99 " + optimisation_flags() + " -fPIC -shared";
     cmd += " -I" + shell_quote((staging / "generated").string()) + " -I" + shell_quote(runtime_dir.string());
     for (const auto& f : generated)
       if (f.extension() == ".c") cmd += " " + shell_quote(f.string());
