@@ -9,6 +9,7 @@
 #include <cstring>
 #include <vector>
 
+#include "cli/runtime_abi.hpp"
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
 #ifdef TRAJGEN_HAVE_IPOPT
@@ -29,30 +30,8 @@ const unsigned long long kSeed = 2;  // the scenario every benchmark uses (Ipopt
 struct Fixture {
   Spec spec = load_spec(TRAJGEN_MICRO_SPEC);
   Scenario scenario = random_scenario_valid(kSeed, spec);
-  std::vector<tg_obstacle> obstacles;
-  tg_scenario c{};
-  Fixture() {
-    for (const Obstacle& o : scenario.obstacles) {
-      tg_obstacle t{};
-      const auto v = o.velocity();
-      for (int k = 0; k < 3; ++k) {
-        t.center[k] = o.center[k];
-        t.semi_axes[k] = o.semi_axes[k];
-        t.exponents[k] = o.exponents[k];
-        t.velocity[k] = o.moving ? v[k] : 0.0;
-      }
-      obstacles.push_back(t);
-    }
-    const double start[6] = {scenario.x0, scenario.y0, scenario.z0, scenario.v0, scenario.gamma0, scenario.psi0};
-    std::memcpy(c.start, start, sizeof start);
-    c.goal[0] = scenario.xg;
-    c.goal[1] = scenario.yg;
-    c.goal[2] = scenario.zg;
-    c.reference[0] = scenario.y_ref;
-    c.reference[1] = scenario.z_ref;
-    c.n_obstacles = static_cast<int>(obstacles.size());
-    c.obstacles = obstacles.data();
-  }
+  CScenario converted = to_c_scenario(scenario);
+  const tg_scenario& c = converted.sc;
 };
 
 const Fixture& fixture() {
