@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 #include "qp/qp_emitter.hpp"
+#include "qp/scp_like_qp.hpp"
 
 struct NamedKktForm {
   std::string name;
@@ -21,4 +22,17 @@ inline std::vector<NamedKktForm> kkt_forms(const trajgen::EmitOptions& base = {}
   forms[2].options.kkt_form = trajgen::KktForm::condensed;
   forms[2].options.condense_max_row_nnz = 4;
   return forms;
+}
+
+// A small SCP-shaped family with equality rows (shared by the random-QP and
+// start tests).
+inline trajgen::ScpLikeSize small_scp_size_with_equalities() {
+  trajgen::ScpLikeSize size;
+  size.points = 12;
+  size.obstacles = 8;
+  size.coupling_rows = 60;
+  size.slacks = 36;
+  size.bound_rows = 40;
+  size.equalities = 10;
+  return size;
 }

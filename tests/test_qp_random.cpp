@@ -101,12 +101,6 @@ TEST_CASE("SCP-like random QPs (inequalities only) reach the known optimum", "[q
 }
 
 TEST_CASE("SCP-like random QPs with equalities reach the known optimum", "[qp][random]") {
-  ScpLikeSize size;
-  size.points = 12;
-  size.obstacles = 8;
-  size.coupling_rows = 60;
-  size.slacks = 36;
-  size.bound_rows = 40;
-  size.equalities = 10;
+  const ScpLikeSize size = small_scp_size_with_equalities();
   for (const NamedKktForm& form : kkt_forms()) check_family(size, 20, 2000, form);
 }

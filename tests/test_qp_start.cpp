@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include "qp/qp_harness.hpp"
 #include "qp/scp_like_qp.hpp"
+#include "test_qp_forms.hpp"
 
 namespace fs = std::filesystem;
 using namespace trajgen;
@@ -30,13 +31,7 @@ std::vector<double> row_slacks(const QpInstance& qp, const std::vector<double>& 
 }  // namespace
 
 TEST_CASE("far inactive rows cost no extra interior-point iterations", "[qp][start]") {
-  ScpLikeSize size;
-  size.points = 12;
-  size.obstacles = 8;
-  size.coupling_rows = 60;
-  size.slacks = 36;
-  size.bound_rows = 40;
-  size.equalities = 10;
+  const ScpLikeSize size = small_scp_size_with_equalities();
   const QpPattern pattern = scp_like_pattern(size);
   fs::path dir = make_temp_dir("trajgen-test-start");
   // The start is the same code in every KKT form: the full form suffices.
