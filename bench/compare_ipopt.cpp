@@ -214,6 +214,24 @@ void write_pictures(const std::string& dir, const std::string& tag, const std::v
                              fmt::format("Flyability Ad of verified answers ({})", tag), "Ad mean [m]", ad);
 }
 
+// trajgen's side of a comparison: the spec's runtime, loaded once, and the
+// settings the command line gave (--cost-passes, --max-iterations).
+class TrajgenSide {
+ public:
+  TrajgenSide(const Spec& spec, const ParsedArgs& a, bool wanted) {
+    if (!wanted) return;
+    runtime_ = std::make_unique<RuntimeLibrary>(spec);
+    settings_ = settings_from_args(*runtime_, a);
+  }
+  Trajectory solve(const Scenario& scenario) const {
+    return solve_scenario(*runtime_, scenario, settings_, nullptr);
+  }
+
+ private:
+  std::unique_ptr<RuntimeLibrary> runtime_;
+  tg_scp_settings settings_{};
+};
+
 int monte_carlo(const ParsedArgs& a, std::ostream& out) {
   if (a.positional.size() != 1) throw UsageError("expected SPEC (try --help)");
   const int count = std::stoi(a.value("--count", "100"));
@@ -221,12 +239,7 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
   if (count < 1) throw UsageError("--count must be at least 1");
   const bool have_trajgen = !a.has("--ipopt-only");
   const Spec spec = load_spec(a.positional[0]);
-  std::unique_ptr<RuntimeLibrary> runtime;
-  tg_scp_settings settings{};
-  if (have_trajgen) {
-    runtime = std::make_unique<RuntimeLibrary>(spec);
-    settings = settings_from_args(*runtime, a);
-  }
+  const TrajgenSide trajgen_side(spec, a, have_trajgen);
 
   Column tg, ip;
   std::vector<unsigned long long> seeds;
@@ -237,7 +250,7 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
     seeds.push_back(seed);
     nlohmann::json row = {{"seed", seed}, {"obstacles", scenario.obstacles.size()}};
     if (have_trajgen) {
-      tg.runs.push_back(assess(spec, scenario, solve_scenario(*runtime, scenario, settings, nullptr)));
+      tg.runs.push_back(assess(spec, scenario, trajgen_side.solve(scenario)));
       row["trajgen"] = to_json(tg.runs.back());
     }
     ip.runs.push_back(assess(spec, scenario, solve_ipopt(a.positional[0], spec, scenario)));
@@ -352,15 +365,10 @@ int table7(const ParsedArgs& a, std::ostream& out) {
     const Spec spec = load_spec(spec_path);
     seeds.clear();
     const std::vector<Scenario> set = table7_scenarios(spec, seed0, count, seeds);
-    std::unique_ptr<RuntimeLibrary> runtime;
-    tg_scp_settings settings{};
-    if (have_trajgen) {
-      runtime = std::make_unique<RuntimeLibrary>(spec);
-      settings = settings_from_args(*runtime, a);
-    }
+    const TrajgenSide trajgen_side(spec, a, have_trajgen);
     Column tg, ip;
     for (const Scenario& sc : set) {
-      if (have_trajgen) tg.runs.push_back(assess(spec, sc, solve_scenario(*runtime, sc, settings, nullptr)));
+      if (have_trajgen) tg.runs.push_back(assess(spec, sc, trajgen_side.solve(sc)));
       ip.runs.push_back(assess(spec, sc, solve_ipopt(spec_path, spec, sc)));
     }
     const auto tr = ratios(tg, ip, &Outcome::time_s);
