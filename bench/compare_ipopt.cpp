@@ -234,9 +234,8 @@ class TrajgenSide {
 
 int monte_carlo(const ParsedArgs& a, std::ostream& out) {
   if (a.positional.size() != 1) throw UsageError("expected SPEC (try --help)");
-  const int count = std::stoi(a.value("--count", "100"));
-  const unsigned long long seed0 = std::stoull(a.value("--seed", "1"));
-  if (count < 1) throw UsageError("--count must be at least 1");
+  const int count = static_cast<int>(whole_number(a, "--count", 100, 1, 1000000));
+  const auto seed0 = static_cast<unsigned long long>(whole_number(a, "--seed", 1, 0, 1LL << 62));
   const bool have_trajgen = !a.has("--ipopt-only");
   const Spec spec = load_spec(a.positional[0]);
   const TrajgenSide trajgen_side(spec, a, have_trajgen);
@@ -344,9 +343,8 @@ std::vector<Scenario> table7_scenarios(const Spec& spec, unsigned long long seed
 
 int table7(const ParsedArgs& a, std::ostream& out) {
   const std::string dir = a.positional.empty() ? std::string("problems") : a.positional[0];
-  const int count = std::stoi(a.value("--count", "20"));
-  const unsigned long long seed0 = std::stoull(a.value("--seed", "1"));
-  if (count < 1) throw UsageError("--count must be at least 1");
+  const int count = static_cast<int>(whole_number(a, "--count", 20, 1, 1000000));
+  const auto seed0 = static_cast<unsigned long long>(whole_number(a, "--seed", 1, 0, 1LL << 62));
   const bool have_trajgen = !a.has("--ipopt-only");
   struct PaperRow { int n, iterations; double ms, cost; };
   const PaperRow paper[] = {{5, 6, 4.5, 5185.9}, {10, 8, 18.1, 3314.6}, {15, 8, 35.2, 1344.4},

@@ -46,7 +46,10 @@ TEST_CASE("usage errors exit 2 with a one-line reason") {
   const Run bad_option = run("generate " + kSpec + " -o /tmp/x --bogus");
   CHECK(bad_option.exit_code == 2);
   CHECK(bad_option.output.find("--bogus") != std::string::npos);
-  for (const char* c : {"generate", "qp", "solve", "check", "bench"}) {
+  const Run bad_number = run("bench " + kSpec + " --count 12x");
+  CHECK(bad_number.exit_code == 2);
+  CHECK(bad_number.output.find("--count takes a whole number") != std::string::npos);
+  for (const char* c : {"generate", "qp", "solve", "check", "bench", "bench-qp"}) {
     const Run help = run(std::string(c) + " --help");
     INFO(c);
     CHECK(help.exit_code == 0);

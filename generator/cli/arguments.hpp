@@ -24,6 +24,25 @@ struct ParsedArgs {
   }
 };
 
+// The whole number given to option (fallback when absent), refused with a
+// UsageError naming the option unless it is all digits within [lo, hi].
+inline long long whole_number(const ParsedArgs& args, const std::string& option, long long fallback,
+                              long long lo, long long hi) {
+  if (!args.values.count(option)) return fallback;
+  const std::string text = args.value(option);
+  size_t used = 0;
+  long long value = 0;
+  try {
+    value = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || value < lo || value > hi)
+    throw UsageError(option + " takes a whole number from " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + " (got '" + text + "')");
+  return value;
+}
+
 // with_value: options that take a value; flags: options that do not.
 inline ParsedArgs parse_args(const std::vector<std::string>& args,
                              const std::set<std::string>& with_value,

@@ -50,9 +50,8 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
     err << "trajgen bench: expected SPEC (try trajgen bench --help)\n";
     return 2;
   }
-  const int count = std::stoi(a.value("--count", "100"));
-  const unsigned long long seed0 = std::stoull(a.value("--seed", "1"));
-  if (count < 1) throw UsageError("--count must be at least 1");
+  const int count = static_cast<int>(whole_number(a, "--count", 100, 1, 1000000));
+  const auto seed0 = static_cast<unsigned long long>(whole_number(a, "--seed", 1, 0, 1LL << 62));
   const Spec spec = load_spec(a.positional[0]);
   const RuntimeLibrary runtime(spec);
   const tg_scp_settings settings = settings_from_args(runtime, a);

@@ -70,8 +70,8 @@ int run_bench_qp_command(const Args& args, std::ostream& out, std::ostream& err)
     err << "trajgen bench-qp: expected at least one SPEC (try trajgen bench-qp --help)\n";
     return 2;
   }
-  const int scenarios = std::stoi(a.value("--scenarios", "10"));
-  const int repeats = std::stoi(a.value("--repeats", "5"));
+  const int scenarios = static_cast<int>(whole_number(a, "--scenarios", 10, 1, 10000));
+  const int repeats = static_cast<int>(whole_number(a, "--repeats", 5, 1, 1000));
   const fs::path work = fs::temp_directory_path() / fmt::format("trajgen_bench_qp_{}", ::getpid());
 
   out << fmt::format("{:<12} {:>8} {:>9} {:>9} {:>10} {:>7} {:>10} {:>8} {:>9} {:>6} {:>7} {:>9} {:>9}\n",

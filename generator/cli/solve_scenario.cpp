@@ -36,22 +36,9 @@ Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenari
 
 tg_scp_settings settings_from_args(const RuntimeLibrary& runtime, const ParsedArgs& args) {
   tg_scp_settings settings = runtime.default_settings();
-  auto whole_number = [&](const std::string& option, int lo, int hi) {
-    const std::string text = args.value(option);
-    size_t used = 0;
-    int value = 0;
-    try {
-      value = std::stoi(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != text.size() || text.empty() || value < lo || value > hi)
-      throw UsageError(option + " takes a whole number from " + std::to_string(lo) + " to " +
-                       std::to_string(hi) + " (got '" + text + "')");
-    return value;
-  };
-  if (args.has("--cost-passes")) settings.cost_passes = whole_number("--cost-passes", 0, 8);
-  if (args.has("--max-iterations")) settings.max_iterations = whole_number("--max-iterations", 1, 1000);
+  settings.cost_passes = static_cast<int>(whole_number(args, "--cost-passes", settings.cost_passes, 0, 8));
+  settings.max_iterations =
+      static_cast<int>(whole_number(args, "--max-iterations", settings.max_iterations, 1, 1000));
   return settings;
 }
 
