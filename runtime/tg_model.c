@@ -1,6 +1,8 @@
 /* Geometric problem functions and their analytic derivatives (tg_model.h). */
 #include "tg_model.h"
 
+#include "tg_finite.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -295,8 +297,10 @@ void tg_point_times(const double *pts, const double *v, int n_total, double *t) 
   }
 }
 
-static double max2(double a, double b) { return a > b ? a : b; }
-
+/* Every measure below goes through tg_worse / tg_violation (tg_finite.h):
+ * a NaN or Inf anywhere - a clearance that overflowed, a bound of a
+ * degenerate segment, a cost term - counts as violated, never as "no
+ * information", so no other obstacle's or row's violation can be erased. */
 void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
                  const double *v, double *t_scratch, const double *frozen_t,
                  tg_evaluation *out) {
@@ -316,14 +320,15 @@ void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
     for (j = 0; j < sc->n_obstacles; ++j) {
       const double h = tg_obstacle_clearance(&sc->obstacles[j], p, t[i], NULL);
       cost += tg_robustness(prm->robustness, h, NULL, NULL, NULL);
-      group = max2(group, prm->eps_s - h);
+      group = tg_worse(group, prm->eps_s - h);
     }
+    group = tg_worse(group, tg_is_finite(t[i]) ? 0.0 : TG_NONFINITE_VIOLATION);
     l1 += group;
-    worst = max2(worst, group);
+    worst = tg_worse(worst, group);
     for (c = 0; c < 4; ++c) {
       const double val = c < 3 ? p[c] : v[i];
-      worst = max2(worst, prm->lo[c] - val);
-      worst = max2(worst, val - prm->hi[c]);
+      worst = tg_worse(worst, prm->lo[c] - val);
+      worst = tg_worse(worst, val - prm->hi[c]);
     }
   }
   for (i = 1; i <= N + 1; ++i) {
@@ -334,9 +339,9 @@ void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
     tg_segment_constraints(prm, i >= 2 ? &pts[3 * (i - 2)] : NULL, &pts[3 * (i - 1)],
                            &pts[3 * i], v[i - 1], v[i], sc->start[4], sc->start[5], g, NULL,
                            NULL);
-    for (r = 0; r < TG_SEG_ROWS; ++r) group = max2(group, g[r]);
+    for (r = 0; r < TG_SEG_ROWS; ++r) group = tg_worse(group, g[r]);
     l1 += group;
-    worst = max2(worst, group);
+    worst = tg_worse(worst, group);
   }
   for (i = 1; i <= N; ++i) {
     const double c_i = tg_spacing(&pts[3 * (i - 1)], &pts[3 * i], &pts[3 * (i + 1)], NULL);
@@ -344,11 +349,16 @@ void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
     double scale;
     tg_segment_geometry(&pts[3 * (i - 1)], &pts[3 * i], &s1);
     tg_segment_geometry(&pts[3 * i], &pts[3 * (i + 1)], &s2);
-    scale = max2(s1.ds * s1.ds, s2.ds * s2.ds);
-    l1 += fabs(c_i);
-    worst = max2(worst, fabs(c_i) / scale);
+    scale = s1.ds * s1.ds > s2.ds * s2.ds ? s1.ds * s1.ds : s2.ds * s2.ds;
+    l1 += tg_violation(fabs(c_i));
+    worst = tg_worse(worst, tg_is_finite(scale) ? fabs(c_i) / scale : TG_NONFINITE_VIOLATION);
+  }
+  /* A non-finite cost cannot be compared: it makes the point violated too. */
+  if (!tg_is_finite(cost)) {
+    cost = TG_NONFINITE_VIOLATION;
+    worst = TG_NONFINITE_VIOLATION;
   }
   out->cost = cost;
-  out->l1 = l1;
+  out->l1 = tg_violation(l1);
   out->worst = worst;
 }

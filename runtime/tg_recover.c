@@ -1,6 +1,8 @@
 /* Control recovery: Eqs. 12-18 and the inversion of Eq. 9 (see tg_recover.h). */
 #include "tg_recover.h"
 
+#include "tg_finite.h" /* refuses -ffast-math, like the rest of the runtime */
+
 #include <math.h>
 
 #define TG_PI 3.14159265358979323846

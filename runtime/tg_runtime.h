@@ -20,7 +20,8 @@ enum {
   TG_STATUS_INFEASIBLE = 1,      /* the SCP stopped (no more progress) with a violation */
   TG_STATUS_ITERATION_LIMIT = 2, /* max_iterations reached with a violation */
   TG_STATUS_QP_FAILURE = 3,      /* the QP solver failed even with a tiny trust region */
-  TG_STATUS_BAD_INPUT = 4        /* NULL pointer, NaN/Inf, too many obstacles, bad shape */
+  TG_STATUS_BAD_INPUT = 4        /* NULL pointer, or a scenario or settings outside the
+                                    rules of tg_check_input (NaN/Inf, ranges, capacity) */
 };
 
 /* Tunables of the SCP loop; defaults from the spec (tg_layout.h). */
@@ -49,6 +50,12 @@ void tg_spec_vehicle(tg_vehicle *vehicle);
 
 /* Bytes a caller-owned workspace needs; it must be aligned like a double. */
 size_t tg_workspace_size(void);
+
+/* 0 when tg_solve_with would accept the scenario and settings (settings
+ * NULL: the defaults), else TG_STATUS_BAD_INPUT. The rules are those of
+ * docs/spec.md ("Scenario", "Runtime settings"), the same the host's
+ * validator applies; NaN or Inf anywhere breaks them. Cheap (no solve). */
+int tg_check_input(const tg_scenario *scenario, const tg_scp_settings *settings);
 
 /* Solve with a caller-owned workspace (reentrant: several solvers may run in
  * one program). points: N+2 entries, P_0 ... P_{N+1}, all fields written.

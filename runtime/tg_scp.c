@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "tg_finite.h"
 #include "tg_layout.h"
 #include "tg_model.h"
 #include "tg_qp.h"
@@ -69,6 +70,21 @@
 #define TG_MAX_ATTEMPTS 10
 #endif
 
+/* Input limits (docs/spec.md; the host's validator uses the same values:
+ * generator/spec/scenario.hpp). Inside them no clearance, time or cost of
+ * a point within the state bounds can overflow. */
+#define TG_MIN_SEMI_AXIS 1e-3
+#define TG_MAX_SEMI_AXIS 1e6
+#define TG_MAX_OBSTACLE_CENTER 1e6
+#define TG_MAX_OBSTACLE_SPEED 1e3
+#define TG_MIN_EXPONENT 2.0
+#define TG_MAX_EXPONENT 100.0
+#define TG_MAX_REFERENCE 1e6
+#define TG_MAX_TRUST_RADIUS 1e6
+#define TG_MAX_PENALTY 1e12
+#define TG_MAX_COST_PASSES 8
+#define TG_SCP_MAX_ITERATIONS_BOUND 1000
+
 /* The runtime's whole state: caller-owned through tg_solve_with. */
 typedef struct {
   tg_qp_workspace qp;
@@ -89,8 +105,9 @@ typedef struct {
   double row_lin[TG_QP_M], row_true[TG_QP_M];
 } tg_scp_workspace;
 
-static double min2(double a, double b) { return a < b ? a : b; }
-static double max2(double a, double b) { return a > b ? a : b; }
+/* min and max that pass a NaN on from either argument (never drop it). */
+static double min2(double a, double b) { return (a < b || tg_is_nan(a)) ? a : b; }
+static double max2(double a, double b) { return (a > b || tg_is_nan(a)) ? a : b; }
 
 static void spec_params(tg_params *p) {
   p->n_points = TG_N;
@@ -200,6 +217,12 @@ static int exit_halfspace(const tg_obstacle *obs, const double *pts, int i, doub
   return 1;
 }
 
+/* Every number a clearance row is built from is finite. */
+static int clearance_finite(double h, const double gh[3], double dh_dt, double t) {
+  return tg_is_finite(h) && tg_is_finite(gh[0]) && tg_is_finite(gh[1]) && tg_is_finite(gh[2]) &&
+         tg_is_finite(dh_dt) && tg_is_finite(t);
+}
+
 /* The QP of one SCP step linearised at (pts, vv) with t frozen at ws->t
  * (recomputed from (pts, vv) first when refresh_times). */
 static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, const double *vv,
@@ -267,9 +290,17 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
         continue;
       }
       h0 = tg_obstacle_clearance(&sc->obstacles[j], p, ws->t[i], gh);
-      tg_robustness(cs * prm->robustness, h0, gh, gr, hr);
       /* h moves with t through the obstacle's centre: dh/dt = -grad h . v_o */
       dh_dt = tg_clearance_rate(&sc->obstacles[j], gh);
+      if (!clearance_finite(h0, gh, dh_dt, ws->t[i])) {
+        /* A clearance that overflowed is violated, not unknown: the row
+         * becomes "slack >= 1", which no step can satisfy without paying
+         * the penalty, and the point keeps no robustness term. */
+        d->G[pos[3]] = -1.0;
+        d->h[row] = -1.0;
+        continue;
+      }
+      tg_robustness(cs * prm->robustness, h0, gh, gr, hr);
       d->q[TG_VAR_TIME + i - 1] += tg_clearance_rate(&sc->obstacles[j], gr); /* dr/dt, same rule */
       for (a = 0; a < 3; ++a) {
         double hp = 0.0;
@@ -393,8 +424,6 @@ static double qp_objective(const tg_qp_data *d, const double *x) {
   return f;
 }
 
-static int finite(double x) { return x - x == 0.0; }
-
 /* out = G x - h, row by row. */
 static void row_values(const tg_qp_data *d, const double *x, double *out) {
   int col, k;
@@ -402,6 +431,12 @@ static void row_values(const tg_qp_data *d, const double *x, double *out) {
   for (col = 0; col < TG_QP_N; ++col)
     for (k = tg_qp_G_colptr[col]; k < tg_qp_G_colptr[col + 1]; ++k)
       out[tg_qp_G_rowind[k]] += d->G[k] * x[col];
+}
+
+/* An evaluation with no non-finite value in it (tg_evaluate turns those
+ * into TG_NONFINITE_VIOLATION): only such a trial point may be stepped to. */
+static int evaluation_usable(const tg_evaluation *e) {
+  return e->cost < TG_NONFINITE_VIOLATION && e->worst < TG_NONFINITE_VIOLATION;
 }
 
 /* QP vector of a point (pts, vv) with zero slacks. */
@@ -432,21 +467,73 @@ static double take_trial(tg_scp_workspace *ws) {
   return step;
 }
 
+/* The scenario rules of docs/spec.md, the same that the host's validator
+ * applies (tests/test_runtime_input_rules.cpp feeds each to both). Written
+ * as "not within" so that a NaN breaks every rule it touches. */
+static int within(double x, double lo, double hi) { return tg_is_finite(x) && x >= lo && x <= hi; }
+
+static int bad_obstacle(const tg_obstacle *o) {
+  double speed2 = 0.0;
+  int k;
+  for (k = 0; k < 3; ++k) {
+    if (!within(o->center[k], -TG_MAX_OBSTACLE_CENTER, TG_MAX_OBSTACLE_CENTER)) return 1;
+    if (!within(o->semi_axes[k], TG_MIN_SEMI_AXIS, TG_MAX_SEMI_AXIS)) return 1;
+    if (!within(o->exponents[k], TG_MIN_EXPONENT, TG_MAX_EXPONENT)) return 1;
+    if (!within(o->velocity[k], -TG_MAX_OBSTACLE_SPEED, TG_MAX_OBSTACLE_SPEED)) return 1;
+    speed2 += o->velocity[k] * o->velocity[k];
+  }
+  /* the host gives speed, heading and path angle: allow its rounding */
+  return !(speed2 <= TG_MAX_OBSTACLE_SPEED * TG_MAX_OBSTACLE_SPEED * (1.0 + 1e-12));
+}
+
+/* Clearance of the start at t = 0 (every obstacle) and of the goal
+ * (stationary obstacles; a moving one's arrival time is unknown). */
+static int endpoint_blocked(const tg_obstacle *o, const tg_scenario *sc) {
+  const int moving = o->velocity[0] != 0.0 || o->velocity[1] != 0.0 || o->velocity[2] != 0.0;
+  if (!(tg_obstacle_clearance(o, sc->start, 0.0, NULL) >= TG_EPS_S)) return 1;
+  return !moving && !(tg_obstacle_clearance(o, sc->goal, 0.0, NULL) >= TG_EPS_S);
+}
+
 static int bad_scenario(const tg_scenario *sc) {
-  int j, k;
+  const double half_pi = 1.5707963267948966, pi = 3.141592653589793;
+  int j;
   if (!sc || sc->n_obstacles < 0 || sc->n_obstacles > TG_CAPACITY) return 1;
   if (sc->n_obstacles > 0 && !sc->obstacles) return 1;
-  for (k = 0; k < 6; ++k) if (!finite(sc->start[k])) return 1;
-  for (k = 0; k < 3; ++k) if (!finite(sc->goal[k])) return 1;
-  if (!finite(sc->reference[0]) || !finite(sc->reference[1])) return 1;
-  if (!(sc->start[3] > 0.0)) return 1;
+  if (!within(sc->start[0], TG_X_LO, TG_X_HI) || !within(sc->start[1], TG_Y_LO, TG_Y_HI) ||
+      !within(sc->start[2], TG_Z_LO, TG_Z_HI) || !within(sc->start[3], TG_V_LO, TG_V_HI) ||
+      !within(sc->start[4], TG_GAMMA_LO, TG_GAMMA_HI) || !within(sc->start[5], TG_PSI_LO, TG_PSI_HI))
+    return 1;
+  if (!(sc->start[3] > 0.0) || !(sc->start[4] > -half_pi && sc->start[4] < half_pi) ||
+      !within(sc->start[5], -pi, pi))
+    return 1;
+  if (!within(sc->goal[0], TG_X_LO, TG_X_HI) || !within(sc->goal[1], TG_Y_LO, TG_Y_HI) ||
+      !within(sc->goal[2], TG_Z_LO, TG_Z_HI))
+    return 1;
+  if (sc->goal[0] == sc->start[0] && sc->goal[1] == sc->start[1] && sc->goal[2] == sc->start[2])
+    return 1;
+  if (!within(sc->reference[0], -TG_MAX_REFERENCE, TG_MAX_REFERENCE) ||
+      !within(sc->reference[1], -TG_MAX_REFERENCE, TG_MAX_REFERENCE))
+    return 1;
   for (j = 0; j < sc->n_obstacles; ++j)
-    for (k = 0; k < 3; ++k) {
-      const tg_obstacle *o = &sc->obstacles[j];
-      if (!finite(o->center[k]) || !finite(o->velocity[k])) return 1;
-      if (!(o->semi_axes[k] > 0.0) || !finite(o->semi_axes[k])) return 1;
-      if (!(o->exponents[k] >= 2.0) || !finite(o->exponents[k])) return 1;
-    }
+    if (bad_obstacle(&sc->obstacles[j]) || endpoint_blocked(&sc->obstacles[j], sc)) return 1;
+  return 0;
+}
+
+/* Settings outside these ranges are refused (docs/spec.md, "Runtime
+ * settings"); every loop bound they set is then within its hard bound. */
+static int bad_settings(const tg_scp_settings *s) {
+  if (s->max_iterations < 1 || s->max_iterations > TG_SCP_MAX_ITERATIONS_BOUND) return 1;
+  if (!within(s->trust_radius, 0.0, TG_MAX_TRUST_RADIUS) || !(s->trust_radius > 0.0)) return 1;
+  if (!within(s->trust_radius_min, 0.0, s->trust_radius) || !(s->trust_radius_min > 0.0)) return 1;
+  if (!within(s->trust_radius_max, s->trust_radius, 4.0 * TG_MAX_TRUST_RADIUS)) return 1;
+  if (!within(s->penalty, 0.0, TG_MAX_PENALTY) || !(s->penalty > 0.0)) return 1;
+  if (!within(s->feasibility_tolerance, 1e-14, 1e-6)) return 1;
+  if (!within(s->optimality_tolerance, 0.0, 1.0) || !(s->optimality_tolerance > 0.0)) return 1;
+  if (!within(s->proximal, 0.0, 1e6)) return 1;
+  if (!within(s->clearance_margin, 0.0, 1.0)) return 1;
+  if (s->second_order_correction != 0 && s->second_order_correction != 1) return 1;
+  if (s->qp_max_iterations < 0 || s->qp_max_iterations > TG_QP_MAX_ITERATIONS_BOUND) return 1;
+  if (s->cost_passes < 0 || s->cost_passes > TG_MAX_COST_PASSES) return 1;
   return 0;
 }
 
@@ -532,6 +619,29 @@ static int controls_within_bounds(const tg_point *pts) {
   return 1;
 }
 
+/* Every number of every returned point is finite. */
+static int points_finite(const tg_point *pts) {
+  int i;
+  for (i = 0; i < TG_NT; ++i) {
+    const tg_point *p = &pts[i];
+    const double f[13] = {p->t, p->x, p->y, p->z, p->v, p->gamma, p->psi, p->a, p->omega_gamma,
+                          p->omega_psi, p->thrust, p->bank, p->alpha};
+    int k;
+    for (k = 0; k < 13; ++k)
+      if (!tg_is_finite(f[k])) return 0;
+  }
+  return 1;
+}
+
+/* The gate of TG_STATUS_FEASIBLE, written so that a NaN or Inf anywhere -
+ * in the evaluation, the recovery or any returned number - fails it. */
+static int claim_holds(const tg_evaluation *e, const tg_point *pts, int recovered) {
+  if (!(tg_is_finite(e->worst) && e->worst <= 1e-6)) return 0;
+  if (!(tg_is_finite(e->cost) && e->cost < TG_NONFINITE_VIOLATION)) return 0;
+  if (recovered != TG_RECOVER_OK) return 0;
+  return points_finite(pts) && controls_within_bounds(pts);
+}
+
 /* The final check (formats.md tolerance plus the recovered controls) of
  * the point (pts, vv) whose evaluation is e: the only ground for "feasible". */
 static int passes_final_check(tg_scp_workspace *ws, const tg_scenario *sc, const double *pts,
@@ -566,8 +676,17 @@ static int solve_counted(tg_scp_workspace *ws, const tg_qp_data *data, tg_qp_inf
   if (observer) observer(ctx, data->P, data->q, data->A, data->b, data->G, data->h, ws->qp.x, qs);
   *usable = qs == TG_QP_SOLVED || qs == TG_QP_MAX_ITERATIONS;
   for (i = 0; i < TG_QP_N && *usable; ++i)
-    if (!finite(ws->qp.x[i])) *usable = 0;
+    if (!tg_is_finite(ws->qp.x[i])) *usable = 0;
   return qs;
+}
+
+int tg_check_input(const tg_scenario *scenario, const tg_scp_settings *settings) {
+  tg_scp_settings defaults;
+  if (!settings) {
+    tg_default_settings(&defaults);
+    settings = &defaults;
+  }
+  return bad_scenario(scenario) || bad_settings(settings) ? TG_STATUS_BAD_INPUT : 0;
 }
 
 int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings *settings,
@@ -589,12 +708,12 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
 
   if (info) memset(info, 0, sizeof *info);
   if (!ws || workspace_bytes < sizeof(tg_scp_workspace) || (size_t)ws % sizeof(double) != 0 ||
-      !points || bad_scenario(sc)) {
+      !points || tg_check_input(sc, settings) != 0) {
     if (info) info->status = TG_STATUS_BAD_INPUT;
     return TG_STATUS_BAD_INPUT;
   }
   if (settings) set = *settings; else tg_default_settings(&set);
-  cost_passes = set.cost_passes < 0 ? 0 : (set.cost_passes > 8 ? 8 : set.cost_passes);
+  cost_passes = set.cost_passes;
   spec_params(&prm);
   tg_qp_default_settings(&ws->qp_settings);
   if (set.qp_max_iterations > 0) ws->qp_settings.max_iterations = set.qp_max_iterations;
@@ -651,7 +770,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
       if (ok) {
         step = take_trial(ws);
         tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
-        ok = finite(trial.cost) && trial.worst < TG_POLISH_FACTOR * truth.worst;
+        ok = evaluation_usable(&trial) && trial.worst < TG_POLISH_FACTOR * truth.worst;
       }
       if (ok) {
         memcpy(ws->pts, ws->tpts, sizeof ws->pts);
@@ -715,7 +834,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
                         set.optimality_tolerance * (1.0 + fabs(merit))) {
           /* The model sees no useful decrease: stationary for the merit. Take
            * the step if it does not hurt (it may finish off feasibility). */
-          if (ared >= 0.0 && finite(trial.cost)) {
+          if (ared >= 0.0 && evaluation_usable(&trial)) {
             memcpy(ws->pts, ws->tpts, sizeof ws->pts);
             memcpy(ws->v, ws->tv, sizeof ws->v);
           }
@@ -726,7 +845,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         } else {
           ratio = ared / pred;
           const int free_step = attempt_iterations <= TG_FREE_STEPS;
-          if (!(ratio >= 0.1 && finite(trial.cost)) && !free_step && iterations < set.max_iterations &&
+          if (!(ratio >= 0.1 && evaluation_usable(&trial)) && !free_step && iterations < set.max_iterations &&
               set.second_order_correction) {
             /* Second-order correction: the same QP with each row shifted by
              * its linearisation error at the trial point (curved spacing and
@@ -752,7 +871,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
                                 observer, ctx, &usable2);
             if (qs2 == TG_QP_SOLVED || qs2 == TG_QP_MAX_ITERATIONS) {
               int fin = 1;
-              for (i = 0; i < TG_QP_N; ++i) if (!finite(ws->qp.x[i])) fin = 0;
+              for (i = 0; i < TG_QP_N; ++i) if (!tg_is_finite(ws->qp.x[i])) fin = 0;
               if (fin) {
                 double step2 = take_trial(ws);
                 tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
@@ -762,7 +881,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
               }
             }
           }
-          if ((ratio >= 0.1 || free_step) && finite(trial.cost)) {
+          if ((ratio >= 0.1 || free_step) && evaluation_usable(&trial)) {
             memcpy(ws->pts, ws->tpts, sizeof ws->pts);
             memcpy(ws->v, ws->tv, sizeof ws->v);
             if (soc_used) radius *= TG_SOC_SHRINK; /* the plain step failed: model trusted too far */
@@ -845,8 +964,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   /* Whatever stopped the loop, only the final check may claim feasibility. */
   tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &cur);
   write_points(ws, sc, points, &recovered);
-  if (cur.worst <= 1e-6 && recovered == TG_RECOVER_OK && controls_within_bounds(points))
-    status = TG_STATUS_FEASIBLE;
+  if (claim_holds(&cur, points, recovered)) status = TG_STATUS_FEASIBLE;
   else if (status == TG_STATUS_FEASIBLE) status = TG_STATUS_INFEASIBLE;
   if (info) {
     info->status = status;

@@ -148,12 +148,17 @@ TEST_CASE("scenario: values outside their sense", "[scenario]") {
     j[json::json_pointer(pointer)] = value;
     return scenario_error(j);
   };
-  CHECK(with("/obstacles/0/semi_axes/1", -2) == "obstacles[0].semi_axes[1]: must be > 0 (got -2)");
-  CHECK(with("/obstacles/0/semi_axes/0", 0) == "obstacles[0].semi_axes[0]: must be > 0 (got 0)");
+  CHECK(with("/obstacles/0/semi_axes/1", -2) == "obstacles[0].semi_axes[1]: must be within [0.001, 1000000] (got -2)");
+  CHECK(with("/obstacles/0/semi_axes/0", 0) == "obstacles[0].semi_axes[0]: must be within [0.001, 1000000] (got 0)");
+  // the overflow cases of the false-feasible report: refused by range
+  CHECK(with("/obstacles/0/semi_axes/0", 1e-308) == "obstacles[0].semi_axes[0]: must be within [0.001, 1000000] (got 1e-308)");
+  CHECK(with("/obstacles/0/center/0", -1e308) == "obstacles[0].center[0]: must be within [-1000000, 1000000] (got -1e+308)");
+  CHECK(with("/obstacles/2/velocity/speed", 1e308) == "obstacles[2].velocity.speed: must be within [0, 1000] (got 1e+308)");
+  CHECK(with("/reference/y", 2e6) == "reference.y: must be within [-1000000, 1000000] (got 2000000)");
   CHECK(with("/obstacles/1/exponents/2", 1.5) == "obstacles[1].exponents[2]: must be within [2, 100] (got 1.5)");
   CHECK(with("/obstacles/1/exponents/2", 101) == "obstacles[1].exponents[2]: must be within [2, 100] (got 101)");
   CHECK(with("/obstacles/1/exponents/2", 2).empty());
-  CHECK(with("/obstacles/2/velocity/speed", -1) == "obstacles[2].velocity.speed: must be >= 0 (got -1)");
+  CHECK(with("/obstacles/2/velocity/speed", -1) == "obstacles[2].velocity.speed: must be within [0, 1000] (got -1)");
   CHECK(starts_with(with("/obstacles/2/velocity/heading", 4), "obstacles[2].velocity.heading: must be within [-3.14"));
   CHECK(starts_with(with("/obstacles/2/velocity/path_angle", 2), "obstacles[2].velocity.path_angle: must be within [-1.57"));
   CHECK(with("/start/v", 0) == "start.v: must be > 0 (got 0)");

@@ -52,6 +52,8 @@
 #define TG_V_HI 12.0
 #define TG_GAMMA_LO (-0.7853981633974483)
 #define TG_GAMMA_HI 0.7853981633974483
+#define TG_PSI_LO (-3.141592653589793)
+#define TG_PSI_HI 3.141592653589793
 /* Cost weights (Table 6), clearance and turn margin */
 #define TG_KAPPA 0.7
 #define TG_BETA 0.1

@@ -94,6 +94,7 @@ void emit_layout(const Spec& spec, const ScpStructure& st, const std::filesystem
   defd("TG_Z_LO", b.z.lo);   defd("TG_Z_HI", b.z.hi);
   defd("TG_V_LO", b.v.lo);   defd("TG_V_HI", b.v.hi);
   defd("TG_GAMMA_LO", b.gamma.lo);  defd("TG_GAMMA_HI", b.gamma.hi);
+  defd("TG_PSI_LO", b.psi.lo);  defd("TG_PSI_HI", b.psi.hi);  // the start's heading is checked against them
   h << "/* Cost weights (Table 6), clearance and turn margin */\n";
   defd("TG_KAPPA", spec.weights.kappa);
   defd("TG_BETA", spec.weights.beta);

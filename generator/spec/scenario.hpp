@@ -52,7 +52,13 @@ double obstacle_clearance(const Obstacle& o, const std::array<double, 3>& point,
 int first_obstacle_blocking_endpoints(const Scenario& s, double clearance);
 
 // Limits of the scenario validator (docs/spec.md).
+// The C runtime refuses the same (runtime/tg_scp.c, TG_MIN_SEMI_AXIS ...).
 constexpr double kMaxObstacleExponent = 100.0;
+constexpr double kMinSemiAxis = 1e-3;         // m
+constexpr double kMaxSemiAxis = 1e6;          // m
+constexpr double kMaxObstacleCenter = 1e6;    // m, each coordinate
+constexpr double kMaxObstacleSpeed = 1e3;     // m/s
+constexpr double kMaxReference = 1e6;         // m, y_d and z_d
 constexpr std::size_t kMaxScenarioObstacles = 1000;  // without a spec
 
 // The paper's Monte Carlo draw (problem.md Sec. 5), deterministic in seed

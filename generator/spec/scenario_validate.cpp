@@ -14,13 +14,17 @@ constexpr double kPi = 3.141592653589793;
 constexpr double kHalfPi = 1.5707963267948966;
 
 void validate_obstacle(const Obstacle& o, const std::string& path) {
-  for (std::size_t k = 0; k < 3; ++k) require_finite(o.center[k], element_path(path + ".center", k));
-  for (std::size_t k = 0; k < 3; ++k) require_positive(o.semi_axes[k], element_path(path + ".semi_axes", k));
+  // Physical ranges (docs/spec.md), the same as the C runtime's: inside
+  // them no clearance of a point within the state bounds can overflow.
+  for (std::size_t k = 0; k < 3; ++k)
+    require_within(o.center[k], -kMaxObstacleCenter, kMaxObstacleCenter, element_path(path + ".center", k));
+  for (std::size_t k = 0; k < 3; ++k)
+    require_within(o.semi_axes[k], kMinSemiAxis, kMaxSemiAxis, element_path(path + ".semi_axes", k));
   // p >= 2 keeps S_j smooth (Eq. 2); the cap keeps |d/a|^p representable.
   for (std::size_t k = 0; k < 3; ++k)
     require_within(o.exponents[k], 2.0, kMaxObstacleExponent, element_path(path + ".exponents", k));
   if (!o.moving) return;
-  require_at_least(o.speed, 0.0, path + ".velocity.speed");
+  require_within(o.speed, 0.0, kMaxObstacleSpeed, path + ".velocity.speed");
   require_within(o.heading, -kPi, kPi, path + ".velocity.heading");
   require_within(o.path_angle, -kHalfPi, kHalfPi, path + ".velocity.path_angle");
 }
@@ -72,8 +76,8 @@ void validate_scenario(const Scenario& s, const Spec* spec) {
   require_finite(s.zg, "goal.z");
   if (s.xg == s.x0 && s.yg == s.y0 && s.zg == s.z0)
     throw InputError("goal: must differ from the start (segments of zero length)");
-  require_finite(s.y_ref, "reference.y");
-  require_finite(s.z_ref, "reference.z");
+  require_within(s.y_ref, -kMaxReference, kMaxReference, "reference.y");
+  require_within(s.z_ref, -kMaxReference, kMaxReference, "reference.z");
   if (s.obstacles.size() > kMaxScenarioObstacles)
     throw InputError(fmt::format("obstacles: {} obstacles, more than the limit of {}", s.obstacles.size(),
                                  kMaxScenarioObstacles));

@@ -123,8 +123,11 @@ void validate_spec(const Spec& s) {
   require_integer_within(s.qp.max_iterations, 1, kMaxSolverIterations, "qp.max_iterations");
   require_within(s.qp.tolerance, 1e-14, 1e-3, "qp.tolerance");
   require_integer_within(s.scp.max_iterations, 1, kMaxSolverIterations, "scp.max_iterations");
+  // Upper limits as in the runtime's settings check (tg_scp.c, bad_settings).
   require_positive(s.scp.trust_radius, "scp.trust_radius");
+  require_within(s.scp.trust_radius, 0.0, 1e6, "scp.trust_radius");
   require_positive(s.scp.penalty, "scp.penalty");
+  require_within(s.scp.penalty, 0.0, 1e12, "scp.penalty");
   // A "feasible" trajectory claims every constraint to 1e-6 (formats.md).
   require_within(s.scp.tolerance, 1e-14, 1e-6, "scp.tolerance");
 }
