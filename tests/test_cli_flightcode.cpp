@@ -51,6 +51,41 @@ TEST_CASE("runtime and generated code compile strictly with gcc and clang") {
   }
 }
 
+TEST_CASE("runtime and generated code build under the compilers' usual -std modes", "[flight]") {
+  // glibc and newlib declare finite() under gnu modes / _DEFAULT_SOURCE: a
+  // runtime helper of that name broke every build but -std=c99.
+  for (const std::string cc : {"gcc", "clang"}) {
+    if (!have(cc)) continue;
+    for (const std::string std : {"c99", "gnu99", "c11", "gnu17"}) {
+      for (const std::string extra : {"", "-D_DEFAULT_SOURCE"}) {
+        const fs::path out = fs::temp_directory_path() / ("tg_std_" + cc + "_" + std);
+        fs::create_directories(out);
+        const Run r = sh("cd " + out.string() + " && " + cc + " -std=" + std + " " + extra +
+                         " -Wall -Wextra -Werror -O1 -c -I" + source("runtime") + " -I" +
+                         source("generated/ascent_n10") + c_sources("ascent_n10"));
+        INFO(cc << " -std=" << std << " " << extra << "\n" << r.output);
+        CHECK(r.exit_code == 0);
+      }
+    }
+  }
+}
+
+TEST_CASE("the runtime refuses to compile under -ffast-math or -ffinite-math-only", "[flight]") {
+  // Those flags let the compiler delete NaN tests: the feasible gate would
+  // then pass a NaN. Every runtime source must stop the build with the reason.
+  for (const std::string flag : {"-ffast-math", "-ffinite-math-only"}) {
+    for (const auto& e : fs::directory_iterator(source("runtime"))) {
+      if (e.path().extension() != ".c") continue;
+      const fs::path out = fs::temp_directory_path() / "tg_fastmath.o";
+      const Run r = sh(std::string("cc -std=c99 ") + flag + " -c -I" + source("runtime") + " -I" +
+                       source("generated/ascent_n10") + " " + e.path().string() + " -o " + out.string());
+      INFO(flag << " " << e.path().filename().string() << "\n" << r.output);
+      CHECK(r.exit_code != 0);
+      CHECK(r.output.find("fast-math") != std::string::npos);
+    }
+  }
+}
+
 TEST_CASE("cppcheck finds nothing in the runtime and the generated code") {
   if (!have("cppcheck")) {
     WARN("cppcheck not installed: skipped");
