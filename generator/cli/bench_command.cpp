@@ -3,6 +3,8 @@
 // solver: every answer is re-verified by the independent checker.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 #include <iostream>
 #include <vector>
 
@@ -21,12 +23,15 @@ namespace trajgen {
 namespace {
 
 const char* kBenchHelp =
-    "usage: trajgen bench SPEC [--count N] [--seed S] [--json FILE]\n"
+    "usage: trajgen bench SPEC [--count N] [--seed S] [--json FILE] [--adversarial]\n"
     "\n"
     "Solves N (default 100) seeded Monte Carlo scenarios (problem.md Sec. 5; seeds\n"
     "S, S+1, ...; default S = 1), verifies every answer with the independent checker,\n"
     "and reports verified-feasible count, SCP iterations, solve-time percentiles,\n"
     "J_G and the flyability deviation Ad. --json FILE also writes per-scenario rows.\n"
+    "--adversarial draws valid scenarios at the edges of the input rules instead\n"
+    "(extreme magnitudes, covered corridors, walls, fast crossings, extreme ends,\n"
+    "grazing obstacles; family = seed % 6): the count that matters is \"refuted\".\n"
     "Settings:\n";
 
 // Nearest-rank percentile of an unsorted sample.
@@ -41,7 +46,7 @@ double percentile(std::vector<double> v, double p) {
 
 int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--cost-passes", "--max-iterations"},
-                                    {"--help", "-h"});
+                                    {"--help", "-h", "--adversarial"});
   if (a.has("--help") || a.has("-h")) {
     out << kBenchHelp << kSettingsHelp;
     return 0;
@@ -53,18 +58,22 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   const int count = static_cast<int>(whole_number(a, "--count", 100, 1, 1000000));
   const auto seed0 = static_cast<unsigned long long>(whole_number(a, "--seed", 1, 0, 1LL << 62));
   const Spec spec = load_spec(a.positional[0]);
+  const bool adversarial = a.has("--adversarial");
   const RuntimeLibrary runtime(spec);
   const tg_scp_settings settings = settings_from_args(runtime, a);
 
   std::vector<double> times, iterations, costs, ad_mean, ad_max;
   int verified = 0, claimed = 0, refuted = 0;
+  std::map<std::string, int> statuses;  // how the runtime answered, by status word
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < count; ++i) {
     const unsigned long long seed = seed0 + static_cast<unsigned long long>(i);
-    const Scenario scenario = random_scenario_valid(seed, spec);
+    const Scenario scenario =
+        adversarial ? adversarial_scenario_valid(seed, spec) : random_scenario_valid(seed, spec);
     const Trajectory traj = solve_scenario(runtime, scenario, settings, nullptr);
     const VerifyReport report = verify_trajectory(spec, scenario, traj);
     const bool claims = traj.status == "feasible";
+    ++statuses[traj.status];
     claimed += claims;
     verified += claims && report.feasible;
     refuted += claims && !report.feasible;
@@ -78,6 +87,7 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
       }
     }
     rows.push_back({{"seed", seed},
+                    {"family", adversarial ? adversarial_family(seed) : "monte_carlo"},
                     {"obstacles", scenario.obstacles.size()},
                     {"status", traj.status},
                     {"verified", report.feasible},
@@ -90,10 +100,13 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
                     {"ad_max", report.flyability.max_deviation}});
   }
 
-  out << fmt::format("spec {}  scenarios {} (seeds {}..{})\n", spec.name, count, seed0,
-                     seed0 + count - 1);
+  out << fmt::format("spec {}  {} scenarios {} (seeds {}..{})\n", spec.name,
+                     adversarial ? "adversarial" : "Monte Carlo", count, seed0, seed0 + count - 1);
   out << fmt::format("verified feasible   {} / {}   (claimed {}, claims refuted by the checker {})\n",
                      verified, count, claimed, refuted);
+  std::string status_line;
+  for (const auto& [name, n] : statuses) status_line += fmt::format("  {} {}", name, n);
+  out << "statuses         " << status_line << "\n";
   out << fmt::format("SCP iterations      median {}  p90 {}  max {}\n", percentile(iterations, 50),
                      percentile(iterations, 90), percentile(iterations, 100));
   out << fmt::format("solve time [ms]     median {:.3f}  p90 {:.3f}  p99 {:.3f}  max {:.3f}\n",
@@ -104,9 +117,9 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   out << fmt::format("Ad mean [m]         median {:.3f}  max {:.3f}   (Ad max median {:.3f})\n",
                      percentile(ad_mean, 50), percentile(ad_mean, 100), percentile(ad_max, 50));
   if (a.has("--json")) {
-    nlohmann::json j = {{"spec", spec.name}, {"count", count}, {"seed", seed0},
+    nlohmann::json j = {{"spec", spec.name}, {"count", count}, {"seed", seed0}, {"adversarial", adversarial},
                         {"verified_feasible", verified}, {"claimed_feasible", claimed},
-                        {"refuted", refuted}, {"scenarios", rows}};
+                        {"refuted", refuted}, {"statuses", statuses}, {"scenarios", rows}};
     write_json_atomically(a.value("--json"), j);
   }
   return refuted == 0 ? 0 : 1;

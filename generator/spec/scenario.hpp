@@ -73,4 +73,10 @@ Scenario random_scenario(unsigned long long seed);
 // no valid draw comes within 10000 tries.
 Scenario random_scenario_valid(unsigned long long seed, const Spec& spec);
 
+// Adversarial draws (generator/spec/adversarial_scenario.cpp): valid for
+// the spec but at the edges of every rule; the family is seed % 6.
+constexpr int kAdversarialFamilies = 6;
+Scenario adversarial_scenario_valid(unsigned long long seed, const Spec& spec);
+const char* adversarial_family(unsigned long long seed);
+
 }  // namespace trajgen

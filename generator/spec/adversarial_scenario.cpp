@@ -1,0 +1,209 @@
+// Adversarial scenarios for `trajgen bench --adversarial` (docs/verification.md):
+// valid inputs at the edges of the rules of docs/spec.md, drawn to provoke a
+// false "feasible": extreme magnitudes (semi-axes 1e-3 ... 1e6 m, centres at
+// +-1e6 m, speeds up to 1e3 m/s, exponents 2 or 100), corridors covered by
+// large high-exponent obstacles, walls that make the problem infeasible, fast
+// crossings, ends at the corners of the state bounds and obstacles that
+// graze the start or the goal. Every draw passes validate_scenario against
+// the spec; the families rotate with the seed, each reproducible on every
+// platform (RandomStream).
+#include <cmath>
+#include <fmt/format.h>
+
+#include "spec/random_stream.hpp"
+#include "spec/scenario.hpp"
+
+namespace trajgen {
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+constexpr double kHalfPi = 1.5707963267948966;
+
+// Log-uniform in [lo, hi] (both > 0): every magnitude equally likely.
+double log_uniform(RandomStream& rng, double lo, double hi) {
+  return std::exp(rng.uniform(std::log(lo), std::log(hi)));
+}
+
+// One of the given values, equally likely.
+template <std::size_t K>
+double pick(RandomStream& rng, const double (&values)[K]) {
+  return values[rng.uniform_int(0, static_cast<int>(K) - 1)];
+}
+
+void make_moving(Obstacle& o, double speed, RandomStream& rng) {
+  o.moving = true;
+  o.speed = speed;
+  const double headings[] = {-kPi, kPi, 0.0, kHalfPi, -kHalfPi};
+  const double angles[] = {-kHalfPi, kHalfPi, 0.0};
+  o.heading = rng.unit() < 0.5 ? pick(rng, headings) : rng.uniform(-kPi, kPi);
+  o.path_angle = rng.unit() < 0.5 ? pick(rng, angles) : rng.uniform(-kHalfPi, kHalfPi);
+}
+
+// A point of the corridor between start and goal, with some spread.
+std::array<double, 3> near_line(const Scenario& s, RandomStream& rng, double spread) {
+  const double f = rng.uniform(0.1, 0.9);
+  return {s.x0 + f * (s.xg - s.x0) + rng.uniform(-spread, spread),
+          s.y0 + f * (s.yg - s.y0) + rng.uniform(-spread, spread),
+          s.z0 + f * (s.zg - s.z0) + rng.uniform(-spread, spread)};
+}
+
+// The paper's ends: (0, 0, 10) at 8 m/s to (100, 0, 10), clamped to the spec.
+Scenario paper_ends(const Spec& spec) {
+  Scenario s;
+  const StateBounds& b = spec.state_bounds;
+  auto clamp = [](double x, const Interval& i) { return std::fmin(std::fmax(x, i.lo), i.hi); };
+  s.x0 = clamp(0, b.x), s.y0 = clamp(0, b.y), s.z0 = clamp(10, b.z);
+  s.v0 = clamp(8, b.v), s.gamma0 = clamp(0, b.gamma), s.psi0 = clamp(0, b.psi);
+  s.xg = clamp(100, b.x), s.yg = clamp(0, b.y), s.zg = clamp(10, b.z);
+  s.y_ref = s.y0, s.z_ref = s.z0;
+  return s;
+}
+
+void extreme_magnitudes(Scenario& s, RandomStream& rng, int capacity) {
+  const int n = rng.uniform_int(1, capacity);
+  for (int k = 0; k < n; ++k) {
+    Obstacle o;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double semi[] = {kMinSemiAxis, kMaxSemiAxis, 1.0};
+      o.semi_axes[a] = rng.unit() < 0.4 ? pick(rng, semi) : log_uniform(rng, kMinSemiAxis, kMaxSemiAxis);
+      const double exps[] = {2.0, kMaxObstacleExponent};
+      o.exponents[a] = rng.unit() < 0.6 ? pick(rng, exps) : rng.uniform(2.0, kMaxObstacleExponent);
+    }
+    o.center = near_line(s, rng, 60.0);
+    for (std::size_t a = 0; a < 3; ++a)
+      if (rng.unit() < 0.25) o.center[a] = rng.unit() < 0.5 ? kMaxObstacleCenter : -kMaxObstacleCenter;
+    if (rng.unit() < 0.5) {
+      const double speeds[] = {kMaxObstacleSpeed, 0.0, 1e-3};
+      make_moving(o, rng.unit() < 0.5 ? pick(rng, speeds) : log_uniform(rng, 1e-3, kMaxObstacleSpeed), rng);
+    }
+    s.obstacles.push_back(o);
+  }
+}
+
+void covered_corridor(Scenario& s, RandomStream& rng, int capacity) {
+  const int n = rng.uniform_int(capacity / 2 > 0 ? capacity / 2 : 1, capacity);
+  for (int k = 0; k < n; ++k) {
+    Obstacle o;
+    o.center = near_line(s, rng, 25.0);
+    for (std::size_t a = 0; a < 3; ++a) {
+      o.semi_axes[a] = rng.uniform(8.0, 40.0);
+      o.exponents[a] = rng.unit() < 0.3 ? kMaxObstacleExponent : rng.uniform(4.0, 30.0);
+    }
+    if (rng.unit() < 0.4) make_moving(o, rng.uniform(0.5, 10.0), rng);
+    s.obstacles.push_back(o);
+  }
+}
+
+// Walls across the whole corridor: no feasible trajectory exists, so any
+// "feasible" claim is false by construction.
+void walls(Scenario& s, RandomStream& rng, int capacity) {
+  const int n = rng.uniform_int(1, capacity < 3 ? capacity : 3);
+  for (int k = 0; k < n; ++k) {
+    Obstacle o;
+    o.center = {s.x0 + rng.uniform(0.2, 0.8) * (s.xg - s.x0), rng.uniform(-5, 5), rng.uniform(0, 20)};
+    o.semi_axes = {rng.uniform(0.5, 5.0), rng.uniform(300.0, 1e6), rng.uniform(300.0, 1e6)};
+    o.exponents = {2.0, rng.uniform(10.0, kMaxObstacleExponent), rng.uniform(10.0, kMaxObstacleExponent)};
+    s.obstacles.push_back(o);
+  }
+}
+
+void fast_crossings(Scenario& s, RandomStream& rng, int capacity) {
+  const int n = rng.uniform_int(1, capacity);
+  for (int k = 0; k < n; ++k) {
+    Obstacle o;
+    const double speed = log_uniform(rng, 5.0, kMaxObstacleSpeed);
+    const double cross_time = rng.uniform(1.0, 12.0);  // when it crosses the line
+    const double heading = rng.uniform(-kPi, kPi);
+    const std::array<double, 3> meet = near_line(s, rng, 3.0);
+    o.semi_axes = {rng.uniform(2, 20), rng.uniform(2, 20), rng.uniform(2, 20)};
+    o.exponents = {rng.uniform(2, 12), rng.uniform(2, 12), rng.uniform(2, 12)};
+    o.moving = true;
+    o.speed = speed;
+    o.heading = heading;
+    o.path_angle = rng.uniform(-0.3, 0.3);
+    const auto v = o.velocity();
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double c = meet[a] - v[a] * cross_time;
+      o.center[a] = std::fmin(std::fmax(c, -kMaxObstacleCenter), kMaxObstacleCenter);
+    }
+    s.obstacles.push_back(o);
+  }
+}
+
+void extreme_ends(Scenario& s, RandomStream& rng, const Spec& spec, int capacity) {
+  const StateBounds& b = spec.state_bounds;
+  auto edge = [&](const Interval& i) { return rng.unit() < 0.5 ? i.lo : i.hi; };
+  s.x0 = b.x.lo, s.y0 = edge(b.y), s.z0 = edge(b.z);
+  s.v0 = edge(b.v), s.gamma0 = edge(b.gamma), s.psi0 = edge(b.psi);
+  s.xg = b.x.hi, s.yg = edge(b.y), s.zg = edge(b.z);
+  s.y_ref = rng.uniform(-kMaxReference, kMaxReference) * (rng.unit() < 0.2 ? 1.0 : 1e-4);
+  s.z_ref = rng.uniform(-kMaxReference, kMaxReference) * (rng.unit() < 0.2 ? 1.0 : 1e-4);
+  covered_corridor(s, rng, capacity < 6 ? capacity : 6);  // 3-6 obstacles
+}
+
+// Obstacles (equal exponents, so scaling the axes scales S by a power) sized
+// so that the start or the goal sits just outside the clearance, h in
+// [eps_s, eps_s + 1e-3].
+void grazing_ends(Scenario& s, RandomStream& rng, const Spec& spec, int capacity) {
+  const int n = rng.uniform_int(1, capacity < 4 ? capacity : 4);
+  for (int k = 0; k < n; ++k) {
+    Obstacle o;
+    const bool at_start = rng.unit() < 0.5;
+    const std::array<double, 3> end = at_start ? std::array<double, 3>{s.x0, s.y0, s.z0}
+                                               : std::array<double, 3>{s.xg, s.yg, s.zg};
+    const double dir = at_start ? 1.0 : -1.0;
+    o.center = {end[0] + dir * rng.uniform(5, 20), end[1] + rng.uniform(-10, 10), end[2] + rng.uniform(-5, 5)};
+    const double p = rng.unit() < 0.5 ? rng.uniform(2, 10) : kMaxObstacleExponent;
+    o.exponents = {p, p, p};
+    o.semi_axes = {rng.uniform(3, 10), rng.uniform(3, 10), rng.uniform(3, 10)};
+    const double target = spec.clearance + rng.uniform(1e-9, 1e-3);
+    const double scale = std::exp((obstacle_clearance(o, end, 0.0) - target) / p);
+    for (auto& a : o.semi_axes) a = std::fmin(std::fmax(a * scale, kMinSemiAxis), kMaxSemiAxis);
+    s.obstacles.push_back(o);
+  }
+  if (capacity > n) covered_corridor(s, rng, capacity - n < 4 ? capacity - n : 4);  // 2-4 more
+}
+
+Scenario draw(RandomStream& rng, const Spec& spec, int family) {
+  Scenario s = paper_ends(spec);
+  const int capacity = spec.obstacle_capacity;
+  switch (family) {
+    case 0: extreme_magnitudes(s, rng, capacity); break;
+    case 1: covered_corridor(s, rng, capacity); break;
+    case 2: walls(s, rng, capacity); break;
+    case 3: fast_crossings(s, rng, capacity); break;
+    case 4: extreme_ends(s, rng, spec, capacity); break;
+    default: grazing_ends(s, rng, spec, capacity); break;
+  }
+  return s;
+}
+
+}  // namespace
+
+const char* adversarial_family(unsigned long long seed) {
+  static const char* const names[kAdversarialFamilies] = {"extreme_magnitudes", "covered_corridor", "walls",
+                                                          "fast_crossings",     "extreme_ends",     "grazing_ends"};
+  return names[seed % kAdversarialFamilies];
+}
+
+Scenario adversarial_scenario_valid(unsigned long long seed, const Spec& spec) {
+  if (spec.obstacle_capacity < 1)
+    throw InputError(fmt::format("obstacle_capacity: adversarial scenarios need at least one obstacle slot; spec \"{}\" has none",
+                                 spec.name));
+  const int family = static_cast<int>(seed % kAdversarialFamilies);
+  RandomStream rng(seed);
+  constexpr int kMaxDraws = 10000;
+  for (int d = 0; d < kMaxDraws; ++d) {
+    Scenario s = draw(rng, spec, family);
+    try {
+      validate_scenario(s, &spec);
+      return s;
+    } catch (const InputError&) {
+      // an end inside an obstacle, or a value just past a limit: draw again
+    }
+  }
+  throw InputError(fmt::format("no valid adversarial scenario ({}) in {} draws from seed {}", adversarial_family(seed),
+                               kMaxDraws, seed));
+}
+
+}  // namespace trajgen
