@@ -1,19 +1,28 @@
 #include "cli/runtime_library.hpp"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "cli/runtime_cache.hpp"
 #include "model/generate_problem.hpp"
+
+extern char** environ;
 
 namespace trajgen {
 
@@ -28,7 +37,8 @@ std::string read_file(const fs::path& path) {
   return s.str();
 }
 
-// FNV-1a: a stable content hash for the cache key (not for security).
+// FNV-1a: a stable content hash for the cache key (not for security; the
+// loaded bytes are checked with SHA-256).
 void hash_bytes(unsigned long long& h, const std::string& bytes) {
   for (unsigned char c : bytes) {
     h ^= c;
@@ -47,12 +57,6 @@ std::vector<fs::path> sorted_files(const fs::path& dir, const std::vector<std::s
   return files;
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 std::string compiler() {
   const char* cc = std::getenv("CC");
   return (cc && *cc) ? cc : "cc";
@@ -65,6 +69,96 @@ std::string optimisation_flags() {
   return (f && *f) ? f : "-O2";
 }
 
+std::vector<std::string> words(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+// The program the way the shell would find it, or "" with the reason in why.
+std::string find_program(const std::string& name, std::string& why) {
+  const auto usable = [](const fs::path& p) {
+    struct stat st;
+    return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(p.c_str(), X_OK) == 0;
+  };
+  if (name.find('/') != std::string::npos) {
+    if (usable(name)) return name;
+    why = ::access(name.c_str(), F_OK) == 0 ? "is not an executable file" : "not found";
+    return "";
+  }
+  const char* env = std::getenv("PATH");
+  std::istringstream path(env ? env : "/usr/bin:/bin");
+  for (std::string dir; std::getline(path, dir, ':');) {
+    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / name;
+    if (usable(candidate)) return candidate.string();
+  }
+  why = "not found on PATH";
+  return "";
+}
+
+// The first line of the log that reports an error, or "".
+std::string first_error(const fs::path& log) {
+  std::ifstream in(log);
+  for (std::string line; std::getline(in, line);)
+    if (line.find("error") != std::string::npos) return line;
+  return "";
+}
+
+// Runs argv (ending "-o OBJECT -lm") with stdout and stderr into log; throws,
+// naming the compiler as CC gave it, if it cannot be found, does not exit 0
+// or writes no object. The log of a failure is moved to kept_log.
+void run_compiler(const std::vector<std::string>& argv, const fs::path& log, const fs::path& kept_log) {
+  const std::string cc = compiler();
+  std::string why;
+  const std::string program = find_program(argv.at(0), why);
+  if (program.empty())
+    throw std::runtime_error(fmt::format("C compiler '{}' {} (set CC to a C compiler)", cc, why));
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0)
+    throw std::runtime_error(fmt::format("C compiler '{}' cannot be run: {}", cc, std::strerror(spawned)));
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  const fs::path object = argv.at(argv.size() - 2);  // after -o, before -lm
+  std::error_code ec;
+  const bool wrote = fs::file_size(object, ec) > 0 && !ec;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && wrote) return;
+  // Keep the log beside the cache: the staging folder is removed on the way out.
+  fs::rename(log, kept_log, ec);
+  const fs::path shown = ec ? log : kept_log;
+  const std::string first = first_error(shown);
+  const std::string how =
+      !WIFEXITED(status)          ? fmt::format("was killed by signal {}", WTERMSIG(status))
+      : WEXITSTATUS(status) != 0 ? fmt::format("exited with status {}", WEXITSTATUS(status))
+                                 : std::string("exited with status 0 but wrote no shared object");
+  throw std::runtime_error(fmt::format("compiling the runtime failed: C compiler '{}' {}, see {}{}", cc, how,
+                                       shown.string(), first.empty() ? "" : "; first error: " + first));
+}
+
+// A private folder under parent, removed with everything in it on destruction.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const fs::path& parent, const std::string& prefix) {
+    std::string pattern = (parent / (prefix + "XXXXXX")).string();
+    if (::mkdtemp(pattern.data())) path = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove_all(path, ec);
+  }
+};
+
 template <typename F>
 F symbol(void* handle, const char* name, const fs::path& path) {
   void* s = dlsym(handle, name);
@@ -74,62 +168,64 @@ F symbol(void* handle, const char* name, const fs::path& path) {
 
 }  // namespace
 
-fs::path runtime_cache_dir() {
-  if (const char* d = std::getenv("TRAJGEN_CACHE_DIR"); d && *d) return d;
-  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "trajgen";
-  if (const char* d = std::getenv("HOME"); d && *d) return fs::path(d) / ".cache" / "trajgen";
-  return fs::temp_directory_path() / "trajgen-cache";
-}
-
 RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
   const fs::path runtime_dir = fs::path(TRAJGEN_SOURCE_DIR) / "runtime";
   const fs::path cache = runtime_cache_dir();
-  fs::create_directories(cache);
+  secure_cache_dir(cache);
 
-  // Generate into a private staging folder; the cache key is everything
-  // that goes into the shared object.
-  const fs::path staging = cache / fmt::format("staging-{}", ::getpid());
-  struct RemoveOnExit {
-    fs::path dir;
-    ~RemoveOnExit() { std::error_code ec; fs::remove_all(dir, ec); }
-  } cleanup{staging};
-  fs::remove_all(staging);
-  fs::create_directories(staging / "generated");
-  generate_problem(spec, staging / "generated");
+  // Generate outside the cache (a read-only cache with a valid entry must
+  // stay untouched); the cache key is everything that goes into the object.
+  const TempDir generation(fs::temp_directory_path(), "trajgen-generate-");
+  if (generation.path.empty())
+    throw std::runtime_error(fmt::format("{}: cannot create a temporary folder: {}",
+                                         fs::temp_directory_path().string(), std::strerror(errno)));
+  const fs::path generated_dir = generation.path / "generated";
+  fs::create_directories(generated_dir);
+  generate_problem(spec, generated_dir);
 
   unsigned long long h = 14695981039346656037ULL;
   hash_bytes(h, compiler() + " " + optimisation_flags());
-  const auto generated = sorted_files(staging / "generated", {".c", ".h"});
+  for (const auto& f : sorted_files(generated_dir, {".c", ".h"})) hash_bytes(h, f.filename().string() + read_file(f));
   const auto runtime = sorted_files(runtime_dir, {".c", ".h"});
-  for (const auto& f : generated) hash_bytes(h, f.filename().string() + read_file(f));
   for (const auto& f : runtime) hash_bytes(h, f.filename().string() + read_file(f));
   const fs::path entry = cache / fmt::format("{}-{:016x}", spec.name, h);
-  path_ = entry / "libtg_runtime.so";
+  path_ = entry / kRuntimeObject;
 
-  if (!fs::exists(path_)) {
-    std::string cmd = compiler() + " -std=c99 " + optimisation_flags() + " -fPIC -shared";
-    cmd += " -I" + shell_quote((staging / "generated").string()) + " -I" + shell_quote(runtime_dir.string());
-    for (const auto& f : generated)
-      if (f.extension() == ".c") cmd += " " + shell_quote(f.string());
+  std::string why;
+  Fd object = open_verified_entry(entry, why);
+  if (!object.valid()) {
+    if (why != "absent") std::cerr << "trajgen: rebuilding " << entry.string() << ": " << why << "\n";
+    const TempDir staging(cache, ".staging-");
+    if (staging.path.empty())
+      throw std::runtime_error(fmt::format(
+          "runtime cache directory {}: cannot write a runtime for spec '{}' ({}) and it holds no valid one ({}: {})",
+          cache.string(), spec.name, std::strerror(errno), entry.filename().string(), why));
+    // Compile the copy that is kept in the entry, so the object's recorded
+    // sources are beside it.
+    fs::copy(generated_dir, staging.path / "generated", fs::copy_options::recursive);
+    std::vector<std::string> argv = words(compiler());
+    argv.push_back("-std=c99");
+    for (const auto& w : words(optimisation_flags())) argv.push_back(w);
+    argv.insert(argv.end(), {"-fPIC", "-shared", "-I" + (staging.path / "generated").string(), "-I" + runtime_dir.string()});
+    for (const auto& f : sorted_files(staging.path / "generated", {".c"})) argv.push_back(f.string());
     for (const auto& f : runtime)
-      if (f.extension() == ".c") cmd += " " + shell_quote(f.string());
-    const fs::path tmp = staging / "libtg_runtime.so";
-    const fs::path log = staging / "compile.log";
-    cmd += " -o " + shell_quote(tmp.string()) + " -lm > " + shell_quote(log.string()) + " 2>&1";
-    if (std::system(cmd.c_str()) != 0) {
-      std::string first = "see " + log.string();
-      std::ifstream in(log);
-      std::string line;
-      while (std::getline(in, line))
-        if (line.find("error") != std::string::npos) { first = line; break; }
-      throw std::runtime_error("compiling the runtime failed: " + first);
-    }
-    fs::create_directories(entry);
-    fs::copy(staging / "generated", entry / "generated", fs::copy_options::recursive | fs::copy_options::overwrite_existing);
-    fs::rename(tmp, path_);  // last, so a present .so is always complete
+      if (f.extension() == ".c") argv.push_back(f.string());
+    argv.insert(argv.end(), {"-o", (staging.path / kRuntimeObject).string(), "-lm"});
+    const fs::path kept_log = cache / (entry.filename().string() + ".compile.log");
+    run_compiler(argv, staging.path / "compile.log", kept_log);
+    seal_entry(staging.path);
+    install_entry(staging.path, entry);  // false: another process installed it; checked below
+    std::error_code ec;
+    fs::remove(kept_log, ec);  // a failure of an earlier attempt, now stale
+    object = open_verified_entry(entry, why);
+    if (!object.valid()) throw std::runtime_error(fmt::format("{}: freshly built entry is not valid: {}", entry.string(), why));
   }
 
-  handle_ = dlopen(path_.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // Load through the descriptor whose bytes were just hashed, so the file
+  // cannot be swapped between the check and the load.
+  const std::string by_fd = fmt::format("/proc/self/fd/{}", object.get());
+  const bool have_proc = ::access(by_fd.c_str(), F_OK) == 0;
+  handle_ = dlopen(have_proc ? by_fd.c_str() : path_.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle_) throw std::runtime_error(fmt::format("cannot load {}: {}", path_.string(), dlerror()));
   points_ = symbol<int (*)(void)>(handle_, "tg_points", path_);
   capacity_ = symbol<int (*)(void)>(handle_, "tg_obstacle_capacity", path_);

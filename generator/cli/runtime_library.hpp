@@ -1,7 +1,7 @@
 // The compiled runtime of one spec, loaded into the host: `trajgen solve`
 // generates the spec's C files, compiles them with the runtime sources into a
-// shared object (cached by content hash), and calls it through its C ABI
-// (docs/architecture.md, Contract 3).
+// shared object (cached by content hash, cli/runtime_cache.hpp), and calls it
+// through its C ABI (docs/architecture.md, Contract 3).
 #pragma once
 #include <filesystem>
 #include <string>
@@ -17,7 +17,9 @@ namespace trajgen {
 class RuntimeLibrary {
  public:
   // Generates, compiles (unless cached) and loads the runtime for spec.
-  // Throws std::runtime_error with the compiler's first error line on failure.
+  // Throws std::runtime_error naming the reason: an unsafe cache directory,
+  // a read-only cache without a valid entry, a missing or failing compiler
+  // (with the kept log's path and its first error line).
   explicit RuntimeLibrary(const Spec& spec);
   ~RuntimeLibrary();
   RuntimeLibrary(const RuntimeLibrary&) = delete;
@@ -51,9 +53,5 @@ class RuntimeLibrary {
   mutable std::vector<double> workspace_;  // caller-owned memory of tg_solve_with
   const char* (*status_name_)(int) = nullptr;
 };
-
-// Where compiled runtimes are kept: $TRAJGEN_CACHE_DIR, else
-// $XDG_CACHE_HOME/trajgen, else ~/.cache/trajgen.
-std::filesystem::path runtime_cache_dir();
 
 }  // namespace trajgen
