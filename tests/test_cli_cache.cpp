@@ -148,6 +148,19 @@ TEST_CASE("a planted shared object in a cache others can write is never loaded")
   }
 }
 
+TEST_CASE("a cache others can only read (0755, as older trajgen made it) is tightened to 0700 and used") {
+  const fs::path cache = valid_cache("readable");
+  const std::string so = slurp(only_entry(cache) / "libtg_runtime.so");
+  fs::permissions(cache, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                             fs::perms::others_read | fs::perms::others_exec,
+                  fs::perm_options::replace);
+  const Run r = solve(cache, cache.parent_path() / "t.json");
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(mode_of(cache) == 0700);
+  CHECK(slurp(only_entry(cache) / "libtg_runtime.so") == so);  // the valid entry was used, not rebuilt
+}
+
 TEST_CASE("a cache directory owned by someone else is refused") {
   if (::geteuid() != 0) {
     WARN("not root: cannot give a folder to another user; skipped");

@@ -105,11 +105,14 @@ void secure_cache_dir(const fs::path& dir) {
   const auto refuse = [&](const std::string& why) {
     return std::runtime_error(fmt::format("runtime cache directory {}: {}", dir.string(), why));
   };
-  std::error_code ec;
-  if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
-  if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST)
-    throw refuse(fmt::format("cannot create it: {}", std::strerror(errno)));
   struct stat st;
+  // Only an absent cache is created: a read-only one must see no writes.
+  if (::lstat(dir.c_str(), &st) != 0 && errno == ENOENT) {
+    std::error_code ec;
+    if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
+    if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST)
+      throw refuse(fmt::format("cannot create it: {}", std::strerror(errno)));
+  }
   if (::lstat(dir.c_str(), &st) != 0) throw refuse(std::strerror(errno));
   // A link could be re-pointed at a folder someone else controls.
   if (S_ISLNK(st.st_mode)) throw refuse("is a symbolic link; must be a real directory");
@@ -121,9 +124,11 @@ void secure_cache_dir(const fs::path& dir) {
   // very directory checked above.
   Fd fd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
   struct stat again;
-  if (!fd.valid() || ::fstat(fd.get(), &again) != 0 || again.st_ino != st.st_ino ||
-      again.st_dev != st.st_dev || ::fchmod(fd.get(), st.st_mode & 0700) != 0)
-    throw refuse(fmt::format("mode {} lets others read it and it cannot be made 0700: {}",
+  const bool same = fd.valid() && ::fstat(fd.get(), &again) == 0 && again.st_ino == st.st_ino &&
+                    again.st_dev == st.st_dev;
+  if (same && ::fchmod(fd.get(), st.st_mode & 0700) == 0) return;
+  if (same && errno == EROFS) return;  // nobody can write a read-only file system either
+  throw refuse(fmt::format("mode {} lets others read it and it cannot be made 0700: {}",
                              octal(st.st_mode), std::strerror(errno)));
 }
 
@@ -186,6 +191,8 @@ void seal_entry(const fs::path& staging) {
 bool install_entry(const fs::path& staging, const fs::path& entry) {
   struct stat st;
   fs::path aside;
+  std::string why;
+  if (open_verified_entry(entry, why).valid()) return false;  // repaired meanwhile: keep that one
   if (::lstat(entry.c_str(), &st) == 0) {
     // An invalid entry (or a link) is moved out of the way whole; a folder
     // rename cannot replace a non-empty one.

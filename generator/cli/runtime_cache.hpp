@@ -51,8 +51,8 @@ Fd open_verified_entry(const std::filesystem::path& entry, std::string& why);
 void seal_entry(const std::filesystem::path& staging);
 
 // Renames the sealed staging folder to entry, first moving aside an invalid
-// entry of that name. Returns false if another process installed the entry
-// first (staging is then left for the caller to remove).
+// entry of that name. Returns false if another process installed a valid
+// entry first (staging is then left for the caller to remove).
 bool install_entry(const std::filesystem::path& staging, const std::filesystem::path& entry);
 
 }  // namespace trajgen
