@@ -258,6 +258,11 @@ TEST_CASE("a read-only cache without a valid entry says so") {
   std::string as = "";
   if (::geteuid() == 0) {
     // Root writes anywhere: run as nobody, who owns the cache but cannot write it.
+    if (cli_test::sh("setpriv --reuid=65534 --regid=65534 --clear-groups test -x " +
+                     std::string(TRAJGEN_BINARY)).exit_code != 0) {
+      WARN("root, and nobody cannot run " TRAJGEN_BINARY " (or no setpriv): skipped");
+      return;
+    }
     REQUIRE(::chown(cache.c_str(), 65534, 65534) == 0);
     fs::permissions(dir, fs::perms::all, fs::perm_options::replace);
     as = "setpriv --reuid=65534 --regid=65534 --clear-groups ";

@@ -105,10 +105,11 @@ std::string first_error(const fs::path& log) {
   return "";
 }
 
-// Runs argv (ending "-o OBJECT -lm") with stdout and stderr into log; throws,
-// naming the compiler as CC gave it, if it cannot be found, does not exit 0
-// or writes no object. The log of a failure is moved to kept_log.
-void run_compiler(const std::vector<std::string>& argv, const fs::path& log, const fs::path& kept_log) {
+// Runs argv with stdout and stderr into log; throws, naming the compiler as
+// CC gave it, if it cannot be found, does not exit 0 or writes no object.
+// The log of a failure is moved to kept_log.
+void run_compiler(const std::vector<std::string>& argv, const fs::path& object, const fs::path& log,
+                  const fs::path& kept_log) {
   const std::string cc = compiler();
   std::string why;
   const std::string program = find_program(argv.at(0), why);
@@ -130,7 +131,6 @@ void run_compiler(const std::vector<std::string>& argv, const fs::path& log, con
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  const fs::path object = argv.at(argv.size() - 2);  // after -o, before -lm
   std::error_code ec;
   const bool wrote = fs::file_size(object, ec) > 0 && !ec;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && wrote) return;
@@ -205,14 +205,16 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
     fs::copy(generated_dir, staging.path / "generated", fs::copy_options::recursive);
     std::vector<std::string> argv = words(compiler());
     argv.push_back("-std=c99");
-    for (const auto& w : words(optimisation_flags())) argv.push_back(w);
+    const auto flags = words(optimisation_flags());
+    argv.insert(argv.end(), flags.begin(), flags.end());
     argv.insert(argv.end(), {"-fPIC", "-shared", "-I" + (staging.path / "generated").string(), "-I" + runtime_dir.string()});
     for (const auto& f : sorted_files(staging.path / "generated", {".c"})) argv.push_back(f.string());
     for (const auto& f : runtime)
       if (f.extension() == ".c") argv.push_back(f.string());
-    argv.insert(argv.end(), {"-o", (staging.path / kRuntimeObject).string(), "-lm"});
+    const fs::path built = staging.path / kRuntimeObject;
+    argv.insert(argv.end(), {"-o", built.string(), "-lm"});
     const fs::path kept_log = cache / (entry.filename().string() + ".compile.log");
-    run_compiler(argv, staging.path / "compile.log", kept_log);
+    run_compiler(argv, built, staging.path / "compile.log", kept_log);
     seal_entry(staging.path);
     install_entry(staging.path, entry);  // false: another process installed it; checked below
     std::error_code ec;

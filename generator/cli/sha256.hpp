@@ -17,7 +17,7 @@ class Sha256 {
  private:
   void block(const uint8_t* p);
   std::array<uint32_t, 8> h_;
-  uint8_t buffer_[64];
+  uint8_t buffer_[64] = {};
   size_t buffered_ = 0;
   uint64_t total_ = 0;  // bytes
 };
