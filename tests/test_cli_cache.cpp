@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -306,4 +307,24 @@ TEST_CASE("a compile error gives its first error line and a log that is still th
   REQUIRE(fs::exists(log));
   CHECK(log.parent_path() == dir / "cache");
   CHECK(slurp(log).find(m[2].str()) != std::string::npos);
+}
+
+TEST_CASE("staging folders a killed build left behind are removed, a running build's are not") {
+  const fs::path dir = scratch("stale");
+  const fs::path cache = dir / "cache";
+  fs::create_directory(cache);
+  fs::permissions(cache, fs::perms::owner_all, fs::perm_options::replace);
+  for (const char* name : {".staging-killed", ".old-killed", ".staging-running"}) {
+    fs::create_directory(cache / name);
+    spit(cache / name / "libtg_runtime.so", "partial");
+  }
+  const auto two_hours_ago = fs::file_time_type::clock::now() - std::chrono::hours(2);
+  fs::last_write_time(cache / ".staging-killed", two_hours_ago);
+  fs::last_write_time(cache / ".old-killed", two_hours_ago);
+  const Run r = solve(cache, dir / "t.json");
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK_FALSE(fs::exists(cache / ".staging-killed"));
+  CHECK_FALSE(fs::exists(cache / ".old-killed"));
+  CHECK(fs::exists(cache / ".staging-running"));
 }

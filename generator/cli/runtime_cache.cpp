@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -186,6 +187,21 @@ void seal_entry(const fs::path& staging) {
   ::fsync(out.get());
   if (::rename(tmp.c_str(), record.c_str()) != 0)
     throw std::runtime_error(fmt::format("{}: cannot rename into place: {}", record.string(), std::strerror(errno)));
+}
+
+void remove_stale_staging(const fs::path& cache) {
+  std::error_code ec;
+  const auto now = fs::file_time_type::clock::now();
+  for (fs::directory_iterator it(cache, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(".staging-", 0) != 0 && name.rfind(".old-", 0) != 0) continue;
+    std::error_code stat_ec;
+    const auto when = fs::symlink_status(it->path(), stat_ec).type() == fs::file_type::directory
+                          ? fs::last_write_time(it->path(), stat_ec)
+                          : now;
+    // A younger one may belong to a build running right now.
+    if (!stat_ec && now - when > std::chrono::hours(1)) fs::remove_all(it->path(), stat_ec);
+  }
 }
 
 bool install_entry(const fs::path& staging, const fs::path& entry) {

@@ -50,6 +50,10 @@ Fd open_verified_entry(const std::filesystem::path& entry, std::string& why);
 // Throws if there is no non-empty object to hash.
 void seal_entry(const std::filesystem::path& staging);
 
+// Removes .staging-* and .old-* folders of cache that are more than an hour
+// old: left by a process that was killed while building.
+void remove_stale_staging(const std::filesystem::path& cache);
+
 // Renames the sealed staging folder to entry, first moving aside an invalid
 // entry of that name. Returns false if another process installed a valid
 // entry first (staging is then left for the caller to remove).

@@ -195,6 +195,7 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
   Fd object = open_verified_entry(entry, why);
   if (!object.valid()) {
     if (why != "absent") std::cerr << "trajgen: rebuilding " << entry.string() << ": " << why << "\n";
+    remove_stale_staging(cache);
     const TempDir staging(cache, ".staging-");
     if (staging.path.empty())
       throw std::runtime_error(fmt::format(
