@@ -149,9 +149,11 @@ void run_compiler(const std::vector<std::string>& argv, const fs::path& object, 
 // A private folder under parent, removed with everything in it on destruction.
 struct TempDir {
   fs::path path;
+  int error = 0;  // errno of mkdtemp when path is empty
   explicit TempDir(const fs::path& parent, const std::string& prefix) {
     std::string pattern = (parent / (prefix + "XXXXXX")).string();
     if (::mkdtemp(pattern.data())) path = pattern;
+    else error = errno;
   }
   ~TempDir() {
     std::error_code ec;
@@ -178,7 +180,7 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
   const TempDir generation(fs::temp_directory_path(), "trajgen-generate-");
   if (generation.path.empty())
     throw std::runtime_error(fmt::format("{}: cannot create a temporary folder: {}",
-                                         fs::temp_directory_path().string(), std::strerror(errno)));
+                                         fs::temp_directory_path().string(), std::strerror(generation.error)));
   const fs::path generated_dir = generation.path / "generated";
   fs::create_directories(generated_dir);
   generate_problem(spec, generated_dir);
@@ -200,7 +202,7 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
     if (staging.path.empty())
       throw std::runtime_error(fmt::format(
           "runtime cache directory {}: cannot write a runtime for spec '{}' ({}) and it holds no valid one ({}: {})",
-          cache.string(), spec.name, std::strerror(errno), entry.filename().string(), why));
+          cache.string(), spec.name, std::strerror(staging.error), entry.filename().string(), why));
     // Compile the copy that is kept in the entry, so the object's recorded
     // sources are beside it.
     fs::copy(generated_dir, staging.path / "generated", fs::copy_options::recursive);
