@@ -83,8 +83,8 @@ fs::path valid_cache(const std::string& name) {
 }
 
 // A shared object whose constructor leaves marker behind: what an attacker
-// would plant.
-void plant(const fs::path& entry, const fs::path& marker) {
+// would plant; with_record also writes a matching hash record.
+void plant(const fs::path& entry, const fs::path& marker, bool with_record = true) {
   const fs::path src = entry.parent_path().parent_path() / "plant.c";
   spit(src, "#include <stdio.h>\n__attribute__((constructor)) static void run(void) {\n"
             "  FILE* f = fopen(\"" + marker.string() + "\", \"w\"); if (f) fclose(f); }\n");
@@ -92,7 +92,7 @@ void plant(const fs::path& entry, const fs::path& marker) {
   fs::remove(so);
   REQUIRE(cli_test::sh("cc -shared -fPIC -o " + so.string() + " " + src.string()).exit_code == 0);
   // Even a matching record must not make it trusted in a folder others can write.
-  spit(entry / "libtg_runtime.so.sha256", trajgen::sha256_hex(slurp(so)) + "\n");
+  if (with_record) spit(entry / "libtg_runtime.so.sha256", trajgen::sha256_hex(slurp(so)) + "\n");
 }
 
 bool has(const Run& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
@@ -327,4 +327,33 @@ TEST_CASE("staging folders a killed build left behind are removed, a running bui
   CHECK_FALSE(fs::exists(cache / ".staging-killed"));
   CHECK_FALSE(fs::exists(cache / ".old-killed"));
   CHECK(fs::exists(cache / ".staging-running"));
+}
+
+TEST_CASE("a swapped shared object or an entry that is a symbolic link is rebuilt, never loaded") {
+  SECTION("object replaced, record left as it was") {
+    const fs::path cache = valid_cache("swapped");
+    const fs::path marker = cache.parent_path() / "constructor_ran";
+    plant(only_entry(cache), marker, false);
+    const Run r = solve(cache, cache.parent_path() / "t.json");
+    INFO(r.output);
+    CHECK(r.exit_code == 0);
+    CHECK(has(r, "does not match its recorded SHA-256"));
+    CHECK_FALSE(fs::exists(marker));
+  }
+  SECTION("entry folder is a link to a folder with a planted object and its record") {
+    const fs::path cache = valid_cache("entrylink");
+    const fs::path entry = only_entry(cache);
+    const fs::path elsewhere = cache.parent_path() / "elsewhere";
+    fs::rename(entry, elsewhere);
+    const fs::path marker = cache.parent_path() / "constructor_ran";
+    plant(elsewhere, marker);
+    fs::create_directory_symlink(elsewhere, entry);
+    const Run r = solve(cache, cache.parent_path() / "t.json");
+    INFO(r.output);
+    CHECK(r.exit_code == 0);
+    CHECK(has(r, "is a symbolic link"));
+    CHECK_FALSE(fs::exists(marker));
+    CHECK_FALSE(fs::is_symlink(entry));
+    CHECK(fs::exists(elsewhere / "libtg_runtime.so"));  // the link was moved aside, not followed
+  }
 }
