@@ -137,7 +137,7 @@ TEST_CASE("JSON text with overflowing numbers, NaN literals or duplicate keys is
                     "f.json: not valid JSON"));
   CHECK(starts_with(spec_test::error_of([] { parse_json_text("{\"mass\": NaN}", "f.json"); }), "f.json: not valid JSON"));
   CHECK(spec_test::error_of([] { parse_json_text("{\"a\": {\"mass\": 1, \"mass\": 2}}", "f.json"); }) ==
-        "f.json: field \"mass\" appears twice in one object");
+        "f.json: a.mass: duplicate key \"mass\"");
   // The same key in different objects is fine.
   CHECK(spec_test::error_of([] { parse_json_text("{\"a\": {\"lo\": 1}, \"b\": {\"lo\": 2}, \"c\": [{\"lo\": 3}]}", "f"); })
             .empty());

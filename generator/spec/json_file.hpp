@@ -8,7 +8,15 @@
 
 namespace trajgen {
 
+// Input limits (docs/spec.md): bigger files are refused before they are
+// read; deeper nesting is refused while parsing.
+constexpr std::size_t kMaxJsonFileBytes = std::size_t{16} << 20;
+constexpr std::size_t kMaxJsonDepth = 64;
+
+// Duplicate keys are refused with their full path from the root:
+// "<origin>: obstacles[3].center: duplicate key \"center\"".
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
+// A directory, an unreadable file or one over kMaxJsonFileBytes is refused.
 nlohmann::json read_json_file(const std::string& path);
 
 // Runs parse(json) on the file's contents, prefixing any InputError with

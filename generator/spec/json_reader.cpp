@@ -7,8 +7,38 @@
 
 namespace trajgen {
 
+std::string printable_key(const std::string& key) {
+  constexpr std::size_t kShown = 60;  // characters
+  std::string out;
+  std::size_t i = 0;
+  for (std::size_t shown = 0; i < key.size() && shown < kShown; ++shown) {
+    const unsigned char c = static_cast<unsigned char>(key[i]);
+    if (c == '\\') {
+      out += "\\\\";
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c < 0x20 || c == 0x7f) {
+      out += fmt::format("\\u{:04x}", c);
+    } else {
+      // One whole UTF-8 character (lead byte and its continuation bytes).
+      std::size_t end = i + 1;
+      while (end < key.size() && (static_cast<unsigned char>(key[end]) & 0xC0) == 0x80) ++end;
+      out.append(key, i, end - i);
+      i = end;
+      continue;
+    }
+    ++i;
+  }
+  if (i < key.size()) out += fmt::format("\xE2\x80\xA6({} bytes)", key.size());
+  return out;
+}
+
 std::string field_path(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
+  return parent.empty() ? printable_key(key) : parent + "." + printable_key(key);
 }
 
 std::string element_path(const std::string& parent, std::size_t index) {
@@ -73,6 +103,11 @@ JsonObjectReader::JsonObjectReader(const nlohmann::json& j, std::string path,
     std::string best;
     std::size_t best_distance = 3;  // only suggest near misses
     for (const auto& candidate : fields_) {
+      // The distance is at least the length difference: skip the quadratic
+      // work for a key far longer than any field (a megabyte key).
+      const std::size_t longer = std::max(item.key().size(), candidate.size());
+      const std::size_t shorter = std::min(item.key().size(), candidate.size());
+      if (longer - shorter >= best_distance) continue;
       const std::size_t d = edit_distance(item.key(), candidate);
       if (d < best_distance) best_distance = d, best = candidate;
     }

@@ -14,7 +14,11 @@
 
 namespace trajgen {
 
-// "a.b" from "a" and "b"; just "b" at the root (empty parent).
+// A key as shown in messages: control characters and backslashes escaped
+// (\n, \u0000, \\), cut after 60 characters with "…(N bytes)" appended, so a
+// hostile key cannot break or flood the one-line message.
+std::string printable_key(const std::string& key);
+// "a.b" from "a" and "b" (b printable); just "b" at the root (empty parent).
 std::string field_path(const std::string& parent, const std::string& key);
 // "a[3]".
 std::string element_path(const std::string& parent, std::size_t index);

@@ -1,4 +1,6 @@
 // Scenario <-> JSON (formats.md, "Scenario"); ranges in validate_scenario().
+#include <fmt/format.h>
+
 #include "spec/json_file.hpp"
 #include "spec/json_reader.hpp"
 #include "spec/scenario.hpp"
@@ -50,6 +52,10 @@ Scenario parse_scenario(const nlohmann::json& j, const Spec* spec) {
     s.z_ref = reference.number("z");
   }
   const nlohmann::json& obstacles = r.array("obstacles");
+  // Refused before any obstacle is read (validate_scenario checks the same).
+  if (obstacles.size() > kMaxScenarioObstacles)
+    throw InputError(fmt::format("obstacles: {} obstacles, more than the limit of {}", obstacles.size(),
+                                 kMaxScenarioObstacles));
   for (std::size_t k = 0; k < obstacles.size(); ++k)
     s.obstacles.push_back(read_obstacle(obstacles[k], element_path("obstacles", k)));
   validate_scenario(s, spec);
