@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/runtime_library.hpp"
 #include "cli/solve_scenario.hpp"
+#include "spec/output_file.hpp"
 #include "spec/scenario.hpp"
 #include "spec/trajectory.hpp"
 #include "verify/verifier.hpp"
@@ -52,6 +53,8 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   }
   const int count = static_cast<int>(whole_number(a, "--count", 100, 1, 1000000));
   const auto seed0 = static_cast<unsigned long long>(whole_number(a, "--seed", 1, 0, 1LL << 62));
+  // Refused before the Monte Carlo run, not after it.
+  if (a.has("--json")) check_output_file(a.value("--json"));
   const Spec spec = load_spec(a.positional[0]);
   const RuntimeLibrary runtime(spec);
   const tg_scp_settings settings = settings_from_args(runtime, a);

@@ -5,8 +5,8 @@
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_directory.hpp"
 #include "model/generate_problem.hpp"
+#include "spec/output_file.hpp"
 #include "spec/spec.hpp"
 
 namespace trajgen {
@@ -16,7 +16,8 @@ const char* kGenerateHelp =
     "usage: trajgen generate SPEC -o DIR\n"
     "\n"
     "Reads the problem spec SPEC (see docs/spec.md), builds the SCP subproblem's\n"
-    "sparsity symbolically, and writes to DIR (replacing it as a whole, never half):\n"
+    "sparsity symbolically, and writes to DIR (replacing it as a whole, never half;\n"
+    "DIR must be new, empty or hold only these files, and not be a link):\n"
     "  tg_qp.h, tg_qp.c          the fixed-size interior-point QP solver (C99, + - * / only)\n"
     "  tg_layout.h, tg_layout.c  where every Jacobian and Hessian entry goes, and the spec's constants\n"
     "  report.json               sizes, nnz of the KKT factor, flops per factorisation\n";
@@ -39,10 +40,16 @@ int run_generate_command(const Args& args, std::ostream& out, std::ostream& err)
     err << "trajgen generate: " << e.what() << "\n";
     return 2;
   }
-  GenerateReport report;
-  write_directory_atomically(a.value("-o"), [&](const std::filesystem::path& dir) {
-    report = generate_problem(spec, dir);
-  });
+  // DIR is replaced as a whole, so it may only hold what generate writes:
+  // a mistaken -o (a source or home folder) is refused, not deleted.
+  const auto own_entry = [](const std::string& name) {
+    for (const char* ours : {"tg_qp.h", "tg_qp.c", "tg_layout.h", "tg_layout.c", "report.json"})
+      if (name == ours) return true;
+    return false;
+  };
+  OutputSet outputs;
+  const GenerateReport report = generate_problem(spec, outputs.stage_directory(a.value("-o"), own_entry));
+  outputs.commit();
   out << fmt::format(
       "{}: wrote {}\n  QP: n {} p {} m {} (nnz P {} A {} G {}); KKT dim {}, factored {} form of "
       "dim {}, nnz(L) {}, {} flops per factorisation, {} per solve; workspace {} bytes; ordering {}\n",

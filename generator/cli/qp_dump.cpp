@@ -8,6 +8,16 @@
 
 namespace trajgen {
 
+bool is_qp_dump_file(const std::string& name) {
+  const std::string prefix = "qp_", suffix = ".json";
+  if (name.size() < prefix.size() + 3 + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  for (std::size_t k = prefix.size(); k < name.size() - suffix.size(); ++k)
+    if (name[k] < '0' || name[k] > '9') return false;
+  return true;
+}
+
 QpDumper::QpDumper(const Spec& spec, const std::filesystem::path& dir)
     : pattern_(build_scp_structure(spec).pattern), dir_(dir) {
   std::filesystem::create_directories(dir_);

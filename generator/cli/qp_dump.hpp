@@ -2,6 +2,7 @@
 // instance (formats.md) so any other QP solver can be run on exactly it.
 #pragma once
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "qp/qp_problem.hpp"
@@ -9,8 +10,13 @@
 
 namespace trajgen {
 
-// With a directory, writes DIR/qp_NNN.json per subproblem; without one,
-// keeps the instances in memory (for benchmarks).
+// Whether name is one of the files a dump writes (qp_NNN.json): a --dump-qp
+// folder holding anything else is refused rather than replaced.
+bool is_qp_dump_file(const std::string& name);
+
+// With a directory (an empty staging folder, see OutputSet), writes
+// DIR/qp_NNN.json per subproblem; without one, keeps the instances in
+// memory (for benchmarks).
 class QpDumper {
  public:
   QpDumper(const Spec& spec, const std::filesystem::path& dir);

@@ -10,6 +10,7 @@
 #include "cli/qp_dump.hpp"
 #include "cli/runtime_library.hpp"
 #include "cli/solve_scenario.hpp"
+#include "spec/output_file.hpp"
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
 #include "spec/trajectory.hpp"
@@ -26,8 +27,12 @@ const char* kSolveHelp =
     "(generated and compiled with $CC or cc on first use, then cached; see README).\n"
     "Writes the Trajectory JSON (formats.md) to TRAJECTORY, or to stdout.\n"
     "  -o FILE          write the trajectory to FILE (atomically)\n"
-    "  --dump-qp DIR    write every SCP subproblem solved as a QP instance DIR/qp_NNN.json\n"
+    "  --dump-qp DIR    write every SCP subproblem solved as a QP instance DIR/qp_NNN.json;\n"
+    "                   DIR is replaced as a whole, and must be new, empty or hold only qp_NNN.json\n"
     "  --plot FILE.svg  draw top and side views of the result\n"
+    "Files are replaced only if they are regular files (never a link, device or FIFO), keeping\n"
+    "their mode; all outputs are written beside their targets and renamed into place together,\n"
+    "so when one cannot be written none is.\n"
     "Exit status: 0 when the status is \"feasible\", 1 for any other status, 2 on bad input.\n"
     "Settings:\n";
 
@@ -54,17 +59,23 @@ int run_solve_command(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
 
-  const RuntimeLibrary runtime(spec);
+  // Targets are checked before the solve, staged after it and committed
+  // together: a refused or failing output leaves none of them behind.
+  OutputSet outputs;
+  if (a.has("-o")) check_output_file(a.value("-o"));
+  if (a.has("--plot")) check_output_file(a.value("--plot"));
   std::unique_ptr<QpDumper> dumper;
-  if (a.has("--dump-qp")) dumper = std::make_unique<QpDumper>(spec, a.value("--dump-qp"));
+  if (a.has("--dump-qp"))
+    dumper = std::make_unique<QpDumper>(spec, outputs.stage_directory(a.value("--dump-qp"), is_qp_dump_file));
+
+  const RuntimeLibrary runtime(spec);
   const Trajectory traj = solve_scenario(runtime, scenario, settings_from_args(runtime, a), dumper.get());
 
   const nlohmann::json j = trajectory_to_json(traj);
-  if (a.has("-o"))
-    write_json_atomically(a.value("-o"), j);
-  else
-    out << j.dump(2) << "\n";
-  if (a.has("--plot")) write_svg_plot(a.value("--plot"), spec, scenario, traj);
+  if (a.has("-o")) outputs.stage_json(a.value("-o"), j);
+  if (a.has("--plot")) outputs.stage_file(a.value("--plot"), render_svg_plot(spec, scenario, traj));
+  outputs.commit();
+  if (!a.has("-o")) out << j.dump(2) << "\n";
   if (traj.status != "feasible") {
     err << fmt::format("trajgen solve: status {} after {} SCP iterations (max violation {:.3g})\n",
                        traj.status, traj.iterations, traj.extra["max_violation"].get<double>());

@@ -2,6 +2,7 @@
 
 #include <exception>
 
+#include "spec/output_file.hpp"
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
 #include "spec/trajectory.hpp"
@@ -43,6 +44,8 @@ int run_check_command(const std::vector<std::string>& args, std::ostream& out, s
     return 2;
   }
   try {
+    // Before any work: a plot target that would be refused.
+    if (!plot_path.empty()) check_output_file(plot_path);
     const Spec spec = load_spec(files[0]);
     const Scenario scenario = load_scenario(files[1], &spec);
     const Trajectory trajectory = load_trajectory(files[2]);

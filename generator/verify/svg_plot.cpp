@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <fmt/format.h>
 
+#include "spec/output_file.hpp"
 #include "verify/kinematics.hpp"
 #include "verify/verifier.hpp"
 
@@ -265,19 +266,7 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
 }
 
 void write_svg_plot(const std::string& path, const Spec& spec, const Scenario& sc, const Trajectory& tr) {
-  const std::string svg = render_svg_plot(spec, sc, tr);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(path + ": cannot write the plot");
-    f << svg;
-    f.flush();
-    if (!f) { std::remove(tmp.c_str()); throw std::runtime_error(path + ": cannot write the plot"); }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename the plot into place");
-  }
+  write_file_atomically(path, render_svg_plot(spec, sc, tr));
 }
 
 }  // namespace trajgen

@@ -12,8 +12,9 @@ namespace trajgen {
 // The SVG document as a string (each obstacle silhouette is one
 // <path class="obstacle">, one per obstacle and panel).
 std::string render_svg_plot(const Spec& spec, const Scenario& scenario, const Trajectory& trajectory);
-// Writes it atomically (temporary file beside path, then rename); throws
-// std::runtime_error naming the path when it cannot.
+// Writes it with write_file_atomically (spec/output_file.hpp): InputError
+// "<path>: cannot write (...)" for a target that is not a regular file or
+// a new name, or when writing fails.
 void write_svg_plot(const std::string& path, const Spec& spec, const Scenario& scenario,
                     const Trajectory& trajectory);
 
