@@ -31,7 +31,9 @@ const std::string kScenario = std::string(TRAJGEN_SOURCE_DIR) + "/problems/scena
 std::string solve(const std::string& options) { return "solve " + kSpec + " " + kScenario + " " + options; }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("trajgen_cli_outputs_" + name);
+  // The pid: several checkouts may run this test at once.
+  const fs::path dir =
+      fs::temp_directory_path() / ("trajgen_cli_outputs_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
