@@ -3,6 +3,7 @@
 #pragma once
 #include <map>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,6 +41,27 @@ inline long long whole_number(const ParsedArgs& args, const std::string& option,
   if (text.empty() || used != text.size() || value < lo || value > hi)
     throw UsageError(option + " takes a whole number from " + std::to_string(lo) + " to " +
                      std::to_string(hi) + " (got '" + text + "')");
+  return value;
+}
+
+// The real number given to option (fallback when absent), refused with a
+// UsageError naming the option unless it is finite and strictly inside (lo, hi).
+inline double number_between(const ParsedArgs& args, const std::string& option, double fallback, double lo,
+                             double hi) {
+  if (!args.values.count(option)) return fallback;
+  const std::string text = args.value(option);
+  size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || !(value > lo && value < hi)) {  // also refuses NaN
+    std::ostringstream why;
+    why << option << " takes a number in (" << lo << ", " << hi << ") (got '" << text << "')";
+    throw UsageError(why.str());
+  }
   return value;
 }
 

@@ -6,6 +6,8 @@
 #include <system_error>
 #include <nlohmann/json.hpp>
 #include <fmt/format.h>
+#include "cli/arguments.hpp"
+#include "qp/convexity_check.hpp"
 #include "qp/qp_harness.hpp"
 #include "qp/qp_json.hpp"
 #include "qp/qps_reader.hpp"
@@ -15,13 +17,17 @@ namespace trajgen {
 namespace {
 
 const char* kUsage =
-    "usage: trajgen qp INSTANCE [--emit DIR]\n"
+    "usage: trajgen qp INSTANCE [--emit DIR] [--tolerance T]\n"
     "  Solves a QP (QP JSON, or QPS/SIF) with a solver emitted for its sparsity,\n"
     "  compiled by $CC (default cc) -O2, and prints one JSON line:\n"
     "  {\"status\":...,\"objective\":...,\"iterations\":...,\"solve_time_s\":...}\n"
+    "  status: solved, max_iterations, primal_infeasible, dual_infeasible (unbounded),\n"
+    "  numerical_error, or non_convex (P is not positive semidefinite: checked before\n"
+    "  emitting, nothing is solved, objective null).\n"
     "  --emit DIR       keep the emitted solver, driver and data in DIR\n"
     "  --tolerance T    relative and absolute tolerance (default 1e-12: tight, for\n"
-    "                   comparing with reference optima; generated code defaults to 1e-9)\n";
+    "                   comparing with reference optima; generated code defaults to 1e-9)\n"
+    "  exit status: 0 solved; 1 any other status; 2 bad input or usage error.\n";
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -45,46 +51,45 @@ QpInstance read_qp_instance(const std::string& path) {
 }
 
 int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  std::string instance, emit_dir;
+  ParsedArgs a;
   double tolerance = 1e-12;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
+  try {
+    a = parse_args(args, {"--emit", "--tolerance"}, {"--help", "-h"});
+    if (a.has("--help") || a.has("-h")) {
       out << kUsage;
       return 0;
     }
-    if (a == "--emit") {
-      if (i + 1 >= args.size()) {
-        err << "trajgen qp: --emit needs a directory\n";
-        return 1;
-      }
-      emit_dir = args[++i];
-    } else if (a == "--tolerance") {
-      char* end = nullptr;
-      if (i + 1 < args.size()) tolerance = std::strtod(args[i + 1].c_str(), &end);
-      if (i + 1 >= args.size() || *end != '\0' || !(tolerance > 0 && tolerance < 1)) {
-        err << "trajgen qp: --tolerance needs a number in (0, 1)\n";
-        return 1;
-      }
-      ++i;
-    } else if (!a.empty() && a[0] == '-') {
-      err << "trajgen qp: unknown option " << a << "\n";
-      return 1;
-    } else if (instance.empty()) {
-      instance = a;
-    } else {
-      err << "trajgen qp: more than one instance given (" << a << ")\n";
-      return 1;
-    }
+    if (a.positional.size() != 1)
+      throw UsageError(a.positional.empty() ? "no instance given" : "expected one INSTANCE, got " +
+                                                                         std::to_string(a.positional.size()));
+    tolerance = number_between(a, "--tolerance", tolerance, 0.0, 1.0);
+  } catch (const UsageError& e) {
+    err << "trajgen qp: " << e.what() << " (see trajgen qp --help)\n";
+    return 2;
   }
-  if (instance.empty()) {
-    err << "trajgen qp: no instance given (see --help)\n";
-    return 1;
-  }
+  const std::string instance = a.positional[0];
+  const std::string emit_dir = a.value("--emit");
   std::filesystem::path dir;
   bool temporary = emit_dir.empty();
+  int status = 0;
   try {
+    std::error_code ec;
+    if (std::filesystem::is_directory(instance, ec))
+      throw InputError(fmt::format("{}: is a directory, not a QP instance (QP JSON or QPS file)", instance));
     QpInstance qp = read_qp_instance(instance);
+    // The emitted solver assumes a convex QP; on an indefinite P it can stop
+    // at a saddle point and call it solved, so that is decided here first.
+    const ConvexityResult convexity = check_convexity(qp.pattern.P, qp.P);
+    if (!convexity.convex) {
+      out << nlohmann::json{{"status", "non_convex"}, {"objective", nullptr}, {"iterations", 0},
+                            {"solve_time_s", 0.0}}
+                 .dump()
+          << "\n";
+      err << fmt::format("trajgen qp: {}: P is not positive semidefinite (a pivot {:.3g} of the LDL' factor "
+                         "of P + {:g} diag(P)); not solved\n",
+                         instance, convexity.pivot_value, kConvexityTolerance);
+      return 1;
+    }
     dir = temporary ? make_temp_dir("trajgen-qp") : std::filesystem::path(emit_dir);
     EmitOptions options;
     options.tolerance = tolerance;
@@ -96,6 +101,7 @@ int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std:
                         {"iterations", r.iterations},
                         {"solve_time_s", r.solve_time_s}};
     out << line.dump() << "\n";
+    status = r.status == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     err << "trajgen qp: " << e.what() << "\n";
     if (temporary && !dir.empty()) {
@@ -108,7 +114,7 @@ int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std:
     std::error_code ec;
     std::filesystem::remove_all(dir, ec);
   }
-  return 0;
+  return status;
 }
 
 }  // namespace trajgen

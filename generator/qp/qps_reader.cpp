@@ -26,9 +26,21 @@ struct Row {
   bool has_range = false;
 };
 
+// An error at a line; the reader turns the one it reports into InputError.
+struct QpsError {
+  int line;
+  std::string message;
+};
+
+// Free MPS: fields separated by blanks, names without blanks. Fixed MPS:
+// fields at columns 2-3, 5-12, 15-22, 25-36, 40-47, 50-61, names may hold
+// blanks (QFORPLAN's rows are "DEDO3 1R").
+enum class Layout { free, fixed };
+
 class QpsParser {
  public:
-  QpsParser(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
+  QpsParser(const std::string& text, std::string source, Layout layout)
+      : in_(text), source_(std::move(source)), layout_(layout) {}
 
   QpInstance parse() {
     std::string line, section;
@@ -41,19 +53,22 @@ class QpsParser {
       if (line[0] != ' ' && line[0] != '\t') {  // a section header
         section = tok[0];
         if (section == "ENDATA") { ended_ = true; break; }
-        if (section == "QSECTION" || section == "HESSIAN") section = "QUADOBJ";
+        if (section == "HESSIAN") section = "QUADOBJ";
+        if (section == "QSECTION") section = "QMATRIX";
         if (section == "NAME" || section == "ROWS" || section == "COLUMNS" || section == "RHS" ||
-            section == "RANGES" || section == "BOUNDS" || section == "QUADOBJ")
+            section == "RANGES" || section == "BOUNDS" || section == "QUADOBJ" || section == "QMATRIX")
           continue;
         if (section == "OBJSENSE") fail("OBJSENSE is not supported (only minimisation)");
         fail(fmt::format("unknown section {}", section));
       }
+      if (layout_ == Layout::fixed) tok = fixed_fields(line, section);
       if (section == "ROWS") rows_line(tok);
       else if (section == "COLUMNS") columns_line(tok);
       else if (section == "RHS") rhs_line(tok, false);
       else if (section == "RANGES") rhs_line(tok, true);
       else if (section == "BOUNDS") bounds_line(tok);
-      else if (section == "QUADOBJ") quad_line(tok);
+      else if (section == "QUADOBJ") quad_line(tok, false);
+      else if (section == "QMATRIX") quad_line(tok, true);
       else fail("data line outside a section");
     }
     if (!ended_) fail("missing ENDATA");
@@ -63,7 +78,29 @@ class QpsParser {
 
  private:
   [[noreturn]] void fail(const std::string& why) const {
-    throw InputError(fmt::format("{}:{}: {}", source_, line_no_, why));
+    throw QpsError{line_no_, fmt::format("{}:{}: {}", source_, line_no_, why)};
+  }
+
+  // The fixed-layout fields of a data line, in the order the free layout
+  // gives them (the set name of RHS/RANGES/BOUNDS kept even when blank).
+  static std::vector<std::string> fixed_fields(const std::string& line, const std::string& section) {
+    auto field = [&](size_t first, size_t last) {  // 1-based, inclusive
+      if (line.size() < first) return std::string();
+      std::string f = line.substr(first - 1, last - first + 1);
+      size_t a = f.find_first_not_of(" \t"), b = f.find_last_not_of(" \t");
+      return a == std::string::npos ? std::string() : f.substr(a, b - a + 1);
+    };
+    const std::string f1 = field(2, 3), f2 = field(5, 12), f3 = field(15, 22), f4 = field(25, 36),
+                      f5 = field(40, 47), f6 = field(50, 61);
+    std::vector<std::string> tok;
+    if (section == "ROWS") tok = {f1, f2};
+    else if (section == "BOUNDS") tok = f4.empty() ? std::vector<std::string>{f1, f2, f3}
+                                                   : std::vector<std::string>{f1, f2, f3, f4};
+    else if (section == "QUADOBJ" || section == "QMATRIX") tok = {f2, f3, f4};
+    else if (section == "COLUMNS") tok = f5.empty() ? std::vector<std::string>{f2, f3, f4}
+                                                    : std::vector<std::string>{f2, f3, f4, f5, f6};
+    else tok = f5.empty() ? std::vector<std::string>{f2, f3, f4} : std::vector<std::string>{f2, f3, f4, f5, f6};
+    return tok;
   }
 
   static std::vector<std::string> split(const std::string& s) {
@@ -136,6 +173,12 @@ class QpsParser {
     }
   }
 
+  static bool infinite(double v) { return std::abs(v) >= kInfThreshold; }
+
+  // A right-hand side or range is refused when it leaves the row
+  // meaningless: an infinite objective constant or equality value, an
+  // L row <= -inf or a G row >= +inf (never true), a range on an infinite
+  // right-hand side. L <= +inf and G >= -inf just drop that side.
   void rhs_line(const std::vector<std::string>& tok, bool ranges) {
     const char* what = ranges ? "RANGES" : "RHS";
     // The set name is optional: an odd count of fields has it.
@@ -146,14 +189,29 @@ class QpsParser {
       double v = number(tok[k + 1]);
       if (r == -1) {
         if (ranges) fail("RANGES: the objective row has no range");
+        if (infinite(v)) fail(fmt::format("RHS: objective constant {} is infinite", tok[k + 1]));
         objective_constant_ = -v;
       } else if (r >= 0) {
-        if (ranges) { rows_[r].range = v; rows_[r].has_range = true; }
-        else rows_[r].rhs = v;
+        Row& row = rows_[r];
+        if (ranges) {
+          if (infinite(row.rhs))
+            fail(fmt::format("RANGES: row {} has an infinite right-hand side; a range on it means nothing", tok[k]));
+          row.range = v;
+          row.has_range = true;
+        } else {
+          if (infinite(v) && (row.type == 'E' || (row.type == 'L') == (v < 0)))
+            fail(fmt::format("RHS: row {} ({}) with right-hand side {} can never hold", tok[k],
+                             row.type == 'E' ? "= " : row.type == 'L' ? "<=" : ">=", tok[k + 1]));
+          row.rhs = v;
+        }
       }
     }
   }
 
+  // |value| >= 1e20 is infinite (the CPLEX/Gurobi convention; it includes the
+  // 1e30 of many MPS writers). Infinity is accepted only on the side where it
+  // means "no bound": UP +inf, LO -inf. UP -inf, LO +inf and FX +-inf are
+  // refused: no point satisfies them.
   void bounds_line(const std::vector<std::string>& tok) {
     if (tok.empty()) return;
     const std::string& type = tok[0];
@@ -166,6 +224,10 @@ class QpsParser {
     size_t at = tok.size() == need + 1 ? 2 : 1;
     int c = existing_column(tok[at]);
     double v = valued ? number(tok[at + 1]) : 0.0;
+    if (valued && infinite(v) && (type == "FX" || (type == "UP") == (v < 0)))
+      fail(fmt::format("BOUNDS: {} {} on column {} can never hold (|value| >= 1e20 is infinite)", type,
+                       tok[at + 1], tok[at]));
+    bound_line_[c] = line_no_;
     if (type == "UP") {
       // MPS convention: a negative upper bound on a default-bounded column frees its lower bound.
       if (v < 0 && lo_[c] == 0.0) lo_[c] = -kInf;
@@ -177,12 +239,28 @@ class QpsParser {
     else if (type == "PL") up_[c] = kInf;
   }
 
-  void quad_line(const std::vector<std::string>& tok) {
-    if (tok.size() != 3) fail("QUADOBJ: expected \"<column> <column> <value>\"");
+  // QUADOBJ (and HESSIAN) lists one triangle: (i, j) stands for both P_ij
+  // and P_ji. A QUADOBJ that lists (i, j) and (j, i), or an entry twice, is
+  // ambiguous (a full matrix under the wrong header, or a typo) and refused
+  // with both lines. QMATRIX (and QSECTION) lists the full matrix Q of
+  // 1/2 x'Qx: P is its symmetric part, P_ij = (Q_ij + Q_ji) / 2, so a
+  // symmetric listing counts each off-diagonal pair once.
+  void quad_line(const std::vector<std::string>& tok, bool full) {
+    const char* what = full ? "QMATRIX" : "QUADOBJ";
+    if (tok.size() != 3) fail(fmt::format("{}: expected \"<column> <column> <value>\"", what));
+    if (!quad_kind_.empty() && quad_kind_ != what)
+      fail(fmt::format("{}: the file already has a {} section; give P once", what, quad_kind_));
+    quad_kind_ = what;
     int i = existing_column(tok[0]), j = existing_column(tok[1]);
     double v = number(tok[2]);
-    if (!std::isfinite(v)) fail("QUADOBJ: infinite coefficient");
-    quad_.emplace_back(std::min(i, j), std::max(i, j), v);
+    if (!std::isfinite(v)) fail(fmt::format("{}: infinite coefficient", what));
+    if (auto it = quad_.find({i, j}); it != quad_.end())
+      fail(fmt::format("{}: entry ({}, {}) given twice (also at line {})", what, tok[0], tok[1], it->second.line));
+    if (auto it = quad_.find({j, i}); !full && it != quad_.end())
+      fail(fmt::format("QUADOBJ: ({}, {}) mirrors ({}, {}) at line {}; QUADOBJ lists one triangle, "
+                       "a full symmetric matrix belongs in QMATRIX",
+                       tok[0], tok[1], tok[1], tok[0], it->second.line));
+    quad_.emplace(std::make_pair(i, j), QuadEntry{full && i != j ? 0.5 * v : v, line_no_});
   }
 
   QpInstance build() {
@@ -222,8 +300,10 @@ class QpsParser {
     }
     for (int c = 0; c < n; ++c) {
       double lo = clean(lo_[c]), up = clean(up_[c]);
-      if (lo > up) throw InputError(fmt::format("{}: BOUNDS: column {} has lower bound {} above upper bound {}",
-                                                source_, col_names_[c], lo, up));
+      if (lo > up) {
+        line_no_ = bound_line_[c];
+        fail(fmt::format("BOUNDS: column {} has lower bound {} above upper bound {}", col_names_[c], lo, up));
+      }
       std::vector<std::pair<int, double>> unit{{c, 1.0}};
       if (lo == up) add_row(A, b, unit, 1.0, lo);
       else {
@@ -231,7 +311,7 @@ class QpsParser {
         if (std::isfinite(lo)) add_row(G, h, unit, -1.0, lo);
       }
     }
-    for (auto& [i, j, v] : quad_) P.add(i, j, v);
+    for (auto& [ij, e] : quad_) P.add(std::min(ij.first, ij.second), std::max(ij.first, ij.second), e.value);
     QpInstance qp;
     qp.pattern.n = n;
     qp.pattern.p = static_cast<int>(b.size());
@@ -246,8 +326,14 @@ class QpsParser {
     return qp;
   }
 
-  std::istream& in_;
+  struct QuadEntry {
+    double value;
+    int line;
+  };
+
+  std::istringstream in_;
   std::string source_;
+  Layout layout_;
   int line_no_ = 0;
   bool ended_ = false;
   std::string objective_;
@@ -255,14 +341,31 @@ class QpsParser {
   std::vector<Row> rows_;
   std::vector<std::string> col_names_;
   std::vector<double> q_, lo_, up_;
-  std::vector<std::tuple<int, int, double>> entries_, quad_;
+  std::vector<std::tuple<int, int, double>> entries_;
+  std::map<std::pair<int, int>, QuadEntry> quad_;  // as listed: (i, j) -> value (halved off-diagonal in QMATRIX)
+  std::string quad_kind_;
+  std::unordered_map<int, int> bound_line_;  // column -> line of its last BOUNDS entry
   double objective_constant_ = 0.0;
 };
 
 }  // namespace
 
+// Free layout first (most files); a file it cannot read is tried in the
+// fixed layout. When both fail, the error reported is the one that got
+// further into the file (the free one on a tie): it is the likelier reason.
 QpInstance read_qps(std::istream& in, const std::string& source_name) {
-  return QpsParser(in, source_name).parse();
+  std::ostringstream all;
+  all << in.rdbuf();
+  const std::string text = all.str();
+  try {
+    return QpsParser(text, source_name, Layout::free).parse();
+  } catch (const QpsError& free_error) {
+    try {
+      return QpsParser(text, source_name, Layout::fixed).parse();
+    } catch (const QpsError& fixed_error) {
+      throw InputError(fixed_error.line > free_error.line ? fixed_error.message : free_error.message);
+    }
+  }
 }
 
 QpInstance read_qps_file(const std::string& path) {
