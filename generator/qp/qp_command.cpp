@@ -85,9 +85,9 @@ int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std:
                             {"solve_time_s", 0.0}}
                  .dump()
           << "\n";
-      err << fmt::format("trajgen qp: {}: P is not positive semidefinite (a pivot {:.3g} of the LDL' factor "
-                         "of P + {:g} diag(P)); not solved\n",
-                         instance, convexity.pivot_value, kConvexityTolerance);
+      err << fmt::format("trajgen qp: {}: P is not positive semidefinite (the LDL' factor of its Jacobi "
+                         "scaling, shifted by {:g} per entry of a row, has the pivot {:.3g}); not solved\n",
+                         instance, kConvexityTolerance, convexity.pivot_value);
       return 1;
     }
     dir = temporary ? make_temp_dir("trajgen-qp") : std::filesystem::path(emit_dir);
