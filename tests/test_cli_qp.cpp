@@ -3,6 +3,7 @@
 // (exit 1), a directory is named as such.
 #include "test_cli_support.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -52,7 +53,8 @@ TEST_CASE("trajgen qp: usage errors exit 2", "[cli][qp]") {
        {std::string("qp"), "qp --bogus " + quoted(ok), "qp " + quoted(ok) + " " + quoted(ok),
         "qp " + quoted(ok) + " --tolerance", "qp " + quoted(ok) + " --tolerance abc",
         "qp " + quoted(ok) + " --tolerance 2", "qp " + quoted(ok) + " --tolerance nan",
-        "qp " + quoted(ok) + " --emit"}) {
+        "qp " + quoted(ok) + " --emit", "qp " + quoted(ok) + " --max-iterations 0",
+        "qp " + quoted(ok) + " --max-iterations 101", "qp " + quoted(ok) + " --max-iterations 2.5"}) {
     const cli_test::Run r = cli_test::trajgen(args);
     INFO(args << "\n" << r.output);
     CHECK(r.exit_code == 2);
@@ -105,4 +107,19 @@ TEST_CASE("trajgen qp: unbounded QPs are dual_infeasible, exit 1", "[cli][qp]") 
     CHECK(status_line(r.output)["status"] == "dual_infeasible");
   }
   fs::remove_all(dir);
+}
+
+TEST_CASE("trajgen qp: QFORPLAN (fixed layout) reaches its reference optimum", "[cli][qp]") {
+  // reference.csv of maros_meszaros_extended: 7.4566315e+09 (8 digits). At
+  // 1e-12 it needs 45 iterations, more than the emitted default of 40.
+  const fs::path file = fs::path(TRAJGEN_SOURCE_DIR).parent_path() / "shared" / "data" /
+                        "maros_meszaros_extended" / "QFORPLAN.SIF";
+  const fs::path found = fs::exists(file) ? file : fs::path("/work/shared/data/maros_meszaros_extended/QFORPLAN.SIF");
+  REQUIRE(fs::exists(found));
+  const cli_test::Run r = cli_test::trajgen("qp " + quoted(found) + " --max-iterations 100");
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  const nlohmann::json line = status_line(r.output);
+  CHECK(line["status"] == "solved");
+  CHECK(std::abs(line["objective"].get<double>() - 7.4566315e9) <= 1e-6 * 7.4566315e9);
 }

@@ -17,7 +17,7 @@ namespace trajgen {
 namespace {
 
 const char* kUsage =
-    "usage: trajgen qp INSTANCE [--emit DIR] [--tolerance T]\n"
+    "usage: trajgen qp INSTANCE [--emit DIR] [--tolerance T] [--max-iterations K]\n"
     "  Solves a QP (QP JSON, or QPS/SIF) with a solver emitted for its sparsity,\n"
     "  compiled by $CC (default cc) -O2, and prints one JSON line:\n"
     "  {\"status\":...,\"objective\":...,\"iterations\":...,\"solve_time_s\":...}\n"
@@ -27,6 +27,7 @@ const char* kUsage =
     "  --emit DIR       keep the emitted solver, driver and data in DIR\n"
     "  --tolerance T    relative and absolute tolerance (default 1e-12: tight, for\n"
     "                   comparing with reference optima; generated code defaults to 1e-9)\n"
+    "  --max-iterations K  interior-point iterations, 1 to 100 (default 40, the emitted default)\n"
     "  exit status: 0 solved; 1 any other status; 2 bad input or usage error.\n";
 
 std::string lower_extension(const std::string& path) {
@@ -53,8 +54,9 @@ QpInstance read_qp_instance(const std::string& path) {
 int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   ParsedArgs a;
   double tolerance = 1e-12;
+  int max_iterations = 0;  // 0: the emitted default
   try {
-    a = parse_args(args, {"--emit", "--tolerance"}, {"--help", "-h"});
+    a = parse_args(args, {"--emit", "--tolerance", "--max-iterations"}, {"--help", "-h"});
     if (a.has("--help") || a.has("-h")) {
       out << kUsage;
       return 0;
@@ -63,6 +65,8 @@ int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std:
       throw UsageError(a.positional.empty() ? "no instance given" : "expected one INSTANCE, got " +
                                                                          std::to_string(a.positional.size()));
     tolerance = number_between(a, "--tolerance", tolerance, 0.0, 1.0);
+    // 100: the emitted solver's TG_QP_MAX_ITERATIONS_BOUND (it clips to it).
+    max_iterations = static_cast<int>(whole_number(a, "--max-iterations", 0, 1, 100));
   } catch (const UsageError& e) {
     err << "trajgen qp: " << e.what() << " (see trajgen qp --help)\n";
     return 2;
@@ -95,7 +99,7 @@ int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std:
     options.tolerance = tolerance;
     options.origin = "emitted by trajgen qp for " + std::filesystem::path(instance).filename().string();
     CompiledQpSolver solver(qp.pattern, dir, options);
-    QpRunResult r = solver.run({qp}, 5).at(0);
+    QpRunResult r = solver.run({qp}, 5, max_iterations).at(0);
     nlohmann::json line{{"status", qp_status_name(r.status)},
                         {"objective", r.objective + qp.objective_constant},
                         {"iterations", r.iterations},
