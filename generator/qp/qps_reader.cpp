@@ -97,9 +97,8 @@ class QpsParser {
     else if (section == "BOUNDS") tok = f4.empty() ? std::vector<std::string>{f1, f2, f3}
                                                    : std::vector<std::string>{f1, f2, f3, f4};
     else if (section == "QUADOBJ" || section == "QMATRIX") tok = {f2, f3, f4};
-    else if (section == "COLUMNS") tok = f5.empty() ? std::vector<std::string>{f2, f3, f4}
-                                                    : std::vector<std::string>{f2, f3, f4, f5, f6};
-    else tok = f5.empty() ? std::vector<std::string>{f2, f3, f4} : std::vector<std::string>{f2, f3, f4, f5, f6};
+    else  // COLUMNS, RHS, RANGES: one or two (row, value) pairs
+      tok = f5.empty() ? std::vector<std::string>{f2, f3, f4} : std::vector<std::string>{f2, f3, f4, f5, f6};
     return tok;
   }
 
@@ -192,17 +191,17 @@ class QpsParser {
         if (infinite(v)) fail(fmt::format("RHS: objective constant {} is infinite", tok[k + 1]));
         objective_constant_ = -v;
       } else if (r >= 0) {
-        Row& row = rows_[r];
+        Row& target = rows_[r];
         if (ranges) {
-          if (infinite(row.rhs))
+          if (infinite(target.rhs))
             fail(fmt::format("RANGES: row {} has an infinite right-hand side; a range on it means nothing", tok[k]));
-          row.range = v;
-          row.has_range = true;
+          target.range = v;
+          target.has_range = true;
         } else {
-          if (infinite(v) && (row.type == 'E' || (row.type == 'L') == (v < 0)))
+          if (infinite(v) && (target.type == 'E' || (target.type == 'L') == (v < 0)))
             fail(fmt::format("RHS: row {} ({}) with right-hand side {} can never hold", tok[k],
-                             row.type == 'E' ? "= " : row.type == 'L' ? "<=" : ">=", tok[k + 1]));
-          row.rhs = v;
+                             target.type == 'E' ? "= " : target.type == 'L' ? "<=" : ">=", tok[k + 1]));
+          target.rhs = v;
         }
       }
     }
