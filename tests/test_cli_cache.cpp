@@ -27,23 +27,10 @@ using cli_test::Run;
 const std::string kSpec = std::string(TRAJGEN_SOURCE_DIR) + "/problems/ascent_n5.json";
 const std::string kScenario = std::string(TRAJGEN_SOURCE_DIR) + "/problems/scenarios/example.json";
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("trajgen_cli_cache_test_" + name);
-  std::error_code ec;
-  fs::permissions(dir, fs::perms::owner_all, fs::perm_options::add, ec);  // a read-only leftover
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return cli_test::scratch_dir("cli_cache_test", name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void spit(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
+using cli_test::slurp;
+using cli_test::spit;
 
 mode_t mode_of(const fs::path& p) {
   struct stat st;

@@ -19,20 +19,9 @@ namespace {
 using cli_test::Run;
 Run run(const std::string& arguments) { return cli_test::trajgen(arguments); }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("trajgen_cli_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return cli_test::scratch_dir("cli_test", name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+using cli_test::slurp;
 const std::string kSpec = std::string(TRAJGEN_SOURCE_DIR) + "/problems/ascent_n30.json";
 const std::string kScenario = std::string(TRAJGEN_SOURCE_DIR) + "/problems/scenarios/example.json";
 

@@ -30,23 +30,10 @@ const std::string kScenario = std::string(TRAJGEN_SOURCE_DIR) + "/problems/scena
 
 std::string solve(const std::string& options) { return "solve " + kSpec + " " + kScenario + " " + options; }
 
-fs::path scratch(const std::string& name) {
-  // The pid: several checkouts may run this test at once.
-  const fs::path dir =
-      fs::temp_directory_path() / ("trajgen_cli_outputs_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return cli_test::scratch_dir("cli_outputs", name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+using cli_test::slurp;
+using cli_test::spit;
 
 // Names in dir (not recursive), sorted, so leftovers show in a failure.
 std::string listing(const fs::path& dir) {

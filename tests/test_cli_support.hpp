@@ -4,7 +4,12 @@
 
 #include <sys/wait.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace cli_test {
@@ -23,6 +28,30 @@ inline Run sh(const std::string& command) {
   while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, got);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// A fresh folder <tmp>/trajgen_<prefix>_<pid>_<name>: per process, so that
+// test runs of several checkouts on one machine do not meet.
+inline std::filesystem::path scratch_dir(const std::string& prefix, const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() /
+                       ("trajgen_" + prefix + "_" + std::to_string(::getpid()) + "_" + name);
+  std::error_code ec;
+  fs::permissions(dir, fs::perms::owner_all, fs::perm_options::add, ec);  // a read-only leftover
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void spit(const std::filesystem::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary) << bytes;
 }
 
 // The trajgen binary under test with these arguments.
