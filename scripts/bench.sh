@@ -2,7 +2,7 @@
 # Every benchmark of docs/benchmarks.md, as run for it: set-up and build, then
 # the generator benchmark, the runtime's Monte Carlo, the comparison with
 # Ipopt (Monte Carlo and the paper's Table 7) and the micro benchmarks.
-# Results go to bench/results/, pictures to docs/img/. Takes ~15 min on 2 cores.
+# Results go to bench/results/, pictures to docs/img/. Takes ~40 min on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh >/dev/null
@@ -18,6 +18,11 @@ echo "== runtime Monte Carlo (feasibility first, then with 2 cost passes)"
 "$b/trajgen" bench problems/ascent_n30.json --count 100 --json "$r/runtime_montecarlo.json" | tee "$r/runtime_montecarlo.txt"
 "$b/trajgen" bench problems/ascent_n30.json --count 100 --cost-passes 2 --json "$r/runtime_montecarlo_cost2.json" \
   | tee "$r/runtime_montecarlo_cost2.txt"
+
+echo "== false feasible claims: 10,000 Monte Carlo scenarios and 2,000 adversarial ones (~25 min)"
+"$b/trajgen" bench problems/ascent_n30.json --count 10000 --json "$r/montecarlo_10000.json" | tee "$r/montecarlo_10000.txt"
+"$b/trajgen" bench problems/ascent_n30.json --adversarial --count 2000 --json "$r/adversarial_2000.json" \
+  | tee "$r/adversarial_2000.txt"
 
 if [ -x "$b/bench/trajgen_compare" ]; then
   echo "== trajgen vs Ipopt, Monte Carlo"
