@@ -216,6 +216,35 @@ TEST_CASE("a custom prefix names every exported symbol", "[qp][emit]") {
   fs::remove_all(dir);
 }
 
+// The NaN/Inf tests are v - v == 0, which -ffast-math and -ffinite-math-only
+// may fold away without a warning: the emitted solver refuses those flags.
+TEST_CASE("the emitted solver does not compile under -ffast-math or -ffinite-math-only", "[qp][emit]") {
+  QpPattern pattern = scp_like_pattern(ScpLikeSize{3, 1, 2, 3, 3, 1});
+  fs::path dir = make_temp_dir("trajgen-test-fastmath");
+  emit_qp_solver(pattern, EmitOptions{}, dir);
+  std::vector<std::string> compilers{"cc"};
+  if (have("clang")) compilers.push_back("clang");
+  for (const std::string& cc : compilers) {
+    auto compile = [&](const std::string& flags) {
+      std::string err;
+      int rc = run_logged(cc + " -std=c99 -O2 " + flags + " -c '" + (dir / "tg_qp.c").string() + "' -o '" +
+                              (dir / "t.o").string() + "'",
+                          dir / "cc.log", &err);
+      return std::make_pair(rc, slurp(dir / "cc.log"));
+    };
+    INFO(cc);
+    CHECK(compile("").first == 0);
+    for (const std::string flags : {"-ffast-math", "-ffinite-math-only", "-O3 -ffast-math"}) {
+      INFO(flags);
+      auto [rc, log] = compile(flags);
+      CHECK(rc != 0);
+      CHECK(log.find("-ffast-math or -ffinite-math-only") != std::string::npos);
+    }
+    CHECK(compile("-ffinite-math-only -fno-finite-math-only").first == 0);
+  }
+  fs::remove_all(dir);
+}
+
 TEST_CASE("AMD ordering keeps the SCP-like KKT fill small", "[qp][emit]") {
   QpPattern pattern = scp_like_pattern(ScpLikeSize{});
   SymbolicLdl amd = symbolic_ldl(build_kkt_structure(pattern, kkt_ordering(pattern, KktOrdering::amd)));

@@ -17,7 +17,7 @@ enum class KktForm { automatic, full, condensed };
 
 struct EmitOptions {
   std::string prefix = "tg_qp";    // every exported C name starts with it
-  int max_iterations = 40;         // default of the settings struct
+  int max_iterations = 100;        // default of the settings struct (specs set their own)
   double tolerance = 1e-9;         // default relative tolerance
   std::string origin;              // one line naming what the code was made from
   KktForm kkt_form = KktForm::automatic;
