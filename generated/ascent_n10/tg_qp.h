@@ -98,6 +98,7 @@ typedef struct {
   double qs[81], bs[10];
   double cost_scale;
   double w[419];
+  double reg_x; /* regularisation of the x pivots in the current factorisation */
   double Lx[707], Dinv[91], scatter[91];
   double H[747], W[419], wbz[419]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[510], sol[510], res[510], permuted[510];
@@ -108,6 +109,7 @@ typedef struct {
   float inv_col_scale[81], inv_row_scale_a[10], inv_row_scale_g[419];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
+  int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

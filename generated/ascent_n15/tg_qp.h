@@ -98,6 +98,7 @@ typedef struct {
   double qs[121], bs[15];
   double cost_scale;
   double w[624];
+  double reg_x; /* regularisation of the x pivots in the current factorisation */
   double Lx[1094], Dinv[136], scatter[136];
   double H[1147], W[624], wbz[624]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[760], sol[760], res[760], permuted[760];
@@ -108,6 +109,7 @@ typedef struct {
   float inv_col_scale[121], inv_row_scale_a[15], inv_row_scale_g[624];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
+  int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

@@ -98,6 +98,7 @@ typedef struct {
   double qs[161], bs[20];
   double cost_scale;
   double w[829];
+  double reg_x; /* regularisation of the x pivots in the current factorisation */
   double Lx[1482], Dinv[181], scatter[181];
   double H[1547], W[829], wbz[829]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[1010], sol[1010], res[1010], permuted[1010];
@@ -108,6 +109,7 @@ typedef struct {
   float inv_col_scale[161], inv_row_scale_a[20], inv_row_scale_g[829];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
+  int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

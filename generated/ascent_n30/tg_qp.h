@@ -98,6 +98,7 @@ typedef struct {
   double qs[241], bs[30];
   double cost_scale;
   double w[1239];
+  double reg_x; /* regularisation of the x pivots in the current factorisation */
   double Lx[2257], Dinv[271], scatter[271];
   double H[2347], W[1239], wbz[1239]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[1510], sol[1510], res[1510], permuted[1510];
@@ -108,6 +109,7 @@ typedef struct {
   float inv_col_scale[241], inv_row_scale_a[30], inv_row_scale_g[1239];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
+  int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

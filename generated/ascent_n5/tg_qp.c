@@ -15,6 +15,12 @@
 
 #include <string.h>
 
+/* is_finite() below is v - v == 0: under these flags the compiler may fold
+ * it to true, silently removing every NaN/Inf check of the solver. */
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "do not compile with -ffast-math or -ffinite-math-only: they remove the solver's NaN/Inf tests"
+#endif
+
 typedef unsigned short tg_qp_index;
 
 /* ---- pattern of the data ------------------------------------------------ */
@@ -543,6 +549,11 @@ static const int row_pos[319] = { 31, 40, 35, 44, 9, 18, 24, 41, 45, 48, 10, 19,
 #define SCALING_BOUND 25
 /* Fraction of the step to the boundary of the positive orthant. */
 #define STEP_FRACTION 0.99
+/* Refinement: a block's residual target relative to the residual its step
+ * reduces, and the smallest target (keeps the ratios finite). */
+#define REFINE_RATIO 1e-2
+#define TARGET_MIN 1e-300
+#define REG_X_FLOOR 1e-2
 /* Ruiz factors are kept in [2^-20, 2^20] so that no data is scaled to 0/inf. */
 #define SCALE_MIN 9.5367431640625e-07
 #define SCALE_MAX 1048576.0
@@ -554,7 +565,7 @@ void tg_qp_default_settings(tg_qp_settings *settings) {
   settings->tol_infeas = 1e-08;
   settings->static_reg = 1e-8;
   settings->dynamic_reg_threshold = 1e-13;
-  settings->dynamic_reg = 1e-7;
+  settings->dynamic_reg = 1e-8;
   settings->refine_steps = 3;
   settings->scaling_iterations = 10;
 }
@@ -760,12 +771,12 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
   double *restrict Dinv = work->Dinv;
   const double *restrict H = work->H;
   const double *restrict w = work->w;
-  int k, t, q, regularised = 0;
+  int k, t, q, regularised = 0, yz_regularised = 0;
   assemble(work, reg);
   memset(y, 0, sizeof(work->scatter));
   for (k = 0; k < FDIM; ++k) {
     const int orig = kkt_perm[k], diag = kkt_colptr[k + 1] - 1;
-    double d = (orig < NX ? reg : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg)) + H[diag];
+    double d = (orig < NX ? work->reg_x : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg)) + H[diag];
     for (q = kkt_colptr[k]; q < diag; ++q) y[kkt_rowind[q]] = H[q];
     for (t = row_ptr[k]; t < row_ptr[k + 1]; ++t) {
       const int j = row_col[t], pos = row_pos[t];
@@ -782,11 +793,13 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
     } else if (!(d < -settings->dynamic_reg_threshold)) {
       d = -settings->dynamic_reg;
       ++regularised;
+      ++yz_regularised;
     }
     Dinv[k] = 1.0 / d;
   }
   work->dynamic_regularisations += regularised;
   work->factor_regularised = regularised;
+  work->factor_yz_regularised = yz_regularised;
 }
 
 /* x = K^-1 b for the full regularised KKT matrix through the condensed
@@ -854,29 +867,54 @@ static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
   for (i = 0; i < NZ; ++i) out[NX + NY + i] -= work->w[i] * v[NX + NY + i];
 }
 
-/* sol = K^-1 rhs, refined against the unregularised K; keeps the best. */
-static void kkt_solve(tg_qp_workspace *work, int refine_steps, double static_reg) {
-  double best, bnorm = inf_norm(work->rhs, DIM);
+/* Largest ratio of a block's residual to its target (x, y, z blocks), in
+ * the units of the original problem, as the stopping test measures them. */
+static double residual_ratio(const tg_qp_workspace *work, const double *res, const double *target) {
+  return max_value(max_value(unscaled_norm(res, work->inv_col_scale, NX) / (work->cost_scale * target[0]),
+                             unscaled_norm(res + NX, work->inv_row_scale_a, NY) / target[1]),
+                   unscaled_norm(res + NX + NY, work->inv_row_scale_g, NZ) / target[2]);
+}
+
+/* Targets of the start's solves: relative accuracy on the whole vector. */
+static void start_target(const tg_qp_workspace *work, double *target) {
+  const double t = 1e-7 * max_value(max_value(unscaled_norm(work->rhs, work->inv_col_scale, NX) / work->cost_scale,
+                                              unscaled_norm(work->rhs + NX, work->inv_row_scale_a, NY)),
+                                    unscaled_norm(work->rhs + NX + NY, work->inv_row_scale_g, NZ));
+  target[0] = target[1] = target[2] = max_value(t, TARGET_MIN);
+}
+
+/* sol = K^-1 rhs, refined against the unregularised K until every block's
+ * residual is within its target (target[0..2]: x, y, z blocks, > 0); keeps
+ * the best. Per block, because one block's right-hand side can dwarf the
+ * others' (r_c/z of far rows ~ their slacks): a target relative to the whole
+ * vector was then met by doing nothing while the dual residual stalled. */
+static void kkt_solve(tg_qp_workspace *work, int refine_steps, double static_reg, const double *target) {
+  double best;
   int r, i;
   ldl_solve(work, work->rhs, work->sol);
   /* Without dynamic regularisation, K_reg sol = rhs gives rhs - K sol =
-   * +-static_reg sol up to rounding: when that is below the refinement
-   * target, the residual product (as costly as the solve) is skipped. */
-  if (!work->factor_regularised && static_reg * inf_norm(work->sol, DIM) <= 1e-7 * bnorm) return;
+   * +-static_reg sol up to rounding: when that is below the targets, the
+   * residual product (as costly as the solve) is skipped. */
+  if (!work->factor_regularised &&
+      max_value(max_value(work->reg_x * unscaled_norm(work->sol, work->inv_col_scale, NX) /
+                              (work->cost_scale * target[0]),
+                          static_reg * unscaled_norm(work->sol + NX, work->inv_row_scale_a, NY) / target[1]),
+                static_reg * unscaled_norm(work->sol + NX + NY, work->inv_row_scale_g, NZ) / target[2]) <= 1.0)
+    return;
   kkt_multiply(work, work->sol, work->res);
   for (i = 0; i < DIM; ++i) work->res[i] = work->rhs[i] - work->res[i];
-  best = inf_norm(work->res, DIM);
+  best = residual_ratio(work, work->res, target);
   for (r = 0; r < refine_steps; ++r) {
-    double trial_norm;
-    if (best <= 1e-7 * bnorm) break; /* inexact Newton: relative accuracy suffices */
+    double trial;
+    if (best <= 1.0) break; /* inexact Newton: relative accuracy suffices */
     /* res becomes the correction, then the trial solution sol + correction */
     ldl_solve(work, work->res, work->res);
     for (i = 0; i < DIM; ++i) work->res[i] += work->sol[i];
     kkt_multiply(work, work->res, work->permuted);
     for (i = 0; i < DIM; ++i) work->permuted[i] = work->rhs[i] - work->permuted[i];
-    trial_norm = inf_norm(work->permuted, DIM);
-    if (!(trial_norm < best)) break;
-    best = trial_norm;
+    trial = residual_ratio(work, work->permuted, target);
+    if (!(trial < best)) break;
+    best = trial;
     memcpy(work->sol, work->res, sizeof(work->sol));
     memcpy(work->res, work->permuted, sizeof(work->res));
   }
@@ -906,7 +944,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   const float *row_scale_g = work->row_scale_g;
   int max_iterations = settings->max_iterations, refine = settings->refine_steps;
   int iter, i;
-  double inv_c, hnorm;
+  double inv_c, hnorm, target[3];
   if (max_iterations < 1) max_iterations = 1;
   if (max_iterations > TG_QP_MAX_ITERATIONS_BOUND) max_iterations = TG_QP_MAX_ITERATIONS_BOUND;
   if (refine < 0) refine = 0;
@@ -930,11 +968,14 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
    * (z = -s, shifted), z does not inherit the magnitude of far rows' slacks,
    * which made the starting gap ~1e8 on the SCP subproblems. */
   for (i = 0; i < NZ; ++i) w[i] = 1.0;
+  work->reg_x = settings->static_reg;
   factor(work, settings);
   for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
   for (i = 0; i < NY; ++i) rhs[NX + i] = work->bs[i];
   for (i = 0; i < NZ; ++i) rhs[NX + NY + i] = data->h[i] * row_scale_g[i];
-  kkt_solve(work, refine, settings->static_reg);
+  /* The start needs no more than relative accuracy on the whole vector. */
+  start_target(work, target);
+  kkt_solve(work, refine, settings->static_reg, target);
   memcpy(xs, sol, sizeof(double) * NX);
   memcpy(ys, sol + NX, sizeof(double) * NY);
   if (NZ > 0) {
@@ -942,7 +983,8 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     for (i = 0; i < NZ; ++i) ss[i] = sol[NX + NY + i]; /* Gx - h of the combined solve, for now */
     for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
     for (i = NX; i < DIM; ++i) rhs[i] = 0.0;
-    kkt_solve(work, refine, settings->static_reg);
+    start_target(work, target);
+    kkt_solve(work, refine, settings->static_reg, target);
     for (i = 0; i < NZ; ++i) {
       zs[i] = sol[NX + NY + i];
       ss[i] = zs[i] - ss[i]; /* h - Gx of the primal part */
@@ -1049,11 +1091,44 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
        * combined ds in work->res after the second; ds_aff = -s - w dz_aff. */
       double *dz_aff = work->res;
       double alpha, mu, mu_aff, sigma;
+      /* Refinement targets (inexact Newton). A residual e left in a block
+       * moves that block's residual to (1 - alpha) r + alpha e (the z
+       * block's is r_g: ds is formed exactly from dz), so e must be small
+       * next to r, or next to the residual the current gap is worth: the
+       * stopping threshold times how many thresholds the gap still is
+       * (residuals then shrink in step with the gap, as in inexact IPMs;
+       * a target relative to the whole right-hand side was met by doing
+       * nothing when r_c/z of far rows dwarfed r_d, and the dual residual
+       * stalled). */
+      {
+        const double gap_ratio = max_value(gap / (settings->tol_abs + settings->tol_rel * abs_value(pobj)), 1.0);
+        const double floor_p =
+            max_value(0.1 * gap_ratio * (settings->tol_abs + settings->tol_rel * pnorm), TARGET_MIN);
+        target[0] = max_value(max_value(REFINE_RATIO * dres,
+                                        0.1 * gap_ratio * (settings->tol_abs + settings->tol_rel * dnorm)),
+                              TARGET_MIN);
+        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->inv_row_scale_a, NY), floor_p);
+        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->inv_row_scale_g, NZ), floor_p);
+      }
       for (i = 0; i < NZ; ++i) w[i] = ss[i] / zs[i];
+      /* x pivots: static_reg, lowered with mu (to REG_X_FLOOR of it). A
+       * variable far from its bounds with no curvature has an x pivot of
+       * ~z/s << static_reg; there the regularised solve is off by a factor
+       * ~static_reg s/z that refinement cannot remove, and the dual residual
+       * stalls. */
+      mu = dot(ss, zs, NZ) * inv_m;
+      work->reg_x = max_value(REG_X_FLOOR * settings->static_reg, settings->static_reg * (mu < 1.0 ? mu : 1.0));
       factor(work, settings);
+      /* A smaller x regularisation can cost the factorisation its stability
+       * (y or z pivots of the wrong sign, then growth): then it is redone
+       * with the full one. */
+      if (work->factor_yz_regularised && work->reg_x < settings->static_reg) {
+        work->reg_x = settings->static_reg;
+        factor(work, settings);
+      }
       /* Predictor (affine scaling) direction. */
       for (i = 0; i < NZ; ++i) rhs[NX + NY + i] = -rg[i] + ss[i];
-      kkt_solve(work, refine, settings->static_reg);
+      kkt_solve(work, refine, settings->static_reg, target);
       alpha = 1.0;
       for (i = 0; i < NZ; ++i) {
         const double dz = sol[NX + NY + i], ds = -ss[i] - w[i] * dz;
@@ -1061,7 +1136,6 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
         if (ds < 0.0 && alpha * ds < -ss[i]) alpha = -ss[i] / ds;
         if (dz < 0.0 && alpha * dz < -zs[i]) alpha = -zs[i] / dz;
       }
-      mu = dot(ss, zs, NZ) * inv_m;
       mu_aff = 0.0;
       for (i = 0; i < NZ; ++i) {
         const double dz = dz_aff[i], ds = -ss[i] - w[i] * dz;
@@ -1078,7 +1152,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
         const double rc = ss[i] * zs[i] + ds * dz - sigma * mu;
         rhs[NX + NY + i] = -rg[i] + rc / zs[i];
       }
-      kkt_solve(work, refine, settings->static_reg);
+      kkt_solve(work, refine, settings->static_reg, target);
       {
         /* ds = -(r_c + s dz) / z = -(rhs_z + r_g) - w dz, r_c / z being rhs_z + r_g. */
         double *ds = work->res;

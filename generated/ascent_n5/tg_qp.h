@@ -98,6 +98,7 @@ typedef struct {
   double qs[41], bs[5];
   double cost_scale;
   double w[214];
+  double reg_x; /* regularisation of the x pivots in the current factorisation */
   double Lx[319], Dinv[46], scatter[46];
   double H[347], W[214], wbz[214]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[260], sol[260], res[260], permuted[260];
@@ -108,6 +109,7 @@ typedef struct {
   float inv_col_scale[41], inv_row_scale_a[5], inv_row_scale_g[214];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
+  int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

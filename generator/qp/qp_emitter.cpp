@@ -41,13 +41,13 @@ long long workspace_bytes(const QpPattern& qp, int dim, bool condensed, int fact
   long long doubles = n + p + 2 * m                       // x y z s (the scaled iterates during a solve)
                       + a(static_cast<long long>(qp.P.nnz()) + qp.A.nnz() + qp.G.nnz()) + n + p  // scaled data
                       + 1                                 // cost scale
-                      + m                                 // w = S/Z
+                      + m + 1                             // w = S/Z, reg_x
                       + a(l_nnz) + factor_dim             // Lx Dinv
                       + (condensed ? factor_dim + factor_nnz + 2 * a(eliminated) : 0)  // scatter H W wbz
                       + 4 * dim                           // rhs sol res permuted
                       + m + 3 * n;                        // r_g, P x, A'y, G'z
   long long bytes = doubles * 8 + 2 * (n + p + m) * 4     // + Ruiz scales and inverses (floats)
-                    + 2 * 4;                              // + two ints
+                    + 3 * 4;                              // + three ints
   return (bytes + 7) / 8 * 8;
 }
 
