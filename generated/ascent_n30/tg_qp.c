@@ -3684,6 +3684,8 @@ static const int row_pos[2257] = { 139, 148, 143, 152, 117, 126, 132, 149, 153, 
 #define REFINE_RATIO 1e-2
 #define TARGET_MIN 1e-300
 #define REG_X_FLOOR 1e-2
+/* The start's solves: a few digits suffice, the point is shifted anyway. */
+#define START_ACCURACY 1e-4
 /* Ruiz factors are kept in [2^-20, 2^20] so that no data is scaled to 0/inf. */
 #define SCALE_MIN 9.5367431640625e-07
 #define SCALE_MAX 1048576.0
@@ -4005,11 +4007,12 @@ static double residual_ratio(const tg_qp_workspace *work, const double *res, con
                    unscaled_norm(res + NX + NY, work->inv_row_scale_g, NZ) / target[2]);
 }
 
-/* Targets of the start's solves: relative accuracy on the whole vector. */
+/* Targets of the start's solves: START_ACCURACY relative to the largest block. */
 static void start_target(const tg_qp_workspace *work, double *target) {
-  const double t = 1e-7 * max_value(max_value(unscaled_norm(work->rhs, work->inv_col_scale, NX) / work->cost_scale,
-                                              unscaled_norm(work->rhs + NX, work->inv_row_scale_a, NY)),
-                                    unscaled_norm(work->rhs + NX + NY, work->inv_row_scale_g, NZ));
+  const double tx = unscaled_norm(work->rhs, work->inv_col_scale, NX) / work->cost_scale;
+  const double ty = unscaled_norm(work->rhs + NX, work->inv_row_scale_a, NY);
+  const double tz = unscaled_norm(work->rhs + NX + NY, work->inv_row_scale_g, NZ);
+  const double t = START_ACCURACY * max_value(max_value(tx, ty), tz);
   target[0] = target[1] = target[2] = max_value(t, TARGET_MIN);
 }
 
