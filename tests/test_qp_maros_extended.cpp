@@ -3,9 +3,9 @@
 // own sparsity (automatic KKT form) and compared with the published optimum.
 //
 // By default a subset runs (the instances that used to stop at the iteration
-// limit plus a few others, ~1 minute on 2 cores: most of the time is the C
-// compiler on large tables); TRAJGEN_MAROS_EXTENDED=all runs every instance
-// (~5 minutes). The data: $TRAJGEN_MAROS_EXTENDED_DIR, else
+// limit plus a few others: 16 s here); TRAJGEN_MAROS_EXTENDED=all runs every
+// instance (3 min 40 s on the shared 2 cores, mostly the C compiler on the
+// large tables of PRIMAL3/4, Q25FV47 and CVXQP*_M: too long for every CI run). The data: $TRAJGEN_MAROS_EXTENDED_DIR, else
 // maros_meszaros_extended beside the small set's directory.
 #include <catch2/catch.hpp>
 #include "test_qp_data.hpp"
