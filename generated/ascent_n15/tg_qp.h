@@ -11,7 +11,8 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (40880 flops, assembly included) and at most
+ * LDL' factorisation (40880 flops, assembly included; two when the
+ * lowered x regularisation is redone at full size) and at most
  * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (17708 flops each),
  * plus one factorisation and two solves for the initial point.
  */
