@@ -11,7 +11,8 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (26663 flops, assembly included) and at most
+ * LDL' factorisation (26663 flops, assembly included; two when the
+ * lowered x regularisation is redone at full size) and at most
  * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (11734 flops each),
  * plus one factorisation and two solves for the initial point.
  */
@@ -98,6 +99,7 @@ typedef struct {
   double qs[81], bs[10];
   double cost_scale;
   double w[419];
+  double reg_x; /* regularisation of the x pivots in the current factorisation */
   double Lx[707], Dinv[91], scatter[91];
   double H[747], W[419], wbz[419]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[510], sol[510], res[510], permuted[510];
@@ -108,6 +110,7 @@ typedef struct {
   float inv_col_scale[81], inv_row_scale_a[10], inv_row_scale_g[419];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
+  int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

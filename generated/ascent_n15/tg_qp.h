@@ -11,7 +11,8 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (40880 flops, assembly included) and at most
+ * LDL' factorisation (40880 flops, assembly included; two when the
+ * lowered x regularisation is redone at full size) and at most
  * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (17708 flops each),
  * plus one factorisation and two solves for the initial point.
  */
@@ -98,6 +99,7 @@ typedef struct {
   double qs[121], bs[15];
   double cost_scale;
   double w[624];
+  double reg_x; /* regularisation of the x pivots in the current factorisation */
   double Lx[1094], Dinv[136], scatter[136];
   double H[1147], W[624], wbz[624]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[760], sol[760], res[760], permuted[760];
@@ -108,6 +110,7 @@ typedef struct {
   float inv_col_scale[121], inv_row_scale_a[15], inv_row_scale_g[624];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
+  int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

@@ -11,7 +11,8 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (12435 flops, assembly included) and at most
+ * LDL' factorisation (12435 flops, assembly included; two when the
+ * lowered x regularisation is redone at full size) and at most
  * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (5758 flops each),
  * plus one factorisation and two solves for the initial point.
  */
@@ -98,6 +99,7 @@ typedef struct {
   double qs[41], bs[5];
   double cost_scale;
   double w[214];
+  double reg_x; /* regularisation of the x pivots in the current factorisation */
   double Lx[319], Dinv[46], scatter[46];
   double H[347], W[214], wbz[214]; /* condensed matrix; per eliminated row: W, W b */
   double rhs[260], sol[260], res[260], permuted[260];
@@ -108,6 +110,7 @@ typedef struct {
   float inv_col_scale[41], inv_row_scale_a[5], inv_row_scale_g[214];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
+  int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);
