@@ -51,12 +51,13 @@ std::vector<Reference> references(const fs::path& dir) {
   return out;
 }
 
-// The default subset: every instance that stopped at the iteration limit
+// The default subset: QFORPLAN (not read before the fixed-layout reader) and every instance that stopped at the iteration limit
 // before the per-block refinement targets, the x regularisation tied to mu
 // and dynamic_reg = static_reg (docs/qp_solver.md), and some quick ones of
 // other kinds (free variables, dense rows, a zero optimum).
 const std::set<std::string> kSubset = {"QBEACONF", "QBORE3D", "QFFFFF80", "QPCBOEI2", "QPCSTAIR", "QSCFXM2",
-                                       "QSHELL",   "QSCFXM1", "QGROW15",  "GOULDQP2", "DUALC8",   "S268"};
+                                       "QSHELL",   "QSCFXM1", "QGROW15",  "GOULDQP2", "DUALC8",   "S268",
+                                       "QFORPLAN"};  // fixed-column MPS names with spaces
 
 }  // namespace
 
@@ -72,9 +73,6 @@ TEST_CASE("extended Maros-Meszaros instances reach the reference objective", "[q
   options.tolerance = 1e-12;  // as `trajgen qp`, and the small set's test
   int passed = 0, run = 0, total_iterations = 0;
   for (const Reference& ref : refs) {
-    // QFORPLAN's ROWS section has a layout the strict QPS reader rejects;
-    // the reader's owner fixes it (issue 7), until then it is skipped here.
-    if (ref.name == "QFORPLAN") continue;
     if (!all && !kSubset.count(ref.name)) continue;
     QpInstance qp = read_qps_file((data / (ref.name + ".SIF")).string());
     fs::path dir = root / ref.name;  // removed after each solve
@@ -104,6 +102,6 @@ TEST_CASE("extended Maros-Meszaros instances reach the reference objective", "[q
   }
   std::printf("extended Maros-Meszaros (%s): %d of %d instances within tolerance, %d iterations in all\n",
               all ? "all" : "subset", passed, run, total_iterations);
-  CHECK(run == (all ? static_cast<int>(refs.size()) - 1 : static_cast<int>(kSubset.size())));
+  CHECK(run == (all ? static_cast<int>(refs.size()) : static_cast<int>(kSubset.size())));
   fs::remove_all(root);
 }
