@@ -43,9 +43,15 @@ target_include_directories(fuzz_host PUBLIC ${TG_ROOT}/generator ${TG_ROOT}/runt
 target_compile_definitions(fuzz_host PUBLIC TRAJGEN_SOURCE_DIR="${TG_ROOT}")
 target_link_libraries(fuzz_host PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
 
-# The C runtime with one spec's generated solver.
-file(GLOB rt_srcs ${TG_ROOT}/runtime/*.c ${TG_ROOT}/generated/${TG_FUZZ_SPEC}/*.c)
-add_library(fuzz_runtime_c STATIC ${rt_srcs})
+# The C runtime with one spec's generated solver. The runtime is
+# instrumented like the rest; the generated QP solver (fixed-pattern loops,
+# no branches worth steering to) gets -O2 and the sanitizers without coverage
+# instrumentation: instrumented at -O1 a solve took seconds, not milliseconds.
+file(GLOB rt_srcs ${TG_ROOT}/runtime/*.c)
+file(GLOB gen_srcs ${TG_ROOT}/generated/${TG_FUZZ_SPEC}/*.c)
+set_source_files_properties(${gen_srcs} PROPERTIES COMPILE_OPTIONS "-fno-sanitize-coverage=trace-pc-guard,trace-cmp,indirect-calls,pc-table,inline-8bit-counters;-O2")
+set_source_files_properties(${rt_srcs} PROPERTIES COMPILE_OPTIONS "-O2")
+add_library(fuzz_runtime_c STATIC ${rt_srcs} ${gen_srcs})
 target_include_directories(fuzz_runtime_c PUBLIC ${TG_ROOT}/runtime ${TG_ROOT}/generated/${TG_FUZZ_SPEC})
 target_link_libraries(fuzz_runtime_c PUBLIC m)
 set_target_properties(fuzz_runtime_c PROPERTIES C_EXTENSIONS OFF)  # as runtime/CMakeLists.txt

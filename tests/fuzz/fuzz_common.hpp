@@ -42,10 +42,11 @@ inline std::string text_of(const uint8_t* data, size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
 
-// Two values that came from the same writer compare equal as JSON; NaN does
-// not occur in a writer's output (written as null), so == is enough.
+// Two values that came from the same writer have the same text. (Compared as
+// text: trajectory_to_json keeps NaN in the json value and dump() writes it
+// as null, and NaN != NaN.)
 inline void require_same(const nlohmann::json& a, const nlohmann::json& b, const char* what) {
-  if (a != b) fail(std::string(what) + ": round trip changed the value\n first:  " + a.dump() +
+  if (a.dump() != b.dump()) fail(std::string(what) + ": round trip changed the value\n first:  " + a.dump() +
                    "\n second: " + b.dump());
 }
 

@@ -20,7 +20,9 @@
 // obstacles) not answered with bad_input; and above all a "feasible" whose
 // returned points the host verifier (generator/verify, from x, y, z, v
 // alone, as `trajgen check` does) refutes.
+#include <chrono>
 #include <climits>
+#include <cstdlib>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -191,9 +193,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<tg_point> pts(static_cast<size_t>(tg_points() + 2));
   tg_solve_info info{};
   info.status = -12345;
+  const auto t0 = std::chrono::steady_clock::now();
   const int status = tg_solve_with(ws.data(), ws.size() * sizeof(double), &set, &c.sc, pts.data(), &info,
                                    nullptr, nullptr);
 
+  const double solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  static const bool verbose = std::getenv("TG_FUZZ_VERBOSE") != nullptr;
+  if (verbose)
+    std::fprintf(stderr, "mode %d, %d obstacles: %s, %d SCP iterations, %d QP iterations, %.1f ms\n", mode, n_c,
+                 tg_status_name(status), info.iterations, info.qp_iterations, 1e3 * solve_s);
   if (status < TG_STATUS_FEASIBLE || status > TG_STATUS_BAD_INPUT)
     fuzz::fail(fmt::format("tg_solve_with returned {} (not a status)", status));
   if (info.status != status)
@@ -217,7 +225,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   t.iterations = info.iterations;
   t.cost = info.cost;
   for (const tg_point& p : pts) t.points.push_back(trajgen::from_c_point(p));
+  const auto t1 = std::chrono::steady_clock::now();
   const trajgen::VerifyReport rep = trajgen::verify_trajectory(spec, s, t);
+  if (verbose)
+    std::fprintf(stderr, "  verified in %.1f ms: %s\n",
+                 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(),
+                 rep.geometric_feasible ? "claim holds" : "claim refuted");
   if (!rep.geometric_feasible) {
     std::string why;
     int shown = 0;
