@@ -3,7 +3,7 @@
 # Shared by run.sh and test.sh; safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-pkgs="build-essential cmake pkg-config clang cppcheck libeigen3-dev libfmt-dev nlohmann-json3-dev catch2 coinor-libipopt-dev libbenchmark-dev librsvg2-bin"
+pkgs="build-essential cmake pkg-config clang libclang-rt-14-dev cppcheck libeigen3-dev libfmt-dev nlohmann-json3-dev catch2 coinor-libipopt-dev libbenchmark-dev librsvg2-bin"
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -49,3 +49,10 @@ foreach(src ${test_srcs})
   endif()
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# Fuzz smoke (issue 7): tests/fuzz/run_smoke.sh builds the libFuzzer targets
+# with clang in <build>/fuzz, replays tests/fuzz/findings/ and runs each
+# target briefly with a fixed seed. Skipped (77) only without libFuzzer.
+add_test(NAME fuzz_smoke COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run_smoke.sh ${CMAKE_BINARY_DIR}/fuzz
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

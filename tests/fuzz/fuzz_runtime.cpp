@@ -126,6 +126,45 @@ bool c_scenario_finite(const tg_scenario& sc, int n) {
   return true;
 }
 
+// h_j - eps_s at P_i by logs of the differences and semi-axes, so that no
+// quotient overflows (an overflow-safe second opinion on a clearance the
+// verifier could not compute: it gives NaN when |d / a| overflows).
+double clearance_margin_safe(const trajgen::Obstacle& o, const trajgen::TrajectoryPoint& p, double t,
+                             double eps) {
+  const auto c = o.center_at(t);
+  const double q[3] = {p.x, p.y, p.z};
+  long double term[3], largest = -INFINITY;
+  for (int k = 0; k < 3; ++k) {
+    const long double d = std::fabs(static_cast<long double>(q[k]) - c[k]);
+    term[k] = d > 0 ? o.exponents[k] * (std::log(d) - std::log(static_cast<long double>(o.semi_axes[k])))
+                    : -INFINITY;
+    if (term[k] > largest) largest = term[k];
+  }
+  if (!(largest > -INFINITY)) return -INFINITY;
+  long double sum = 0;
+  for (long double e : term) sum += std::exp(e - largest);
+  return static_cast<double>(largest + std::log(sum) - eps);
+}
+
+// Whether every refutation is a clearance the verifier computed as NaN and
+// the overflow-safe recomputation finds clear (a verifier limitation, not a
+// false claim: findings/runtime-denormal-semi-axis-verifier-nan).
+bool only_verifier_nan(const trajgen::Spec& spec, const trajgen::Scenario& s, const trajgen::Trajectory& t,
+                       const trajgen::VerifyReport& rep) {
+  bool any = false;
+  for (const auto& v : rep.violations) {
+    if (trajgen::VerifyReport::is_original_control_check(v.check)) continue;
+    if (v.check != "clearance" || std::isfinite(v.amount) || v.point < 0 || v.obstacle < 0 ||
+        v.point >= static_cast<int>(rep.t.size()))
+      return false;
+    const double m = clearance_margin_safe(s.obstacles[v.obstacle], t.points[v.point], rep.t[v.point],
+                                           spec.clearance);
+    if (!(m >= -1e-6)) return false;
+    any = true;
+  }
+  return any;
+}
+
 std::string describe(const trajgen::Scenario& s) {
   return trajgen::scenario_to_json(s).dump();
 }
@@ -231,6 +270,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::fprintf(stderr, "  verified in %.1f ms: %s\n",
                  1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(),
                  rep.geometric_feasible ? "claim holds" : "claim refuted");
+  if (!rep.geometric_feasible && only_verifier_nan(spec, s, t, rep)) {
+    static const bool strict = std::getenv("TG_FUZZ_STRICT_VERIFIER") != nullptr;
+    if (strict) fuzz::fail("the verifier gives NaN clearance where the overflow-safe check finds the point clear: " +
+                           describe(s));
+    return 0;
+  }
   if (!rep.geometric_feasible) {
     std::string why;
     int shown = 0;
