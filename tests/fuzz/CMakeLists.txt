@@ -42,6 +42,10 @@ add_library(fuzz_host STATIC ${spec_srcs} ${verify_srcs} ${qp_srcs})
 target_include_directories(fuzz_host PUBLIC ${TG_ROOT}/generator ${TG_ROOT}/runtime)
 target_compile_definitions(fuzz_host PUBLIC TRAJGEN_SOURCE_DIR="${TG_ROOT}")
 target_link_libraries(fuzz_host PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+# nlohmann/json and fmt dominate the build: one precompiled header for the
+# host sources (a unity build would break on the sources'
+# file-local constants of the same name).
+target_precompile_headers(fuzz_host PRIVATE <nlohmann/json.hpp> <fmt/format.h> <string> <vector> <array>)
 
 # The C runtime with one spec's generated solver. The runtime is
 # instrumented like the rest; the generated QP solver (fixed-pattern loops,

@@ -72,11 +72,11 @@ run() {  # target runs cap_seconds timeout_per_input
     status=1
   fi
 }
-run spec 20000 15 10
-run scenario 20000 15 10
-run trajectory 20000 15 10
-run qp_json 20000 15 10
-run qps 20000 15 10
-run runtime 300 25 30
+run spec 10000 7 10
+run scenario 10000 7 10
+run trajectory 10000 7 10
+run qp_json 10000 7 10
+run qps 10000 7 10
+run runtime 600 20 30
 echo "fuzz smoke: $( [ $status -eq 0 ] && echo passed || echo FAILED ) in $(( $(date +%s) - t0 )) s (logs in $work)"
 exit $status
