@@ -43,6 +43,7 @@ status=0
 # 1. Known findings: each file must run clean now.
 for f in "$src"/findings/*; do
   [ -f "$f" ] || continue
+  case "$f" in *.md) continue ;; esac
   name=$(basename "$f")
   target=fuzz_${name%%-*}
   if [ ! -x "$build/$target" ]; then echo "findings/$name: no target $target"; status=1; continue; fi
