@@ -47,11 +47,12 @@ for f in "$src"/findings/*; do
   name=$(basename "$f")
   target=fuzz_${name%%-*}
   if [ ! -x "$build/$target" ]; then echo "findings/$name: no target $target"; status=1; continue; fi
-  if "$build/$target" -timeout=60 "$f" >"$work/replay-$name.log" 2>&1; then
+  per=10; [ "$target" = fuzz_runtime ] && per=60  # readers: linear time expected
+  if "$build/$target" -timeout="$per" -rss_limit_mb=4096 "$f" >"$work/replay-$name.log" 2>&1; then
     echo "findings/$name: passes"
   else
     echo "findings/$name: FAILS (still a bug); log:"
-    grep -E "FUZZ FINDING|ERROR|runtime error|SUMMARY" "$work/replay-$name.log" | head -5 | sed 's/^/    /'
+    grep -E "FUZZ FINDING|ERROR|runtime error|SUMMARY|ALARM" "$work/replay-$name.log" | head -5 | sed 's/^/    /'
     status=1
   fi
 done
