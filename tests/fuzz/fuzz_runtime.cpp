@@ -191,7 +191,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   Fields f{in, mode};
   trajgen::Scenario s;
-  s.x0 = f.value({-1, 20}, sb.x.lo == sb.x.hi ? Range{0, 0} : Range{sb.x.lo, sb.x.hi});
+  s.x0 = f.value({-1, 20}, {sb.x.lo, sb.x.hi});
   s.y0 = f.value({-20, 20}, {sb.y.lo, sb.y.hi});
   s.z0 = f.value({0, 50}, {sb.z.lo, sb.z.hi});
   s.v0 = f.value({sb.v.lo, sb.v.hi}, {sb.v.lo, sb.v.hi});
