@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "test_verify_helpers.hpp"
+#include "verify/kinematics.hpp"
 #include "verify/verifier.hpp"
 
 using namespace trajgen;
@@ -213,4 +214,16 @@ TEST_CASE("absurd coordinates are refuted quickly, without a crash", "[verify][c
   CHECK_FALSE(r.feasible);
   CHECK(violations_of(r, "x_bound") == 1);
   CHECK_FALSE(r.flyability.computed);
+}
+
+TEST_CASE("an overflowing |d/a| is far outside, never NaN", "[verify][checks]") {
+  // Found by fuzz_runtime (tests/fuzz/findings/runtime-denormal-semi-axis-
+  // verifier-nan): a denormal semi-axis made exp(inf - inf) = NaN.
+  Obstacle o = ball(50, 0, 10, 5);
+  o.semi_axes[0] = 1.6e-311;
+  const double h = obstacle_log_distance(o, o.center, {0.0, 0.0, 10.0});
+  CHECK(std::isinf(h));
+  CHECK(h > 0.0);
+  // and a point at the centre is still inside
+  CHECK(obstacle_log_distance(ball(50, 0, 10, 5), {50, 0, 10}, {50, 0, 10}) < 0.0);
 }

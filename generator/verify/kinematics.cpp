@@ -71,6 +71,9 @@ double obstacle_log_distance(const Obstacle& o, const std::array<double, 3>& cen
     largest = std::max(largest, term[k]);
   }
   if (!(largest > -std::numeric_limits<double>::infinity())) return largest;
+  // |d/a| overflowed (a denormal semi-axis, say): S is +inf there, the point
+  // is outside by any measure; exp(inf - inf) below would make it NaN.
+  if (largest == std::numeric_limits<double>::infinity()) return largest;
   double sum = 0.0;
   for (double e : term) sum += std::exp(e - largest);
   return largest + std::log(sum);
