@@ -15,34 +15,10 @@
 namespace fs = std::filesystem;
 using namespace trajgen;
 
-namespace {
-
-struct Reference {
-  std::string name;
-  double objective;
-};
-
-std::vector<Reference> references(const fs::path& dir) {
-  std::ifstream in(dir / "reference.csv");
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<Reference> out;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cols;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cols.push_back(c);
-    if (cols.size() == 4) out.push_back({cols[0], std::stod(cols[3])});
-  }
-  return out;
-}
-
-}  // namespace
-
 TEST_CASE("Maros-Meszaros instances reach the reference objective", "[qp][maros]") {
   const fs::path data = maros_meszaros_dir();
   INFO("Maros-Meszaros data: " << data.string());
-  auto refs = references(data);
+  auto refs = maros_references(data);
   REQUIRE(refs.size() >= 20);
   fs::path root = make_temp_dir("trajgen-test-maros");
   // The tolerance of `trajgen qp`: HS268's objective is a difference of
@@ -51,7 +27,7 @@ TEST_CASE("Maros-Meszaros instances reach the reference objective", "[qp][maros]
   base.tolerance = 1e-12;
   for (const NamedKktForm& form : kkt_forms(base)) {
     int passed = 0;
-    for (const Reference& ref : refs) {
+    for (const MarosReference& ref : refs) {
       QpInstance qp = read_qps_file((data / (ref.name + ".SIF")).string());
       fs::path dir = root / ref.name;  // removed after each solve
       CompiledQpSolver solver(qp.pattern, dir, form.options);

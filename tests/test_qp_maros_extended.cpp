@@ -26,32 +26,8 @@ using namespace trajgen;
 
 namespace {
 
-struct Reference {
-  std::string name;
-  double objective;
-};
-
-fs::path extended_dir() {
-  if (const char* d = std::getenv("TRAJGEN_MAROS_EXTENDED_DIR"); d && *d) return d;
-  return maros_meszaros_dir().parent_path() / "maros_meszaros_extended";
-}
-
-std::vector<Reference> references(const fs::path& dir) {
-  std::ifstream in(dir / "reference.csv");
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<Reference> out;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cols;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cols.push_back(c);
-    if (cols.size() == 4) out.push_back({cols[0], std::stod(cols[3])});
-  }
-  return out;
-}
-
-// The default subset: QFORPLAN (not read before the fixed-layout reader) and every instance that stopped at the iteration limit
+// The default subset: QFORPLAN (not read before the fixed-layout reader)
+// and every instance that stopped at the iteration limit
 // before the per-block refinement targets, the x regularisation tied to mu
 // and dynamic_reg = static_reg (docs/qp_solver.md), and some quick ones of
 // other kinds (free variables, dense rows, a zero optimum).
@@ -62,9 +38,9 @@ const std::set<std::string> kSubset = {"QBEACONF", "QBORE3D", "QFFFFF80", "QPCBO
 }  // namespace
 
 TEST_CASE("extended Maros-Meszaros instances reach the reference objective", "[qp][maros][extended]") {
-  const fs::path data = extended_dir();
+  const fs::path data = maros_meszaros_extended_dir();
   INFO("extended Maros-Meszaros data: " << data.string());
-  auto refs = references(data);
+  auto refs = maros_references(data);
   REQUIRE(refs.size() >= 46);
   const char* all_env = std::getenv("TRAJGEN_MAROS_EXTENDED");
   const bool all = all_env && std::string(all_env) == "all";
@@ -72,7 +48,7 @@ TEST_CASE("extended Maros-Meszaros instances reach the reference objective", "[q
   EmitOptions options;  // automatic KKT form, max_iterations 100 (the bound)
   options.tolerance = 1e-12;  // as `trajgen qp`, and the small set's test
   int passed = 0, run = 0, total_iterations = 0;
-  for (const Reference& ref : refs) {
+  for (const MarosReference& ref : refs) {
     if (!all && !kSubset.count(ref.name)) continue;
     QpInstance qp = read_qps_file((data / (ref.name + ".SIF")).string());
     fs::path dir = root / ref.name;  // removed after each solve

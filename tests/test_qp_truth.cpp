@@ -61,8 +61,7 @@ Eigen::MatrixXd with_eigenvalues(const Eigen::VectorXd& lambda, unsigned seed) {
 
 std::vector<fs::path> maros_files() {
   const fs::path base = maros_meszaros_dir();
-  const char* ext_env = std::getenv("TRAJGEN_MAROS_EXTENDED_DIR");
-  const fs::path extended = ext_env && *ext_env ? fs::path(ext_env) : base.parent_path() / "maros_meszaros_extended";
+  const fs::path extended = maros_meszaros_extended_dir();
   std::vector<fs::path> files;
   for (const fs::path& dir : {base, extended}) {
     INFO("Maros-Meszaros data: " << dir.string());
@@ -268,7 +267,7 @@ TEST_CASE("QPS: QUADOBJ is one triangle, QMATRIX the full matrix; a mirrored QUA
 }
 
 TEST_CASE("QPS: a fixed-layout file with blanks in names (QFORPLAN) is read", "[qp][truth][reader]") {
-  const fs::path file = maros_meszaros_dir().parent_path() / "maros_meszaros_extended" / "QFORPLAN.SIF";
+  const fs::path file = maros_meszaros_extended_dir() / "QFORPLAN.SIF";
   INFO(file.string());
   REQUIRE(fs::exists(file));
   QpInstance qp = read_qps_file(file.string());
