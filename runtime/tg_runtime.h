@@ -42,7 +42,7 @@ typedef struct {
 } tg_scp_settings;
 
 int tg_points(void);            /* N */
-int tg_obstacle_capacity(void); /* obstacle slots of the emitted structure */
+int tg_obstacle_capacity(void); /* most obstacles a scenario may hold (rows: TG_SLOTS per point) */
 void tg_default_settings(tg_scp_settings *settings);
 
 /* The vehicle constants of the spec, as tg_recover() wants them. */

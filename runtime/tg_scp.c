@@ -85,6 +85,16 @@
 #define TG_MAX_COST_PASSES 8
 #define TG_SCP_MAX_ITERATIONS_BOUND 1000
 
+/* Array sizes that stay valid C99 when a count is zero. */
+#define TG_SLOT_TABLE (TG_N * (TG_SLOTS > 0 ? TG_SLOTS : 1))
+#define TG_OBSTACLE_TABLE (TG_CAPACITY > 0 ? TG_CAPACITY : 1)
+/* An obstacle that held a slot keeps it while its margin over the trust
+ * region (below) stays under this, in units of h = ln S: the rule that
+ * stops two obstacles from trading one slot back and forth. */
+#ifndef TG_SLOT_RELEASE
+#define TG_SLOT_RELEASE 0.5
+#endif
+
 /* The runtime's whole state: caller-owned through tg_solve_with. */
 typedef struct {
   tg_qp_workspace qp;
@@ -103,6 +113,11 @@ typedef struct {
   double lambda[TG_N]; /* multipliers of the spacing equations, last QP */
   tg_qp_data soc;       /* second-order correction QP */
   double row_lin[TG_QP_M], row_true[TG_QP_M];
+  /* Obstacle slots (docs/scp_subproblem.md, "Obstacle slots"): the obstacle
+   * held by slot k of point i (-1: idle), kept from one QP to the next. */
+  int slot_obstacle[TG_SLOT_TABLE];
+  double slot_margin[TG_OBSTACLE_TABLE];  /* scratch of the assignment */
+  unsigned char slot_class[TG_OBSTACLE_TABLE];
 } tg_scp_workspace;
 
 /* min and max that pass a NaN on from either argument (never drop it). */
@@ -223,10 +238,63 @@ static int clearance_finite(double h, const double gh[3], double dh_dt, double t
          tg_is_finite(dh_dt) && tg_is_finite(t);
 }
 
+/* Assigns to each point's TG_SLOTS clearance rows the obstacles that matter
+ * most there, at the iterate (pts, ws->t). An obstacle's margin is the
+ * smallest clearance its linearisation allows over the box trust region,
+ * h - eps - radius |grad h|_1. Priority, in this order: violated now (h <
+ * eps: it must enter, so a violated obstacle left out gets a slot at the
+ * next QP); could be violated within the trust region (margin < 0); held a
+ * slot at the last QP and its margin is still below TG_SLOT_RELEASE (it
+ * stays until clear by that margin, so two obstacles cannot trade a slot
+ * back and forth); everything else. Within a class, a slot's last holder
+ * first, then the smaller margin, then the lower index: deterministic. The
+ * final check tests every obstacle at every point, so correctness never
+ * rests on this choice, only the speed of getting there. */
+static void assign_slots(tg_scp_workspace *ws, const tg_params *prm, const tg_scenario *sc,
+                         const double *pts, double radius, double margin) {
+  const double eps = prm->eps_s + margin;
+  int i, j, k;
+  for (i = 1; i <= TG_N; ++i) {
+    int *slot = &ws->slot_obstacle[(i - 1) * TG_SLOTS];
+    for (j = 0; j < sc->n_obstacles; ++j) {
+      double gh[3], h, m;
+      int held = 0;
+      h = tg_obstacle_clearance(&sc->obstacles[j], &pts[3 * i], ws->t[i], gh);
+      m = h - eps - radius * (fabs(gh[0]) + fabs(gh[1]) + fabs(gh[2]));
+      for (k = 0; k < TG_SLOTS; ++k) held |= slot[k] == j;
+      if (!(tg_is_finite(h) && tg_is_finite(m))) { /* overflowed: treat as most violated */
+        h = -TG_NONFINITE_VIOLATION;
+        m = -TG_NONFINITE_VIOLATION;
+      }
+      ws->slot_margin[j] = m;
+      /* class * 2 + (0 for a last holder): smaller is more urgent */
+      ws->slot_class[j] = (unsigned char)(2 * (h < eps ? 0 : m < 0.0 ? 1 : (held && m < TG_SLOT_RELEASE) ? 2 : 3) +
+                                          (held ? 0 : 1));
+    }
+    for (k = 0; k < TG_SLOTS; ++k) {
+      int best = -1;
+      for (j = 0; j < sc->n_obstacles; ++j) {
+        if (ws->slot_class[j] == 255) continue; /* taken by an earlier slot */
+        if (best < 0 || ws->slot_class[j] < ws->slot_class[best] ||
+            (ws->slot_class[j] == ws->slot_class[best] && ws->slot_margin[j] < ws->slot_margin[best]))
+          best = j;
+      }
+      slot[k] = best;
+      if (best >= 0) ws->slot_class[best] = 255;
+    }
+  }
+}
+
+/* Every slot idle: the state before the first QP of an attempt. */
+static void clear_slots(tg_scp_workspace *ws) {
+  int k;
+  for (k = 0; k < TG_SLOT_TABLE; ++k) ws->slot_obstacle[k] = -1;
+}
+
 /* The QP of one SCP step linearised at (pts, vv) with t frozen at ws->t
  * (recomputed from (pts, vv) first when refresh_times). */
 static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, const double *vv,
-                     int refresh_times, const tg_params *prm, const tg_scenario *sc,
+                     int refresh_times, int reassign, const tg_params *prm, const tg_scenario *sc,
                      double radius, double mu, double rho, double margin, double cs) {
   /* The QP asks for a little more clearance than the check: the time lag of
    * moving obstacles (t frozen in the model) then errs on the safe side. */
@@ -234,6 +302,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
   int i, j, c, r, l, k;
   memset(d, 0, sizeof *d);
   if (refresh_times) tg_point_times(pts, vv, TG_NT, ws->t);
+  if (reassign) assign_slots(ws, prm, sc, pts, radius, margin);
 
   /* Cost: proximal term, lateral and vertical deviation, spacing chain. */
   for (i = 1; i <= TG_N; ++i)
@@ -277,15 +346,32 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
   }
   for (k = 0; k < TG_N_SLACKS; ++k) d->q[TG_NW + k] = rho;
 
-  /* Obstacles: robustness (gradient + PSD Hessian) and clearance rows. */
+  /* Obstacles: the robustness term of every obstacle (cost only), and one
+   * clearance row per slot for the obstacle assigned to it. */
   for (i = 1; i <= TG_N; ++i) {
     const double *p = &pts[3 * i];
-    for (j = 0; j < TG_CAPACITY; ++j) {
-      const int row = TG_ROW_CLEARANCE + (i - 1) * TG_CAPACITY + j;
-      const int *pos = &tg_layout_clearance_pos[((i - 1) * TG_CAPACITY + j) * TG_CLEARANCE_LOCALS];
-      double gh[3], gr[3], hr[9], h0, rhs, dh_dt;
+    for (j = 0; j < sc->n_obstacles; ++j) {
+      double gh[3], gr[3], hr[9], h0, dh_dt;
       int a, b;
-      if (j >= sc->n_obstacles) { /* idle slot: 0 <= 1 */
+      h0 = tg_obstacle_clearance(&sc->obstacles[j], p, ws->t[i], gh);
+      dh_dt = tg_clearance_rate(&sc->obstacles[j], gh);
+      if (!clearance_finite(h0, gh, dh_dt, ws->t[i])) continue; /* its slot row says "violated" */
+      tg_robustness(cs * prm->robustness, h0, gh, gr, hr);
+      d->q[TG_VAR_TIME + i - 1] += tg_clearance_rate(&sc->obstacles[j], gr); /* dr/dt, same rule */
+      for (a = 0; a < 3; ++a) {
+        double hp = 0.0;
+        for (b = 0; b < 3; ++b) hp += hr[3 * a + b] * p[b];
+        d->q[var_index(i, a)] += gr[a] - hp;
+        for (b = a; b < 3; ++b) d->P[tg_layout_p_block_pos[9 * (i - 1) + 3 * a + b]] += hr[3 * a + b];
+      }
+    }
+    for (k = 0; k < TG_SLOTS; ++k) {
+      const int row = TG_ROW_CLEARANCE + (i - 1) * TG_SLOTS + k;
+      const int *pos = &tg_layout_clearance_pos[((i - 1) * TG_SLOTS + k) * TG_CLEARANCE_LOCALS];
+      double gh[3], h0, rhs, dh_dt;
+      int a;
+      j = ws->slot_obstacle[(i - 1) * TG_SLOTS + k];
+      if (j < 0 || j >= sc->n_obstacles) { /* idle slot: 0 <= 1 */
         d->h[row] = 1.0;
         continue;
       }
@@ -295,18 +381,10 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
       if (!clearance_finite(h0, gh, dh_dt, ws->t[i])) {
         /* A clearance that overflowed is violated, not unknown: the row
          * becomes "slack >= 1", which no step can satisfy without paying
-         * the penalty, and the point keeps no robustness term. */
+         * the penalty. */
         d->G[pos[3]] = -1.0;
         d->h[row] = -1.0;
         continue;
-      }
-      tg_robustness(cs * prm->robustness, h0, gh, gr, hr);
-      d->q[TG_VAR_TIME + i - 1] += tg_clearance_rate(&sc->obstacles[j], gr); /* dr/dt, same rule */
-      for (a = 0; a < 3; ++a) {
-        double hp = 0.0;
-        for (b = 0; b < 3; ++b) hp += hr[3 * a + b] * p[b];
-        d->q[var_index(i, a)] += gr[a] - hp;
-        for (b = a; b < 3; ++b) d->P[tg_layout_p_block_pos[9 * (i - 1) + 3 * a + b]] += hr[3 * a + b];
       }
       /* Outside the clearance, linearise S >= e^eps_s (S convex: the
        * linearisation is conservative, a clear point stays clear at frozen
@@ -720,6 +798,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
 
   rank_start_shapes(ws, &prm, sc, set.penalty);
   initial_point(ws, sc, ws->shape_order[0]);
+  clear_slots(ws);
   memset(ws->lambda, 0, sizeof ws->lambda);
   radius = set.trust_radius;
   memcpy(ws->bpts, ws->pts, sizeof ws->pts);
@@ -743,7 +822,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
        * (short radius, no ratio test), then projections back onto the
        * constraints; the cheapest verified point is what gets returned. */
       cost_step = 0;
-      assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, min2(radius, TG_COST_RADIUS),
+      assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &prm, sc, min2(radius, TG_COST_RADIUS),
                set.proximal, set.penalty, set.clearance_margin, 1.0);
       solve_counted(ws, &ws->data, &qinfo, &iterations, &attempt_iterations, &qp_iterations, observer,
                     ctx, &ok);
@@ -763,7 +842,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
        * is Gauss-Newton on the constraints and converges fast; the cost's
        * pull is what keeps the plain SCP steps long and their linearisation
        * errors large near the end. Kept while it cuts the worst violation. */
-      assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, max2(radius, 1.0), TG_POLISH_PROXIMAL,
+      assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &prm, sc, max2(radius, 1.0), TG_POLISH_PROXIMAL,
                set.penalty, set.clearance_margin, TG_POLISH_COST);
       solve_counted(ws, &ws->data, &qinfo, &iterations, &attempt_iterations, &qp_iterations,
                     observer, ctx, &ok);
@@ -797,7 +876,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
       }
       cur = truth;
     } else {
-      assemble(ws, &ws->data, ws->pts, ws->v, 1, &prm, sc, radius, set.proximal, set.penalty,
+      assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &prm, sc, radius, set.proximal, set.penalty,
                set.clearance_margin, 1.0);
       /* The merit at the iterate's true times (the QP models how t moves). */
       tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, ws->t, &cur);
@@ -858,7 +937,8 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
             row_values(&ws->data, ws->scratch_x, ws->row_lin);
             /* true rows at the trial point and its true times */
             memcpy(ws->t_keep, ws->t, sizeof ws->t);
-            assemble(ws, &ws->soc, ws->tpts, ws->tv, 1, &prm, sc, radius, set.proximal,
+            /* same slots as the QP it corrects: its rows must line up */
+            assemble(ws, &ws->soc, ws->tpts, ws->tv, 1, 0, &prm, sc, radius, set.proximal,
                      set.penalty, set.clearance_margin, 1.0);
             point_to_x(ws->tpts, ws->tv, ws->scratch_x);
             for (i = 1; i <= TG_N; ++i) ws->scratch_x[TG_VAR_TIME + i - 1] = ws->t[i];
@@ -941,6 +1021,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
         attempt_steps = 0;
         polish = 1;
         initial_point(ws, sc, ws->shape_order[attempt]);
+        clear_slots(ws);
         memset(ws->lambda, 0, sizeof ws->lambda);
         radius = set.trust_radius;
         tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);

@@ -22,7 +22,8 @@ std::pair<int, int> entry_of(const CscPattern& p, int k) {
 TEST_CASE("sizes of the N = 30 subproblem", "[model]") {
   Spec spec;
   const ScpStructure s = build_scp_structure(spec);
-  const int N = 30, cap = 20;
+  const int N = 30, cap = spec.obstacle_slots;  // rows per point: the slots, not the capacity
+  CHECK(cap == 4);
   CHECK(s.pattern.n == 4 * N + 3 * N + 1 + N);
   CHECK(s.pattern.p == N);
   CHECK(s.pattern.A.nnz() == 10 * N - 5);  // the first equation has t_0, P_0, v_0 as data
@@ -40,9 +41,12 @@ TEST_CASE("sizes of the N = 30 subproblem", "[model]") {
 TEST_CASE("layout tables point at their (row, column)", "[model]") {
   Spec spec;
   spec.points = 5;
-  spec.obstacle_capacity = 3;
+  spec.obstacle_capacity = 7;
+  spec.obstacle_slots = 3;
   const ScpStructure s = build_scp_structure(spec);
   const int N = 5, cap = 3;
+  CHECK(s.capacity == 7);
+  CHECK(s.slots == 3);
   const CscPattern& G = s.pattern.G;
   for (int i = 1; i <= N; ++i)
     for (int j = 0; j < cap; ++j)

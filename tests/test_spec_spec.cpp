@@ -174,9 +174,11 @@ TEST_CASE("out-of-range values are refused, naming the field", "[spec]") {
   CHECK(with("/points", 201) == "points: must be an integer from 1 to 200 (got 201)");
   CHECK(with("/points", 1).empty());
   CHECK(with("/points", 200).empty());
-  CHECK(with("/obstacle_capacity", -1) == "obstacle_capacity: must be an integer from 0 to 100 (got -1)");
-  CHECK(with("/obstacle_capacity", 101) == "obstacle_capacity: must be an integer from 0 to 100 (got 101)");
-  CHECK(with("/obstacle_capacity", 0).empty());
+  CHECK(with("/obstacle_capacity", -1) == "obstacle_capacity: must be an integer from 0 to 1000 (got -1)");
+  CHECK(with("/obstacle_capacity", 1001) == "obstacle_capacity: must be an integer from 0 to 1000 (got 1001)");
+  CHECK(with("/obstacle_capacity", 3) == "obstacle_slots: must be an integer from 1 to 3 (got 4)");
+  CHECK(with("/obstacle_slots", 0) == "obstacle_slots: must be an integer from 1 to 20 (got 0)");
+  CHECK(with("/obstacle_capacity", 0) == "obstacle_slots: must be an integer from 0 to 0 (got 4)");
   for (const char* field : {"mass", "air_density", "wing_area", "gravity", "wingspan", "oswald_efficiency", "cl_alpha"}) {
     CHECK(with(std::string("/vehicle/") + field, 0) == std::string("vehicle.") + field + ": must be > 0 (got 0)");
     CHECK(starts_with(with(std::string("/vehicle/") + field, -1.5), std::string("vehicle.") + field + ": must be > 0"));

@@ -8,10 +8,11 @@
 /* Sizes */
 #define TG_N 10
 #define TG_CAPACITY 20
+#define TG_SLOTS 4
 #define TG_NW 40
 #define TG_N_SLACKS 31
 #define TG_NVAR 81
-#define TG_NROW 419
+#define TG_NROW 259
 #define TG_CLEARANCE_LOCALS 5
 #define TG_SEGMENT_ROWS 8
 #define TG_SEGMENT_LOCALS 12
@@ -24,11 +25,11 @@
 #define TG_VAR_TIME 71
 /* Row offsets in G */
 #define TG_ROW_CLEARANCE 0
-#define TG_ROW_SEGMENT 200
-#define TG_ROW_SPACING 288
-#define TG_ROW_SLACK 308
-#define TG_ROW_LOWER 339
-#define TG_ROW_UPPER 379
+#define TG_ROW_SEGMENT 40
+#define TG_ROW_SPACING 128
+#define TG_ROW_SLACK 148
+#define TG_ROW_LOWER 179
+#define TG_ROW_UPPER 219
 
 /* Vehicle (problem.md Sec. 1) */
 #define TG_MASS 0.553

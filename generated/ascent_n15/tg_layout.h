@@ -8,10 +8,11 @@
 /* Sizes */
 #define TG_N 15
 #define TG_CAPACITY 20
+#define TG_SLOTS 4
 #define TG_NW 60
 #define TG_N_SLACKS 46
 #define TG_NVAR 121
-#define TG_NROW 624
+#define TG_NROW 384
 #define TG_CLEARANCE_LOCALS 5
 #define TG_SEGMENT_ROWS 8
 #define TG_SEGMENT_LOCALS 12
@@ -24,11 +25,11 @@
 #define TG_VAR_TIME 106
 /* Row offsets in G */
 #define TG_ROW_CLEARANCE 0
-#define TG_ROW_SEGMENT 300
-#define TG_ROW_SPACING 428
-#define TG_ROW_SLACK 458
-#define TG_ROW_LOWER 504
-#define TG_ROW_UPPER 564
+#define TG_ROW_SEGMENT 60
+#define TG_ROW_SPACING 188
+#define TG_ROW_SLACK 218
+#define TG_ROW_LOWER 264
+#define TG_ROW_UPPER 324
 
 /* Vehicle (problem.md Sec. 1) */
 #define TG_MASS 0.553

@@ -8,10 +8,11 @@
 /* Sizes */
 #define TG_N 20
 #define TG_CAPACITY 20
+#define TG_SLOTS 4
 #define TG_NW 80
 #define TG_N_SLACKS 61
 #define TG_NVAR 161
-#define TG_NROW 829
+#define TG_NROW 509
 #define TG_CLEARANCE_LOCALS 5
 #define TG_SEGMENT_ROWS 8
 #define TG_SEGMENT_LOCALS 12
@@ -24,11 +25,11 @@
 #define TG_VAR_TIME 141
 /* Row offsets in G */
 #define TG_ROW_CLEARANCE 0
-#define TG_ROW_SEGMENT 400
-#define TG_ROW_SPACING 568
-#define TG_ROW_SLACK 608
-#define TG_ROW_LOWER 669
-#define TG_ROW_UPPER 749
+#define TG_ROW_SEGMENT 80
+#define TG_ROW_SPACING 248
+#define TG_ROW_SLACK 288
+#define TG_ROW_LOWER 349
+#define TG_ROW_UPPER 429
 
 /* Vehicle (problem.md Sec. 1) */
 #define TG_MASS 0.553

@@ -8,10 +8,11 @@
 /* Sizes */
 #define TG_N 30
 #define TG_CAPACITY 20
+#define TG_SLOTS 4
 #define TG_NW 120
 #define TG_N_SLACKS 91
 #define TG_NVAR 241
-#define TG_NROW 1239
+#define TG_NROW 759
 #define TG_CLEARANCE_LOCALS 5
 #define TG_SEGMENT_ROWS 8
 #define TG_SEGMENT_LOCALS 12
@@ -24,11 +25,11 @@
 #define TG_VAR_TIME 211
 /* Row offsets in G */
 #define TG_ROW_CLEARANCE 0
-#define TG_ROW_SEGMENT 600
-#define TG_ROW_SPACING 848
-#define TG_ROW_SLACK 908
-#define TG_ROW_LOWER 999
-#define TG_ROW_UPPER 1119
+#define TG_ROW_SEGMENT 120
+#define TG_ROW_SPACING 368
+#define TG_ROW_SLACK 428
+#define TG_ROW_LOWER 519
+#define TG_ROW_UPPER 639
 
 /* Vehicle (problem.md Sec. 1) */
 #define TG_MASS 0.553

@@ -11,9 +11,9 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (83553 flops, assembly included; two when the
+ * LDL' factorisation (66273 flops, assembly included; two when the
  * lowered x regularisation is redone at full size) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (35634 flops each),
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (24594 flops each),
  * plus one factorisation and two solves for the initial point.
  */
 #ifndef TG_QP_H
@@ -21,12 +21,12 @@
 
 #define TG_QP_N 241
 #define TG_QP_P 30
-#define TG_QP_M 1239
+#define TG_QP_M 759
 #define TG_QP_P_NNZ 418
 #define TG_QP_A_NNZ 295
-#define TG_QP_G_NNZ 6783
-#define TG_QP_KKT_DIM 1510      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 190516 flops / 1111332 instructions, condensed 253793 / 1128634; 1239 rows of at most 12 entries eliminated). */
+#define TG_QP_G_NNZ 4383
+#define TG_QP_KKT_DIM 1030      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 141616 flops / 892932 instructions, condensed 182513 / 879994; 759 rows of at most 12 entries eliminated). */
 #define TG_QP_KKT_FORM "condensed"
 #define TG_QP_FACTOR_DIM 271   /* dimension of the factored matrix */
 #define TG_QP_KKT_NNZ 2347      /* its upper triangle */
@@ -52,7 +52,7 @@ extern const int tg_qp_P_rowind[418];
 extern const int tg_qp_A_colptr[241 + 1];
 extern const int tg_qp_A_rowind[295];
 extern const int tg_qp_G_colptr[241 + 1];
-extern const int tg_qp_G_rowind[6783];
+extern const int tg_qp_G_rowind[4383];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
@@ -60,8 +60,8 @@ typedef struct {
   double q[241];
   double A[295];
   double b[30];
-  double G[6783];
-  double h[1239];      /* finite values only */
+  double G[4383];
+  double h[759];      /* finite values only */
 } tg_qp_data;
 
 typedef struct {
@@ -91,23 +91,23 @@ typedef struct {
   /* Results (original, unscaled problem). */
   double x[241];
   double y[30];
-  double z[1239];
-  double s[1239];
+  double z[759];
+  double s[759];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
    * scaled iterates; they are unscaled on return.) */
-  double vals[7496];  /* scaled P, A, G values */
+  double vals[5096];  /* scaled P, A, G values */
   double qs[241], bs[30];
   double cost_scale;
-  double w[1239];
+  double w[759];
   double reg_x; /* regularisation of the x pivots in the current factorisation */
   double Lx[2257], Dinv[271], scatter[271];
-  double H[2347], W[1239], wbz[1239]; /* condensed matrix; per eliminated row: W, W b */
-  double rhs[1510], sol[1510], res[1510], permuted[1510];
-  double rg[1239];  /* G x + s - h (r_d and r_p live in rhs) */
+  double H[2347], W[759], wbz[759]; /* condensed matrix; per eliminated row: W, W b */
+  double rhs[1030], sol[1030], res[1030], permuted[1030];
+  double rg[759];  /* G x + s - h (r_d and r_p live in rhs) */
   double Px[241], Aty[241], Gtz[241];
   /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
-  float col_scale[241], row_scale_a[30], row_scale_g[1239];
-  float inv_col_scale[241], inv_row_scale_a[30], inv_row_scale_g[1239];
+  float col_scale[241], row_scale_a[30], row_scale_g[759];
+  float inv_col_scale[241], inv_row_scale_a[30], inv_row_scale_g[759];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */

@@ -8,10 +8,11 @@
 /* Sizes */
 #define TG_N 5
 #define TG_CAPACITY 20
+#define TG_SLOTS 4
 #define TG_NW 20
 #define TG_N_SLACKS 16
 #define TG_NVAR 41
-#define TG_NROW 214
+#define TG_NROW 134
 #define TG_CLEARANCE_LOCALS 5
 #define TG_SEGMENT_ROWS 8
 #define TG_SEGMENT_LOCALS 12
@@ -24,11 +25,11 @@
 #define TG_VAR_TIME 36
 /* Row offsets in G */
 #define TG_ROW_CLEARANCE 0
-#define TG_ROW_SEGMENT 100
-#define TG_ROW_SPACING 148
-#define TG_ROW_SLACK 158
-#define TG_ROW_LOWER 174
-#define TG_ROW_UPPER 194
+#define TG_ROW_SEGMENT 20
+#define TG_ROW_SPACING 68
+#define TG_ROW_SLACK 78
+#define TG_ROW_LOWER 94
+#define TG_ROW_UPPER 114
 
 /* Vehicle (problem.md Sec. 1) */
 #define TG_MASS 0.553

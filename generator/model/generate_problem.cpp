@@ -25,6 +25,7 @@ GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& d
   r.name = spec.name;
   r.points = spec.points;
   r.obstacle_capacity = spec.obstacle_capacity;
+  r.obstacle_slots = spec.obstacle_slots;
   r.n = st.pattern.n;
   r.p = st.pattern.p;
   r.m = st.pattern.m;
@@ -36,6 +37,7 @@ GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& d
   j["name"] = r.name;
   j["points"] = r.points;
   j["obstacle_capacity"] = r.obstacle_capacity;
+  j["obstacle_slots"] = r.obstacle_slots;
   j["n"] = r.n;
   j["p"] = r.p;
   j["m"] = r.m;

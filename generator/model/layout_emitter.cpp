@@ -56,6 +56,7 @@ void emit_layout(const Spec& spec, const ScpStructure& st, const std::filesystem
   h << "/* Sizes */\n";
   defi("TG_N", st.points);
   defi("TG_CAPACITY", st.capacity);
+  defi("TG_SLOTS", st.slots);
   defi("TG_NW", 4 * st.points);
   defi("TG_N_SLACKS", st.n_slacks());
   defi("TG_NVAR", st.pattern.n);

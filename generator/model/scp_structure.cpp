@@ -40,9 +40,10 @@ class PatternBuilder {
 
 ScpStructure build_scp_structure(const Spec& spec) {
   ScpStructure s;
-  const int N = spec.points, cap = spec.obstacle_capacity;
+  const int N = spec.points, cap = spec.obstacle_slots;
   s.points = N;
-  s.capacity = cap;
+  s.capacity = spec.obstacle_capacity;
+  s.slots = cap;
   const int nw = 4 * N;
   s.slack_clearance = nw;
   s.slack_segment = nw + N;

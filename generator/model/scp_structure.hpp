@@ -23,7 +23,8 @@ inline constexpr int kTimeLocals = 10;
 
 struct ScpStructure {
   int points = 0;    // N
-  int capacity = 0;  // obstacle slots per point
+  int capacity = 0;  // obstacles a scenario may hold (checked by the runtime, no rows)
+  int slots = 0;     // clearance rows per point: the runtime assigns obstacles to them
   QpPattern pattern;
 
   // Variable offsets: 4 per point (x y z v), then slacks, then times t_i.
@@ -34,7 +35,7 @@ struct ScpStructure {
   int slack_spacing = 0;    // N slacks, one per spacing equation
   int time = 0;             // N times t_1..t_N, after the slacks
   // Row offsets in G.
-  int row_clearance = 0;  // N * capacity, point-major
+  int row_clearance = 0;  // N * slots, point-major
   int row_segment = 0;    // (N+1) * kSegmentRows
   int row_spacing = 0;    // N * 2 (+c, -c)
   int row_slack = 0;      // one "-s <= 0" per slack
@@ -44,7 +45,7 @@ struct ScpStructure {
   // Positions in the G value array; -1 where the local variable is fixed data
   // (P_0, P_{N+1}, v_0) or absent. Duplicate positions (v_{N+1} := v_N) must
   // be accumulated by the writer.
-  std::vector<int> clearance_pos;  // [N][capacity][kClearanceLocals]
+  std::vector<int> clearance_pos;  // [N][slots][kClearanceLocals]
   std::vector<int> segment_pos;    // [N+1][kSegmentRows][kSegmentLocals]
   std::vector<int> spacing_pos;    // [N][2][kSpacingLocals]
   std::vector<int> slack_pos;      // [n_slacks]

@@ -68,7 +68,8 @@ struct ScpSettings {
 struct Spec {
   std::string name;            // C identifier; names generated/<name>/
   int points = 30;             // N, intermediate points
-  int obstacle_capacity = 20;  // obstacle slots in the emitted structure
+  int obstacle_capacity = 20;  // most obstacles a scenario may hold (storage only)
+  int obstacle_slots = 4;      // clearance rows per point in the emitted QP (docs/scp_subproblem.md)
   Vehicle vehicle;
   StateBounds state_bounds;
   ControlBounds control_bounds;
@@ -87,7 +88,8 @@ struct InputError : std::runtime_error {
 
 // Sane limits of the validator (docs/spec.md).
 constexpr int kMaxPoints = 200;
-constexpr int kMaxObstacleCapacity = 100;
+constexpr int kMaxObstacleCapacity = 1000;  // the scenario limit
+constexpr int kMaxObstacleSlots = 32;
 constexpr int kMaxSolverIterations = 1000;  // for qp.max_iterations and scp.max_iterations
 
 // Parse and validate; throws InputError naming the first bad field.

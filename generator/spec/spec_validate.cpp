@@ -107,6 +107,9 @@ void validate_spec(const Spec& s) {
   validate_name(s.name);
   require_integer_within(s.points, 1, kMaxPoints, "points");
   require_integer_within(s.obstacle_capacity, 0, kMaxObstacleCapacity, "obstacle_capacity");
+  // A slot with nothing to hold is refused; no obstacles need no slot.
+  require_integer_within(s.obstacle_slots, s.obstacle_capacity > 0 ? 1 : 0,
+                         std::min(s.obstacle_capacity, kMaxObstacleSlots), "obstacle_slots");
   validate_vehicle(s.vehicle);
   validate_state_bounds(s.state_bounds);
   validate_control_bounds(s.control_bounds);
