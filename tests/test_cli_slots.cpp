@@ -35,13 +35,7 @@ Obstacle ball(double x, double y, double z, double r, double p = 2) {
   return o;
 }
 
-Scenario paper_ends() {
-  Scenario s;
-  s.x0 = 0, s.y0 = 0, s.z0 = 10, s.v0 = 8, s.gamma0 = 0, s.psi0 = 0;
-  s.xg = 100, s.yg = 0, s.zg = 10;
-  s.y_ref = 0, s.z_ref = 10;
-  return s;
-}
+Scenario paper_ends() { return paper_endpoints(); }
 
 struct Outcome {
   std::string status;

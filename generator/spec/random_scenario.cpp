@@ -26,16 +26,6 @@ Obstacle draw_obstacle(RandomStream& rng, bool moving) {
   return o;
 }
 
-// Fixed parts: start (0, 0, 10) at 8 m/s level along +x, goal (100, 0, 10),
-// reference line y = 0, z = 10.
-Scenario paper_endpoints() {
-  Scenario s;
-  s.x0 = 0, s.y0 = 0, s.z0 = 10, s.v0 = 8, s.gamma0 = 0, s.psi0 = 0;
-  s.xg = 100, s.yg = 0, s.zg = 10;
-  s.y_ref = 0, s.z_ref = 10;
-  return s;
-}
-
 Scenario draw_scenario(RandomStream& rng) {
   Scenario s = paper_endpoints();
   const int stationary = rng.uniform_int(4, 10);
@@ -46,6 +36,14 @@ Scenario draw_scenario(RandomStream& rng) {
 }
 
 }  // namespace
+
+Scenario paper_endpoints() {
+  Scenario s;
+  s.x0 = 0, s.y0 = 0, s.z0 = 10, s.v0 = 8, s.gamma0 = 0, s.psi0 = 0;
+  s.xg = 100, s.yg = 0, s.zg = 10;
+  s.y_ref = 0, s.z_ref = 10;
+  return s;
+}
 
 Scenario random_scenario(unsigned long long seed) {
   RandomStream rng(seed);

@@ -73,6 +73,10 @@ Scenario random_scenario(unsigned long long seed);
 // no valid draw comes within 10000 tries.
 Scenario random_scenario_valid(unsigned long long seed, const Spec& spec);
 
+// The paper's fixed parts (problem.md Sec. 5), no obstacles: start
+// (0, 0, 10) at 8 m/s level along +x, goal (100, 0, 10), reference y = 0, z = 10.
+Scenario paper_endpoints();
+
 // Adversarial draws (generator/spec/adversarial_scenario.cpp): valid for
 // the spec but at the edges of every rule; the family is seed % 6.
 constexpr int kAdversarialFamilies = 6;
