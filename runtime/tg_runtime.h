@@ -39,6 +39,10 @@ typedef struct {
   int qp_max_iterations;        /* per QP, clipped by the solver */
   int cost_passes;              /* extra cost-improving passes after the first verified
                                    point (0: return it; each pass costs ~2 QPs) */
+  int qp_iteration_budget;      /* interior-point iterations for the whole solve, 0 = no
+                                   budget: the solve stops when it is spent and returns
+                                   the best verified point found, else a non-feasible
+                                   status (anytime); 0 ... TG_QP_BUDGET_MAX */
 } tg_scp_settings;
 
 int tg_points(void);            /* N */

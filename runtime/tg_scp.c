@@ -84,6 +84,8 @@
 #define TG_MAX_PENALTY 1e12
 #define TG_MAX_COST_PASSES 8
 #define TG_SCP_MAX_ITERATIONS_BOUND 1000
+/* The most a budget can ask for: every QP of the longest solve at its bound. */
+#define TG_QP_BUDGET_MAX (TG_SCP_MAX_ITERATIONS_BOUND * TG_QP_MAX_ITERATIONS_BOUND)
 
 /* Array sizes that stay valid C99 when a count is zero. */
 #define TG_SLOT_TABLE (TG_N * (TG_SLOTS > 0 ? TG_SLOTS : 1))
@@ -118,6 +120,8 @@ typedef struct {
   int slot_obstacle[TG_SLOT_TABLE];
   double slot_margin[TG_OBSTACLE_TABLE];  /* scratch of the assignment */
   unsigned char slot_class[TG_OBSTACLE_TABLE];
+  /* The interior-point budget (settings.qp_iteration_budget, 0: none). */
+  int qp_budget, qp_max_per_solve, budget_spent;
 } tg_scp_workspace;
 
 /* min and max that pass a NaN on from either argument (never drop it). */
@@ -180,6 +184,7 @@ void tg_default_settings(tg_scp_settings *s) {
   s->second_order_correction = 1;
   s->qp_max_iterations = 0; /* 0: the solver's default */
   s->cost_passes = TG_COST_PASSES;
+  s->qp_iteration_budget = 0;
 }
 
 /* QP variable of coordinate c (x y z v) of point k; -1 for fixed data. */
@@ -612,6 +617,7 @@ static int bad_settings(const tg_scp_settings *s) {
   if (s->second_order_correction != 0 && s->second_order_correction != 1) return 1;
   if (s->qp_max_iterations < 0 || s->qp_max_iterations > TG_QP_MAX_ITERATIONS_BOUND) return 1;
   if (s->cost_passes < 0 || s->cost_passes > TG_MAX_COST_PASSES) return 1;
+  if (s->qp_iteration_budget < 0 || s->qp_iteration_budget > TG_QP_BUDGET_MAX) return 1;
   return 0;
 }
 
@@ -746,8 +752,19 @@ static int passes_final_check(tg_scp_workspace *ws, const tg_scenario *sc, const
 static int solve_counted(tg_scp_workspace *ws, const tg_qp_data *data, tg_qp_info *qinfo,
                          int *iterations, int *attempt_iterations, int *qp_iterations,
                          tg_qp_observer observer, void *ctx, int *usable) {
-  int i;
-  const int qs = tg_qp_solve(&ws->qp, data, &ws->qp_settings, qinfo);
+  int i, qs;
+  if (ws->qp_budget > 0) {
+    /* Anytime: each QP gets at most what is left of the budget; once it is
+     * spent no QP runs and the loop ends with the best point it has. */
+    const int left = ws->qp_budget - *qp_iterations;
+    if (left <= 0) {
+      ws->budget_spent = 1;
+      *usable = 0;
+      return -1; /* no QP status: nothing was solved */
+    }
+    ws->qp_settings.max_iterations = left < ws->qp_max_per_solve ? left : ws->qp_max_per_solve;
+  }
+  qs = tg_qp_solve(&ws->qp, data, &ws->qp_settings, qinfo);
   ++*iterations;
   ++*attempt_iterations;
   *qp_iterations += qinfo->iterations;
@@ -795,6 +812,9 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   spec_params(&prm);
   tg_qp_default_settings(&ws->qp_settings);
   if (set.qp_max_iterations > 0) ws->qp_settings.max_iterations = set.qp_max_iterations;
+  ws->qp_max_per_solve = ws->qp_settings.max_iterations;
+  ws->qp_budget = set.qp_iteration_budget;
+  ws->budget_spent = 0;
 
   rank_start_shapes(ws, &prm, sc, set.penalty);
   initial_point(ws, sc, ws->shape_order[0]);
@@ -812,7 +832,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
     memcpy(ws->fv, ws->v, sizeof ws->v);
   }
 
-  for (it = 0; iterations < set.max_iterations && !stopped; ++it) {
+  for (it = 0; iterations < set.max_iterations && !stopped && !ws->budget_spent; ++it) {
     double pred = 0.0, ared = 0.0, step = 0.0, obj_x, obj_w, ratio;
     int ok = 1, stalled = 0, soc_used = 0;
     if (!polish && truth.worst < 0.5 * polish_failed_at) polish = 1;
@@ -1042,6 +1062,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
     }
   }
 
+  if (ws->budget_spent && status != TG_STATUS_FEASIBLE) status = TG_STATUS_ITERATION_LIMIT;
   /* Whatever stopped the loop, only the final check may claim feasibility. */
   tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &cur);
   write_points(ws, sc, points, &recovered);

@@ -221,6 +221,10 @@ TEST_CASE("settings that are NaN, negative or out of range are refused, never cl
       {"cost_passes 8", [](tg_scp_settings& s) { s.cost_passes = 8; }, true},
       {"cost_passes 9", [](tg_scp_settings& s) { s.cost_passes = 9; }, false},
       {"cost_passes -1", [](tg_scp_settings& s) { s.cost_passes = -1; }, false},
+      {"qp_iteration_budget 0 (none)", [](tg_scp_settings& s) { s.qp_iteration_budget = 0; }, true},
+      {"qp_iteration_budget 100000", [](tg_scp_settings& s) { s.qp_iteration_budget = 100000; }, true},
+      {"qp_iteration_budget 100001", [](tg_scp_settings& s) { s.qp_iteration_budget = 100001; }, false},
+      {"qp_iteration_budget -1", [](tg_scp_settings& s) { s.qp_iteration_budget = -1; }, false},
   };
   Scenario s = base();
   rt_test::CScenario c = rt_test::to_c(s);

@@ -46,7 +46,7 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace
 
 int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
-  const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--cost-passes", "--max-iterations"},
+  const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--cost-passes", "--max-iterations", "--qp-budget"},
                                     {"--help", "-h", "--adversarial"});
   if (a.has("--help") || a.has("-h")) {
     out << kBenchHelp << kSettingsHelp;

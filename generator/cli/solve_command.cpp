@@ -39,7 +39,7 @@ const char* kSolveHelp =
 }  // namespace
 
 int run_solve_command(const Args& args, std::ostream& out, std::ostream& err) {
-  const ParsedArgs a = parse_args(args, {"-o", "--dump-qp", "--plot", "--cost-passes", "--max-iterations"},
+  const ParsedArgs a = parse_args(args, {"-o", "--dump-qp", "--plot", "--cost-passes", "--max-iterations", "--qp-budget"},
                                     {"--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
     out << kSolveHelp << kSettingsHelp;

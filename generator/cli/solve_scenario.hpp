@@ -21,6 +21,8 @@ tg_scp_settings settings_from_args(const RuntimeLibrary& runtime, const ParsedAr
 inline const char* kSettingsHelp =
     "  --cost-passes K     after the first verified point, K passes that lower the cost\n"
     "                      (default 0: return it; each pass costs about two QP solves)\n"
-    "  --max-iterations K  QP solves allowed in all (default: the spec's scp.max_iterations)\n";
+    "  --max-iterations K  QP solves allowed in all (default: the spec's scp.max_iterations)\n"
+    "  --qp-budget K       interior-point iterations allowed in all (default 0: no budget);\n"
+    "                      when spent, the best verified point so far, else a non-feasible status\n";
 
 }  // namespace trajgen
