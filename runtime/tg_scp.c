@@ -124,6 +124,12 @@ typedef struct {
   int qp_budget, qp_max_per_solve, budget_spent;
 } tg_scp_workspace;
 
+/* The generator's model of this struct (TG_RUNTIME_WORKSPACE_BYTES, tg_layout.h;
+ * generator/model/runtime_workspace.cpp) may not be smaller than it, so a
+ * buffer sized by the macro is always enough; equal on the host (tested). A
+ * field added here without the model stops the build. */
+typedef char tg_workspace_model_is_enough[(sizeof(tg_scp_workspace) <= TG_RUNTIME_WORKSPACE_BYTES) ? 1 : -1];
+
 /* min and max that pass a NaN on from either argument (never drop it). */
 static double min2(double a, double b) { return (a < b || tg_is_nan(a)) ? a : b; }
 static double max2(double a, double b) { return (a > b || tg_is_nan(a)) ? a : b; }

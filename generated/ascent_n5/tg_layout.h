@@ -9,6 +9,10 @@
 #define TG_N 5
 #define TG_CAPACITY 20
 #define TG_SLOTS 4
+/* Bytes of the runtime's whole caller-owned workspace (tg_solve_with; the
+ * runtime checks at compile time that it needs no more): a flight caller can
+ * size a static buffer of doubles by it. */
+#define TG_RUNTIME_WORKSPACE_BYTES 48760
 #define TG_NW 20
 #define TG_N_SLACKS 16
 #define TG_NVAR 41

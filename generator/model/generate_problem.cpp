@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <nlohmann/json.hpp>
 #include "model/layout_emitter.hpp"
+#include "model/runtime_workspace.hpp"
 #include "model/scp_structure.hpp"
 
 namespace trajgen {
@@ -14,14 +15,14 @@ GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& d
   if (spec.obstacle_capacity < 0) throw InputError("obstacle_capacity: must not be negative");
   std::filesystem::create_directories(dir);
   const ScpStructure st = build_scp_structure(spec);
-  emit_layout(spec, st, dir);
-
   EmitOptions options;
   options.max_iterations = spec.qp.max_iterations;
   options.tolerance = spec.qp.tolerance;
   options.origin = "SCP subproblem of spec \"" + spec.name + "\" (docs/scp_subproblem.md)";
   GenerateReport r;
   r.factor = emit_qp_solver(st.pattern, options, dir);
+  r.runtime_workspace_bytes = runtime_workspace_bytes(st, r.factor.workspace_bytes);
+  emit_layout(spec, st, r.runtime_workspace_bytes, dir);
   r.name = spec.name;
   r.points = spec.points;
   r.obstacle_capacity = spec.obstacle_capacity;
@@ -52,7 +53,8 @@ GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& d
   j["l_nnz"] = r.factor.l_nnz;
   j["factor_flops"] = r.factor.factor_flops;
   j["solve_flops"] = r.factor.solve_flops;
-  j["workspace_bytes"] = r.factor.workspace_bytes;
+  j["workspace_bytes"] = r.factor.workspace_bytes;                  // the QP solver's
+  j["runtime_workspace_bytes"] = r.runtime_workspace_bytes;          // all a flight caller provides
   j["ordering"] = r.factor.ordering;
   std::ofstream out(dir / "report.json", std::ios::binary);
   out << j.dump(2) << "\n";

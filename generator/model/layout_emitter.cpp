@@ -38,7 +38,8 @@ std::string int_table(const char* name, const std::vector<int>& values) {
 
 }  // namespace
 
-void emit_layout(const Spec& spec, const ScpStructure& st, const std::filesystem::path& dir) {
+void emit_layout(const Spec& spec, const ScpStructure& st, long long runtime_workspace_bytes,
+                 const std::filesystem::path& dir) {
   const Vehicle& veh = spec.vehicle;
   const double k_induced = 1.0 / (M_PI * veh.aspect_ratio() * veh.oswald_efficiency);
   const StateBounds& b = spec.state_bounds;
@@ -57,6 +58,10 @@ void emit_layout(const Spec& spec, const ScpStructure& st, const std::filesystem
   defi("TG_N", st.points);
   defi("TG_CAPACITY", st.capacity);
   defi("TG_SLOTS", st.slots);
+  h << "/* Bytes of the runtime's whole caller-owned workspace (tg_solve_with; the\n"
+       " * runtime checks at compile time that it needs no more): a flight caller can\n"
+       " * size a static buffer of doubles by it. */\n";
+  defi("TG_RUNTIME_WORKSPACE_BYTES", runtime_workspace_bytes);
   defi("TG_NW", 4 * st.points);
   defi("TG_N_SLACKS", st.n_slacks());
   defi("TG_NVAR", st.pattern.n);

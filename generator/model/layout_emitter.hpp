@@ -13,7 +13,8 @@ namespace trajgen {
 std::string layout_c_double(double value);
 
 // Same structure and spec: same bytes.
-void emit_layout(const Spec& spec, const ScpStructure& structure,
+// runtime_workspace_bytes becomes TG_RUNTIME_WORKSPACE_BYTES.
+void emit_layout(const Spec& spec, const ScpStructure& structure, long long runtime_workspace_bytes,
                  const std::filesystem::path& dir);
 
 }  // namespace trajgen

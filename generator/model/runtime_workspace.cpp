@@ -1,0 +1,61 @@
+#include "model/runtime_workspace.hpp"
+
+#include <algorithm>
+
+namespace trajgen {
+namespace {
+
+// A C struct laid out field by field: each field starts at a multiple of its
+// alignment, the whole is padded to the largest alignment.
+class StructLayout {
+ public:
+  void add(long long bytes, long long alignment) {
+    size_ = (size_ + alignment - 1) / alignment * alignment + bytes;
+    alignment_ = std::max(alignment_, alignment);
+  }
+  void doubles(long long count) { add(8 * count, 8); }
+  void ints(long long count) { add(4 * count, 4); }
+  long long size() const { return (size_ + alignment_ - 1) / alignment_ * alignment_; }
+
+ private:
+  long long size_ = 0, alignment_ = 1;
+};
+
+// C99 has no zero-length arrays: the emitted code gives a zero count one element.
+long long at_least_one(long long count) { return std::max(count, 1LL); }
+
+}  // namespace
+
+long long runtime_workspace_bytes(const ScpStructure& st, long long qp_workspace_bytes) {
+  const QpPattern& qp = st.pattern;
+  const long long N = st.points, nt = N + 2;
+  // tg_qp_data: P q A b G h, all doubles
+  const long long data = 8 * (at_least_one(qp.P.nnz()) + at_least_one(qp.n) + at_least_one(qp.A.nnz()) +
+                              at_least_one(qp.p) + at_least_one(qp.G.nnz()) + at_least_one(qp.m));
+  constexpr long long kQpSettings = 64;  // int, 6 doubles, 2 ints
+  constexpr long long kPoint = 13 * 8;   // tg_point: 13 doubles
+  constexpr long long kStartShapes = 21; // TG_START_SHAPES of tg_scp.c
+  StructLayout s;
+  s.add(qp_workspace_bytes, 8);  // qp
+  s.add(data, 8);                // data
+  s.add(kQpSettings, 8);         // qp_settings
+  for (int k = 0; k < 4; ++k) {  // pts/v, tpts/tv, bpts/bv, fpts/fv
+    s.doubles(3 * nt);
+    s.doubles(nt);
+  }
+  s.add(kPoint * nt, 8);         // check_points
+  for (int k = 0; k < 3; ++k) s.doubles(nt);  // t, t_keep, scratch_t
+  s.doubles(qp.n);               // scratch_x
+  s.ints(kStartShapes);          // shape_order
+  s.doubles(N);                  // lambda
+  s.add(data, 8);                // soc
+  s.doubles(qp.m);               // row_lin
+  s.doubles(qp.m);               // row_true
+  s.ints(N * at_least_one(st.slots));      // slot_obstacle
+  s.doubles(at_least_one(st.capacity));    // slot_margin
+  s.add(at_least_one(st.capacity), 1);     // slot_class
+  s.ints(3);                     // qp_budget, qp_max_per_solve, budget_spent
+  return s.size();
+}
+
+}  // namespace trajgen
