@@ -118,6 +118,7 @@ typedef struct {
   /* Obstacle slots (docs/scp_subproblem.md, "Obstacle slots"): the obstacle
    * held by slot k of point i (-1: idle), kept from one QP to the next. */
   int slot_obstacle[TG_SLOT_TABLE];
+  double obs_h[TG_OBSTACLE_TABLE], obs_gh[3 * TG_OBSTACLE_TABLE]; /* h, grad h at one point */
   double slot_margin[TG_OBSTACLE_TABLE];  /* scratch of the assignment */
   unsigned char slot_class[TG_OBSTACLE_TABLE];
   /* The interior-point budget (settings.qp_iteration_budget, 0: none). */
@@ -249,50 +250,48 @@ static int clearance_finite(double h, const double gh[3], double dh_dt, double t
          tg_is_finite(dh_dt) && tg_is_finite(t);
 }
 
-/* Assigns to each point's TG_SLOTS clearance rows the obstacles that matter
- * most there, at the iterate (pts, ws->t). An obstacle's margin is the
- * smallest clearance its linearisation allows over the box trust region,
- * h - eps - radius |grad h|_1. Priority, in this order: violated now (h <
- * eps: it must enter, so a violated obstacle left out gets a slot at the
- * next QP); could be violated within the trust region (margin < 0); held a
- * slot at the last QP and its margin is still below TG_SLOT_RELEASE (it
- * stays until clear by that margin, so two obstacles cannot trade a slot
- * back and forth); everything else. Within a class, a slot's last holder
- * first, then the smaller margin, then the lower index: deterministic. The
- * final check tests every obstacle at every point, so correctness never
- * rests on this choice, only the speed of getting there. */
-static void assign_slots(tg_scp_workspace *ws, const tg_params *prm, const tg_scenario *sc,
-                         const double *pts, double radius, double margin) {
-  const double eps = prm->eps_s + margin;
-  int i, j, k;
-  for (i = 1; i <= TG_N; ++i) {
-    int *slot = &ws->slot_obstacle[(i - 1) * TG_SLOTS];
+/* Assigns to point i's TG_SLOTS clearance rows the obstacles that matter
+ * most there, from the clearances h and gradients gh of every obstacle at
+ * the iterate (ws->obs_h, ws->obs_gh, filled by assemble, which needs them
+ * for the robustness term anyway). An obstacle's margin is the smallest
+ * clearance its linearisation allows over the box trust region, h - eps -
+ * radius |grad h|_1. Priority, in this order: violated now (h < eps: it must
+ * enter, so a violated obstacle left out gets a slot at the next QP); could
+ * be violated within the trust region (margin < 0); held a slot at the last
+ * QP and its margin is still below TG_SLOT_RELEASE (it stays until clear by
+ * that margin, so two obstacles cannot trade a slot back and forth);
+ * everything else. Within a class, a slot's last holder first, then the
+ * smaller margin, then the lower index: deterministic. The final check tests
+ * every obstacle at every point, so correctness never rests on this choice,
+ * only the speed of getting there. */
+static void assign_slots(tg_scp_workspace *ws, const tg_scenario *sc, int i, double radius,
+                         double eps) {
+  int *slot = &ws->slot_obstacle[(i - 1) * TG_SLOTS];
+  int j, k;
+  for (j = 0; j < sc->n_obstacles; ++j) {
+    const double *gh = &ws->obs_gh[3 * j];
+    double h = ws->obs_h[j], m = h - eps - radius * (fabs(gh[0]) + fabs(gh[1]) + fabs(gh[2]));
+    int held = 0;
+    for (k = 0; k < TG_SLOTS; ++k) held |= slot[k] == j;
+    if (!(tg_is_finite(h) && tg_is_finite(m))) { /* overflowed: treat as most violated */
+      h = -TG_NONFINITE_VIOLATION;
+      m = -TG_NONFINITE_VIOLATION;
+    }
+    ws->slot_margin[j] = m;
+    /* class * 2 + (0 for a last holder): smaller is more urgent */
+    ws->slot_class[j] = (unsigned char)(2 * (h < eps ? 0 : m < 0.0 ? 1 : (held && m < TG_SLOT_RELEASE) ? 2 : 3) +
+                                        (held ? 0 : 1));
+  }
+  for (k = 0; k < TG_SLOTS; ++k) {
+    int best = -1;
     for (j = 0; j < sc->n_obstacles; ++j) {
-      double gh[3], h, m;
-      int held = 0;
-      h = tg_obstacle_clearance(&sc->obstacles[j], &pts[3 * i], ws->t[i], gh);
-      m = h - eps - radius * (fabs(gh[0]) + fabs(gh[1]) + fabs(gh[2]));
-      for (k = 0; k < TG_SLOTS; ++k) held |= slot[k] == j;
-      if (!(tg_is_finite(h) && tg_is_finite(m))) { /* overflowed: treat as most violated */
-        h = -TG_NONFINITE_VIOLATION;
-        m = -TG_NONFINITE_VIOLATION;
-      }
-      ws->slot_margin[j] = m;
-      /* class * 2 + (0 for a last holder): smaller is more urgent */
-      ws->slot_class[j] = (unsigned char)(2 * (h < eps ? 0 : m < 0.0 ? 1 : (held && m < TG_SLOT_RELEASE) ? 2 : 3) +
-                                          (held ? 0 : 1));
+      if (ws->slot_class[j] == 255) continue; /* taken by an earlier slot */
+      if (best < 0 || ws->slot_class[j] < ws->slot_class[best] ||
+          (ws->slot_class[j] == ws->slot_class[best] && ws->slot_margin[j] < ws->slot_margin[best]))
+        best = j;
     }
-    for (k = 0; k < TG_SLOTS; ++k) {
-      int best = -1;
-      for (j = 0; j < sc->n_obstacles; ++j) {
-        if (ws->slot_class[j] == 255) continue; /* taken by an earlier slot */
-        if (best < 0 || ws->slot_class[j] < ws->slot_class[best] ||
-            (ws->slot_class[j] == ws->slot_class[best] && ws->slot_margin[j] < ws->slot_margin[best]))
-          best = j;
-      }
-      slot[k] = best;
-      if (best >= 0) ws->slot_class[best] = 255;
-    }
+    slot[k] = best;
+    if (best >= 0) ws->slot_class[best] = 255;
   }
 }
 
@@ -313,7 +312,6 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
   int i, j, c, r, l, k;
   memset(d, 0, sizeof *d);
   if (refresh_times) tg_point_times(pts, vv, TG_NT, ws->t);
-  if (reassign) assign_slots(ws, prm, sc, pts, radius, margin);
 
   /* Cost: proximal term, lateral and vertical deviation, spacing chain. */
   for (i = 1; i <= TG_N; ++i)
@@ -362,9 +360,9 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
   for (i = 1; i <= TG_N; ++i) {
     const double *p = &pts[3 * i];
     for (j = 0; j < sc->n_obstacles; ++j) {
-      double gh[3], gr[3], hr[9], h0, dh_dt;
+      double *gh = &ws->obs_gh[3 * j], gr[3], hr[9], h0, dh_dt;
       int a, b;
-      h0 = tg_obstacle_clearance(&sc->obstacles[j], p, ws->t[i], gh);
+      h0 = ws->obs_h[j] = tg_obstacle_clearance(&sc->obstacles[j], p, ws->t[i], gh);
       dh_dt = tg_clearance_rate(&sc->obstacles[j], gh);
       if (!clearance_finite(h0, gh, dh_dt, ws->t[i])) continue; /* its slot row says "violated" */
       tg_robustness(cs * prm->robustness, h0, gh, gr, hr);
@@ -376,6 +374,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
         for (b = a; b < 3; ++b) d->P[tg_layout_p_block_pos[9 * (i - 1) + 3 * a + b]] += hr[3 * a + b];
       }
     }
+    if (reassign) assign_slots(ws, sc, i, radius, eps);
     for (k = 0; k < TG_SLOTS; ++k) {
       const int row = TG_ROW_CLEARANCE + (i - 1) * TG_SLOTS + k;
       const int *pos = &tg_layout_clearance_pos[((i - 1) * TG_SLOTS + k) * TG_CLEARANCE_LOCALS];
@@ -386,7 +385,9 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
         d->h[row] = 1.0;
         continue;
       }
-      h0 = tg_obstacle_clearance(&sc->obstacles[j], p, ws->t[i], gh);
+      /* the clearance computed above; gh is a copy: exit_halfspace rewrites it */
+      h0 = ws->obs_h[j];
+      for (a = 0; a < 3; ++a) gh[a] = ws->obs_gh[3 * j + a];
       /* h moves with t through the obstacle's centre: dh/dt = -grad h . v_o */
       dh_dt = tg_clearance_rate(&sc->obstacles[j], gh);
       if (!clearance_finite(h0, gh, dh_dt, ws->t[i])) {
@@ -955,7 +956,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
             /* Second-order correction: the same QP with each row shifted by
              * its linearisation error at the trial point (curved spacing and
              * angle rows otherwise reject good steps, the Maratos effect). */
-            int qs2;
+            int usable2;
             soc_used = 1;
             /* linearised rows at the QP's answer (its own linearised times) */
             memcpy(ws->scratch_x, ws->qp.x, sizeof ws->scratch_x);
@@ -972,19 +973,14 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
             row_values(&ws->soc, ws->scratch_x, ws->row_true);
             memcpy(&ws->soc, &ws->data, sizeof ws->soc);
             for (i = 0; i < TG_ROW_SLACK; ++i) ws->soc.h[i] -= ws->row_true[i] - ws->row_lin[i];
-            int usable2;
-            qs2 = solve_counted(ws, &ws->soc, &qinfo, &iterations, &attempt_iterations, &qp_iterations,
-                                observer, ctx, &usable2);
-            if (qs2 == TG_QP_SOLVED || qs2 == TG_QP_MAX_ITERATIONS) {
-              int fin = 1;
-              for (i = 0; i < TG_QP_N; ++i) if (!tg_is_finite(ws->qp.x[i])) fin = 0;
-              if (fin) {
-                double step2 = take_trial(ws);
-                tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
-                ared = merit - (trial.cost + set.penalty * trial.l1);
-                ratio = ared / pred;
-                step = max2(step, step2);
-              }
+            solve_counted(ws, &ws->soc, &qinfo, &iterations, &attempt_iterations, &qp_iterations, observer,
+                          ctx, &usable2);
+            if (usable2) { /* solved or at its limit, and finite */
+              const double step2 = take_trial(ws);
+              tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
+              ared = merit - (trial.cost + set.penalty * trial.l1);
+              ratio = ared / pred;
+              step = max2(step, step2);
             }
           }
           if ((ratio >= 0.1 || free_step) && evaluation_usable(&trial)) {
