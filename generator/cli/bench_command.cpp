@@ -109,7 +109,7 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
                      verified, count, claimed, refuted);
   std::string status_line;
   for (const auto& [name, n] : statuses) status_line += fmt::format("  {} {}", name, n);
-  out << "statuses         " << status_line << "\n";
+  out << "statuses          " << status_line << "\n";  // the line starts with two spaces
   out << fmt::format("SCP iterations      median {}  p90 {}  max {}\n", percentile(iterations, 50),
                      percentile(iterations, 90), percentile(iterations, 100));
   out << fmt::format("solve time [ms]     median {:.3f}  p90 {:.3f}  p99 {:.3f}  max {:.3f}\n",
