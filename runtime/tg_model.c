@@ -2,6 +2,7 @@
 #include "tg_model.h"
 
 #include "tg_finite.h"
+#include "tg_segment_clearance.h"
 
 #include <math.h>
 #include <string.h>
@@ -340,6 +341,14 @@ void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
                            &pts[3 * i], v[i - 1], v[i], sc->start[4], sc->start[5], g, NULL,
                            NULL);
     for (r = 0; r < TG_SEG_ROWS; ++r) group = tg_worse(group, g[r]);
+    for (j = 0; j < sc->n_obstacles && prm->segment_clearance; ++j) {
+      const tg_obstacle *o = &sc->obstacles[j];
+      const double *a = &pts[3 * (i - 1)], *b = &pts[3 * i];
+      /* the screen is exact: a pair it skips has h > eps_s all along */
+      if (!tg_segment_near(o, a, b, t[i - 1], t[i], prm->eps_s, 0.0)) continue;
+      group = tg_worse(group, prm->eps_s - tg_segment_min_clearance(o, a, b, t[i - 1], t[i], v[i - 1],
+                                                                      v[i], NULL, NULL));
+    }
     l1 += group;
     worst = tg_worse(worst, group);
   }

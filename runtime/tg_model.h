@@ -22,6 +22,7 @@ typedef struct {
   double gamma_lo, gamma_hi;
   double kappa, beta, eta, robustness;
   double eps_s, eps_c;
+  int segment_clearance; /* 1: the segments' clearance counts too (the runtime's setting) */
 } tg_params;
 
 /* Local variables of a segment's derivatives, in this order. */
@@ -93,7 +94,8 @@ void tg_point_times(const double *pts, const double *v, int n_total, double *t);
 
 /* J_G (Eq. 19) and the violations of every constraint at the true times:
  * l1 = sum over groups (point clearance: max over obstacles; segment: max of
- * its 8 rows; spacing: |c_i|) of the group's violation, the measure the SCP
+ * its 8 rows and, with prm->segment_clearance, of eps_s minus each
+ * obstacle's smallest clearance along it (tg_segment_clearance.h); spacing: |c_i|) of the group's violation, the measure the SCP
  * merit uses; worst = the largest formats.md measure (absolute, except the
  * relative spacing). pts[N+2][3], v[N+2] (v[N+1] must equal v[N]).
  * frozen_t: NULL for the true times (computed into t_scratch), else the times

@@ -10,6 +10,7 @@
 #include "tg_qp.h"
 #include "tg_recover.h"
 #include "tg_runtime.h"
+#include "tg_segment_clearance.h"
 
 #define TG_NT (TG_N + 2) /* points P_0 ... P_{N+1} */
 /* Trust-radius factor after a step that needed the second-order correction. */
@@ -90,6 +91,9 @@
 /* Array sizes that stay valid C99 when a count is zero. */
 #define TG_SLOT_TABLE (TG_N * (TG_SLOTS > 0 ? TG_SLOTS : 1))
 #define TG_OBSTACLE_TABLE (TG_CAPACITY > 0 ? TG_CAPACITY : 1)
+#define TG_SEGMENT_SLOT_TABLE ((TG_N + 1) * (TG_SEGMENT_SLOTS > 0 ? TG_SEGMENT_SLOTS : 1))
+/* slot_class of an obstacle that may not take a slot (screened out) */
+#define TG_SLOT_SKIP 254
 /* An obstacle that held a slot keeps it while its margin over the trust
  * region (below) stays under this, in units of h = ln S: the rule that
  * stops two obstacles from trading one slot back and forth. */
@@ -118,7 +122,9 @@ typedef struct {
   /* Obstacle slots (docs/scp_subproblem.md, "Obstacle slots"): the obstacle
    * held by slot k of point i (-1: idle), kept from one QP to the next. */
   int slot_obstacle[TG_SLOT_TABLE];
+  int segment_slot_obstacle[TG_SEGMENT_SLOT_TABLE]; /* the same per segment */
   double obs_h[TG_OBSTACLE_TABLE], obs_gh[3 * TG_OBSTACLE_TABLE]; /* h, grad h at one point */
+  double obs_tau[TG_OBSTACLE_TABLE]; /* arc fraction of a segment's smallest clearance */
   double slot_margin[TG_OBSTACLE_TABLE];  /* scratch of the assignment */
   unsigned char slot_class[TG_OBSTACLE_TABLE];
   /* The interior-point budget (settings.qp_iteration_budget, 0: none). */
@@ -159,6 +165,9 @@ static void spec_params(tg_params *p) {
   p->robustness = TG_ROBUSTNESS;
   p->eps_s = TG_EPS_S;
   p->eps_c = TG_EPS_C;
+  /* Always: "feasible" means clear along the segments too, also when the
+   * QP has no rows for them (segment_slots 0, the paper's problem). */
+  p->segment_clearance = 1;
 }
 
 int tg_points(void) { return TG_N; }
@@ -264,15 +273,15 @@ static int clearance_finite(double h, const double gh[3], double dh_dt, double t
  * smaller margin, then the lower index: deterministic. The final check tests
  * every obstacle at every point, so correctness never rests on this choice,
  * only the speed of getting there. */
-static void assign_slots(tg_scp_workspace *ws, const tg_scenario *sc, int i, double radius,
-                         double eps) {
-  int *slot = &ws->slot_obstacle[(i - 1) * TG_SLOTS];
+static void assign_slots(tg_scp_workspace *ws, const tg_scenario *sc, int *slot, int n_slots,
+                         double radius, double eps) {
   int j, k;
   for (j = 0; j < sc->n_obstacles; ++j) {
     const double *gh = &ws->obs_gh[3 * j];
+    if (ws->slot_class[j] == TG_SLOT_SKIP) continue; /* the caller screened it out */
     double h = ws->obs_h[j], m = h - eps - radius * (fabs(gh[0]) + fabs(gh[1]) + fabs(gh[2]));
     int held = 0;
-    for (k = 0; k < TG_SLOTS; ++k) held |= slot[k] == j;
+    for (k = 0; k < n_slots; ++k) held |= slot[k] == j;
     if (!(tg_is_finite(h) && tg_is_finite(m))) { /* overflowed: treat as most violated */
       h = -TG_NONFINITE_VIOLATION;
       m = -TG_NONFINITE_VIOLATION;
@@ -282,10 +291,10 @@ static void assign_slots(tg_scp_workspace *ws, const tg_scenario *sc, int i, dou
     ws->slot_class[j] = (unsigned char)(2 * (h < eps ? 0 : m < 0.0 ? 1 : (held && m < TG_SLOT_RELEASE) ? 2 : 3) +
                                         (held ? 0 : 1));
   }
-  for (k = 0; k < TG_SLOTS; ++k) {
+  for (k = 0; k < n_slots; ++k) {
     int best = -1;
     for (j = 0; j < sc->n_obstacles; ++j) {
-      if (ws->slot_class[j] == 255) continue; /* taken by an earlier slot */
+      if (ws->slot_class[j] >= TG_SLOT_SKIP) continue; /* screened out, or taken by an earlier slot */
       if (best < 0 || ws->slot_class[j] < ws->slot_class[best] ||
           (ws->slot_class[j] == ws->slot_class[best] && ws->slot_margin[j] < ws->slot_margin[best]))
         best = j;
@@ -299,6 +308,82 @@ static void assign_slots(tg_scp_workspace *ws, const tg_scenario *sc, int i, dou
 static void clear_slots(tg_scp_workspace *ws) {
   int k;
   for (k = 0; k < TG_SLOT_TABLE; ++k) ws->slot_obstacle[k] = -1;
+  for (k = 0; k < TG_SEGMENT_SLOT_TABLE; ++k) ws->segment_slot_obstacle[k] = -1;
+}
+
+/* Segment i's clearance rows (docs/scp_subproblem.md, "Segment clearance"):
+ * each of its TG_SEGMENT_SLOTS rows holds one obstacle's smallest clearance
+ * along the segment, linearised at its minimiser P* = (1 - tau) P_{i-1} +
+ * tau P_i, reached at t* = (1 - f) t_{i-1} + f t_i (f frozen with tau): by
+ * the envelope theorem the gradient of the minimum is the gradient there.
+ * The slots are assigned like the points' (assign_slots) among the
+ * obstacles a box screen finds within TG_SLOT_RELEASE of the segment now
+ * and those that already hold one of its slots; with reassign == 0 only
+ * the holders are recomputed (the second-order correction's rows must line
+ * up with the QP it corrects). Shares the segment's slack. */
+static void segment_clearance_rows(tg_scp_workspace *ws, tg_qp_data *d, const double *pts,
+                                   const double *vv, int i, int reassign, const tg_scenario *sc,
+                                   double radius, double eps) {
+  int *slot = &ws->segment_slot_obstacle[(i - 1) * (TG_SEGMENT_SLOTS > 0 ? TG_SEGMENT_SLOTS : 1)];
+  const double *pa = &pts[3 * (i - 1)], *pb = &pts[3 * i];
+  const double ta = ws->t[i - 1], tb = ws->t[i];
+  int j, k, a;
+  for (j = 0; j < sc->n_obstacles; ++j) {
+    const tg_obstacle *o = &sc->obstacles[j];
+    int held = 0;
+    for (k = 0; k < TG_SEGMENT_SLOTS; ++k) held |= slot[k] == j;
+    ws->slot_class[j] = TG_SLOT_SKIP;
+    if (!held && !(reassign && tg_segment_near(o, pa, pb, ta, tb, eps + TG_SLOT_RELEASE, 0.0))) continue;
+    ws->slot_class[j] = 0;
+    ws->obs_h[j] = tg_segment_min_clearance(o, pa, pb, ta, tb, vv[i - 1], vv[i], &ws->obs_tau[j],
+                                            &ws->obs_gh[3 * j]);
+  }
+  if (reassign) assign_slots(ws, sc, slot, TG_SEGMENT_SLOTS, radius, eps);
+  for (k = 0; k < TG_SEGMENT_SLOTS; ++k) {
+    const int row = TG_ROW_SEGMENT_CLEARANCE + (i - 1) * TG_SEGMENT_SLOTS + k;
+    const int *pos = &tg_layout_segment_clearance_pos[((i - 1) * TG_SEGMENT_SLOTS + k) *
+                                                      TG_SEGMENT_CLEARANCE_LOCALS];
+    double h0, tau, f, dh_dt, rhs;
+    const double *gh;
+    j = slot[k];
+    if (j < 0 || j >= sc->n_obstacles) { /* idle slot: 0 <= 1 */
+      d->h[row] = 1.0;
+      continue;
+    }
+    h0 = ws->obs_h[j];
+    tau = ws->obs_tau[j];
+    gh = &ws->obs_gh[3 * j];
+    f = tg_segment_time_fraction(vv[i - 1], vv[i], tau);
+    dh_dt = tg_clearance_rate(&sc->obstacles[j], gh);
+    if (!clearance_finite(h0, gh, dh_dt, ta + (tb - ta) * f) || !tg_is_finite(tau)) {
+      d->G[pos[8]] = -1.0; /* violated, as for a point: slack >= 1 */
+      d->h[row] = -1.0;
+      continue;
+    }
+    /* as the point rows: S linearised outside the clearance, h inside */
+    rhs = h0 >= eps ? 1.0 - exp(eps - h0) : h0 - eps;
+    for (a = 0; a < 3; ++a) {
+      const double wa = (1.0 - tau) * gh[a], wb = tau * gh[a];
+      if (pos[a] >= 0) {
+        d->G[pos[a]] = -wa;
+        rhs -= wa * pa[a];
+      }
+      if (pos[3 + a] >= 0) {
+        d->G[pos[3 + a]] = -wb;
+        rhs -= wb * pb[a];
+      }
+    }
+    if (pos[6] >= 0) {
+      d->G[pos[6]] = -(1.0 - f) * dh_dt;
+      rhs -= (1.0 - f) * dh_dt * ta;
+    }
+    if (pos[7] >= 0) {
+      d->G[pos[7]] = -f * dh_dt;
+      rhs -= f * dh_dt * tb;
+    }
+    d->G[pos[8]] = -1.0;
+    d->h[row] = rhs;
+  }
 }
 
 /* The QP of one SCP step linearised at (pts, vv) with t frozen at ws->t
@@ -374,7 +459,10 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
         for (b = a; b < 3; ++b) d->P[tg_layout_p_block_pos[9 * (i - 1) + 3 * a + b]] += hr[3 * a + b];
       }
     }
-    if (reassign) assign_slots(ws, sc, i, radius, eps);
+    if (reassign) {
+      memset(ws->slot_class, 0, sizeof ws->slot_class); /* every obstacle may take a slot */
+      assign_slots(ws, sc, &ws->slot_obstacle[(i - 1) * TG_SLOTS], TG_SLOTS, radius, eps);
+    }
     for (k = 0; k < TG_SLOTS; ++k) {
       const int row = TG_ROW_CLEARANCE + (i - 1) * TG_SLOTS + k;
       const int *pos = &tg_layout_clearance_pos[((i - 1) * TG_SLOTS + k) * TG_CLEARANCE_LOCALS];
@@ -414,7 +502,9 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
     }
   }
 
-  /* Segments: path angle and Table 4 rows. */
+  /* Segments: clearance between the points, path angle and Table 4 rows. */
+  for (i = 1; i <= TG_N + 1 && TG_SEGMENT_SLOTS > 0; ++i)
+    segment_clearance_rows(ws, d, pts, vv, i, reassign, sc, radius, eps);
   for (i = 1; i <= TG_N + 1; ++i) {
     double g[TG_SEG_ROWS], jac[TG_SEG_ROWS][TG_SEG_LOCALS], local[TG_SEG_LOCALS];
     for (c = 0; c < 3; ++c) {
@@ -665,11 +755,13 @@ static void initial_point(tg_scp_workspace *ws, const tg_scenario *sc, int shape
 static void rank_start_shapes(tg_scp_workspace *ws, const tg_params *prm, const tg_scenario *sc,
                               double rho) {
   double merit[TG_START_SHAPES];
+  tg_params points_only = *prm; /* a ranking: the points' violation is enough, and cheaper */
   int k, a, b;
+  points_only.segment_clearance = 0;
   for (k = 0; k < TG_START_SHAPES; ++k) {
     tg_evaluation e;
     initial_point(ws, sc, k);
-    tg_evaluate(prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &e);
+    tg_evaluate(&points_only, sc, ws->pts, ws->v, ws->scratch_t, NULL, &e);
     merit[k] = e.cost + rho * e.l1;
     ws->shape_order[k] = k;
   }
@@ -1016,6 +1108,12 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
     if (!stopped && truth.worst > 1e-2 &&
         (attempt_iterations >= TG_STALL_ITERATIONS || slow >= 3 || flat > 0 ||
          radius < 1e-3 * set.trust_radius))
+      stalled = 1;
+    /* Nearly feasible but the trust region has collapsed: the last
+     * violations sit where the constraints conflict (measured: a segment's
+     * clearance against its turn-rate bound next to the goal), and crawling
+     * on at this radius spends the whole iteration limit. */
+    if (!stopped && truth.worst > set.feasibility_tolerance && radius < 1e-3 * set.trust_radius)
       stalled = 1;
     /* Remember the cheapest iterate that passes the final check: whatever
      * happens later, the solve can honestly return it as feasible. */

@@ -5,6 +5,7 @@
 // solve` does) and verifies every answer independently.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -18,11 +19,13 @@ using namespace trajgen;
 
 namespace {
 
-Spec spec_with(int slots, int capacity) {
+Spec spec_with(int slots, int capacity, int segment_slots = 2) {
   Spec s = load_spec(std::string(TRAJGEN_SOURCE_DIR) + "/problems/ascent_n30.json");
-  s.name = "slots_k" + std::to_string(slots) + "_c" + std::to_string(capacity);
+  s.name = "slots_k" + std::to_string(slots) + "_c" + std::to_string(capacity) + "_s" +
+           std::to_string(segment_slots);
   s.obstacle_slots = slots;
   s.obstacle_capacity = capacity;
+  s.segment_slots = segment_slots;
   validate_spec(s);
   return s;
 }
@@ -43,7 +46,30 @@ struct Outcome {
   int iterations = 0;
 };
 
-Outcome solve_and_check(const Spec& spec, const Scenario& scenario) {
+// Smallest h - eps_s along the straight segments at their own times
+// (constant acceleration), by dense sampling: independent of the runtime.
+double segment_margin(const Spec& spec, const Scenario& sc, const Trajectory& traj) {
+  double worst = HUGE_VAL;
+  const auto& p = traj.points;
+  for (size_t i = 1; i < p.size(); ++i) {
+    const double va = p[i - 1].v, vb = i + 1 == p.size() ? p[i - 1].v : p[i].v;
+    for (int s = 0; s <= 400; ++s) {
+      const double tau = s / 400.0, v = std::sqrt(va * va + tau * (vb * vb - va * va));
+      const double t = p[i - 1].t + (p[i].t - p[i - 1].t) * tau * (va + vb) / (va + v);
+      const double x[3] = {p[i - 1].x + tau * (p[i].x - p[i - 1].x), p[i - 1].y + tau * (p[i].y - p[i - 1].y),
+                           p[i - 1].z + tau * (p[i].z - p[i - 1].z)};
+      for (const Obstacle& o : sc.obstacles) {
+        const auto c = o.center_at(t);
+        double S = 0;
+        for (int k = 0; k < 3; ++k) S += std::pow(std::fabs((x[k] - c[k]) / o.semi_axes[k]), o.exponents[k]);
+        worst = std::min(worst, std::log(S) - spec.clearance);
+      }
+    }
+  }
+  return worst;
+}
+
+Outcome solve_and_check(const Spec& spec, const Scenario& scenario, double* seg_margin = nullptr) {
   validate_scenario(scenario, &spec);
   const RuntimeLibrary runtime(spec);
   const Trajectory traj = solve_scenario(runtime, scenario, nullptr);
@@ -51,6 +77,7 @@ Outcome solve_and_check(const Spec& spec, const Scenario& scenario) {
   INFO(spec.name << ": " << traj.status << " after " << traj.iterations << " QP solves");
   // Never a claim the independent check refutes, whatever the slots did.
   if (traj.status == "feasible") CHECK(report.feasible);
+  if (seg_margin) *seg_margin = segment_margin(spec, scenario, traj);
   return {traj.status, report.feasible, traj.iterations};
 }
 
@@ -100,5 +127,44 @@ TEST_CASE("obstacle_slots is validated against the capacity", "[slots]") {
   CHECK_THROWS_WITH(validate_spec(s), Catch::Contains("obstacle_slots"));
   s.obstacle_capacity = 0;
   s.obstacle_slots = 0;
+  CHECK_THROWS_WITH(validate_spec(s), Catch::Contains("segment_slots"));  // nothing to hold either
+  s.segment_slots = 0;
   CHECK_NOTHROW(validate_spec(s));
+}
+
+TEST_CASE("a thin wall between two clear points is never flown through", "[slots][segment]") {
+  // A wall 0.6 m thick (p = 10) across the line, narrower than the 3.2 m
+  // between points: the paper's straight start has every point clear of it
+  // and a segment through its body, so a points-only check would accept it.
+  // The final check tests the segments whatever the QP holds: with
+  // segment_slots 0 any claim must still be clear along them; with segment
+  // slots the QP holds the segment's clearance and the solve succeeds.
+  Scenario s = paper_ends();
+  Obstacle wall = ball(50, 0, 10, 15, 10);
+  wall.semi_axes[0] = 0.3;
+  s.obstacles = {wall};
+  const Spec with_rows = spec_with(4, 20, 2), without_rows = spec_with(4, 20, 0);
+  Trajectory straight;
+  const int n = with_rows.points;
+  for (int i = 0; i <= n + 1; ++i) {
+    TrajectoryPoint p;
+    p.x = 100.0 * i / (n + 1);
+    p.y = 0;
+    p.z = 10;
+    p.v = 8;
+    p.t = p.x / 8.0;
+    straight.points.push_back(p);
+  }
+  for (const auto& p : straight.points) {
+    const double r = std::fabs(p.x - 50) / 0.3;
+    CHECK(10 * std::log(r) >= with_rows.clearance);  // every point of the line is clear
+  }
+  CHECK(segment_margin(with_rows, s, straight) < -1.0);  // a segment crosses the wall's body
+  for (const Spec* spec : {&without_rows, &with_rows}) {
+    double margin = 0;
+    const Outcome o = solve_and_check(*spec, s, &margin);
+    INFO(spec->name << " " << o.status << " margin " << margin);
+    if (o.status == "feasible") CHECK(margin >= -1e-6);
+    if (spec == &with_rows) CHECK(o.status == "feasible");
+  }
 }

@@ -27,7 +27,9 @@ TEST_CASE("sizes of the N = 30 subproblem", "[model]") {
   CHECK(s.pattern.n == 4 * N + 3 * N + 1 + N);
   CHECK(s.pattern.p == N);
   CHECK(s.pattern.A.nnz() == 10 * N - 5);  // the first equation has t_0, P_0, v_0 as data
-  CHECK(s.pattern.m == N * cap + 8 * (N + 1) + 2 * N + (3 * N + 1) + 8 * N);
+  const int seg_slots = spec.segment_slots;
+  CHECK(seg_slots == 2);
+  CHECK(s.pattern.m == N * cap + (N + 1) * seg_slots + 8 * (N + 1) + 2 * N + (3 * N + 1) + 8 * N);
   CHECK(s.pattern.G.nnz() > 0);
   // rows sorted, unique in each column
   for (const CscPattern* p : {&s.pattern.P, &s.pattern.G})
@@ -63,6 +65,27 @@ TEST_CASE("layout tables point at their (row, column)", "[model]") {
   CHECK(s.segment_pos[last + 9] == s.segment_pos[last + 10]);
   CHECK(entry_of(G, s.segment_pos[last + 10]).second == 4 * (N - 1) + 3);
   for (int l = 6; l < 9; ++l) CHECK(s.segment_pos[last + l] == -1);  // P_{N+1}
+  // segment clearance rows: P_{i-1}, P_i, t_{i-1}, t_i, the segment's slack
+  const int seg_slots = spec.segment_slots;
+  REQUIRE(seg_slots == 2);
+  for (int i = 1; i <= N + 1; ++i)
+    for (int k = 0; k < seg_slots; ++k)
+      for (int l = 0; l < kSegmentClearanceLocals; ++l) {
+        const int pos = s.segment_clearance_pos[((i - 1) * seg_slots + k) * kSegmentClearanceLocals + l];
+        const int point = l < 3 ? i - 1 : l < 6 ? i : -1, tpoint = l == 6 ? i - 1 : l == 7 ? i : -1;
+        const bool data = (point == 0 || point == N + 1) || tpoint == 0 || tpoint == N + 1;
+        INFO("segment " << i << " slot " << k << " local " << l);
+        if (data) {
+          CHECK(pos == -1);
+          continue;
+        }
+        const auto [row, col] = entry_of(G, pos);
+        CHECK(row == s.row_segment_clearance + (i - 1) * seg_slots + k);
+        const int expect = point >= 0 ? 4 * (point - 1) + l % 3
+                           : tpoint >= 0 ? s.time + tpoint - 1
+                                         : s.slack_segment + i - 1;
+        CHECK(col == expect);
+      }
   std::set<int> all;
   for (int p : s.slack_pos) all.insert(p);
   for (int p : s.lower_pos) all.insert(p);

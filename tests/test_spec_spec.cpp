@@ -179,6 +179,9 @@ TEST_CASE("out-of-range values are refused, naming the field", "[spec]") {
   CHECK(with("/obstacle_capacity", 3) == "obstacle_slots: must be an integer from 1 to 3 (got 4)");
   CHECK(with("/obstacle_slots", 0) == "obstacle_slots: must be an integer from 1 to 20 (got 0)");
   CHECK(with("/obstacle_capacity", 0) == "obstacle_slots: must be an integer from 0 to 0 (got 4)");
+  CHECK(with("/segment_slots", -1) == "segment_slots: must be an integer from 0 to 20 (got -1)");
+  CHECK(with("/segment_slots", 21) == "segment_slots: must be an integer from 0 to 20 (got 21)");
+  CHECK(with("/segment_slots", 0) == "");
   for (const char* field : {"mass", "air_density", "wing_area", "gravity", "wingspan", "oswald_efficiency", "cl_alpha"}) {
     CHECK(with(std::string("/vehicle/") + field, 0) == std::string("vehicle.") + field + ": must be > 0 (got 0)");
     CHECK(starts_with(with(std::string("/vehicle/") + field, -1.5), std::string("vehicle.") + field + ": must be > 0"));

@@ -11,9 +11,9 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (20903 flops, assembly included; two when the
+ * LDL' factorisation (23393 flops, assembly included; two when the
  * lowered x regularisation is redone at full size) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (8054 flops each),
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (8968 flops each),
  * plus one factorisation and two solves for the initial point.
  */
 #ifndef TG_QP_H
@@ -21,16 +21,16 @@
 
 #define TG_QP_N 81
 #define TG_QP_P 10
-#define TG_QP_M 259
+#define TG_QP_M 281
 #define TG_QP_P_NNZ 138
 #define TG_QP_A_NNZ 95
-#define TG_QP_G_NNZ 1443
-#define TG_QP_KKT_DIM 350      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 45976 flops / 286252 instructions, condensed 59093 / 279914; 259 rows of at most 12 entries eliminated). */
+#define TG_QP_G_NNZ 1625
+#define TG_QP_KKT_DIM 372      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 56464 flops / 378108 instructions, condensed 65798 / 312358; 281 rows of at most 12 entries eliminated). */
 #define TG_QP_KKT_FORM "condensed"
 #define TG_QP_FACTOR_DIM 91   /* dimension of the factored matrix */
-#define TG_QP_KKT_NNZ 747      /* its upper triangle */
-#define TG_QP_L_NNZ 707
+#define TG_QP_KKT_NNZ 830      /* its upper triangle */
+#define TG_QP_L_NNZ 767
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -52,7 +52,7 @@ extern const int tg_qp_P_rowind[138];
 extern const int tg_qp_A_colptr[81 + 1];
 extern const int tg_qp_A_rowind[95];
 extern const int tg_qp_G_colptr[81 + 1];
-extern const int tg_qp_G_rowind[1443];
+extern const int tg_qp_G_rowind[1625];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
@@ -60,8 +60,8 @@ typedef struct {
   double q[81];
   double A[95];
   double b[10];
-  double G[1443];
-  double h[259];      /* finite values only */
+  double G[1625];
+  double h[281];      /* finite values only */
 } tg_qp_data;
 
 typedef struct {
@@ -91,23 +91,23 @@ typedef struct {
   /* Results (original, unscaled problem). */
   double x[81];
   double y[10];
-  double z[259];
-  double s[259];
+  double z[281];
+  double s[281];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
    * scaled iterates; they are unscaled on return.) */
-  double vals[1676];  /* scaled P, A, G values */
+  double vals[1858];  /* scaled P, A, G values */
   double qs[81], bs[10];
   double cost_scale;
-  double w[259];
+  double w[281];
   double reg_x; /* regularisation of the x pivots in the current factorisation */
-  double Lx[707], Dinv[91], scatter[91];
-  double H[747], W[259], wbz[259]; /* condensed matrix; per eliminated row: W, W b */
-  double rhs[350], sol[350], res[350], permuted[350];
-  double rg[259];  /* G x + s - h (r_d and r_p live in rhs) */
+  double Lx[767], Dinv[91], scatter[91];
+  double H[830], W[281], wbz[281]; /* condensed matrix; per eliminated row: W, W b */
+  double rhs[372], sol[372], res[372], permuted[372];
+  double rg[281];  /* G x + s - h (r_d and r_p live in rhs) */
   double Px[81], Aty[81], Gtz[81];
   /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
-  float col_scale[81], row_scale_a[10], row_scale_g[259];
-  float inv_col_scale[81], inv_row_scale_a[10], inv_row_scale_g[259];
+  float col_scale[81], row_scale_a[10], row_scale_g[281];
+  float inv_col_scale[81], inv_row_scale_a[10], inv_row_scale_g[281];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */

@@ -11,9 +11,9 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (32240 flops, assembly included; two when the
+ * LDL' factorisation (35988 flops, assembly included; two when the
  * lowered x regularisation is redone at full size) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (12188 flops each),
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (13548 flops each),
  * plus one factorisation and two solves for the initial point.
  */
 #ifndef TG_QP_H
@@ -21,16 +21,16 @@
 
 #define TG_QP_N 121
 #define TG_QP_P 15
-#define TG_QP_M 384
+#define TG_QP_M 416
 #define TG_QP_P_NNZ 208
 #define TG_QP_A_NNZ 145
-#define TG_QP_G_NNZ 2178
-#define TG_QP_KKT_DIM 520      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 69878 flops / 437836 instructions, condensed 89940 / 429848; 384 rows of at most 12 entries eliminated). */
+#define TG_QP_G_NNZ 2450
+#define TG_QP_KKT_DIM 552      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 86529 flops / 585888 instructions, condensed 99968 / 478408; 416 rows of at most 12 entries eliminated). */
 #define TG_QP_KKT_FORM "condensed"
 #define TG_QP_FACTOR_DIM 136   /* dimension of the factored matrix */
-#define TG_QP_KKT_NNZ 1147      /* its upper triangle */
-#define TG_QP_L_NNZ 1094
+#define TG_QP_KKT_NNZ 1275      /* its upper triangle */
+#define TG_QP_L_NNZ 1182
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -52,7 +52,7 @@ extern const int tg_qp_P_rowind[208];
 extern const int tg_qp_A_colptr[121 + 1];
 extern const int tg_qp_A_rowind[145];
 extern const int tg_qp_G_colptr[121 + 1];
-extern const int tg_qp_G_rowind[2178];
+extern const int tg_qp_G_rowind[2450];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
@@ -60,8 +60,8 @@ typedef struct {
   double q[121];
   double A[145];
   double b[15];
-  double G[2178];
-  double h[384];      /* finite values only */
+  double G[2450];
+  double h[416];      /* finite values only */
 } tg_qp_data;
 
 typedef struct {
@@ -91,23 +91,23 @@ typedef struct {
   /* Results (original, unscaled problem). */
   double x[121];
   double y[15];
-  double z[384];
-  double s[384];
+  double z[416];
+  double s[416];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
    * scaled iterates; they are unscaled on return.) */
-  double vals[2531];  /* scaled P, A, G values */
+  double vals[2803];  /* scaled P, A, G values */
   double qs[121], bs[15];
   double cost_scale;
-  double w[384];
+  double w[416];
   double reg_x; /* regularisation of the x pivots in the current factorisation */
-  double Lx[1094], Dinv[136], scatter[136];
-  double H[1147], W[384], wbz[384]; /* condensed matrix; per eliminated row: W, W b */
-  double rhs[520], sol[520], res[520], permuted[520];
-  double rg[384];  /* G x + s - h (r_d and r_p live in rhs) */
+  double Lx[1182], Dinv[136], scatter[136];
+  double H[1275], W[416], wbz[416]; /* condensed matrix; per eliminated row: W, W b */
+  double rhs[552], sol[552], res[552], permuted[552];
+  double rg[416];  /* G x + s - h (r_d and r_p live in rhs) */
   double Px[121], Aty[121], Gtz[121];
   /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
-  float col_scale[121], row_scale_a[15], row_scale_g[384];
-  float inv_col_scale[121], inv_row_scale_a[15], inv_row_scale_g[384];
+  float col_scale[121], row_scale_a[15], row_scale_g[416];
+  float inv_col_scale[121], inv_row_scale_a[15], inv_row_scale_g[416];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */

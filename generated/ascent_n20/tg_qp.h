@@ -11,9 +11,9 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (43588 flops, assembly included; two when the
+ * LDL' factorisation (48583 flops, assembly included; two when the
  * lowered x regularisation is redone at full size) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (16324 flops each),
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (18128 flops each),
  * plus one factorisation and two solves for the initial point.
  */
 #ifndef TG_QP_H
@@ -21,16 +21,16 @@
 
 #define TG_QP_N 161
 #define TG_QP_P 20
-#define TG_QP_M 509
+#define TG_QP_M 551
 #define TG_QP_P_NNZ 278
 #define TG_QP_A_NNZ 195
-#define TG_QP_G_NNZ 2913
-#define TG_QP_KKT_DIM 690      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 93796 flops / 589592 instructions, condensed 120803 / 579954; 509 rows of at most 12 entries eliminated). */
+#define TG_QP_G_NNZ 3275
+#define TG_QP_KKT_DIM 732      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 116594 flops / 793668 instructions, condensed 134138 / 644458; 551 rows of at most 12 entries eliminated). */
 #define TG_QP_KKT_FORM "condensed"
 #define TG_QP_FACTOR_DIM 181   /* dimension of the factored matrix */
-#define TG_QP_KKT_NNZ 1547      /* its upper triangle */
-#define TG_QP_L_NNZ 1482
+#define TG_QP_KKT_NNZ 1720      /* its upper triangle */
+#define TG_QP_L_NNZ 1597
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -52,7 +52,7 @@ extern const int tg_qp_P_rowind[278];
 extern const int tg_qp_A_colptr[161 + 1];
 extern const int tg_qp_A_rowind[195];
 extern const int tg_qp_G_colptr[161 + 1];
-extern const int tg_qp_G_rowind[2913];
+extern const int tg_qp_G_rowind[3275];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
@@ -60,8 +60,8 @@ typedef struct {
   double q[161];
   double A[195];
   double b[20];
-  double G[2913];
-  double h[509];      /* finite values only */
+  double G[3275];
+  double h[551];      /* finite values only */
 } tg_qp_data;
 
 typedef struct {
@@ -91,23 +91,23 @@ typedef struct {
   /* Results (original, unscaled problem). */
   double x[161];
   double y[20];
-  double z[509];
-  double s[509];
+  double z[551];
+  double s[551];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
    * scaled iterates; they are unscaled on return.) */
-  double vals[3386];  /* scaled P, A, G values */
+  double vals[3748];  /* scaled P, A, G values */
   double qs[161], bs[20];
   double cost_scale;
-  double w[509];
+  double w[551];
   double reg_x; /* regularisation of the x pivots in the current factorisation */
-  double Lx[1482], Dinv[181], scatter[181];
-  double H[1547], W[509], wbz[509]; /* condensed matrix; per eliminated row: W, W b */
-  double rhs[690], sol[690], res[690], permuted[690];
-  double rg[509];  /* G x + s - h (r_d and r_p live in rhs) */
+  double Lx[1597], Dinv[181], scatter[181];
+  double H[1720], W[551], wbz[551]; /* condensed matrix; per eliminated row: W, W b */
+  double rhs[732], sol[732], res[732], permuted[732];
+  double rg[551];  /* G x + s - h (r_d and r_p live in rhs) */
   double Px[161], Aty[161], Gtz[161];
   /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
-  float col_scale[161], row_scale_a[20], row_scale_g[509];
-  float inv_col_scale[161], inv_row_scale_a[20], inv_row_scale_g[509];
+  float col_scale[161], row_scale_a[20], row_scale_g[551];
+  float inv_col_scale[161], inv_row_scale_a[20], inv_row_scale_g[551];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */

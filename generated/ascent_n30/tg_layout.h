@@ -9,15 +9,17 @@
 #define TG_N 30
 #define TG_CAPACITY 20
 #define TG_SLOTS 4
+#define TG_SEGMENT_SLOTS 2
 /* Bytes of the runtime's whole caller-owned workspace (tg_solve_with; the
  * runtime checks at compile time that it needs no more): a flight caller can
  * size a static buffer of doubles by it. */
-#define TG_RUNTIME_WORKSPACE_BYTES 291704
+#define TG_RUNTIME_WORKSPACE_BYTES 316024
 #define TG_NW 120
 #define TG_N_SLACKS 91
 #define TG_NVAR 241
-#define TG_NROW 759
+#define TG_NROW 821
 #define TG_CLEARANCE_LOCALS 5
+#define TG_SEGMENT_CLEARANCE_LOCALS 9
 #define TG_SEGMENT_ROWS 8
 #define TG_SEGMENT_LOCALS 12
 #define TG_SPACING_LOCALS 10
@@ -29,11 +31,12 @@
 #define TG_VAR_TIME 211
 /* Row offsets in G */
 #define TG_ROW_CLEARANCE 0
-#define TG_ROW_SEGMENT 120
-#define TG_ROW_SPACING 368
-#define TG_ROW_SLACK 428
-#define TG_ROW_LOWER 519
-#define TG_ROW_UPPER 639
+#define TG_ROW_SEGMENT_CLEARANCE 120
+#define TG_ROW_SEGMENT 182
+#define TG_ROW_SPACING 430
+#define TG_ROW_SLACK 490
+#define TG_ROW_LOWER 581
+#define TG_ROW_UPPER 701
 
 /* Vehicle (problem.md Sec. 1) */
 #define TG_MASS 0.553
@@ -75,6 +78,7 @@
 /* Position tables (index into the G / P value arrays; -1: fixed data).
  * Entries that share a position (v_{N+1} := v_N) must be accumulated. */
 extern const int tg_layout_clearance_pos[]; /* [N][CAPACITY][CLEARANCE_LOCALS] */
+extern const int tg_layout_segment_clearance_pos[]; /* [N+1][SEGMENT_SLOTS][SEGMENT_CLEARANCE_LOCALS] */
 extern const int tg_layout_segment_pos[];   /* [N+1][SEGMENT_ROWS][SEGMENT_LOCALS] */
 extern const int tg_layout_spacing_pos[];   /* [N][2][SPACING_LOCALS] */
 extern const int tg_layout_slack_pos[];     /* [N_SLACKS] */

@@ -11,9 +11,9 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (66273 flops, assembly included; two when the
+ * LDL' factorisation (73773 flops, assembly included; two when the
  * lowered x regularisation is redone at full size) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (24594 flops each),
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (27288 flops each),
  * plus one factorisation and two solves for the initial point.
  */
 #ifndef TG_QP_H
@@ -21,16 +21,16 @@
 
 #define TG_QP_N 241
 #define TG_QP_P 30
-#define TG_QP_M 759
+#define TG_QP_M 821
 #define TG_QP_P_NNZ 418
 #define TG_QP_A_NNZ 295
-#define TG_QP_G_NNZ 4383
-#define TG_QP_KKT_DIM 1030      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 141616 flops / 892932 instructions, condensed 182513 / 879994; 759 rows of at most 12 entries eliminated). */
+#define TG_QP_G_NNZ 4925
+#define TG_QP_KKT_DIM 1092      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 176724 flops / 1209228 instructions, condensed 202478 / 976558; 821 rows of at most 12 entries eliminated). */
 #define TG_QP_KKT_FORM "condensed"
 #define TG_QP_FACTOR_DIM 271   /* dimension of the factored matrix */
-#define TG_QP_KKT_NNZ 2347      /* its upper triangle */
-#define TG_QP_L_NNZ 2257
+#define TG_QP_KKT_NNZ 2610      /* its upper triangle */
+#define TG_QP_L_NNZ 2427
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -52,7 +52,7 @@ extern const int tg_qp_P_rowind[418];
 extern const int tg_qp_A_colptr[241 + 1];
 extern const int tg_qp_A_rowind[295];
 extern const int tg_qp_G_colptr[241 + 1];
-extern const int tg_qp_G_rowind[4383];
+extern const int tg_qp_G_rowind[4925];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
@@ -60,8 +60,8 @@ typedef struct {
   double q[241];
   double A[295];
   double b[30];
-  double G[4383];
-  double h[759];      /* finite values only */
+  double G[4925];
+  double h[821];      /* finite values only */
 } tg_qp_data;
 
 typedef struct {
@@ -91,23 +91,23 @@ typedef struct {
   /* Results (original, unscaled problem). */
   double x[241];
   double y[30];
-  double z[759];
-  double s[759];
+  double z[821];
+  double s[821];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
    * scaled iterates; they are unscaled on return.) */
-  double vals[5096];  /* scaled P, A, G values */
+  double vals[5638];  /* scaled P, A, G values */
   double qs[241], bs[30];
   double cost_scale;
-  double w[759];
+  double w[821];
   double reg_x; /* regularisation of the x pivots in the current factorisation */
-  double Lx[2257], Dinv[271], scatter[271];
-  double H[2347], W[759], wbz[759]; /* condensed matrix; per eliminated row: W, W b */
-  double rhs[1030], sol[1030], res[1030], permuted[1030];
-  double rg[759];  /* G x + s - h (r_d and r_p live in rhs) */
+  double Lx[2427], Dinv[271], scatter[271];
+  double H[2610], W[821], wbz[821]; /* condensed matrix; per eliminated row: W, W b */
+  double rhs[1092], sol[1092], res[1092], permuted[1092];
+  double rg[821];  /* G x + s - h (r_d and r_p live in rhs) */
   double Px[241], Aty[241], Gtz[241];
   /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
-  float col_scale[241], row_scale_a[30], row_scale_g[759];
-  float inv_col_scale[241], inv_row_scale_a[30], inv_row_scale_g[759];
+  float col_scale[241], row_scale_a[30], row_scale_g[821];
+  float inv_col_scale[241], inv_row_scale_a[30], inv_row_scale_g[821];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */

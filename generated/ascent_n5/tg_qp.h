@@ -11,9 +11,9 @@
  * tg_qp_workspace per concurrent solve.
  *
  * Worst case per call: TG_QP_MAX_ITERATIONS_BOUND iterations, each one
- * LDL' factorisation (9555 flops, assembly included; two when the
+ * LDL' factorisation (10798 flops, assembly included; two when the
  * lowered x regularisation is redone at full size) and at most
- * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (3918 flops each),
+ * 2 * (TG_QP_REFINE_BOUND + 1) triangular solve pairs (4388 flops each),
  * plus one factorisation and two solves for the initial point.
  */
 #ifndef TG_QP_H
@@ -21,16 +21,16 @@
 
 #define TG_QP_N 41
 #define TG_QP_P 5
-#define TG_QP_M 134
+#define TG_QP_M 146
 #define TG_QP_P_NNZ 68
 #define TG_QP_A_NNZ 45
-#define TG_QP_G_NNZ 708
-#define TG_QP_KKT_DIM 180      /* n + p + m: the Newton system's unknowns */
-/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 22058 flops / 134496 instructions, condensed 28230 / 129808; 134 rows of at most 12 entries eliminated). */
+#define TG_QP_G_NNZ 800
+#define TG_QP_KKT_DIM 192      /* n + p + m: the Newton system's unknowns */
+/* KKT form factored: "condensed" (the cheaper one; modelled per IPM iteration: full 26399 flops / 170328 instructions, condensed 31628 / 146308; 146 rows of at most 12 entries eliminated). */
 #define TG_QP_KKT_FORM "condensed"
 #define TG_QP_FACTOR_DIM 46   /* dimension of the factored matrix */
-#define TG_QP_KKT_NNZ 347      /* its upper triangle */
-#define TG_QP_L_NNZ 319
+#define TG_QP_KKT_NNZ 385      /* its upper triangle */
+#define TG_QP_L_NNZ 352
 
 /* Hard upper bound on interior-point iterations (settings are clipped to it). */
 #define TG_QP_MAX_ITERATIONS_BOUND 100
@@ -52,7 +52,7 @@ extern const int tg_qp_P_rowind[68];
 extern const int tg_qp_A_colptr[41 + 1];
 extern const int tg_qp_A_rowind[45];
 extern const int tg_qp_G_colptr[41 + 1];
-extern const int tg_qp_G_rowind[708];
+extern const int tg_qp_G_rowind[800];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
@@ -60,8 +60,8 @@ typedef struct {
   double q[41];
   double A[45];
   double b[5];
-  double G[708];
-  double h[134];      /* finite values only */
+  double G[800];
+  double h[146];      /* finite values only */
 } tg_qp_data;
 
 typedef struct {
@@ -91,23 +91,23 @@ typedef struct {
   /* Results (original, unscaled problem). */
   double x[41];
   double y[5];
-  double z[134];
-  double s[134];
+  double z[146];
+  double s[146];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
    * scaled iterates; they are unscaled on return.) */
-  double vals[821];  /* scaled P, A, G values */
+  double vals[913];  /* scaled P, A, G values */
   double qs[41], bs[5];
   double cost_scale;
-  double w[134];
+  double w[146];
   double reg_x; /* regularisation of the x pivots in the current factorisation */
-  double Lx[319], Dinv[46], scatter[46];
-  double H[347], W[134], wbz[134]; /* condensed matrix; per eliminated row: W, W b */
-  double rhs[180], sol[180], res[180], permuted[180];
-  double rg[134];  /* G x + s - h (r_d and r_p live in rhs) */
+  double Lx[352], Dinv[46], scatter[46];
+  double H[385], W[146], wbz[146]; /* condensed matrix; per eliminated row: W, W b */
+  double rhs[192], sol[192], res[192], permuted[192];
+  double rg[146];  /* G x + s - h (r_d and r_p live in rhs) */
   double Px[41], Aty[41], Gtz[41];
   /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
-  float col_scale[41], row_scale_a[5], row_scale_g[134];
-  float inv_col_scale[41], inv_row_scale_a[5], inv_row_scale_g[134];
+  float col_scale[41], row_scale_a[5], row_scale_g[146];
+  float inv_col_scale[41], inv_row_scale_a[5], inv_row_scale_g[146];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */

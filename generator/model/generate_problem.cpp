@@ -27,6 +27,7 @@ GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& d
   r.points = spec.points;
   r.obstacle_capacity = spec.obstacle_capacity;
   r.obstacle_slots = spec.obstacle_slots;
+  r.segment_slots = spec.segment_slots;
   r.n = st.pattern.n;
   r.p = st.pattern.p;
   r.m = st.pattern.m;
@@ -39,6 +40,7 @@ GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& d
   j["points"] = r.points;
   j["obstacle_capacity"] = r.obstacle_capacity;
   j["obstacle_slots"] = r.obstacle_slots;
+  j["segment_slots"] = r.segment_slots;
   j["n"] = r.n;
   j["p"] = r.p;
   j["m"] = r.m;

@@ -9,7 +9,7 @@ namespace trajgen {
 
 struct GenerateReport {
   std::string name;
-  int points = 0, obstacle_capacity = 0, obstacle_slots = 0;
+  int points = 0, obstacle_capacity = 0, obstacle_slots = 0, segment_slots = 0;
   long long runtime_workspace_bytes = 0;  // sizeof(tg_scp_workspace), modelled
   int n = 0, p = 0, m = 0;
   int p_nnz = 0, a_nnz = 0, g_nnz = 0;

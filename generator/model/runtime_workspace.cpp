@@ -52,8 +52,10 @@ long long runtime_workspace_bytes(const ScpStructure& st, long long qp_workspace
   s.doubles(qp.m);               // row_lin
   s.doubles(qp.m);               // row_true
   s.ints(N * at_least_one(st.slots));      // slot_obstacle
+  s.ints((N + 1) * at_least_one(st.segment_slots));  // segment_slot_obstacle
   s.doubles(at_least_one(st.capacity));    // obs_h
   s.doubles(3 * at_least_one(st.capacity));  // obs_gh
+  s.doubles(at_least_one(st.capacity));    // obs_tau
   s.doubles(at_least_one(st.capacity));    // slot_margin
   s.add(at_least_one(st.capacity), 1);     // slot_class
   s.ints(3);                     // qp_budget, qp_max_per_solve, budget_spent

@@ -44,6 +44,8 @@ ScpStructure build_scp_structure(const Spec& spec) {
   s.points = N;
   s.capacity = spec.obstacle_capacity;
   s.slots = cap;
+  const int seg_slots = spec.segment_slots;
+  s.segment_slots = seg_slots;
   const int nw = 4 * N;
   s.slack_clearance = nw;
   s.slack_segment = nw + N;
@@ -52,7 +54,8 @@ ScpStructure build_scp_structure(const Spec& spec) {
   const int n = s.time + N;
 
   s.row_clearance = 0;
-  s.row_segment = s.row_clearance + N * cap;
+  s.row_segment_clearance = s.row_clearance + N * cap;
+  s.row_segment = s.row_segment_clearance + (N + 1) * seg_slots;
   s.row_spacing = s.row_segment + (N + 1) * kSegmentRows;
   s.row_slack = s.row_spacing + 2 * N;
   s.row_lower = s.row_slack + s.n_slacks();
@@ -81,6 +84,17 @@ ScpStructure build_scp_structure(const Spec& spec) {
     v[10] = var(i, 3);
     v[11] = s.slack_segment + (i - 1);
   }
+  std::vector<int> segc_vars(static_cast<size_t>(N + 1) * kSegmentClearanceLocals);
+  for (int i = 1; i <= N + 1; ++i) {
+    int* v = &segc_vars[static_cast<size_t>(i - 1) * kSegmentClearanceLocals];
+    for (int c = 0; c < 3; ++c) {
+      v[c] = var(i - 1, c);
+      v[3 + c] = var(i, c);
+    }
+    v[6] = tvar(i - 1);
+    v[7] = tvar(i);
+    v[8] = s.slack_segment + (i - 1);
+  }
   std::vector<int> spc_vars(static_cast<size_t>(N) * kSpacingLocals);
   for (int i = 1; i <= N; ++i) {
     int* v = &spc_vars[static_cast<size_t>(i - 1) * kSpacingLocals];
@@ -100,6 +114,12 @@ ScpStructure build_scp_structure(const Spec& spec) {
       g.add(row, s.slack_clearance + (i - 1));
       g.add(row, tvar(i));
     }
+  for (int i = 1; i <= N + 1; ++i)
+    for (int k = 0; k < seg_slots; ++k)
+      for (int l = 0; l < kSegmentClearanceLocals; ++l) {
+        const int col = segc_vars[static_cast<size_t>(i - 1) * kSegmentClearanceLocals + l];
+        if (col >= 0) g.add(s.row_segment_clearance + (i - 1) * seg_slots + k, col);
+      }
   for (int i = 1; i <= N + 1; ++i)
     for (int r = 0; r < kSegmentRows; ++r)
       for (int l = 0; l < kSegmentLocals; ++l) {
@@ -165,6 +185,12 @@ ScpStructure build_scp_structure(const Spec& spec) {
       s.clearance_pos.push_back(gpos(row, s.slack_clearance + (i - 1)));
       s.clearance_pos.push_back(gpos(row, tvar(i)));
     }
+  for (int i = 1; i <= N + 1; ++i)
+    for (int k = 0; k < seg_slots; ++k)
+      for (int l = 0; l < kSegmentClearanceLocals; ++l)
+        s.segment_clearance_pos.push_back(
+            gpos(s.row_segment_clearance + (i - 1) * seg_slots + k,
+                 segc_vars[static_cast<size_t>(i - 1) * kSegmentClearanceLocals + l]));
   for (int i = 1; i <= N + 1; ++i)
     for (int r = 0; r < kSegmentRows; ++r)
       for (int l = 0; l < kSegmentLocals; ++l)

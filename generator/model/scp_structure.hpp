@@ -17,6 +17,9 @@ inline constexpr int kSegmentRows = 8;
 inline constexpr int kSpacingLocals = 10;
 // Local variables of a clearance row: x_i, y_i, z_i, slack of point i, t_i.
 inline constexpr int kClearanceLocals = 5;
+// Local variables of a segment clearance row (segment i, its minimum over
+// the straight segment): P_{i-1} (3), P_i (3), t_{i-1}, t_i, segment slack.
+inline constexpr int kSegmentClearanceLocals = 9;
 // Local variables of a time equation t_i - t_{i-1} = dt_i (Eq. 13):
 // P_{i-1}, P_i, v_{i-1}, v_i, t_{i-1}, t_i.
 inline constexpr int kTimeLocals = 10;
@@ -25,6 +28,7 @@ struct ScpStructure {
   int points = 0;    // N
   int capacity = 0;  // obstacles a scenario may hold (checked by the runtime, no rows)
   int slots = 0;     // clearance rows per point: the runtime assigns obstacles to them
+  int segment_slots = 0;  // clearance rows per segment, assigned the same way
   QpPattern pattern;
 
   // Variable offsets: 4 per point (x y z v), then slacks, then times t_i.
@@ -36,6 +40,7 @@ struct ScpStructure {
   int time = 0;             // N times t_1..t_N, after the slacks
   // Row offsets in G.
   int row_clearance = 0;  // N * slots, point-major
+  int row_segment_clearance = 0;  // (N+1) * segment_slots, segment-major
   int row_segment = 0;    // (N+1) * kSegmentRows
   int row_spacing = 0;    // N * 2 (+c, -c)
   int row_slack = 0;      // one "-s <= 0" per slack
@@ -46,6 +51,7 @@ struct ScpStructure {
   // (P_0, P_{N+1}, v_0) or absent. Duplicate positions (v_{N+1} := v_N) must
   // be accumulated by the writer.
   std::vector<int> clearance_pos;  // [N][slots][kClearanceLocals]
+  std::vector<int> segment_clearance_pos;  // [N+1][segment_slots][kSegmentClearanceLocals]
   std::vector<int> segment_pos;    // [N+1][kSegmentRows][kSegmentLocals]
   std::vector<int> spacing_pos;    // [N][2][kSpacingLocals]
   std::vector<int> slack_pos;      // [n_slacks]

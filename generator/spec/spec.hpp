@@ -70,6 +70,7 @@ struct Spec {
   int points = 30;             // N, intermediate points
   int obstacle_capacity = 20;  // most obstacles a scenario may hold (storage only)
   int obstacle_slots = 4;      // clearance rows per point in the emitted QP (docs/scp_subproblem.md)
+  int segment_slots = 2;       // clearance rows per segment (its minimum between the points), 0: none
   Vehicle vehicle;
   StateBounds state_bounds;
   ControlBounds control_bounds;

@@ -87,13 +87,14 @@ nlohmann::json interval_json(const Interval& i) { return {{"lo", i.lo}, {"hi", i
 
 Spec parse_spec(const nlohmann::json& j) {
   JsonObjectReader r(j, "",
-                     {"name", "points", "obstacle_capacity", "obstacle_slots", "vehicle", "state_bounds", "control_bounds", "weights",
+                     {"name", "points", "obstacle_capacity", "obstacle_slots", "segment_slots", "vehicle", "state_bounds", "control_bounds", "weights",
                       "clearance", "turn_margin", "qp", "scp"});
   Spec s;
   s.name = r.string("name");
   s.points = r.integer("points");
   s.obstacle_capacity = r.integer("obstacle_capacity");
   s.obstacle_slots = r.integer("obstacle_slots");
+  s.segment_slots = r.integer("segment_slots");
   s.vehicle = read_vehicle(r.object("vehicle"), "vehicle");
   s.state_bounds = read_state_bounds(r.object("state_bounds"), "state_bounds");
   s.control_bounds = read_control_bounds(r.object("control_bounds"), "control_bounds");
@@ -117,6 +118,7 @@ nlohmann::json spec_to_json(const Spec& s) {
       {"points", s.points},
       {"obstacle_capacity", s.obstacle_capacity},
       {"obstacle_slots", s.obstacle_slots},
+      {"segment_slots", s.segment_slots},
       {"vehicle",
        {{"mass", v.mass},
         {"air_density", v.air_density},

@@ -110,6 +110,9 @@ void validate_spec(const Spec& s) {
   // A slot with nothing to hold is refused; no obstacles need no slot.
   require_integer_within(s.obstacle_slots, s.obstacle_capacity > 0 ? 1 : 0,
                          std::min(s.obstacle_capacity, kMaxObstacleSlots), "obstacle_slots");
+  // 0 turns segment clearance off (the paper's problem: points only).
+  require_integer_within(s.segment_slots, 0, std::min(s.obstacle_capacity, kMaxObstacleSlots),
+                         "segment_slots");
   validate_vehicle(s.vehicle);
   validate_state_bounds(s.state_bounds);
   validate_control_bounds(s.control_bounds);
