@@ -883,22 +883,330 @@ int tg_check_input(const tg_scenario *scenario, const tg_scp_settings *settings)
   return bad_scenario(scenario) || bad_settings(settings) ? TG_STATUS_BAD_INPUT : 0;
 }
 
+/* The loop's state, shared by the phases of tg_solve_with below. */
+typedef struct {
+  tg_scp_workspace *ws;
+  const tg_scenario *sc;
+  tg_scp_settings set;
+  tg_params prm;
+  tg_qp_observer observer;
+  void *ctx;
+  tg_evaluation cur, trial, truth; /* at the iterate (model times), trial point, iterate (true times) */
+  tg_qp_info qinfo;
+  double radius, merit;
+  int status, qp_iterations, iterations;
+  int stopped, attempt, attempt_iterations, slow;
+  double best_worst, feasible_cost; /* least violation seen; cost of the verified point kept */
+  int have_feasible, polish;
+  double polish_failed_at, worst_history[TG_FLAT_WINDOW_SLOTS];
+  int flat, attempt_steps; /* loop passes of this attempt */
+  int cost_passes, cost_step, cost_phase;
+  /* this pass: the step's predicted and actual merit decrease, its length,
+   * whether the QP could be used, whether the attempt is stuck, whether
+   * the second-order correction ran */
+  double pred, ared, step;
+  int ok, stalled, soc_used;
+} tg_loop;
+
+/* What a phase asks of the loop after it. */
+enum { TG_PASS_DONE = 0, TG_PASS_NEXT = 1, TG_PASS_END = 2 };
+
+static void solve_in_loop(tg_loop *L, const tg_qp_data *data, int *usable) {
+  solve_counted(L->ws, data, &L->qinfo, &L->iterations, &L->attempt_iterations, &L->qp_iterations,
+                L->observer, L->ctx, usable);
+}
+
+/* Multipliers of the spacing equations of the QP just solved. */
+static void keep_spacing_multipliers(tg_scp_workspace *ws) {
+  int i;
+  for (i = 0; i < TG_N; ++i)
+    ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
+}
+
+static void accept_trial(tg_scp_workspace *ws) {
+  memcpy(ws->pts, ws->tpts, sizeof ws->pts);
+  memcpy(ws->v, ws->tv, sizeof ws->v);
+}
+
+/* Cost pass: one plain step for the cost from the verified point (short
+ * radius, no ratio test), then projections back onto the constraints; the
+ * cheapest verified point is what gets returned. */
+static int cost_pass_step(tg_loop *L) {
+  tg_scp_workspace *ws = L->ws;
+  L->cost_step = 0;
+  assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &L->prm, L->sc, min2(L->radius, TG_COST_RADIUS),
+           L->set.proximal, L->set.penalty, L->set.clearance_margin, 1.0);
+  solve_in_loop(L, &ws->data, &L->ok);
+  if (!L->ok) return TG_PASS_END;
+  keep_spacing_multipliers(ws);
+  take_trial(ws);
+  accept_trial(ws);
+  tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->truth);
+  L->polish = 1;
+  L->status = TG_STATUS_ITERATION_LIMIT;
+  return TG_PASS_NEXT;
+}
+
+/* Nearly feasible: a feasibility projection (cost off, proximal only) is
+ * Gauss-Newton on the constraints and converges fast; the cost's pull is
+ * what keeps the plain SCP steps long and their linearisation errors large
+ * near the end. Kept while it cuts the worst violation. */
+static void projection_step(tg_loop *L) {
+  tg_scp_workspace *ws = L->ws;
+  assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &L->prm, L->sc, max2(L->radius, 1.0),
+           TG_POLISH_PROXIMAL, L->set.penalty, L->set.clearance_margin, TG_POLISH_COST);
+  solve_in_loop(L, &ws->data, &L->ok);
+  if (L->ok) {
+    L->step = take_trial(ws);
+    tg_evaluate(&L->prm, L->sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &L->trial);
+    L->ok = evaluation_usable(&L->trial) && L->trial.worst < TG_POLISH_FACTOR * L->truth.worst;
+  }
+  if (L->ok) {
+    accept_trial(ws);
+    L->truth = L->trial;
+    /* Feasibility is the claim: stop once the final check passes with half
+     * its tolerance to spare (the projection's next step would only shave
+     * the last digits). */
+    if (L->truth.worst <= L->set.feasibility_tolerance ||
+        (L->truth.worst <= 0.5e-6 && passes_final_check(ws, L->sc, ws->pts, ws->v, &L->truth))) {
+      L->status = TG_STATUS_FEASIBLE;
+      if (L->cost_passes > 0 && L->iterations + 2 < L->set.max_iterations) {
+        --L->cost_passes;
+        L->cost_step = 1;
+        L->cost_phase = 1;
+      } else {
+        L->stopped = 1;
+      }
+    }
+  } else {
+    L->polish = 0; /* back to the plain SCP until the violation halves */
+    L->polish_failed_at = L->truth.worst;
+    L->ok = 1;
+  }
+  L->cur = L->truth;
+}
+
+/* The QP objective at the iterate with zero slacks (and the iterate's times). */
+static double objective_at_iterate(tg_scp_workspace *ws) {
+  double *at_w = ws->scratch_x;
+  int i, c;
+  memcpy(at_w, ws->qp.x, sizeof ws->scratch_x);
+  for (i = 1; i <= TG_N; ++i) {
+    for (c = 0; c < 3; ++c) at_w[var_index(i, c)] = ws->pts[3 * i + c];
+    at_w[var_index(i, 3)] = ws->v[i];
+  }
+  for (i = TG_NW; i < TG_QP_N; ++i) at_w[i] = 0.0;
+  for (i = 1; i <= TG_N; ++i) at_w[TG_VAR_TIME + i - 1] = ws->t[i];
+  return qp_objective(&ws->data, at_w);
+}
+
+/* Second-order correction: the same QP with each row shifted by its
+ * linearisation error at the trial point (curved spacing and angle rows
+ * otherwise reject good steps, the Maratos effect). Updates the trial
+ * point, ared and step when its QP is usable; returns the new ratio. */
+static double second_order_correction(tg_loop *L, double ratio) {
+  tg_scp_workspace *ws = L->ws;
+  int usable2, i;
+  L->soc_used = 1;
+  /* linearised rows at the QP's answer (its own linearised times) */
+  memcpy(ws->scratch_x, ws->qp.x, sizeof ws->scratch_x);
+  for (i = TG_NW; i < TG_NW + TG_N_SLACKS; ++i) ws->scratch_x[i] = 0.0;
+  row_values(&ws->data, ws->scratch_x, ws->row_lin);
+  /* true rows at the trial point and its true times */
+  memcpy(ws->t_keep, ws->t, sizeof ws->t);
+  /* same slots as the QP it corrects: its rows must line up */
+  assemble(ws, &ws->soc, ws->tpts, ws->tv, 1, 0, &L->prm, L->sc, L->radius, L->set.proximal,
+           L->set.penalty, L->set.clearance_margin, 1.0);
+  point_to_x(ws->tpts, ws->tv, ws->scratch_x);
+  for (i = 1; i <= TG_N; ++i) ws->scratch_x[TG_VAR_TIME + i - 1] = ws->t[i];
+  memcpy(ws->t, ws->t_keep, sizeof ws->t);
+  row_values(&ws->soc, ws->scratch_x, ws->row_true);
+  memcpy(&ws->soc, &ws->data, sizeof ws->soc);
+  for (i = 0; i < TG_ROW_SLACK; ++i) ws->soc.h[i] -= ws->row_true[i] - ws->row_lin[i];
+  solve_in_loop(L, &ws->soc, &usable2);
+  if (usable2) { /* solved or at its limit, and finite */
+    const double step2 = take_trial(ws);
+    tg_evaluate(&L->prm, L->sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &L->trial);
+    L->ared = L->merit - (L->trial.cost + L->set.penalty * L->trial.l1);
+    ratio = L->ared / L->pred;
+    L->step = max2(L->step, step2);
+  }
+  return ratio;
+}
+
+/* A plain SCP step: the QP for merit decrease, accepted by the ratio of
+ * actual to predicted decrease with a box trust region. */
+static void trust_region_step(tg_loop *L) {
+  tg_scp_workspace *ws = L->ws;
+  const tg_scp_settings *set = &L->set;
+  double obj_x, obj_w, ratio;
+  assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &L->prm, L->sc, L->radius, set->proximal,
+           set->penalty, set->clearance_margin, 1.0);
+  /* The merit at the iterate's true times (the QP models how t moves). */
+  tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, ws->t, &L->cur);
+  L->merit = L->cur.cost + set->penalty * L->cur.l1;
+  solve_in_loop(L, &ws->data, &L->ok);
+  if (!L->ok) {
+    L->radius *= 0.25;
+    if (L->radius < set->trust_radius_min) { L->status = TG_STATUS_QP_FAILURE; L->stalled = 1; }
+    return;
+  }
+  keep_spacing_multipliers(ws);
+  /* Trial point and the model's predicted decrease of the merit. */
+  L->step = take_trial(ws);
+  obj_x = qp_objective(&ws->data, ws->qp.x);
+  obj_w = objective_at_iterate(ws);
+  L->pred = set->penalty * L->cur.l1 - (obj_x - obj_w);
+  tg_evaluate(&L->prm, L->sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &L->trial);
+  L->ared = L->merit - (L->trial.cost + set->penalty * L->trial.l1);
+  /* Until feasible, only a much smaller predicted decrease means "stuck". */
+  if (L->pred <= (L->cur.worst <= set->feasibility_tolerance ? 1.0 : 1e-4) *
+                     set->optimality_tolerance * (1.0 + fabs(L->merit))) {
+    /* The model sees no useful decrease: stationary for the merit. Take the
+     * step if it does not hurt (it may finish off feasibility). */
+    if (L->ared >= 0.0 && evaluation_usable(&L->trial)) accept_trial(ws);
+    tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->truth);
+    if (L->truth.worst <= set->feasibility_tolerance) { L->status = TG_STATUS_FEASIBLE; L->stopped = 1; }
+    else if (L->step <= set->trust_radius_min) { L->status = TG_STATUS_INFEASIBLE; L->stalled = 1; }
+    else L->radius = max2(0.5 * L->step, set->trust_radius_min);
+    return;
+  }
+  ratio = L->ared / L->pred;
+  {
+    const int free_step = L->attempt_iterations <= TG_FREE_STEPS;
+    if (!(ratio >= 0.1 && evaluation_usable(&L->trial)) && !free_step &&
+        L->iterations < set->max_iterations && set->second_order_correction)
+      ratio = second_order_correction(L, ratio);
+    if ((ratio >= 0.1 || free_step) && evaluation_usable(&L->trial)) {
+      accept_trial(ws);
+      if (L->soc_used) L->radius *= TG_SOC_SHRINK; /* the plain step failed: model trusted too far */
+      else if (ratio > 0.75 && L->step > 0.9 * L->radius) L->radius = min2(2.0 * L->radius, set->trust_radius_max);
+      else if (ratio < 0.25) L->radius = 0.5 * L->radius;
+      tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->truth);
+      if (L->truth.worst <= set->feasibility_tolerance &&
+          (L->ared <= set->optimality_tolerance * (1.0 + fabs(L->merit)) || L->step <= 1e-3)) {
+        L->status = TG_STATUS_FEASIBLE;
+        L->stopped = 1;
+      }
+    } else {
+      L->radius = 0.25 * min2(L->radius, L->step);
+      if (L->radius < set->trust_radius_min) { L->status = TG_STATUS_INFEASIBLE; L->stalled = 1; }
+    }
+  }
+}
+
+/* Keeps the cheapest iterate that passes the final check (whatever happens
+ * later, the solve can honestly return it as feasible) and the least
+ * violating one. */
+static void keep_best(tg_loop *L) {
+  tg_scp_workspace *ws = L->ws;
+  if (L->truth.worst <= 1e-6 && (!L->have_feasible || L->truth.cost < L->feasible_cost) &&
+      passes_final_check(ws, L->sc, ws->pts, ws->v, &L->truth)) {
+    L->have_feasible = 1;
+    L->feasible_cost = L->truth.cost;
+    memcpy(ws->fpts, ws->pts, sizeof ws->pts);
+    memcpy(ws->fv, ws->v, sizeof ws->v);
+  }
+  if (L->truth.worst < L->best_worst) {
+    L->best_worst = L->truth.worst;
+    memcpy(ws->bpts, ws->pts, sizeof ws->pts);
+    memcpy(ws->bv, ws->v, sizeof ws->v);
+  }
+}
+
+/* Is the attempt stuck in a local minimum of the violation? */
+static void detect_stall(tg_loop *L) {
+  const double worst = L->truth.worst;
+  /* Slow progress while clearly infeasible: a local minimum of the violation. */
+  if (L->ok && worst > 1e-2 && !(L->ared > TG_SLOW_PROGRESS * L->set.penalty * L->cur.l1)) ++L->slow;
+  else L->slow = 0;
+  /* The worst violation of an attempt that will get there falls fast
+   * (measured: by half or more per QP); one that has not fallen by 10% over
+   * TG_FLAT_WINDOW QPs sits in a local minimum. */
+  if (L->attempt_steps >= TG_FLAT_WINDOW && worst > 1e-2 &&
+      worst > 0.9 * L->worst_history[(L->attempt_steps - TG_FLAT_WINDOW) % TG_FLAT_WINDOW_SLOTS])
+    ++L->flat;
+  L->worst_history[L->attempt_steps % TG_FLAT_WINDOW_SLOTS] = worst;
+  ++L->attempt_steps;
+  if (!L->stopped && worst > 1e-2 &&
+      (L->attempt_iterations >= TG_STALL_ITERATIONS || L->slow >= 3 || L->flat > 0 ||
+       L->radius < 1e-3 * L->set.trust_radius))
+    L->stalled = 1;
+  /* Nearly feasible but the trust region has collapsed: the last violations
+   * sit where the constraints conflict (measured: a segment's clearance
+   * against its turn-rate bound next to the goal), and crawling on at this
+   * radius spends the whole iteration limit. */
+  if (!L->stopped && worst > L->set.feasibility_tolerance && L->radius < 1e-3 * L->set.trust_radius)
+    L->stalled = 1;
+}
+
+/* Starts attempt L->attempt from its start shape: every slot idle, no
+ * multipliers, the initial trust radius. */
+static void start_attempt(tg_loop *L) {
+  tg_scp_workspace *ws = L->ws;
+  L->attempt_iterations = 0;
+  L->slow = 0;
+  L->flat = 0;
+  L->attempt_steps = 0;
+  L->polish = 1;
+  initial_point(ws, L->sc, ws->shape_order[L->attempt]);
+  clear_slots(ws);
+  memset(ws->lambda, 0, sizeof ws->lambda);
+  L->radius = L->set.trust_radius;
+}
+
+/* Stuck in a local minimum of the violation: start over around another side
+ * of the obstacles, keeping the best point so far; no restart once a
+ * verified point exists. */
+static void restart_if_stalled(tg_loop *L) {
+  if (L->stalled && !L->stopped && L->have_feasible) L->stopped = 1;
+  if (!L->stalled || L->stopped) return;
+  if (L->attempt + 1 < TG_MAX_ATTEMPTS) {
+    ++L->attempt;
+    start_attempt(L);
+    tg_evaluate(&L->prm, L->sc, L->ws->pts, L->ws->v, L->ws->scratch_t, NULL, &L->truth);
+    L->status = TG_STATUS_ITERATION_LIMIT;
+  } else {
+    L->stopped = 1;
+  }
+}
+
+/* The point to return - the cheapest verified one, else the least violating
+ * - and its status: whatever stopped the loop, only the final check may
+ * claim feasibility. */
+static int finish(tg_loop *L, tg_point *points, tg_solve_info *info) {
+  tg_scp_workspace *ws = L->ws;
+  int recovered;
+  if (L->have_feasible) {
+    memcpy(ws->pts, ws->fpts, sizeof ws->pts);
+    memcpy(ws->v, ws->fv, sizeof ws->v);
+  } else if (!(L->status == TG_STATUS_FEASIBLE && L->stopped)) {
+    tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->truth);
+    if (L->best_worst < L->truth.worst) {
+      memcpy(ws->pts, ws->bpts, sizeof ws->pts);
+      memcpy(ws->v, ws->bv, sizeof ws->v);
+    }
+  }
+  if (ws->budget_spent && L->status != TG_STATUS_FEASIBLE) L->status = TG_STATUS_ITERATION_LIMIT;
+  tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->cur);
+  write_points(ws, L->sc, points, &recovered);
+  if (claim_holds(&L->cur, points, recovered)) L->status = TG_STATUS_FEASIBLE;
+  else if (L->status == TG_STATUS_FEASIBLE) L->status = TG_STATUS_INFEASIBLE;
+  if (info) {
+    info->status = L->status;
+    info->iterations = L->iterations;
+    info->qp_iterations = L->qp_iterations;
+    info->cost = L->cur.cost;
+    info->max_violation = L->cur.worst;
+  }
+  return L->status;
+}
+
 int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings *settings,
                   const tg_scenario *sc, tg_point *points, tg_solve_info *info,
                   tg_qp_observer observer, void *ctx) {
   tg_scp_workspace *ws = (tg_scp_workspace *)workspace;
-  tg_scp_settings set;
-  tg_params prm;
-  tg_evaluation cur, trial, truth;
-  tg_qp_info qinfo;
-  double radius, merit = 0.0;
-  int it, status = TG_STATUS_ITERATION_LIMIT, qp_iterations = 0, iterations = 0, recovered, i;
-  int stopped = 0, attempt = 0, attempt_iterations = 0, slow = 0;
-  double best_worst, feasible_cost = 0.0;
-  int have_feasible = 0, polish = 1;
-  double polish_failed_at = 0.0, worst_history[TG_FLAT_WINDOW_SLOTS];
-  int flat = 0, attempt_steps = 0; /* loop passes of this attempt */
-  int cost_passes, cost_step = 0, cost_phase = 0;
+  tg_loop loop, *L = &loop;
 
   if (info) memset(info, 0, sizeof *info);
   if (!ws || workspace_bytes < sizeof(tg_scp_workspace) || (size_t)ws % sizeof(double) != 0 ||
@@ -906,276 +1214,56 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
     if (info) info->status = TG_STATUS_BAD_INPUT;
     return TG_STATUS_BAD_INPUT;
   }
-  if (settings) set = *settings; else tg_default_settings(&set);
-  cost_passes = set.cost_passes;
-  spec_params(&prm);
+  memset(L, 0, sizeof *L);
+  L->ws = ws;
+  L->sc = sc;
+  L->observer = observer;
+  L->ctx = ctx;
+  L->status = TG_STATUS_ITERATION_LIMIT;
+  if (settings) L->set = *settings; else tg_default_settings(&L->set);
+  L->cost_passes = L->set.cost_passes;
+  spec_params(&L->prm);
   tg_qp_default_settings(&ws->qp_settings);
-  if (set.qp_max_iterations > 0) ws->qp_settings.max_iterations = set.qp_max_iterations;
+  if (L->set.qp_max_iterations > 0) ws->qp_settings.max_iterations = L->set.qp_max_iterations;
   ws->qp_max_per_solve = ws->qp_settings.max_iterations;
-  ws->qp_budget = set.qp_iteration_budget;
+  ws->qp_budget = L->set.qp_iteration_budget;
   ws->budget_spent = 0;
 
-  rank_start_shapes(ws, &prm, sc, set.penalty);
-  initial_point(ws, sc, ws->shape_order[0]);
-  clear_slots(ws);
-  memset(ws->lambda, 0, sizeof ws->lambda);
-  radius = set.trust_radius;
+  rank_start_shapes(ws, &L->prm, sc, L->set.penalty);
+  start_attempt(L);
   memcpy(ws->bpts, ws->pts, sizeof ws->pts);
   memcpy(ws->bv, ws->v, sizeof ws->v);
-  tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
-  best_worst = truth.worst;
-  if (passes_final_check(ws, sc, ws->pts, ws->v, &truth)) {
-    have_feasible = 1;
-    feasible_cost = truth.cost;
+  tg_evaluate(&L->prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->truth);
+  L->best_worst = L->truth.worst;
+  if (passes_final_check(ws, sc, ws->pts, ws->v, &L->truth)) {
+    L->have_feasible = 1;
+    L->feasible_cost = L->truth.cost;
     memcpy(ws->fpts, ws->pts, sizeof ws->pts);
     memcpy(ws->fv, ws->v, sizeof ws->v);
   }
 
-  for (it = 0; iterations < set.max_iterations && !stopped && !ws->budget_spent; ++it) {
-    double pred = 0.0, ared = 0.0, step = 0.0, obj_x, obj_w, ratio;
-    int ok = 1, stalled = 0, soc_used = 0;
-    if (!polish && truth.worst < 0.5 * polish_failed_at) polish = 1;
-    if (cost_phase && !cost_step && !(polish && truth.worst <= TG_POLISH_START)) break;
-    if (cost_step) {
-      /* Cost pass: one plain step for the cost from the verified point
-       * (short radius, no ratio test), then projections back onto the
-       * constraints; the cheapest verified point is what gets returned. */
-      cost_step = 0;
-      assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &prm, sc, min2(radius, TG_COST_RADIUS),
-               set.proximal, set.penalty, set.clearance_margin, 1.0);
-      solve_counted(ws, &ws->data, &qinfo, &iterations, &attempt_iterations, &qp_iterations, observer,
-                    ctx, &ok);
-      if (!ok) break;
-      for (i = 0; i < TG_N; ++i)
-        ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
-      take_trial(ws);
-      memcpy(ws->pts, ws->tpts, sizeof ws->pts);
-      memcpy(ws->v, ws->tv, sizeof ws->v);
-      tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
-      polish = 1;
-      status = TG_STATUS_ITERATION_LIMIT;
+  /* Each pass solves one QP (two with the second-order correction); the
+   * iteration limit (<= TG_SCP_MAX_ITERATIONS_BOUND, refused above it)
+   * bounds the loop. */
+  while (L->iterations < L->set.max_iterations && !L->stopped && !ws->budget_spent) {
+    int next;
+    L->pred = L->ared = L->step = 0.0;
+    L->ok = 1;
+    L->stalled = L->soc_used = 0;
+    if (!L->polish && L->truth.worst < 0.5 * L->polish_failed_at) L->polish = 1;
+    if (L->cost_phase && !L->cost_step && !(L->polish && L->truth.worst <= TG_POLISH_START)) break;
+    if (L->cost_step) {
+      next = cost_pass_step(L);
+      if (next == TG_PASS_END) break;
       continue;
     }
-    if (polish && truth.worst <= TG_POLISH_START) {
-      /* Nearly feasible: a feasibility projection (cost off, proximal only)
-       * is Gauss-Newton on the constraints and converges fast; the cost's
-       * pull is what keeps the plain SCP steps long and their linearisation
-       * errors large near the end. Kept while it cuts the worst violation. */
-      assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &prm, sc, max2(radius, 1.0), TG_POLISH_PROXIMAL,
-               set.penalty, set.clearance_margin, TG_POLISH_COST);
-      solve_counted(ws, &ws->data, &qinfo, &iterations, &attempt_iterations, &qp_iterations,
-                    observer, ctx, &ok);
-      if (ok) {
-        step = take_trial(ws);
-        tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
-        ok = evaluation_usable(&trial) && trial.worst < TG_POLISH_FACTOR * truth.worst;
-      }
-      if (ok) {
-        memcpy(ws->pts, ws->tpts, sizeof ws->pts);
-        memcpy(ws->v, ws->tv, sizeof ws->v);
-        truth = trial;
-        /* Feasibility is the claim: stop once the final check passes with
-         * half its tolerance to spare (the projection's next step would
-         * only shave the last digits). */
-        if (truth.worst <= set.feasibility_tolerance ||
-            (truth.worst <= 0.5e-6 && passes_final_check(ws, sc, ws->pts, ws->v, &truth))) {
-          status = TG_STATUS_FEASIBLE;
-          if (cost_passes > 0 && iterations + 2 < set.max_iterations) {
-            --cost_passes;
-            cost_step = 1;
-            cost_phase = 1;
-          } else {
-            stopped = 1;
-          }
-        }
-      } else {
-        polish = 0; /* back to the plain SCP until the violation halves */
-        polish_failed_at = truth.worst;
-        ok = 1;
-      }
-      cur = truth;
-    } else {
-      assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &prm, sc, radius, set.proximal, set.penalty,
-               set.clearance_margin, 1.0);
-      /* The merit at the iterate's true times (the QP models how t moves). */
-      tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, ws->t, &cur);
-      merit = cur.cost + set.penalty * cur.l1;
-      solve_counted(ws, &ws->data, &qinfo, &iterations, &attempt_iterations, &qp_iterations,
-                    observer, ctx, &ok);
-      if (!ok) {
-        radius *= 0.25;
-        if (radius < set.trust_radius_min) { status = TG_STATUS_QP_FAILURE; stalled = 1; }
-      } else {
-        for (i = 0; i < TG_N; ++i)
-          ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
-        /* Trial point and the model's predicted decrease of the merit. */
-        step = take_trial(ws);
-        obj_x = qp_objective(&ws->data, ws->qp.x);
-        {
-          /* the same objective at the iterate with zero slacks */
-          double *at_w = ws->scratch_x;
-          memcpy(at_w, ws->qp.x, sizeof ws->scratch_x);
-          for (i = 1; i <= TG_N; ++i) {
-            int c;
-            for (c = 0; c < 3; ++c) at_w[var_index(i, c)] = ws->pts[3 * i + c];
-            at_w[var_index(i, 3)] = ws->v[i];
-          }
-          for (i = TG_NW; i < TG_QP_N; ++i) at_w[i] = 0.0;
-          for (i = 1; i <= TG_N; ++i) at_w[TG_VAR_TIME + i - 1] = ws->t[i];
-          obj_w = qp_objective(&ws->data, at_w);
-        }
-        pred = set.penalty * cur.l1 - (obj_x - obj_w);
-        tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
-        ared = merit - (trial.cost + set.penalty * trial.l1);
-        /* Until feasible, only a much smaller predicted decrease means "stuck". */
-        if (pred <= (cur.worst <= set.feasibility_tolerance ? 1.0 : 1e-4) *
-                        set.optimality_tolerance * (1.0 + fabs(merit))) {
-          /* The model sees no useful decrease: stationary for the merit. Take
-           * the step if it does not hurt (it may finish off feasibility). */
-          if (ared >= 0.0 && evaluation_usable(&trial)) {
-            memcpy(ws->pts, ws->tpts, sizeof ws->pts);
-            memcpy(ws->v, ws->tv, sizeof ws->v);
-          }
-          tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
-          if (truth.worst <= set.feasibility_tolerance) { status = TG_STATUS_FEASIBLE; stopped = 1; }
-          else if (step <= set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stalled = 1; }
-          else radius = max2(0.5 * step, set.trust_radius_min);
-        } else {
-          ratio = ared / pred;
-          const int free_step = attempt_iterations <= TG_FREE_STEPS;
-          if (!(ratio >= 0.1 && evaluation_usable(&trial)) && !free_step && iterations < set.max_iterations &&
-              set.second_order_correction) {
-            /* Second-order correction: the same QP with each row shifted by
-             * its linearisation error at the trial point (curved spacing and
-             * angle rows otherwise reject good steps, the Maratos effect). */
-            int usable2;
-            soc_used = 1;
-            /* linearised rows at the QP's answer (its own linearised times) */
-            memcpy(ws->scratch_x, ws->qp.x, sizeof ws->scratch_x);
-            for (i = TG_NW; i < TG_NW + TG_N_SLACKS; ++i) ws->scratch_x[i] = 0.0;
-            row_values(&ws->data, ws->scratch_x, ws->row_lin);
-            /* true rows at the trial point and its true times */
-            memcpy(ws->t_keep, ws->t, sizeof ws->t);
-            /* same slots as the QP it corrects: its rows must line up */
-            assemble(ws, &ws->soc, ws->tpts, ws->tv, 1, 0, &prm, sc, radius, set.proximal,
-                     set.penalty, set.clearance_margin, 1.0);
-            point_to_x(ws->tpts, ws->tv, ws->scratch_x);
-            for (i = 1; i <= TG_N; ++i) ws->scratch_x[TG_VAR_TIME + i - 1] = ws->t[i];
-            memcpy(ws->t, ws->t_keep, sizeof ws->t);
-            row_values(&ws->soc, ws->scratch_x, ws->row_true);
-            memcpy(&ws->soc, &ws->data, sizeof ws->soc);
-            for (i = 0; i < TG_ROW_SLACK; ++i) ws->soc.h[i] -= ws->row_true[i] - ws->row_lin[i];
-            solve_counted(ws, &ws->soc, &qinfo, &iterations, &attempt_iterations, &qp_iterations, observer,
-                          ctx, &usable2);
-            if (usable2) { /* solved or at its limit, and finite */
-              const double step2 = take_trial(ws);
-              tg_evaluate(&prm, sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &trial);
-              ared = merit - (trial.cost + set.penalty * trial.l1);
-              ratio = ared / pred;
-              step = max2(step, step2);
-            }
-          }
-          if ((ratio >= 0.1 || free_step) && evaluation_usable(&trial)) {
-            memcpy(ws->pts, ws->tpts, sizeof ws->pts);
-            memcpy(ws->v, ws->tv, sizeof ws->v);
-            if (soc_used) radius *= TG_SOC_SHRINK; /* the plain step failed: model trusted too far */
-            else if (ratio > 0.75 && step > 0.9 * radius) radius = min2(2.0 * radius, set.trust_radius_max);
-            else if (ratio < 0.25) radius = 0.5 * radius;
-            tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
-            if (truth.worst <= set.feasibility_tolerance &&
-                (ared <= set.optimality_tolerance * (1.0 + fabs(merit)) || step <= 1e-3)) {
-              status = TG_STATUS_FEASIBLE;
-              stopped = 1;
-            }
-          } else {
-            radius = 0.25 * min2(radius, step);
-            if (radius < set.trust_radius_min) { status = TG_STATUS_INFEASIBLE; stalled = 1; }
-          }
-        }
-      }
-    }
-    /* Slow progress while clearly infeasible: a local minimum of the violation. */
-    if (ok && truth.worst > 1e-2 && !(ared > TG_SLOW_PROGRESS * set.penalty * cur.l1)) ++slow;
-    else slow = 0;
-    /* The worst violation of an attempt that will get there falls fast
-     * (measured: by half or more per QP); one that has not fallen by 10%
-     * over TG_FLAT_WINDOW QPs sits in a local minimum. */
-    if (attempt_steps >= TG_FLAT_WINDOW && truth.worst > 1e-2 &&
-        truth.worst > 0.9 * worst_history[(attempt_steps - TG_FLAT_WINDOW) % TG_FLAT_WINDOW_SLOTS])
-      ++flat;
-    worst_history[attempt_steps % TG_FLAT_WINDOW_SLOTS] = truth.worst;
-    ++attempt_steps;
-    if (!stopped && truth.worst > 1e-2 &&
-        (attempt_iterations >= TG_STALL_ITERATIONS || slow >= 3 || flat > 0 ||
-         radius < 1e-3 * set.trust_radius))
-      stalled = 1;
-    /* Nearly feasible but the trust region has collapsed: the last
-     * violations sit where the constraints conflict (measured: a segment's
-     * clearance against its turn-rate bound next to the goal), and crawling
-     * on at this radius spends the whole iteration limit. */
-    if (!stopped && truth.worst > set.feasibility_tolerance && radius < 1e-3 * set.trust_radius)
-      stalled = 1;
-    /* Remember the cheapest iterate that passes the final check: whatever
-     * happens later, the solve can honestly return it as feasible. */
-    if (truth.worst <= 1e-6 && (!have_feasible || truth.cost < feasible_cost) &&
-        passes_final_check(ws, sc, ws->pts, ws->v, &truth)) {
-      have_feasible = 1;
-      feasible_cost = truth.cost;
-      memcpy(ws->fpts, ws->pts, sizeof ws->pts);
-      memcpy(ws->fv, ws->v, sizeof ws->v);
-    }
-    if (truth.worst < best_worst) {
-      best_worst = truth.worst;
-      memcpy(ws->bpts, ws->pts, sizeof ws->pts);
-      memcpy(ws->bv, ws->v, sizeof ws->v);
-    }
-    if (stalled && !stopped && have_feasible) stopped = 1; /* no restart once feasible */
-    if (stalled && !stopped) {
-      /* Stuck in a local minimum of the violation: start over around
-       * another side of the obstacles, keeping the best point so far. */
-      if (attempt + 1 < TG_MAX_ATTEMPTS) {
-        ++attempt;
-        attempt_iterations = 0;
-        slow = 0;
-        flat = 0;
-        attempt_steps = 0;
-        polish = 1;
-        initial_point(ws, sc, ws->shape_order[attempt]);
-        clear_slots(ws);
-        memset(ws->lambda, 0, sizeof ws->lambda);
-        radius = set.trust_radius;
-        tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
-        status = TG_STATUS_ITERATION_LIMIT;
-      } else {
-        stopped = 1;
-      }
-    }
+    if (L->polish && L->truth.worst <= TG_POLISH_START) projection_step(L);
+    else trust_region_step(L);
+    detect_stall(L);
+    keep_best(L);
+    restart_if_stalled(L);
   }
-  if (have_feasible) { /* the cheapest verified point seen */
-    memcpy(ws->pts, ws->fpts, sizeof ws->pts);
-    memcpy(ws->v, ws->fv, sizeof ws->v);
-  } else if (!(status == TG_STATUS_FEASIBLE && stopped)) { /* the least violating point */
-    tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &truth);
-    if (best_worst < truth.worst) {
-      memcpy(ws->pts, ws->bpts, sizeof ws->pts);
-      memcpy(ws->v, ws->bv, sizeof ws->v);
-    }
-  }
-
-  if (ws->budget_spent && status != TG_STATUS_FEASIBLE) status = TG_STATUS_ITERATION_LIMIT;
-  /* Whatever stopped the loop, only the final check may claim feasibility. */
-  tg_evaluate(&prm, sc, ws->pts, ws->v, ws->scratch_t, NULL, &cur);
-  write_points(ws, sc, points, &recovered);
-  if (claim_holds(&cur, points, recovered)) status = TG_STATUS_FEASIBLE;
-  else if (status == TG_STATUS_FEASIBLE) status = TG_STATUS_INFEASIBLE;
-  if (info) {
-    info->status = status;
-    info->iterations = iterations;
-    info->qp_iterations = qp_iterations;
-    info->cost = cur.cost;
-    info->max_violation = cur.worst;
-  }
-  return status;
+  return finish(L, points, info);
 }
 
 /* One static workspace for the plain entry point; union for alignment. */
