@@ -29,7 +29,11 @@ const char* kBenchHelp =
     "Solves N (default 100) seeded Monte Carlo scenarios (problem.md Sec. 5; seeds\n"
     "S, S+1, ...; default S = 1), verifies every answer with the independent checker,\n"
     "and reports verified-feasible count, SCP iterations, solve-time percentiles,\n"
-    "J_G and the flyability deviation Ad. --json FILE also writes per-scenario rows.\n"
+    "J_G and the flyability deviation Ad. \"verified\" is the checker's verdict at the\n"
+    "points (formats.md's claim); over those answers it then counts segments that\n"
+    "come below eps_s between the points (segment_clearance), flown paths (Eq. 1\n"
+    "with the recovered controls) that enter an obstacle's body, and Ad max > 3 m.\n"
+    "--json FILE also writes per-scenario rows.\n"
     "--adversarial draws valid scenarios at the edges of the input rules instead\n"
     "(extreme magnitudes, covered corridors, walls, fast crossings, extreme ends,\n"
     "grazing obstacles; family = seed % 6): the count that matters is \"refuted\".\n"
@@ -67,6 +71,10 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
 
   std::vector<double> times, iterations, costs, ad_mean, ad_max;
   int verified = 0, claimed = 0, refuted = 0;
+  // Over the verified answers: the segments and the flown path.
+  int segment_below = 0, flown_checked = 0, flown_enters = 0, ad_max_over_3 = 0;
+  double worst_segment = INFINITY, worst_flown = INFINITY;
+  unsigned long long worst_segment_seed = 0, worst_flown_seed = 0;
   std::map<std::string, int> statuses;  // how the runtime answered, by status word
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < count; ++i) {
@@ -78,22 +86,45 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
     const bool claims = traj.status == "feasible";
     ++statuses[traj.status];
     claimed += claims;
-    verified += claims && report.feasible;
-    refuted += claims && !report.feasible;
+    // The runtime's claim is formats.md's, at the points: segments are
+    // counted below, they do not refute it.
+    const bool holds = claims && report.points_feasible;
+    verified += holds;
+    refuted += claims && !report.points_feasible;
     times.push_back(traj.solve_time_s);
     iterations.push_back(traj.iterations);
-    if (claims && report.feasible) {
+    if (holds) {
       costs.push_back(report.recomputed_cost);
       if (report.flyability.computed) {
         ad_mean.push_back(report.flyability.mean_deviation);
         ad_max.push_back(report.flyability.max_deviation);
+        ad_max_over_3 += report.flyability.max_deviation > 3.0;
+      }
+      segment_below += report.summary_of("segment_clearance").violated > 0;
+      if (!scenario.obstacles.empty() && report.min_segment_margin < worst_segment) {
+        worst_segment = report.min_segment_margin;
+        worst_segment_seed = seed;
+      }
+      if (report.flown.computed) {
+        ++flown_checked;
+        flown_enters += report.flown.enters;
+        if (report.flown.min_h < worst_flown) {
+          worst_flown = report.flown.min_h;
+          worst_flown_seed = seed;
+        }
       }
     }
     rows.push_back({{"seed", seed},
                     {"family", adversarial ? adversarial_family(seed) : "monte_carlo"},
                     {"obstacles", scenario.obstacles.size()},
                     {"status", traj.status},
-                    {"verified", report.feasible},
+                    {"verified", holds},
+                    {"verified_with_segments", claims && report.feasible},
+                    {"segment_violations", report.summary_of("segment_clearance").violated},
+                    {"segment_margin", std::isfinite(report.min_segment_margin) ? nlohmann::json(report.min_segment_margin) : nlohmann::json()},
+                    {"flown_computed", report.flown.computed},
+                    {"flown_enters", report.flown.enters},
+                    {"flown_min_h", std::isfinite(report.flown.min_h) ? nlohmann::json(report.flown.min_h) : nlohmann::json()},
                     {"iterations", traj.iterations},
                     {"qp_iterations", traj.extra.value("qp_iterations", 0)},
                     {"solve_time_s", traj.solve_time_s},
@@ -119,10 +150,18 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
                      percentile(costs, 0), percentile(costs, 100));
   out << fmt::format("Ad mean [m]         median {:.3f}  max {:.3f}   (Ad max median {:.3f})\n",
                      percentile(ad_mean, 50), percentile(ad_mean, 100), percentile(ad_max, 50));
+  out << fmt::format("segment below eps_s {} / {} verified   (worst h - eps_s along a segment {:.4g}, seed {})\n",
+                     segment_below, verified, worst_segment, worst_segment_seed);
+  out << fmt::format("flown enters body   {} / {} verified   (worst flown min h {:.4g}, seed {})\n", flown_enters,
+                     flown_checked, worst_flown, worst_flown_seed);
+  out << fmt::format("Ad max > 3 m        {} / {} verified   (Ad mean median {:.3f} m)\n", ad_max_over_3,
+                     static_cast<int>(ad_max.size()), percentile(ad_mean, 50));
   if (a.has("--json")) {
     nlohmann::json j = {{"spec", spec.name}, {"count", count}, {"seed", seed0}, {"adversarial", adversarial},
                         {"verified_feasible", verified}, {"claimed_feasible", claimed},
-                        {"refuted", refuted}, {"statuses", statuses}, {"scenarios", rows}};
+                        {"refuted", refuted}, {"statuses", statuses},
+                        {"segment_below_eps_s", segment_below}, {"flown_enters_body", flown_enters},
+                        {"ad_max_over_3m", ad_max_over_3}, {"scenarios", rows}};
     write_json_atomically(a.value("--json"), j);
   }
   return refuted == 0 ? 0 : 1;

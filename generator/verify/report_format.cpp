@@ -22,10 +22,22 @@ std::string format_report_text(const VerifyReport& r) {
     for (const auto& v : r.violations) out += fmt::format("  {}: {}\n", v.check, v.detail);
   }
   if (r.points > 0 && r.obstacles > 0 && r.min_clearance_point >= 0)
-    out += fmt::format("closest approach: h - eps_s = {:.6g} at P_{}, obstacle {} "
-                       "(sampled between points: {:.6g})\n",
-                       r.min_clearance_margin, r.min_clearance_point, r.min_clearance_obstacle,
-                       r.min_margin_between_points);
+    out += fmt::format("closest approach at the points: h - eps_s = {:.6g} at P_{}, obstacle {}\n",
+                       r.min_clearance_margin, r.min_clearance_point, r.min_clearance_obstacle);
+  if (r.obstacles > 0 && r.segment_pairs > 0) {
+    const std::string pairs = fmt::format("{} (segment, obstacle) pairs, {} screened as far (h - eps_s > {:g})",
+                                          r.segment_pairs, r.segment_pairs_screened, kSegmentScreenMargin);
+    if (r.min_segment_exact && r.min_segment_segment >= 0)
+      out += fmt::format("closest approach along the segments: h - eps_s = {:.6g} on segment {} (P_{} to P_{}), "
+                         "obstacle {}, t = {:.6g} s; {}\n",
+                         r.min_segment_margin, r.min_segment_segment, r.min_segment_segment - 1,
+                         r.min_segment_segment, r.min_segment_obstacle, r.min_segment_time, pairs);
+    else if (r.min_segment_exact)
+      out += fmt::format("closest approach along the segments: h - eps_s = {:.6g}; {}\n", r.min_segment_margin, pairs);
+    else
+      out += fmt::format("closest approach along the segments: h - eps_s > {:g} everywhere; {}\n",
+                         r.min_segment_margin, pairs);
+  }
   if (!r.t.empty()) out += fmt::format("recomputed: t_f = {:.6g} s, J_G = {:.10g}\n", r.t.back(), r.recomputed_cost);
   const Flyability& f = r.flyability;
   if (f.computed && f.integration_ok)
@@ -34,14 +46,22 @@ std::string format_report_text(const VerifyReport& r) {
                        f.mean_deviation, r.points + 1, f.max_deviation, f.max_deviation_point);
   else
     out += "flyability: not computed\n";
+  out += r.flown.judgement() + "\n";
   for (const auto& n : r.notes) out += "note: " + n + "\n";
+  size_t along = 0;
+  for (const auto& v : r.violations) along += VerifyReport::is_segment_check(v.check) ? 1 : 0;
   if (r.feasible)
-    out += "verdict: FEASIBLE (every constraint holds to 1e-6)\n";
+    out += "verdict: FEASIBLE (every constraint holds to 1e-6, at the points and along the segments)\n";
+  else if (r.points_feasible)
+    out += fmt::format("verdict: INFEASIBLE ({} violation(s), all along the segments; every check at the "
+                       "points holds)\n", r.violations.size());
   else if (r.geometric_feasible)
-    out += fmt::format("verdict: INFEASIBLE ({} violation(s), all on the original controls; the geometric "
-                       "constraints of formats.md hold)\n", r.violations.size());
+    out += fmt::format("verdict: INFEASIBLE ({} violation(s): {} on the original controls, {} along the segments; "
+                       "the geometric constraints of formats.md hold at the points)\n",
+                       r.violations.size(), r.violations.size() - along, along);
   else
-    out += fmt::format("verdict: INFEASIBLE ({} violation(s))\n", r.violations.size());
+    out += fmt::format("verdict: INFEASIBLE ({} violation(s), {} of them along the segments)\n",
+                       r.violations.size(), along);
   return out;
 }
 
@@ -49,6 +69,7 @@ nlohmann::json report_to_json(const VerifyReport& r) {
   nlohmann::json j;
   j["verdict"] = r.verdict();
   j["feasible"] = r.feasible;
+  j["points_feasible"] = r.points_feasible;
   j["geometric_feasible"] = r.geometric_feasible;
   j["claimed_status"] = r.claimed_status;
   j["points"] = r.points;
@@ -67,7 +88,17 @@ nlohmann::json report_to_json(const VerifyReport& r) {
   }
   j["violations"] = list;
   j["min_clearance_margin"] = number(r.min_clearance_margin);
-  j["min_margin_between_points"] = number(r.min_margin_between_points);
+  nlohmann::json seg = {{"min_margin", number(r.min_segment_margin)},
+                        {"exact", r.min_segment_exact},
+                        {"pairs", r.segment_pairs},
+                        {"screened", r.segment_pairs_screened},
+                        {"screen_margin", kSegmentScreenMargin}};
+  if (r.min_segment_segment >= 0) {
+    seg["segment"] = r.min_segment_segment;
+    seg["obstacle"] = r.min_segment_obstacle;
+    seg["time"] = number(r.min_segment_time);
+  }
+  j["segment_clearance"] = seg;
   j["recomputed_cost"] = number(r.recomputed_cost);
   j["final_time"] = r.t.empty() ? nlohmann::json() : number(r.t.back());
   const Flyability& f = r.flyability;
@@ -75,6 +106,26 @@ nlohmann::json report_to_json(const VerifyReport& r) {
                      {"mean_deviation", number(f.mean_deviation)},
                      {"max_deviation", number(f.max_deviation)},
                      {"max_deviation_point", f.max_deviation_point}};
+  const FlownPath& fp = r.flown;
+  nlohmann::json flown = {{"computed", fp.computed}, {"judgement", fp.judgement()}};
+  if (fp.computed) {
+    flown["clear"] = !fp.enters;
+    flown["min_h"] = number(fp.min_h);
+    flown["min_exact"] = fp.min_exact;
+    if (fp.min_obstacle >= 0) {
+      flown["min_segment"] = fp.min_segment;
+      flown["min_obstacle"] = fp.min_obstacle;
+      flown["min_time"] = number(fp.min_time);
+      flown["min_position"] = {number(fp.min_position[0]), number(fp.min_position[1]), number(fp.min_position[2])};
+    }
+    if (fp.enters)
+      flown["entry"] = {{"segment", fp.entry_segment}, {"obstacle", fp.entry_obstacle}, {"time", number(fp.entry_time)}};
+    flown["ad_mean"] = number(f.mean_deviation);
+    flown["ad_max"] = number(f.max_deviation);
+    flown["pairs"] = fp.pairs;
+    flown["screened"] = fp.pairs_screened;
+  }
+  j["flown"] = flown;
   j["notes"] = r.notes;
   return j;
 }

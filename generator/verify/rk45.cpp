@@ -22,6 +22,11 @@ constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -218
 constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
                  e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
 
+// Continuous extension (dopri5's d-coefficients).
+constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                 d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                 d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+
 Rk45State combine(const Rk45State& y, double h, std::initializer_list<std::pair<double, const Rk45State*>> terms) {
   Rk45State out = y;
   for (const auto& [coef, k] : terms)
@@ -30,8 +35,17 @@ Rk45State combine(const Rk45State& y, double h, std::initializer_list<std::pair<
 }
 }  // namespace
 
+Rk45State Rk45Step::state_at(double t) const {
+  const double theta = h > 0 ? std::clamp((t - t0) / h, 0.0, 1.0) : 0.0;
+  const double theta1 = 1.0 - theta;
+  Rk45State out;
+  for (size_t i = 0; i < out.size(); ++i)
+    out[i] = coef[0][i] + theta * (coef[1][i] + theta1 * (coef[2][i] + theta * (coef[3][i] + theta1 * coef[4][i])));
+  return out;
+}
+
 Rk45Result integrate_rk45(const Rk45Rhs& f, double t0, double t_end, Rk45State& y,
-                          const Rk45Options& options) {
+                          const Rk45Options& options, const Rk45StepObserver& observer) {
   Rk45Result result;
   double t = t0;
   if (!(t_end > t0)) { result.ok = t_end == t0; return result; }
@@ -61,6 +75,21 @@ Rk45Result integrate_rk45(const Rk45Rhs& f, double t0, double t_end, Rk45State& 
       continue;
     }
     if (err <= 1.0) {
+      if (observer) {
+        Rk45Step step;
+        step.t0 = t;
+        step.h = last ? t_end - t : h;
+        for (size_t i = 0; i < y.size(); ++i) {
+          const double ydiff = y_new[i] - y[i];
+          const double bspl = h * k1[i] - ydiff;
+          step.coef[0][i] = y[i];
+          step.coef[1][i] = ydiff;
+          step.coef[2][i] = bspl;
+          step.coef[3][i] = ydiff - h * k7[i] - bspl;
+          step.coef[4][i] = h * (d1 * k1[i] + d3 * k3[i] + d4 * k4[i] + d5 * k5[i] + d6 * k6[i] + d7 * k7[i]);
+        }
+        observer(step);
+      }
       t = last ? t_end : t + h;
       y = y_new;
       k1 = k7;

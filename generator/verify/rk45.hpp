@@ -21,8 +21,22 @@ struct Rk45Result {
   int rejected = 0;
 };
 
+// One accepted step [t0, t0 + h] with Dormand and Prince's continuous
+// extension (Hairer, Norsett and Wanner, "Solving ODEs I", dopri5's contd5):
+// a 4th-order interpolant that equals the step's ends exactly.
+struct Rk45Step {
+  double t0 = 0, h = 0;
+  std::array<Rk45State, 5> coef{};  // rcont1 ... rcont5
+  // The interpolated state at t (clamped to the step).
+  Rk45State state_at(double t) const;
+};
+using Rk45StepObserver = std::function<void(const Rk45Step& step)>;
+
 // Integrates y' = f(t, y) from t0 to t_end in place (t_end >= t0).
+// `observer`, when given, sees every accepted step in order (the steps, and
+// so y, are the same with or without it).
 Rk45Result integrate_rk45(const Rk45Rhs& f, double t0, double t_end, Rk45State& y,
-                          const Rk45Options& options = {});
+                          const Rk45Options& options = {},
+                          const Rk45StepObserver& observer = nullptr);
 
 }  // namespace trajgen

@@ -168,6 +168,23 @@ void panel(std::string& svg, const Panel& p, const Spec& spec, const Scenario& s
   }
   svg += fmt::format("<polyline class=\"trajectory\" points=\"{}\" fill=\"none\" stroke=\"#1f3fbf\" "
                      "stroke-width=\"2\"/>\n", line);
+  // The flown path (Eq. 1 with the recovered controls), over the plan.
+  if (report.flown.computed && !report.flown.track.empty()) {
+    std::string flown;
+    for (const auto& s : report.flown.track) {
+      const double v[3] = {s[1], s[2], s[3]};
+      flown += fmt::format("{:.2f},{:.2f} ", p.px(v[p.u]), p.py(v[p.w]));
+    }
+    svg += fmt::format("<polyline class=\"flown\" points=\"{}\" fill=\"none\" stroke=\"#ff7f0e\" "
+                       "stroke-width=\"1.6\" stroke-dasharray=\"5 3\"/>\n", flown);
+    if (report.flown.enters) {
+      const auto& m = report.flown.min_position;
+      const double x = p.px(m[p.u]), y = p.py(m[p.w]);
+      svg += fmt::format("<path class=\"flown-inside\" d=\"M{:.2f},{:.2f} L{:.2f},{:.2f} L{:.2f},{:.2f} "
+                         "L{:.2f},{:.2f} Z\" fill=\"#ff7f0e\" stroke=\"#000\"/>\n",
+                         x, y - 7, x + 7, y, x, y + 7, x - 7, y);
+    }
+  }
   for (size_t i = 0; i < tr.points.size(); ++i) {
     const auto& pt = tr.points[i];
     const double v[3] = {pt.x, pt.y, pt.z};
@@ -182,6 +199,14 @@ void panel(std::string& svg, const Panel& p, const Spec& spec, const Scenario& s
     const double v[3] = {pt.x, pt.y, pt.z};
     svg += fmt::format("<circle class=\"violation\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"7\" fill=\"none\" "
                        "stroke=\"#e00\" stroke-width=\"2.5\"/>\n", p.px(v[p.u]), p.py(v[p.w]));
+  }
+  // Where a segment comes closest to an obstacle it cuts, crossed in red.
+  for (const auto& viol : report.violations) {
+    if (viol.check != "segment_clearance" || !viol.located) continue;
+    const double x = p.px(viol.position[p.u]), y = p.py(viol.position[p.w]);
+    svg += fmt::format("<path class=\"segment-violation\" d=\"M{:.2f},{:.2f} L{:.2f},{:.2f} M{:.2f},{:.2f} "
+                       "L{:.2f},{:.2f}\" stroke=\"#e00\" stroke-width=\"2.5\"/>\n",
+                       x - 5, y - 5, x + 5, y + 5, x - 5, y + 5, x + 5, y - 5);
   }
   svg += "</g>\n";
 }
@@ -220,10 +245,12 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
                      static_cast<int>(sc.obstacles.size()) - moving, moving,
                      report.feasible ? std::string("verified feasible")
                                      : fmt::format("NOT feasible ({} violations)", report.violations.size()));
-  svg += fmt::format("<text x=\"{:.0f}\" y=\"50\" font-size=\"12\">min h - eps_s at points = {:.3g}; "
-                     "t_f = {:.2f} s; Ad = {:.3g} m; status claimed \"{}\"</text>\n", left,
-                     report.min_clearance_margin, k.t.empty() ? 0.0 : k.t.back(),
-                     report.flyability.mean_deviation, tr.status);
+  svg += fmt::format("<text x=\"{:.0f}\" y=\"50\" font-size=\"12\">min h - eps_s at points = {:.3g}, along "
+                     "segments {}{:.3g}; t_f = {:.2f} s; Ad = {:.3g} m (max {:.3g}); {}; status claimed \"{}\"</text>\n",
+                     left, report.min_clearance_margin, report.min_segment_exact ? "" : "&gt; ",
+                     report.min_segment_margin, k.t.empty() ? 0.0 : k.t.back(), report.flyability.mean_deviation,
+                     report.flyability.max_deviation, report.flown.computed ? (report.flown.enters ? "flown path enters an obstacle" : "flown path clear") : "flown path not computed",
+                     tr.status);
   panel(svg, top, spec, sc, tr, k, report);
   panel(svg, side, spec, sc, tr, k, report);
 
@@ -236,7 +263,13 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
     ly += 24;
   };
   entry("<line x1=\"0\" y1=\"0\" x2=\"26\" y2=\"0\" stroke=\"#1f3fbf\" stroke-width=\"2\"/>"
-        "<circle cx=\"13\" cy=\"0\" r=\"2.5\" fill=\"#1f3fbf\"/>", "trajectory, points P_i");
+        "<circle cx=\"13\" cy=\"0\" r=\"2.5\" fill=\"#1f3fbf\"/>", "planned path, points P_i");
+  if (report.flown.computed)
+    entry("<line x1=\"0\" y1=\"0\" x2=\"26\" y2=\"0\" stroke=\"#ff7f0e\" stroke-width=\"1.6\" "
+          "stroke-dasharray=\"5 3\"/>", "flown path (Eq. 1)");
+  if (report.flown.enters)
+    entry("<path d=\"M13,-7 L20,0 L13,7 L6,0 Z\" fill=\"#ff7f0e\" stroke=\"#000\"/>",
+          "flown: deepest inside");
   entry("<circle cx=\"13\" cy=\"0\" r=\"5\" fill=\"#fff\" stroke=\"#1f3fbf\"/>", "start / goal");
   entry("<line x1=\"0\" y1=\"0\" x2=\"26\" y2=\"0\" stroke=\"#2ca02c\" stroke-dasharray=\"8 4\"/>",
         "reference line");
@@ -255,6 +288,9 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
   if (report.summary_of("clearance").violated > 0)
     entry("<circle cx=\"13\" cy=\"0\" r=\"7\" fill=\"none\" stroke=\"#e00\" stroke-width=\"2.5\"/>",
           "point violating clearance");
+  if (report.summary_of("segment_clearance").violated > 0)
+    entry("<path d=\"M8,-5 L18,5 M8,5 L18,-5\" stroke=\"#e00\" stroke-width=\"2.5\"/>",
+          "segment below clearance");
   if (moving > 0) {
     ly += 6;
     svg += fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" font-size=\"11\">moving obstacles drawn at</text>\n", lx, ly);

@@ -8,13 +8,14 @@
 
 #include "verify/flight_model.hpp"
 #include "verify/kinematics.hpp"
+#include "verify/path_clearance.hpp"
 #include "verify/rk45.hpp"
 
 namespace trajgen {
 
 const std::vector<std::string>& VerifyReport::check_names() {
   static const std::vector<std::string> names = {
-      "structure", "start", "goal", "clearance", "spacing",
+      "structure", "start", "goal", "clearance", "segment_clearance", "spacing",
       "x_bound", "y_bound", "z_bound", "v_bound", "gamma_bound",
       "a_bound", "omega_gamma_bound", "omega_psi_bound",
       "alpha_bound", "bank_bound", "thrust_bound", "control_map",
@@ -34,6 +35,18 @@ const CheckSummary& VerifyReport::summary_of(const std::string& check) const {
   return none;
 }
 
+std::string FlownPath::judgement() const {
+  if (!computed) return "flown: not computed";
+  if (enters)
+    return fmt::format("flown: enters obstacle {} at t = {:.6g} s (segment {}); deepest h = {:.6g} in obstacle {} "
+                       "at t = {:.6g} s (segment {})",
+                       entry_obstacle, entry_time, entry_segment, min_h, min_obstacle, min_time, min_segment);
+  if (pairs == 0) return "flown: clear (no obstacle)";
+  if (!min_exact) return fmt::format("flown: clear (min h > {:g}: every pair nearer was screened as far)", screen_level);
+  return fmt::format("flown: clear (min h = {:.6g}, obstacle {}, segment {}, t = {:.6g} s)", min_h, min_obstacle,
+                     min_segment, min_time);
+}
+
 namespace {
 
 constexpr double kTol = 1e-6;  // formats.md
@@ -49,7 +62,8 @@ class Ledger {
   }
   // Records one evaluated value whose excess over its limit is `excess`
   // (<= 0 when it holds); fails beyond the tolerance. NaN fails.
-  void record(const std::string& check, double excess, double tolerance, int point,
+  // Returns true when it failed (the violation is then report.violations.back()).
+  bool record(const std::string& check, double excess, double tolerance, int point,
               int obstacle, const std::string& detail) {
     CheckSummary& s = report_.summary[index_.at(check)];
     ++s.evaluated;
@@ -60,6 +74,7 @@ class Ledger {
       ++s.violated;
       report_.violations.push_back({check, point, obstacle, amount, detail});
     }
+    return bad;
   }
   void bound(const std::string& check, int point, double value, Interval b, const char* what) {
     const double excess = std::max(b.lo - value, value - b.hi);
@@ -85,7 +100,6 @@ void check_clearance(const Spec& spec, const Scenario& sc, const Trajectory& tr,
                      const Kinematics& k, Ledger& ledger, VerifyReport& report) {
   const int n_total = static_cast<int>(tr.points.size());
   report.min_clearance_margin = std::numeric_limits<double>::infinity();
-  report.min_margin_between_points = std::numeric_limits<double>::infinity();
   for (int i = 1; i <= n_total - 2; ++i) {
     for (size_t j = 0; j < sc.obstacles.size(); ++j) {
       const Obstacle& o = sc.obstacles[j];
@@ -101,20 +115,61 @@ void check_clearance(const Spec& spec, const Scenario& sc, const Trajectory& tr,
                                 h <= 0 ? "inside" : "too close to", j, k.t[i], margin));
     }
   }
-  // Between the points (not a constraint of the geometric problem, but what
-  // a vehicle flying the segments meets): 32 samples per segment.
+  if (sc.obstacles.empty()) report.min_clearance_margin = 0;
+}
+
+// Clearance along the straight segments 1 ... N+1 (ends included), at each
+// sample's own time: dense sampling plus golden-section refinement, after a
+// screen that skips (segment, obstacle) pairs proven far.
+void check_segment_clearance(const Spec& spec, const Scenario& sc, const Trajectory& tr,
+                             const Kinematics& k, Ledger& ledger, VerifyReport& report) {
+  const int n_total = static_cast<int>(tr.points.size());
+  const double inf = std::numeric_limits<double>::infinity();
+  double computed_min = inf;
   for (int i = 1; i < n_total; ++i) {
-    if (!k.segment[i].defined) continue;
-    for (int s = 1; s < 32; ++s) {
-      const double tau = k.segment[i].dt * s / 32.0;
-      const auto p = position_on_segment(tr, k, i, tau);
-      for (const Obstacle& o : sc.obstacles) {
-        const double h = obstacle_log_distance(o, obstacle_center(o, k.t[i - 1] + tau), p);
-        report.min_margin_between_points = std::min(report.min_margin_between_points, h - spec.clearance);
+    const SegmentKinematics& seg = k.segment[i];
+    if (!seg.defined) continue;  // a structure violation already
+    const StraightSegment s{position(tr.points[i - 1]), position(tr.points[i]), k.t[i - 1], seg.dt,
+                            k.v[i - 1], k.v[i]};
+    const Box box = segment_box(s);
+    for (size_t j = 0; j < sc.obstacles.size(); ++j) {
+      const Obstacle& o = sc.obstacles[j];
+      const int jj = static_cast<int>(j);
+      ++report.segment_pairs;
+      if (screen_far(o, box, s.t0, s.t0 + s.dt, spec.clearance + kSegmentScreenMargin)) {
+        ++report.segment_pairs_screened;
+        ledger.record("segment_clearance", -kSegmentScreenMargin, kTol, i, jj, "");
+        continue;
+      }
+      const SegmentMinimum m = segment_minimum(s, o);
+      const double margin = m.h - spec.clearance;
+      if (!(margin >= computed_min)) {  // NaN wins: it must show
+        computed_min = margin;
+        report.min_segment_segment = i;
+        report.min_segment_obstacle = jj;
+        report.min_segment_time = m.t;
+      }
+      const std::string detail =
+          std::isnan(margin)
+              ? fmt::format("segment {} (P_{} to P_{}): h of obstacle {} could not be evaluated", i, i - 1, i, j)
+              : fmt::format("segment {} (P_{} to P_{}) passes {} obstacle {} at t = {:.6g} s, arc fraction {:.4f}, "
+                            "({:.6g}, {:.6g}, {:.6g}): h - eps_s = {:.6g}",
+                            i, i - 1, i, m.h <= 0 ? "through" : "too close to", j, m.t, m.tau, m.position[0],
+                            m.position[1], m.position[2], margin);
+      if (ledger.record("segment_clearance", -margin, kTol, i, jj, detail)) {
+        Violation& v = report.violations.back();
+        v.located = true;
+        v.position = m.position;
+        v.time = m.t;
       }
     }
   }
-  if (sc.obstacles.empty()) report.min_clearance_margin = report.min_margin_between_points = 0;
+  // Screened pairs are only known to be above the screen's margin.
+  report.min_segment_exact = report.segment_pairs_screened == 0 || computed_min <= kSegmentScreenMargin ||
+                             std::isnan(computed_min);
+  report.min_segment_margin = report.min_segment_exact ? computed_min : std::min(computed_min, kSegmentScreenMargin);
+  if (!report.min_segment_exact) report.min_segment_segment = report.min_segment_obstacle = -1;
+  if (sc.obstacles.empty()) report.min_segment_margin = 0;
 }
 
 double recompute_cost(const Spec& spec, const Scenario& sc, const Trajectory& tr, const Kinematics& k) {
@@ -133,20 +188,120 @@ double recompute_cost(const Spec& spec, const Scenario& sc, const Trajectory& tr
   return cost;
 }
 
-void measure_flyability(const FlightModel& model, const Scenario& sc, const Trajectory& tr,
+// The flown path over one segment [ta, tb], from the RK45's accepted steps.
+class FlownSegment {
+ public:
+  FlownSegment(const std::vector<Rk45Step>& steps, double ta, double tb) : steps_(steps), ta_(ta), tb_(tb) {}
+  Rk45State state_at(double t) const {
+    // The last step starting at or before t.
+    auto it = std::upper_bound(steps_.begin(), steps_.end(), t,
+                               [](double value, const Rk45Step& s) { return value < s.t0; });
+    const Rk45Step& s = it == steps_.begin() ? steps_.front() : *(it - 1);
+    return s.state_at(t);
+  }
+  Vec3 position_at(double t) const {
+    const Rk45State y = state_at(t);
+    return {y[0], y[1], y[2]};
+  }
+  double ta() const { return ta_; }
+  double tb() const { return tb_; }
+
+ private:
+  const std::vector<Rk45Step>& steps_;
+  double ta_, tb_;
+};
+
+// Clearance of the flown path over segment i against every obstacle.
+void analyse_flown_segment(const Spec& spec, const Scenario& sc, const FlownSegment& f, int i, FlownPath& flown) {
+  const double ta = f.ta(), tb = f.tb();
+  // Box of the densely sampled positions, widened by the distance flown
+  // between two samples (speed x spacing, with room for the speed to change).
+  const int m = kSegmentSamples;
+  Box box{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+  double speed = 0;
+  for (int s = 0; s <= m; ++s) {
+    const Rk45State y = f.state_at(s == m ? tb : ta + (tb - ta) * s / m);
+    for (int c = 0; c < 3; ++c) {
+      box.lo[c] = std::min(box.lo[c], y[c]);
+      box.hi[c] = std::max(box.hi[c], y[c]);
+    }
+    speed = std::max(speed, std::fabs(y[3]));
+  }
+  const double widen = 2.0 * speed * (tb - ta) / m + 1e-6;
+  for (int c = 0; c < 3; ++c) { box.lo[c] -= widen; box.hi[c] += widen; }
+  for (size_t j = 0; j < sc.obstacles.size(); ++j) {
+    const Obstacle& o = sc.obstacles[j];
+    ++flown.pairs;
+    if (screen_far(o, box, ta, tb, spec.clearance + kSegmentScreenMargin)) { ++flown.pairs_screened; continue; }
+    const auto h = [&](double t) { return obstacle_log_distance(o, obstacle_center(o, t), f.position_at(t)); };
+    const IntervalMinimum mm = minimise_on_interval(h, ta, tb, m);
+    if (!(mm.value >= flown.min_h)) {
+      flown.min_h = mm.value;
+      flown.min_segment = i;
+      flown.min_obstacle = static_cast<int>(j);
+      flown.min_time = mm.at;
+      flown.min_position = f.position_at(mm.at);
+    }
+    if (!(mm.value < 0.0)) continue;
+    // First entry into the body on this segment: the first grid value below
+    // 0 between ta and the minimum, then bisection on h = 0.
+    double before = ta, after = mm.at;
+    if (h(ta) < 0.0) {
+      after = ta;
+    } else {
+      for (int s = 1; s <= m; ++s) {
+        const double t = ta + (mm.at - ta) * s / m;
+        if (h(t) < 0.0) { after = t; break; }
+        before = t;
+      }
+      for (int it = 0; it < 60 && after - before > 1e-12 * (1.0 + std::fabs(after)); ++it) {
+        const double mid = 0.5 * (before + after);
+        (h(mid) < 0.0 ? after : before) = mid;
+      }
+    }
+    if (!flown.enters || after < flown.entry_time) {
+      flown.enters = true;
+      flown.entry_time = after;
+      flown.entry_segment = i;
+      flown.entry_obstacle = static_cast<int>(j);
+    }
+  }
+}
+
+void measure_flyability(const Spec& spec, const FlightModel& model, const Scenario& sc, const Trajectory& tr,
                         const Kinematics& k, const std::vector<OriginalControls>& controls,
-                        Flyability& fly) {
+                        Flyability& fly, FlownPath& flown) {
   const int n_total = static_cast<int>(tr.points.size());
   Rk45State state{sc.x0, sc.y0, sc.z0, sc.v0, sc.gamma0, sc.psi0};
   fly.deviation.assign(n_total, 0.0);
   fly.computed = true;
   fly.integration_ok = true;
+  flown = FlownPath{};
+  flown.min_h = std::numeric_limits<double>::infinity();
   double sum = 0;
+  std::vector<Rk45Step> steps;
+  const Rk45StepObserver keep = [&](const Rk45Step& step) { steps.push_back(step); };
   for (int i = 1; i < n_total; ++i) {
     const OriginalControls u = controls[i];
     const Rk45Rhs rhs = [&](double, const Rk45State& y) { return model.derivative(y, u); };
-    const Rk45Result r = integrate_rk45(rhs, k.t[i - 1], k.t[i], state);
+    steps.clear();
+    const Rk45State start = state;
+    const Rk45Result r = integrate_rk45(rhs, k.t[i - 1], k.t[i], state, {}, keep);
     if (!r.ok) { fly.integration_ok = false; break; }
+    if (steps.empty()) {  // a zero-length interval: the state does not move
+      Rk45Step still;
+      still.t0 = k.t[i - 1];
+      still.coef[0] = start;
+      steps.push_back(still);
+    }
+    const FlownSegment f(steps, k.t[i - 1], k.t[i]);
+    analyse_flown_segment(spec, sc, f, i, flown);
+    for (int s = 0; s < 16; ++s) {
+      const double t = k.t[i - 1] + (k.t[i] - k.t[i - 1]) * s / 16;
+      const Vec3 p = f.position_at(t);
+      flown.track.push_back({t, p[0], p[1], p[2]});
+    }
+    if (i == n_total - 1) flown.track.push_back({k.t[i], state[0], state[1], state[2]});
     const auto& p = tr.points[i];
     const double d = std::sqrt((state[0] - p.x) * (state[0] - p.x) + (state[1] - p.y) * (state[1] - p.y) +
                                (state[2] - p.z) * (state[2] - p.z));
@@ -157,6 +312,14 @@ void measure_flyability(const FlightModel& model, const Scenario& sc, const Traj
   fly.final_time = k.t.back();
   fly.computed = fly.integration_ok;
   if (fly.integration_ok) fly.mean_deviation = sum / (n_total - 1);
+  flown.computed = fly.integration_ok;
+  flown.screen_level = spec.clearance + kSegmentScreenMargin;
+  flown.min_exact = flown.pairs_screened == 0 || !(flown.min_h > flown.screen_level);
+  if (!flown.min_exact) {
+    flown.min_h = flown.screen_level;
+    flown.min_segment = flown.min_obstacle = -1;
+  }
+  if (!flown.computed) flown.track.clear();
 }
 
 }  // namespace
@@ -205,6 +368,7 @@ VerifyReport verify_trajectory(const Spec& spec, const Scenario& sc, const Traje
                               goal[c].first, goal[c].second));
 
   check_clearance(spec, sc, tr, k, ledger, report);
+  check_segment_clearance(spec, sc, tr, k, ledger, report);
 
   // Equal spacing (Eq. 20), relative.
   for (int i = 1; i + 1 < n_total; ++i) {
@@ -283,27 +447,30 @@ VerifyReport verify_trajectory(const Spec& spec, const Scenario& sc, const Traje
     const double h = obstacle_log_distance(o, obstacle_center(o, k.t.back()), position(pg));
     if (h - spec.clearance < -kTol)
       report.notes.push_back(fmt::format("at the goal (t = {:.6g} s) obstacle {} is within the clearance: "
-                                         "h - eps_s = {:.4g} (not a constraint of the geometric problem)",
-                                         k.t.back(), j, h - spec.clearance));
+                                         "h - eps_s = {:.4g} (Eq. 21 covers P_1 ... P_N only; the goal is "
+                                         "the end of segment {}, judged by segment_clearance)",
+                                         k.t.back(), j, h - spec.clearance, n_total - 1));
   }
-  if (report.min_margin_between_points < -kTol)
-    report.notes.push_back(fmt::format("between points the straight segments come within h - eps_s = {:.4g} "
-                                       "of an obstacle (not a constraint of the geometric problem)",
-                                       report.min_margin_between_points));
 
   // Integrating over absurd times would only burn the step budget.
   const bool times_sane = std::isfinite(k.t.back()) && k.t.back() < 1e6;
   if (recovery_ok && times_sane) {
-    measure_flyability(model, sc, tr, k, recovered, report.flyability);
+    measure_flyability(spec, model, sc, tr, k, recovered, report.flyability, report.flown);
     if (!report.flyability.integration_ok)
       report.notes.push_back("flyability: the integration of Eq. 1 broke down");
   }
 
   report.feasible = report.violations.empty();
-  report.geometric_feasible = std::all_of(report.violations.begin(), report.violations.end(),
-                                          [](const Violation& v) { return VerifyReport::is_original_control_check(v.check); });
-  if (tr.status == "feasible" && !report.feasible)
+  report.points_feasible = std::all_of(report.violations.begin(), report.violations.end(),
+                                       [](const Violation& v) { return VerifyReport::is_segment_check(v.check); });
+  report.geometric_feasible = std::all_of(report.violations.begin(), report.violations.end(), [](const Violation& v) {
+    return VerifyReport::is_original_control_check(v.check) || VerifyReport::is_segment_check(v.check);
+  });
+  if (tr.status == "feasible" && !report.points_feasible)
     report.notes.push_back("the file claims \"feasible\"; the claim is refuted");
+  else if (tr.status == "feasible" && !report.feasible)
+    report.notes.push_back("the file claims \"feasible\": every check at the points holds, the segments do not "
+                           "(segment_clearance)");
   if (tr.status != "feasible" && report.feasible)
     report.notes.push_back(fmt::format("the file says \"{}\", yet every check holds", tr.status));
   return report;

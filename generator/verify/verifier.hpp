@@ -4,6 +4,7 @@
 // says agrees, and measures flyability by integrating the full dynamics.
 // Uses no runtime code. Details and tolerances: docs/verification.md.
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 #include "spec/scenario.hpp"
@@ -20,6 +21,10 @@ struct Violation {
   int obstacle = -1;     // obstacle index for clearance, else -1
   double amount = 0;
   std::string detail;    // one readable line
+  // segment_clearance: where and when along the segment the minimum is.
+  bool located = false;
+  std::array<double, 3> position{};
+  double time = 0;
 };
 
 struct CheckSummary {
@@ -39,11 +44,38 @@ struct Flyability {
   std::vector<double> deviation; // per point, [0] = 0
 };
 
+// The flown path: Eq. 1 integrated from the start state with each segment's
+// recovered original controls held constant (the Ad integration), sampled
+// densely through the RK45's continuous extension. Reported and judged on its
+// own ("flown: clear" / "flown: enters obstacle j at t = ..."); it does not
+// decide the verdict.
+struct FlownPath {
+  bool computed = false;          // integrated to t_{N+1} and analysed
+  double min_h = 0;               // min over the flown path and obstacles of h_j (+inf: none)
+  int min_segment = -1, min_obstacle = -1;
+  double min_time = 0;
+  std::array<double, 3> min_position{};
+  bool enters = false;            // min_h < 0: inside an obstacle's body
+  int entry_segment = -1, entry_obstacle = -1;
+  double entry_time = 0;          // first time h_j = 0 on the way in
+  int pairs = 0, pairs_screened = 0;  // (segment, obstacle) pairs; skipped as far
+  double screen_level = 0;        // screened pairs have h > this everywhere
+  bool min_exact = true;          // false: min_h is only known to exceed screen_level
+  std::vector<std::array<double, 4>> track;  // (t, x, y, z), 16 samples per segment, for plots
+  // "flown: clear (...)", "flown: enters obstacle j at t = ... (...)" or
+  // "flown: not computed".
+  std::string judgement() const;
+};
+
 struct VerifyReport {
-  bool feasible = false;         // every check holds (the verdict)
+  bool feasible = false;         // every check holds (the verdict): points AND segments
+  // Every check except segment_clearance: the verdict at the points alone
+  // (what the runtime's "feasible" claimed before the segments were judged).
+  bool points_feasible = false;
   // formats.md's claim alone: every check except those on the original
-  // controls (alpha/bank/thrust bounds, control_map). Table 4 does not
-  // guarantee the thrust bound (docs/verification.md), so the two can differ.
+  // controls (alpha/bank/thrust bounds, control_map) and segment_clearance.
+  // Table 4 does not guarantee the thrust bound (docs/verification.md), so
+  // this and points_feasible can differ.
   bool geometric_feasible = false;
   std::string claimed_status;    // the file's status word
   int points = 0;                // N of the file
@@ -54,17 +86,32 @@ struct VerifyReport {
   std::vector<std::string> notes;      // facts that do not decide the verdict
   double min_clearance_margin = 0;     // min over points and obstacles of h - eps_s
   int min_clearance_point = -1, min_clearance_obstacle = -1;
-  double min_margin_between_points = 0;  // same, sampled along the segments (information)
+  // segment_clearance: min over segments 1 ... N+1 and obstacles of h - eps_s
+  // along the segment, at each sample's time. Exact (to the refinement) when
+  // min_segment_exact; else every pair was screened and the minimum is only
+  // known to exceed it (kSegmentScreenMargin).
+  double min_segment_margin = 0;
+  bool min_segment_exact = true;
+  int min_segment_segment = -1, min_segment_obstacle = -1;
+  double min_segment_time = 0;
+  int segment_pairs = 0, segment_pairs_screened = 0;
   double recomputed_cost = 0;          // J_G (Eq. 19)
   std::vector<double> t;               // recomputed times t_i
   Flyability flyability;
+  FlownPath flown;
 
   static const std::vector<std::string>& check_names();
   static bool is_original_control_check(const std::string& check);
+  // Checks along the segments (not part of formats.md's claim at the points).
+  static bool is_segment_check(const std::string& check) { return check == "segment_clearance"; }
   const CheckSummary& summary_of(const std::string& check) const;
   // "feasible", or "infeasible" ("claim refuted" is in the text report).
   std::string verdict() const { return feasible ? "feasible" : "infeasible"; }
 };
+
+// A (segment, obstacle) pair is skipped when the screen proves h - eps_s >
+// this everywhere along it (docs/verification.md).
+constexpr double kSegmentScreenMargin = 1.0;
 
 VerifyReport verify_trajectory(const Spec& spec, const Scenario& scenario,
                                const Trajectory& trajectory);
