@@ -100,7 +100,7 @@ Outcome assess(const Spec& spec, const Scenario& scenario, const Trajectory& tra
   o.iterations = traj.iterations;
   if (traj.points.size() != static_cast<size_t>(spec.points + 2)) return o;
   const VerifyReport report = verify_trajectory(spec, scenario, traj);
-  o.verified = o.claimed && report.feasible;
+  o.verified = o.claimed && report.points_feasible;  // both solvers claim the points only
   o.geometric = report.geometric_feasible;
   o.cost = report.recomputed_cost;
   for (const CheckSummary& c : report.summary)

@@ -1,6 +1,7 @@
 // RK45 on cases with known answers, and Ad of trimmed flight.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "test_verify_helpers.hpp"
 #include "verify/flight_model.hpp"
@@ -81,4 +82,34 @@ TEST_CASE("Table 4's a_hi does not bound the thrust of the exact Eq. 9", "[verif
   REQUIRE(model.invert(10.0, 0.0, {0, b.omega_gamma.hi, b.omega_psi.hi}, u));
   CHECK(u.alpha <= spec.control_bounds.alpha.hi);
   CHECK(std::fabs(u.bank) <= spec.control_bounds.bank.hi);
+}
+
+TEST_CASE("RK45's continuous extension follows a steady level turn between the steps", "[verify][rk45]") {
+  const Spec spec;
+  const FlightModel model(spec);
+  const double v = 10.0, omega = 0.3, radius = v / omega, t_end = 6.0;
+  OriginalControls u;
+  REQUIRE(model.invert(v, 0.0, {0, 0, omega}, u));
+  const Rk45Rhs f = [&](double, const Rk45State& s) { return model.derivative(s, u); };
+  std::vector<Rk45Step> steps;
+  Rk45State y{0, 0, 10, v, 0, 0}, plain = y;
+  REQUIRE(integrate_rk45(f, 0.0, t_end, y, {}, [&](const Rk45Step& s) { steps.push_back(s); }).ok);
+  REQUIRE(integrate_rk45(f, 0.0, t_end, plain).ok);
+  CHECK(y == plain);  // observing does not change the integration
+  REQUIRE(steps.size() >= 2);
+  CHECK(steps.front().t0 == 0.0);
+  CHECK(std::fabs(steps.back().t0 + steps.back().h - t_end) < 1e-12);
+  double worst = 0;
+  for (const Rk45Step& s : steps)
+    for (double theta : {0.0, 0.13, 0.5, 0.77, 1.0}) {
+      const double t = s.t0 + theta * s.h;
+      const Rk45State p = s.state_at(t);
+      worst = std::max({worst, std::fabs(p[0] - radius * std::sin(omega * t)),
+                        std::fabs(p[1] - radius * (1 - std::cos(omega * t))), std::fabs(p[5] - omega * t)});
+    }
+  // Measured: 28 steps of ~0.2 s, 2e-10 m at the step ends, 1.7e-8 m between
+  // (1.5e-6 at tolerance 1e-8, 1.8e-10 at 1e-12: high order, so the
+  // coefficients are right; d1 off by 1% leaves 2e-3 m).
+  CHECK(worst < 5e-8);
+  CHECK(steps.size() < 100);
 }

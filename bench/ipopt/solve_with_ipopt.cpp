@@ -138,7 +138,7 @@ Trajectory trajectory_from_run(const Spec& spec, const Scenario& scenario, const
     traj.status = run.status_word;  // what verify_trajectory sees as the claim
     const VerifyReport report = verify_trajectory(spec, scenario, traj);
     geometric = report.geometric_feasible;
-    verified = report.feasible;
+    verified = report.points_feasible;  // the NLP's constraints are at the points (no segment_clearance)
   }
   const bool success = run.return_code == Ipopt::Solve_Succeeded ||
                        run.return_code == Ipopt::Solved_To_Acceptable_Level;

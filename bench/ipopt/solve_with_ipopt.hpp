@@ -37,8 +37,9 @@ Trajectory trajectory_from_unknowns(const Spec& spec, const Scenario& scenario,
                                     const std::vector<double>& unknowns);
 
 // The Trajectory of a run: status "feasible" only if Ipopt reports success (Solve_Succeeded or
-// Solved_To_Acceptable_Level) AND the points pass verify_trajectory (its full
-// verdict); else the Ipopt status word. iterations = Ipopt iterations;
+// Solved_To_Acceptable_Level) AND the points pass verify_trajectory (its
+// verdict at the points, points_feasible: the NLP has no segment
+// constraints); else the Ipopt status word. iterations = Ipopt iterations;
 // extra: ipopt_status, geometric_feasible, evaluation_failures.
 Trajectory trajectory_from_run(const Spec& spec, const Scenario& scenario, const IpoptRun& run);
 // run_ipopt + trajectory_from_run, in this process (see zeroed_stack.hpp on
