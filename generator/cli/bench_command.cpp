@@ -72,7 +72,7 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   std::vector<double> times, iterations, costs, ad_mean, ad_max;
   int verified = 0, claimed = 0, refuted = 0;
   // Over the verified answers: the segments and the flown path.
-  int segment_below = 0, flown_checked = 0, flown_enters = 0, ad_max_over_3 = 0;
+  int segment_below = 0, flown_checked = 0, flown_enters = 0, flown_broke = 0, ad_max_over_3 = 0;
   double worst_segment = INFINITY, worst_flown = INFINITY;
   unsigned long long worst_segment_seed = 0, worst_flown_seed = 0;
   std::map<std::string, int> statuses;  // how the runtime answered, by status word
@@ -105,7 +105,10 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
         worst_segment = report.min_segment_margin;
         worst_segment_seed = seed;
       }
-      if (report.flown.computed) {
+      // A path that breaks down (Eq. 1 turns vertical) counts as entering if
+      // it entered before that.
+      flown_broke += !report.flown.computed && report.flown.breakdown_segment >= 0;
+      if (report.flown.computed || report.flown.breakdown_segment >= 0) {
         ++flown_checked;
         flown_enters += report.flown.enters;
         if (report.flown.min_h < worst_flown) {
@@ -124,6 +127,7 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
                     {"segment_margin", std::isfinite(report.min_segment_margin) ? nlohmann::json(report.min_segment_margin) : nlohmann::json()},
                     {"flown_computed", report.flown.computed},
                     {"flown_enters", report.flown.enters},
+                    {"flown_breakdown_segment", report.flown.breakdown_segment},
                     {"flown_min_h", std::isfinite(report.flown.min_h) ? nlohmann::json(report.flown.min_h) : nlohmann::json()},
                     {"iterations", traj.iterations},
                     {"qp_iterations", traj.extra.value("qp_iterations", 0)},
@@ -152,8 +156,8 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
                      percentile(ad_mean, 50), percentile(ad_mean, 100), percentile(ad_max, 50));
   out << fmt::format("segment below eps_s {} / {} verified   (worst h - eps_s along a segment {:.4g}, seed {})\n",
                      segment_below, verified, worst_segment, worst_segment_seed);
-  out << fmt::format("flown enters body   {} / {} verified   (worst flown min h {:.4g}, seed {})\n", flown_enters,
-                     flown_checked, worst_flown, worst_flown_seed);
+  out << fmt::format("flown enters body   {} / {} verified   (worst flown min h {:.4g}, seed {}; Eq. 1 broke down "
+                     "in {})\n", flown_enters, flown_checked, worst_flown, worst_flown_seed, flown_broke);
   out << fmt::format("Ad max > 3 m        {} / {} verified   (Ad mean median {:.3f} m)\n", ad_max_over_3,
                      static_cast<int>(ad_max.size()), percentile(ad_mean, 50));
   if (a.has("--json")) {

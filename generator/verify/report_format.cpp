@@ -125,6 +125,12 @@ nlohmann::json report_to_json(const VerifyReport& r) {
     flown["pairs"] = fp.pairs;
     flown["screened"] = fp.pairs_screened;
   }
+  if (!fp.computed && fp.breakdown_segment >= 0) {
+    flown["breakdown"] = {{"segment", fp.breakdown_segment}, {"time", number(fp.breakdown_time)}};
+    flown["clear_until_breakdown"] = !fp.enters;
+    if (fp.enters)
+      flown["entry"] = {{"segment", fp.entry_segment}, {"obstacle", fp.entry_obstacle}, {"time", number(fp.entry_time)}};
+  }
   j["flown"] = flown;
   j["notes"] = r.notes;
   return j;

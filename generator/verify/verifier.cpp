@@ -36,7 +36,15 @@ const CheckSummary& VerifyReport::summary_of(const std::string& check) const {
 }
 
 std::string FlownPath::judgement() const {
-  if (!computed) return "flown: not computed";
+  if (!computed && breakdown_segment < 0) return "flown: not computed";
+  if (!computed) {
+    const std::string broke = fmt::format("Eq. 1 breaks down at t = {:.6g} s (segment {})", breakdown_time,
+                                          breakdown_segment);
+    if (enters)
+      return fmt::format("flown: enters obstacle {} at t = {:.6g} s (segment {}), then {}; deepest h until then "
+                         "{:.6g} in obstacle {}", entry_obstacle, entry_time, entry_segment, broke, min_h, min_obstacle);
+    return fmt::format("flown: not computed ({}; clear until then)", broke);
+  }
   if (enters)
     return fmt::format("flown: enters obstacle {} at t = {:.6g} s (segment {}); deepest h = {:.6g} in obstacle {} "
                        "at t = {:.6g} s (segment {})",
@@ -287,7 +295,15 @@ void measure_flyability(const Spec& spec, const FlightModel& model, const Scenar
     steps.clear();
     const Rk45State start = state;
     const Rk45Result r = integrate_rk45(rhs, k.t[i - 1], k.t[i], state, {}, keep);
-    if (!r.ok) { fly.integration_ok = false; break; }
+    if (!r.ok) {
+      // Eq. 1 broke down (typically the flown path turned vertical: cos gamma
+      // -> 0 in the heading equation). What was flown until then still counts.
+      fly.integration_ok = false;
+      flown.breakdown_segment = i;
+      flown.breakdown_time = steps.empty() ? k.t[i - 1] : steps.back().t0 + steps.back().h;
+      if (!steps.empty()) analyse_flown_segment(spec, sc, FlownSegment(steps, k.t[i - 1], flown.breakdown_time), i, flown);
+      break;
+    }
     if (steps.empty()) {  // a zero-length interval: the state does not move
       Rk45Step still;
       still.t0 = k.t[i - 1];
@@ -320,6 +336,7 @@ void measure_flyability(const Spec& spec, const FlightModel& model, const Scenar
     flown.min_segment = flown.min_obstacle = -1;
   }
   if (!flown.computed) flown.track.clear();
+  if (!flown.computed && !flown.enters) flown.min_h = std::numeric_limits<double>::infinity();
 }
 
 }  // namespace

@@ -58,6 +58,10 @@ struct FlownPath {
   bool enters = false;            // min_h < 0: inside an obstacle's body
   int entry_segment = -1, entry_obstacle = -1;
   double entry_time = 0;          // first time h_j = 0 on the way in
+  // When the integration breaks down (computed false): where. enters and
+  // min_h then describe the path flown until then (min_h +inf if it did not enter).
+  int breakdown_segment = -1;
+  double breakdown_time = 0;
   int pairs = 0, pairs_screened = 0;  // (segment, obstacle) pairs; skipped as far
   double screen_level = 0;        // screened pairs have h > this everywhere
   bool min_exact = true;          // false: min_h is only known to exceed screen_level
