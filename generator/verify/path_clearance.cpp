@@ -19,6 +19,14 @@ double StraightSegment::time_at(double tau) const {
   return t0 + dt * tau * (v0 + v1) / (v0 + v_here);
 }
 
+ObstacleTrack::ObstacleTrack(const Obstacle& o) : c0_(o.center), vel_{0, 0, 0}, moving_(o.moving) {
+  if (moving_) {
+    // As obstacle_center: speed * cos(heading) * cos(path_angle) * t, left to right.
+    const double cg = std::cos(o.path_angle);
+    vel_ = {o.speed * std::cos(o.heading) * cg, o.speed * std::sin(o.heading) * cg, o.speed * std::sin(o.path_angle)};
+  }
+}
+
 Box segment_box(const StraightSegment& s) {
   Box b;
   for (int k = 0; k < 3; ++k) {
@@ -114,9 +122,8 @@ IntervalMinimum minimise_on_interval(const std::function<double(double)>& g, dou
 }
 
 SegmentMinimum segment_minimum(const StraightSegment& s, const Obstacle& o, int samples) {
-  const auto h = [&](double tau) {
-    return obstacle_log_distance(o, obstacle_center(o, s.time_at(tau)), s.point_at(tau));
-  };
+  const ObstacleTrack track(o);
+  const auto h = [&](double tau) { return obstacle_log_distance(o, track.at(s.time_at(tau)), s.point_at(tau)); };
   const IntervalMinimum m = minimise_on_interval(h, 0.0, 1.0, samples);
   SegmentMinimum out;
   out.h = m.value;

@@ -23,6 +23,21 @@ struct StraightSegment {
   double time_at(double tau) const;
 };
 
+// obstacle_center(o, t) with the trigonometry done once: the same products
+// in the same order, so the same bits.
+class ObstacleTrack {
+ public:
+  explicit ObstacleTrack(const Obstacle& o);
+  Vec3 at(double t) const {
+    if (!moving_) return c0_;
+    return {c0_[0] + vel_[0] * t, c0_[1] + vel_[1] * t, c0_[2] + vel_[2] * t};
+  }
+
+ private:
+  Vec3 c0_, vel_;
+  bool moving_;
+};
+
 // An axis-aligned box (lo <= hi per axis).
 struct Box {
   Vec3 lo{}, hi{};

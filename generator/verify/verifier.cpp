@@ -151,7 +151,7 @@ void check_segment_clearance(const Spec& spec, const Scenario& sc, const Traject
       }
       const SegmentMinimum m = segment_minimum(s, o);
       const double margin = m.h - spec.clearance;
-      if (!(margin >= computed_min)) {  // NaN wins: it must show
+      if (!std::isnan(computed_min) && !(margin >= computed_min)) {  // a NaN wins and stays: it must show
         computed_min = margin;
         report.min_segment_segment = i;
         report.min_segment_obstacle = jj;
@@ -241,9 +241,10 @@ void analyse_flown_segment(const Spec& spec, const Scenario& sc, const FlownSegm
     const Obstacle& o = sc.obstacles[j];
     ++flown.pairs;
     if (screen_far(o, box, ta, tb, spec.clearance + kSegmentScreenMargin)) { ++flown.pairs_screened; continue; }
-    const auto h = [&](double t) { return obstacle_log_distance(o, obstacle_center(o, t), f.position_at(t)); };
+    const ObstacleTrack track(o);
+    const auto h = [&](double t) { return obstacle_log_distance(o, track.at(t), f.position_at(t)); };
     const IntervalMinimum mm = minimise_on_interval(h, ta, tb, m);
-    if (!(mm.value >= flown.min_h)) {
+    if (!std::isnan(flown.min_h) && !(mm.value >= flown.min_h)) {  // a NaN wins and stays
       flown.min_h = mm.value;
       flown.min_segment = i;
       flown.min_obstacle = static_cast<int>(j);

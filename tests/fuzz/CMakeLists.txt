@@ -35,7 +35,8 @@ add_link_options(${TG_SAN})
 file(GLOB spec_srcs ${TG_ROOT}/generator/spec/*.cpp)
 # The verifier without its report / SVG / command parts.
 set(verify_srcs ${TG_ROOT}/generator/verify/verifier.cpp ${TG_ROOT}/generator/verify/kinematics.cpp
-                ${TG_ROOT}/generator/verify/flight_model.cpp ${TG_ROOT}/generator/verify/rk45.cpp)
+                ${TG_ROOT}/generator/verify/flight_model.cpp ${TG_ROOT}/generator/verify/rk45.cpp
+                ${TG_ROOT}/generator/verify/path_clearance.cpp)
 set(qp_srcs ${TG_ROOT}/generator/qp/qp_json.cpp ${TG_ROOT}/generator/qp/qps_reader.cpp
             ${TG_ROOT}/generator/qp/kkt_structure.cpp ${TG_ROOT}/generator/qp/csc_builder.cpp)
 add_library(fuzz_host STATIC ${spec_srcs} ${verify_srcs} ${qp_srcs})
