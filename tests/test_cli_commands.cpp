@@ -87,6 +87,8 @@ TEST_CASE("solve gives a trajectory that check verifies, the same bytes twice") 
 
   const Run c = run("check " + kSpec + " " + kScenario + " " + t1);
   INFO(c.output);
+  // The runtime's claim covers the points and the segments (issue 8): the
+  // checker must agree with both.
   CHECK(c.exit_code == 0);
 
   // Every SCP subproblem was dumped, and the dumps are QP instances.

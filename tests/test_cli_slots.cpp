@@ -75,7 +75,7 @@ Outcome solve_and_check(const Spec& spec, const Scenario& scenario, double* seg_
   const Trajectory traj = solve_scenario(runtime, scenario, nullptr);
   const VerifyReport report = verify_trajectory(spec, scenario, traj);
   INFO(spec.name << ": " << traj.status << " after " << traj.iterations << " QP solves");
-  // Never a claim the independent check refutes, whatever the slots did.
+  // Never a claim the independent check refutes (points and segments), whatever the slots did.
   if (traj.status == "feasible") CHECK(report.feasible);
   if (seg_margin) *seg_margin = segment_margin(spec, scenario, traj);
   return {traj.status, report.feasible, traj.iterations};

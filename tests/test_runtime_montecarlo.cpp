@@ -47,7 +47,10 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
     if (status == TG_STATUS_FEASIBLE) {
       ++feasible;
       INFO("seed " << seed);
-      CHECK(rep.feasible);  // a feasible claim must survive the independent check
+      // A feasible claim must survive the independent check. The claim is
+      // formats.md's, at the points; segment_clearance (verify's full verdict
+      // since issue 8) is not enforced by the runtime yet.
+      CHECK(rep.feasible);
       if (rep.feasible) ++verified;
     }
     if (std::getenv("TG_PLOT"))  // experiment: pictures of every solve
