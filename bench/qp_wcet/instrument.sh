@@ -1,0 +1,24 @@
+#!/bin/sh
+# instrument.sh IN_tg_qp.c OUT_tg_qp.c: a copy of the emitted solver with calls
+# to the marker functions of bench_marks.h at three places of tg_qp_solve:
+# after scale_problem(), at the head of the IPM loop (before its first
+# statement, mul_P(work, xs, ...)), and before unscale_results(). The solver
+# itself is not changed; each anchor must occur exactly once, else this fails
+# (the template changed: update the anchors).
+set -eu
+in=$1 out=$2
+check() {
+  n=$(grep -c -x -F "$1" "$in" || true)
+  [ "$n" = 1 ] || { echo "instrument.sh: anchor '$1' found $n times in $in" >&2; exit 1; }
+}
+check '#include "tg_qp.h"'
+check '  scale_problem(work, data, settings->scaling_iterations);'
+check '    mul_P(work, xs, work->Px);'
+check '  unscale_results(work);'
+awk '
+  $0 == "#include \"tg_qp.h\"" { print; print "#include \"bench_marks.h\""; next }
+  $0 == "  scale_problem(work, data, settings->scaling_iterations);" { print; print "  bench_mark_scaled();"; next }
+  $0 == "    mul_P(work, xs, work->Px);" { print "    bench_mark_iter();"; print; next }
+  $0 == "  unscale_results(work);" { print "  bench_mark_unscale();"; print; next }
+  { print }
+' "$in" > "$out"
