@@ -13,4 +13,7 @@ void bench_mark_scaled(void);  /* after the data check and Ruiz scaling */
 void bench_mark_iter(void);    /* at the head of every pass of the IPM loop */
 void bench_mark_unscale(void); /* after the loop, before unscale_results */
 void bench_mark_end(void);     /* just after tg_qp_solve returned */
+/* Counted, not dumped: */
+void bench_call_ruiz_pass(void);  /* at the head of each Ruiz pass */
+void bench_call_factor_end(void); /* at the end of factor() */
 #endif

@@ -2,7 +2,10 @@
  * of a file written by `qp_instances.py bin` once with the default settings,
  * between bench_mark_begin() and bench_mark_end(), and prints
  *   result INDEX STATUS ITERATIONS OBJECTIVE
- * Usage: host_driver INSTANCES.bin */
+ * Usage: host_driver INSTANCES.bin [STATIC_REG]
+ * STATIC_REG (stress runs only): a larger static regularisation with
+ * refine_steps = TG_QP_REFINE_BOUND, so that iterative refinement runs and
+ * its cost per step can be measured. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,13 +45,17 @@ int main(int argc, char **argv) {
   int count, k;
   tg_qp_settings settings;
   tg_qp_info info;
-  if (argc != 2) fail("usage: host_driver INSTANCES.bin");
+  if (argc != 2 && argc != 3) fail("usage: host_driver INSTANCES.bin [STATIC_REG]");
   f = fopen(argv[1], "rb");
   if (!f) fail("cannot open the instance file");
   read_exact(f, magic, 4);
   if (memcmp(magic, "TGQP", 4) != 0) fail("not an instance file");
   read_exact(f, &count, sizeof count);
   tg_qp_default_settings(&settings);
+  if (argc == 3) {
+    settings.static_reg = strtod(argv[2], NULL);
+    settings.refine_steps = TG_QP_REFINE_BOUND;
+  }
   printf("workspace_bytes %lu\n", (unsigned long)sizeof(tg_qp_workspace));
   for (k = 0; k < count; ++k) {
     int dims[3];
