@@ -52,7 +52,9 @@ refine=$(sed -n 's/^ *settings->refine_steps = \([0-9]*\);/\1/p' "$gen/tg_qp.c")
 ruiz=$(sed -n 's/^ *settings->scaling_iterations = \([0-9]*\);/\1/p' "$gen/tg_qp.c")
 ruiz_bound=$(sed -n 's/^#define SCALING_BOUND \([0-9]*\).*/\1/p' "$gen/tg_qp.c")
 [ "$ruiz" -le "$ruiz_bound" ] || ruiz=$ruiz_bound
+# every step-to-boundary test taking its division: 4 tests per row of G, ~4 instructions each
+slack=$((16 * $(sed -n 's/^#define TG_QP_M \([0-9]*\).*/\1/p' "$gen/tg_qp.h")))
 echo "host: $($cc --version | head -1), -O2; $(valgrind --version); $(basename "$gen") ($work)"
 cat "$work/default.summary" "$work/stress.summary"
 python3 "$q/analyse.py" table "$work/default.json" "$work/stress.json" "$work/plain.json" --bound "$bound" \
-  --refine "$refine" --refine-bound "$refine_bound" --ruiz "$ruiz" --json "$work/table.json" --title "host x86-64, callgrind"
+  --refine "$refine" --refine-bound "$refine_bound" --ruiz "$ruiz" --slack "$slack" --json "$work/table.json" --title "host x86-64, callgrind"

@@ -4,7 +4,9 @@
  * the instructions in between) and prints over semihosting
  *   result INDEX STATUS ITERATIONS OBJECTIVE_BITS
  * then the stack high-water mark of the whole run. The workspace is static
- * (.bss), the data is read in place from flash. */
+ * (.bss), the data is read in place from flash. Built with
+ * -DBENCH_STATIC_REG=V (stress run only): static_reg V and refine_steps =
+ * TG_QP_REFINE_BOUND, so that iterative refinement runs and can be priced. */
 #include <stdint.h>
 #include <string.h>
 
@@ -54,8 +56,14 @@ int main(void) {
   tg_qp_info info;
   paint_stack();
   tg_qp_default_settings(&settings);
+#ifdef BENCH_STATIC_REG
+  settings.static_reg = BENCH_STATIC_REG;
+  settings.refine_steps = TG_QP_REFINE_BOUND;
+#endif
   p = put_str(line, "workspace_bytes ");
   p = put_uint(p, sizeof(tg_qp_workspace), 10);
+  p = put_str(p, "\ndata_bytes ");
+  p = put_uint(p, sizeof(tg_qp_data), 10);
   *p++ = '\n';
   *p = '\0';
   semihost_puts(line);

@@ -4,7 +4,9 @@
   analyse.py callgrind CALLGRIND.OUT RESULTS.txt --json OUT.json [--title T]
   analyse.py qemu PLUGIN_LOG MARKS RESULTS.txt --json OUT.json [--title T]
   analyse.py table DEFAULT.json STRESS.json [PLAIN.json] --bound B --refine R --refine-bound RB
-             --ruiz PASSES [--mhz MHZ] [--title T]
+             --ruiz PASSES [--slack S] [--mhz MHZ] [--title T]
+  (--slack: instructions added to the worst iteration for branches no run took
+  in full: every step-to-boundary test taking its division)
 
 CALLGRIND.OUT: callgrind --dump-before='bench_mark_*' --combine-dumps=yes; each
 part's summary is the instructions since the previous marker, and its call
@@ -204,7 +206,7 @@ def fmt(v):
     return f"{v / 1e6:.3f} M" if v >= 1e5 else f"{v / 1e3:.1f} k"
 
 
-def table(default, stress, plain, bound, refine_default, refine_bound, title, mhz, ruiz):
+def table(default, stress, plain, bound, refine_default, refine_bound, title, mhz, ruiz, slack):
     d, s = default["summary"], stress["summary"]
     # Ruiz scaling with all `ruiz` passes run in full: from a measured solve of
     # p passes (the last one stops after its norms), (ruiz - p + 1) more passes.
@@ -218,7 +220,7 @@ def table(default, stress, plain, bound, refine_default, refine_bound, title, mh
         # a pass: two factorisations (the redo at full x regularisation), n solves,
         # n residual products and the dual-infeasibility product; base: the
         # largest measured remainder (residuals, tests, step, small loops)
-        p = s["base_max"] + 2 * F + n * L + (n + 1) * K
+        p = s["base_max"] + 2 * F + n * L + (n + 1) * K + slack
         init = s["initial_base_max"] + F + n * L + n * K
         final = max(d["final_max"], s["final_max"]) + K
         over = (scaling_worst or max(d["scaling_max"], s["scaling_max"])) + init + final
@@ -229,7 +231,7 @@ def table(default, stress, plain, bound, refine_default, refine_bound, title, mh
     om = d["overhead_max"]
     ok = all(x["total"] <= om + x["iterations"] * d["pass_max"] for x in default["solves"])
     def us(v):
-        return f"{v / mhz:,.0f} µs" if mhz else ""
+        return f"{v / mhz / 1000:,.2f} ms" if mhz else ""
 
     def row(label, value, t=""):
         print(f"| {label} | {value} |" + (f" {t} |" if mhz else ""))
@@ -254,8 +256,9 @@ def table(default, stress, plain, bound, refine_default, refine_bound, title, mh
     row("one solve L (condensation + triangular solves), fitted", f"{L:,.0f}")
     row(f"one refinement residual K (KKT product + norms), fitted (max fit error {s['fit_residual_max']:,.0f})",
         f"{K:,.0f}")
+    row("base of an iteration: the largest measured remainder (residuals, tests, step) after F, L, K", f"{s['base_max']:,.0f}")
     for R, pw, ow in ((refine_default, pw_d, ow_d), (refine_bound, pw_b, ow_b)):
-        row(f"**refine_steps = {R}: per IPM iteration, worst case** (2 F + {2 * (1 + R)} L + {2 * (1 + R) + 1} K + base)",
+        row(f"**refine_steps = {R}: per IPM iteration, worst case** (base + 2 F + {2 * (1 + R)} L + {2 * (1 + R) + 1} K + {slack:,} branch slack)",
             f"**{pw:,.0f}**", us(pw))
         row(f"**refine_steps = {R}: fixed overhead, worst case** ({ruiz} Ruiz passes, start with {R} refinement steps per solve)",
             f"**{ow:,.0f}**", us(ow))
@@ -273,7 +276,7 @@ def table(default, stress, plain, bound, refine_default, refine_bound, title, mh
 def main():
     args = sys.argv[1:]
     opts = {}
-    for key in ("--json", "--title", "--bound", "--refine", "--refine-bound", "--mhz", "--ruiz"):
+    for key in ("--json", "--title", "--bound", "--refine", "--refine-bound", "--mhz", "--ruiz", "--slack"):
         if key in args:
             i = args.index(key)
             opts[key] = args[i + 1]
@@ -282,7 +285,8 @@ def main():
         load = lambda p: json.load(open(p))
         res = table(load(args[1]), load(args[2]), load(args[3]) if len(args) > 3 else None,
                     int(opts["--bound"]), int(opts["--refine"]), int(opts["--refine-bound"]), opts.get("--title"),
-                    int(opts.get("--mhz", "0")), int(opts["--ruiz"]))
+                    int(opts.get("--mhz", "0")), int(opts["--ruiz"]),
+                    int(opts.get("--slack", "0")))
         if "--json" in opts:
             json.dump(res, open(opts["--json"], "w"), indent=1)
         return
