@@ -126,16 +126,19 @@ arm-none-eabi-size -A "$work/tg_qp_plain.o" | awk '
   END { printf "| flash: .text of tg_qp.o | %d |\n| flash: .rodata of tg_qp.o (pattern and index tables) | %d |\n| RAM: .data + .bss of tg_qp.o | %d |\n", t, r, d + b }'
 ws=$(sed -n 's/^workspace_bytes //p' "$work/r_plain_0"); ds=$(sed -n 's/^data_bytes //p' "$work/r_plain_0")
 st=$(cat "$work"/r_plain_* "$work"/r_instr_* "$work/m7_stress.results" | sed -n 's/^stack_used_bytes //p' | sort -n | tail -1)
-su=$(awk '{ s = $2 } /tg_qp_solve/ { print }' "$work/tg_qp_plain.su" | head -1)
 echo "| RAM: tg_qp_workspace (caller-owned, static here) | $ws |"
 echo "| RAM: tg_qp_data (if the caller builds it in RAM; here read from flash) | $ds |"
 echo "| RAM: stack, measured high-water mark of the whole firmware (painted) | $st |"
 echo "| RAM total for one solve: workspace + data + stack | $((ws + ds + st)) |"
+echo "firmware image with 24 instances (fw_plain_0.elf; .rodata holds the instances, .bss the workspace):"
+arm-none-eabi-size -A "$work/fw_plain_0.elf" | awk '$1 ~ /^\.(vectors|text|rodata|data|bss|stack)$/ { printf "  %-9s %8d\n", $1, $2 }'
+echo "tg_qp.o in the map file (fw_plain_0.map):"
+python3 "$m/map_sizes.py" "$work/fw_plain_0.map" tg_qp_plain.o
 echo "stack usage per function (gcc -fstack-usage, tg_qp.c):"
 sed 's/^.*://' "$work/tg_qp_plain.su" | sort -k2 -n -r | head -8 | sed 's/^/  /'
 
 echo
-echo "### Executed instruction mix (plain solver, all $total solves; top 15, and the divisions)"
+echo "### Executed instruction mix (the plain firmware runs: $total solves and the driver; top 15, and the divisions)"
 awk '$1 == "mix" { c[$2] += $3; t += $3 } END { for (k in c) printf "%s %d %.2f\n", k, c[k], 100 * c[k] / t }' \
   "$work"/t_plain_* | sort -k2 -n -r > "$work/mix.txt"
 head -15 "$work/mix.txt" | awk '{ printf "  %-12s %12d  %5.2f %%\n", $1, $2, $3 }'
