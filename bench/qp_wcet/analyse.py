@@ -215,13 +215,21 @@ def table(default, stress, plain, bound, refine_default, refine_bound, title, mh
     scaling_worst = max(x["scaling"] + (ruiz - x["ruiz_passes"] + 1) * Q for x in solves_all) if Q else None
     F, L, K = s["factor_max"], s["fit_L"], s["fit_K"]
 
+    # the base of an iteration (and of the initial point): the largest remainder
+    # after F, L, K over the iterations of both runs
+    def remainder(x, c):
+        return x - c["factor"] * F - c["ldl_solve"] * L - c["kkt_multiply"] * K
+
+    base = max([s["base_max"]] + [remainder(p, c) for x in default["solves"] for p, c in zip(x["passes"], x["pass_calls"])])
+    init_base = max([s["initial_base_max"]] + [remainder(x["initial_point"], x["initial_calls"]) for x in default["solves"]])
+
     def worst(refine):
         n = 2 * (1 + refine)  # solves per pass: two kkt_solve calls, each 1 + refine
         # a pass: two factorisations (the redo at full x regularisation), n solves,
         # n residual products and the dual-infeasibility product; base: the
         # largest measured remainder (residuals, tests, step, small loops)
-        p = s["base_max"] + 2 * F + n * L + (n + 1) * K + slack
-        init = s["initial_base_max"] + F + n * L + n * K
+        p = base + 2 * F + n * L + (n + 1) * K + slack
+        init = init_base + F + n * L + n * K
         final = max(d["final_max"], s["final_max"]) + K
         over = (scaling_worst or max(d["scaling_max"], s["scaling_max"])) + init + final
         return p, over
@@ -256,7 +264,7 @@ def table(default, stress, plain, bound, refine_default, refine_bound, title, mh
     row("one solve L (condensation + triangular solves), fitted", f"{L:,.0f}")
     row(f"one refinement residual K (KKT product + norms), fitted (max fit error {s['fit_residual_max']:,.0f})",
         f"{K:,.0f}")
-    row("base of an iteration: the largest measured remainder (residuals, tests, step) after F, L, K", f"{s['base_max']:,.0f}")
+    row("base of an iteration: the largest measured remainder (residuals, tests, step) after F, L, K", f"{base:,.0f}")
     for R, pw, ow in ((refine_default, pw_d, ow_d), (refine_bound, pw_b, ow_b)):
         row(f"**refine_steps = {R}: per IPM iteration, worst case** (base + 2 F + {2 * (1 + R)} L + {2 * (1 + R) + 1} K + {slack:,} branch slack)",
             f"**{pw:,.0f}**", us(pw))
