@@ -59,27 +59,105 @@ static void add_prev(double *row, const double D[3], double s) {
   }
 }
 
+void tg_control_rows(const tg_params *prm, double v, double gamma, double acc, double wg,
+                     double wp, int exact_thrust, tg_state_rows *o) {
+  const double M = prm->mass, grav = prm->gravity, ec = prm->eps_c;
+  const double rs = prm->air_density * prm->wing_area;
+  const double c1 = 0.5 * rs * prm->cd0 / M;
+  const double c2 = prm->alpha_max * cos(prm->bank_max) * rs * prm->cl_alpha / (2.0 * M);
+  /* bounds divide by v; v >= v_min > 0 when feasible */
+  const double vs = v > 1e-6 ? v : 1e-6, dvs = v > 1e-6 ? 1.0 : 0.0;
+  const double sg = sin(gamma), cg = cos(gamma);
+  double a_lo = -(c1 * vs * vs + grav * sg);
+  double alo_v = -2.0 * c1 * vs * dvs, alo_g = -grav * cg, alo_wg = 0.0, alo_wp = 0.0;
+  double a_hi, ahi_v, ahi_g, ahi_wg = 0.0, ahi_wp = 0.0;
+  int r;
+  for (r = 0; r < 6; ++r) o->d_v[r] = o->d_gamma[r] = o->d_wg[r] = o->d_wp[r] = 0.0;
+  if (!exact_thrust) {
+    a_hi = prm->thrust_max / M - c1 * vs * vs - grav * sg;
+    ahi_v = -2.0 * c1 * vs * dvs;
+    ahi_g = -grav * cg;
+  } else {
+    /* a_hi* = (T_max cos(abar) - Q CD0 - K (M F)^2 / Q - M g sin gamma) / M,
+     * a_lo* = -(Q CD0 + K (M F)^2 / Q + M g sin gamma) / M,
+     * Q = rho S v^2 / 2, F = |(v wg + g cos gamma, v cos gamma wp)|,
+     * abar = M F / (Q CLa) >= alpha: a <= a_hi* suffices for T <= T_max,
+     * a >= a_lo* is exact for T >= 0 (docs/control_bounds.md). */
+    const double Q = 0.5 * rs * vs * vs, dQ_v = rs * vs * dvs;
+    const double A = vs * wg + grav * cg, B = vs * cg * wp;
+    const double F2 = A * A + B * B, F = sqrt(F2);
+    const double abar = M * F / (Q * prm->cl_alpha);
+    /* sin(abar) / F, finite as F -> 0 */
+    const double sin_over_f = F > 1e-150 ? sin(abar) / F : M / (Q * prm->cl_alpha);
+    const double kk = prm->k_induced * M; /* K (M F)^2 / (Q M) = kk F^2 / Q */
+    /* d F^2 / d(v, gamma, wg, wp) */
+    const double dF2_v = 2.0 * (A * wg + B * cg * wp) * dvs;
+    const double dF2_g = 2.0 * (-A * grav * sg - B * vs * sg * wp);
+    const double dF2_wg = 2.0 * A * vs, dF2_wp = 2.0 * B * vs * cg;
+    /* d cos(abar) = -sin(abar) dabar, dabar = M/CLa (dF/Q - F dQ/Q^2),
+     * dF = dF2 / (2F): so -sin(abar)/F * M/(CLa Q) (dF2/2 - F2 dQ/Q) */
+    const double w = -sin_over_f * M / (prm->cl_alpha * Q);
+    const double tm = prm->thrust_max / M;
+    a_hi = tm * cos(abar) - c1 * vs * vs - kk * F2 / Q - grav * sg;
+    ahi_v = tm * w * (0.5 * dF2_v - F2 * dQ_v / Q) - 2.0 * c1 * vs * dvs -
+            kk * (dF2_v / Q - F2 * dQ_v / (Q * Q));
+    ahi_g = tm * w * 0.5 * dF2_g - kk * dF2_g / Q - grav * cg;
+    ahi_wg = tm * w * 0.5 * dF2_wg - kk * dF2_wg / Q;
+    ahi_wp = tm * w * 0.5 * dF2_wp - kk * dF2_wp / Q;
+    /* Table 4's a_lo leaves out the induced drag, which also slows the
+     * vehicle: with it the bound is T >= 0 exactly, not a sufficient part. */
+    a_lo -= kk * F2 / Q;
+    alo_v -= kk * (dF2_v / Q - F2 * dQ_v / (Q * Q));
+    alo_g -= kk * dF2_g / Q;
+    alo_wg -= kk * dF2_wg / Q;
+    alo_wp -= kk * dF2_wp / Q;
+  }
+  o->g[0] = a_lo - acc;
+  o->d_v[0] = alo_v;
+  o->d_gamma[0] = alo_g;
+  o->d_wg[0] = alo_wg;
+  o->d_wp[0] = alo_wp;
+  o->g[1] = acc - a_hi;
+  o->d_v[1] = -ahi_v;
+  o->d_gamma[1] = -ahi_g;
+  o->d_wg[1] = -ahi_wg;
+  o->d_wp[1] = -ahi_wp;
+  /* omega_gamma: lo = -g cos(gamma)/v + ec, hi = c2 v - g cos(gamma)/v */
+  o->g[2] = -grav * cg / vs + ec - wg;
+  o->d_v[2] = grav * cg / (vs * vs) * dvs;
+  o->d_gamma[2] = grav * sg / vs;
+  o->d_wg[2] = -1.0;
+  o->g[3] = wg - (c2 * vs - grav * cg / vs);
+  o->d_v[3] = -(c2 + grav * cg / (vs * vs)) * dvs;
+  o->d_gamma[3] = -grav * sg / vs;
+  o->d_wg[3] = 1.0;
+  /* omega_psi: |wp| <= ec / cos(gamma); cos(gamma) > 0 since |gamma| < pi/2
+   * by construction of atan2(dz, hz > 0), and so for the mean of two such */
+  o->g[4] = -ec / cg - wp;
+  o->d_gamma[4] = -ec * sg / (cg * cg);
+  o->d_wp[4] = -1.0;
+  o->g[5] = wp - ec / cg;
+  o->d_gamma[5] = -ec * sg / (cg * cg);
+  o->d_wp[5] = 1.0;
+}
+
 void tg_segment_constraints(const tg_params *prm, const double *prev, const double a[3],
                             const double b[3], double va, double vb, double gamma0,
                             double psi0, double g[TG_SEG_ROWS],
                             double jac[TG_SEG_ROWS][TG_SEG_LOCALS], double kin[3]) {
+  /* acc enters row 2 with -1 and row 3 with +1; rows 4..7 not directly */
+  static const double d_acc_sign[6] = {-1.0, 1.0, 0.0, 0.0, 0.0, 0.0};
   tg_segment_geom cur, prv;
-  const double M = prm->mass, grav = prm->gravity, ec = prm->eps_c;
-  const double c1 = 0.5 * prm->air_density * prm->wing_area * prm->cd0 / M;
-  const double c2 = prm->alpha_max * cos(prm->bank_max) * prm->air_density * prm->wing_area *
-                    prm->cl_alpha / (2.0 * M);
-  const double c3 = 0.5 * prm->air_density * prm->wing_area * prm->k_induced * prm->cl_alpha *
-                    prm->cl_alpha * prm->alpha_max * prm->alpha_max / M;
-  double ds, k, acc, dgam, dpsi, wg, wp, sg, cg, vb_safe;
-  double a_lo, a_hi, wg_lo, wg_hi, wp_hi;
-  double dk_dd[3], dacc_dd[3];
+  tg_state_rows end, mid;
+  double ds, k, acc, dgam, dpsi, wg, wp, vbar, gbar;
+  int use_mid[6];
   int r, l;
 
   tg_segment_geometry(a, b, &cur);
   if (prev) {
     tg_segment_geometry(prev, a, &prv);
   } else {
-    memset(&prv, 0, sizeof prv);
+    memset(&prv, 0, sizeof prv); /* gamma0, psi0 are data: zero derivatives */
     prv.gamma = gamma0;
     prv.psi = psi0;
   }
@@ -90,25 +168,21 @@ void tg_segment_constraints(const tg_params *prm, const double *prev, const doub
   dpsi = tg_wrap_angle(cur.psi - prv.psi);
   wg = dgam * k;
   wp = dpsi * k;
-  sg = sin(cur.gamma);
-  cg = cos(cur.gamma);
-  vb_safe = vb > 1e-6 ? vb : 1e-6; /* bounds divide by v; v >= v_min > 0 when feasible */
-  a_lo = -(c1 * vb * vb + grav * sg);
-  /* Table 4's a_hi less the largest induced drag (alpha_max) and thrust
-   * lost to cos(alpha): then Eq. 9 needs at most T_max (see docs). */
-  a_hi = prm->thrust_max * cos(prm->alpha_max) / M - (c1 + c3) * vb * vb - grav * sg;
-  wg_lo = -grav * cg / vb_safe + ec;
-  wg_hi = c2 * vb - grav * cg / vb_safe;
-  wp_hi = ec / cg; /* cos(gamma) > 0: |gamma| < pi/2 by construction of atan2(dz, hz > 0) */
+  /* The midpoint state, at which the controls are recovered (tg_recover.h). */
+  vbar = 0.5 * (va + vb);
+  gbar = 0.5 * (cur.gamma + prv.gamma);
+  /* Table 4 at the end state keeps formats.md's "feasible"; the midpoint
+   * rows, with the thrust bounds a_lo*, a_hi*, make the recovered controls
+   * lie in their bounds (docs/control_bounds.md). Each row is the larger. */
+  tg_control_rows(prm, vb, cur.gamma, acc, wg, wp, 0, &end);
+  tg_control_rows(prm, vbar, gbar, acc, wg, wp, 1, &mid);
 
   g[0] = prm->gamma_lo - cur.gamma;
   g[1] = cur.gamma - prm->gamma_hi;
-  g[2] = a_lo - acc;
-  g[3] = acc - a_hi;
-  g[4] = wg_lo - wg;
-  g[5] = wg - wg_hi;
-  g[6] = -wp_hi - wp;
-  g[7] = wp - wp_hi;
+  for (r = 0; r < 6; ++r) {
+    use_mid[r] = mid.g[r] > end.g[r]; /* ties: the end row */
+    g[2 + r] = use_mid[r] ? mid.g[r] : end.g[r];
+  }
   if (kin) {
     kin[0] = acc;
     kin[1] = wg;
@@ -116,59 +190,56 @@ void tg_segment_constraints(const tg_params *prm, const double *prev, const doub
   }
   if (!jac) return;
 
-  for (r = 0; r < TG_SEG_ROWS; ++r)
-    for (l = 0; l < TG_SEG_LOCALS; ++l) jac[r][l] = 0.0;
-  for (l = 0; l < 3; ++l) {
-    dk_dd[l] = -k / ds * cur.d_ds[l];
-    dacc_dd[l] = -acc / ds * cur.d_ds[l];
-  }
-  /* gamma rows */
-  add_cur(jac[0], cur.d_gamma, -1.0);
-  add_cur(jac[1], cur.d_gamma, 1.0);
-  /* a rows: bound terms through (vb, gamma_i), acceleration through d, va, vb */
   {
-    const double dlo_dv = -2.0 * c1 * vb, dlo_dg = -grav * cg;
-    add_cur(jac[2], cur.d_gamma, dlo_dg);
-    add_cur(jac[2], dacc_dd, -1.0);
-    jac[2][TG_L_VCUR] += dlo_dv - vb / ds;
-    jac[2][TG_L_VPREV] += va / ds;
-    add_cur(jac[3], cur.d_gamma, -dlo_dg); /* same gamma slope as a_lo */
-    add_cur(jac[3], dacc_dd, 1.0);
-    jac[3][TG_L_VCUR] += vb / ds + 2.0 * (c1 + c3) * vb;
-    jac[3][TG_L_VPREV] += -va / ds;
-  }
-  /* omega_gamma rows: wg = (gamma_i - gamma_{i-1}) k */
-  {
-    const double dlo_dv = grav * cg / (vb_safe * vb_safe), dlo_dg = grav * sg / vb_safe;
-    const double dhi_dv = c2 + dlo_dv, dhi_dg = dlo_dg;
+    /* Derivatives of the segment's quantities with respect to the locals. */
+    double D_acc[TG_SEG_LOCALS], D_wg[TG_SEG_LOCALS], D_wp[TG_SEG_LOCALS];
+    double D_gcur[TG_SEG_LOCALS], D_gbar[TG_SEG_LOCALS];
+    double dk_dd[3], dacc_dd[3];
     const double dk_dv = 1.0 / (2.0 * ds);
-    add_cur(jac[4], cur.d_gamma, dlo_dg - k);
-    add_cur(jac[4], dk_dd, -dgam);
-    add_prev(jac[4], prv.d_gamma, k);
-    jac[4][TG_L_VCUR] += dlo_dv - dgam * dk_dv;
-    jac[4][TG_L_VPREV] += -dgam * dk_dv;
-    add_cur(jac[5], cur.d_gamma, k - dhi_dg);
-    add_cur(jac[5], dk_dd, dgam);
-    add_prev(jac[5], prv.d_gamma, -k);
-    jac[5][TG_L_VCUR] += dgam * dk_dv - dhi_dv;
-    jac[5][TG_L_VPREV] += dgam * dk_dv;
-  }
-  /* omega_psi rows: wp = wrap(psi_i - psi_{i-1}) k, bound ec / cos(gamma_i) */
-  {
-    const double dhi_dg = ec * sg / (cg * cg);
-    const double dk_dv = 1.0 / (2.0 * ds);
-    add_cur(jac[6], cur.d_gamma, -dhi_dg);
-    add_cur(jac[6], cur.d_psi, -k);
-    add_cur(jac[6], dk_dd, -dpsi);
-    add_prev(jac[6], prv.d_psi, k);
-    jac[6][TG_L_VCUR] += -dpsi * dk_dv;
-    jac[6][TG_L_VPREV] += -dpsi * dk_dv;
-    add_cur(jac[7], cur.d_gamma, -dhi_dg);
-    add_cur(jac[7], cur.d_psi, k);
-    add_cur(jac[7], dk_dd, dpsi);
-    add_prev(jac[7], prv.d_psi, -k);
-    jac[7][TG_L_VCUR] += dpsi * dk_dv;
-    jac[7][TG_L_VPREV] += dpsi * dk_dv;
+    for (l = 0; l < TG_SEG_LOCALS; ++l)
+      D_acc[l] = D_wg[l] = D_wp[l] = D_gcur[l] = D_gbar[l] = 0.0;
+    for (l = 0; l < 3; ++l) {
+      dk_dd[l] = -k / ds * cur.d_ds[l];
+      dacc_dd[l] = -acc / ds * cur.d_ds[l];
+    }
+    add_cur(D_acc, dacc_dd, 1.0);
+    D_acc[TG_L_VCUR] += vb / ds;
+    D_acc[TG_L_VPREV] += -va / ds;
+    add_cur(D_gcur, cur.d_gamma, 1.0);
+    add_cur(D_gbar, cur.d_gamma, 0.5);
+    add_prev(D_gbar, prv.d_gamma, 0.5);
+    /* wg = (gamma_i - gamma_{i-1}) k, wp = wrap(psi_i - psi_{i-1}) k */
+    add_cur(D_wg, cur.d_gamma, k);
+    add_prev(D_wg, prv.d_gamma, -k);
+    add_cur(D_wg, dk_dd, dgam);
+    D_wg[TG_L_VCUR] += dgam * dk_dv;
+    D_wg[TG_L_VPREV] += dgam * dk_dv;
+    add_cur(D_wp, cur.d_psi, k);
+    add_prev(D_wp, prv.d_psi, -k);
+    add_cur(D_wp, dk_dd, dpsi);
+    D_wp[TG_L_VCUR] += dpsi * dk_dv;
+    D_wp[TG_L_VPREV] += dpsi * dk_dv;
+
+    for (r = 0; r < TG_SEG_ROWS; ++r)
+      for (l = 0; l < TG_SEG_LOCALS; ++l) jac[r][l] = 0.0;
+    for (l = 0; l < TG_SEG_LOCALS; ++l) {
+      jac[0][l] = -D_gcur[l];
+      jac[1][l] = D_gcur[l];
+    }
+    for (r = 0; r < 6; ++r) {
+      const tg_state_rows *s = use_mid[r] ? &mid : &end;
+      const double *D_gam = use_mid[r] ? D_gbar : D_gcur;
+      double *row = jac[2 + r];
+      for (l = 0; l < TG_SEG_LOCALS; ++l)
+        row[l] = d_acc_sign[r] * D_acc[l] + s->d_gamma[r] * D_gam[l] + s->d_wg[r] * D_wg[l] +
+                 s->d_wp[r] * D_wp[l];
+      if (use_mid[r]) {
+        row[TG_L_VCUR] += 0.5 * s->d_v[r];
+        row[TG_L_VPREV] += 0.5 * s->d_v[r];
+      } else {
+        row[TG_L_VCUR] += s->d_v[r];
+      }
+    }
   }
 }
 

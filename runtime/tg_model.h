@@ -39,12 +39,30 @@ void tg_segment_geometry(const double a[3], const double b[3], tg_segment_geom *
 /* psi difference wrapped to (-pi, pi]. */
 double tg_wrap_angle(double angle);
 
+/* Rows 2..7 of the segment constraints (below) at one state (v, gamma), for
+ * the segment's simplified controls (acc, wg, wp), as g <= 0: a_lo - acc,
+ * acc - a_hi, wg_lo - wg, wg - wg_hi, -wp_hi - wp, wp - wp_hi, with Table 4's
+ * bounds at (v, gamma), except that exact_thrust = 1 replaces a_lo, a_hi by
+ * the thrust bounds a_lo*, a_hi*(v, gamma, wg, wp) of docs/control_bounds.md
+ * (Eq. 9 solved at (v, gamma) then needs 0 <= thrust <= T_max). Partials
+ * with respect to v, gamma, wg, wp; d/d acc is -1 (row 2), +1 (row 3). */
+typedef struct {
+  double g[6];
+  double d_v[6], d_gamma[6], d_wg[6], d_wp[6];
+} tg_state_rows;
+void tg_control_rows(const tg_params *prm, double v, double gamma, double acc, double wg,
+                     double wp, int exact_thrust, tg_state_rows *out);
+
 /* The 8 constraints of the segment from a = P_{i-1} to b = P_i, as g <= 0:
  * gamma_lo - gamma, gamma - gamma_hi, a_lo - a, a - a_hi,
  * wg_lo - omega_gamma, omega_gamma - wg_hi, -wp_hi - omega_psi,
- * omega_psi - wp_hi, with the Table 4 bounds at (vb, gamma_i), a_hi
- * tightened by the induced drag at alpha_max and T_max (1 - cos alpha_max)
- * so that the exact Eq. 9 needs no more than T_max.
+ * omega_psi - wp_hi. Rows 2..7 are each max(end, mid): "end" is the row
+ * with Table 4's bounds at (vb, gamma_i) (formats.md's "feasible"), "mid"
+ * the same row at the midpoint state (vbar, gbar) = ((va + vb)/2,
+ * (gamma_{i-1} + gamma_i)/2) where tg_recover solves Eq. 9, with a_lo, a_hi
+ * there replaced by the thrust bounds a_lo*, a_hi*(v, gamma, omega_gamma,
+ * omega_psi); so the recovered thrust, bank and alpha lie in their bounds
+ * (docs/control_bounds.md). The Jacobian row is the larger one's (ties: end).
  * prev = P_{i-2}, or NULL for the first segment: then gamma0, psi0 are the
  * previous angles. jac (may be NULL): [8][TG_SEG_LOCALS] wrt
  * (P_{i-2}, P_{i-1}, P_i, v_{i-1}, v_i). kin (may be NULL): {a, omega_gamma,

@@ -100,7 +100,7 @@ static double eq9_residual(const tg_vehicle *veh, double v, double gamma,
 }
 
 /* Original controls u = (thrust, bank, alpha) of one segment from its
- * simplified controls, at the segment's end state (v, gamma). Returns 0 when
+ * simplified controls, at the state (v, gamma) (the segment's midpoint). Returns 0 when
  * Newton converged; u holds the best iterate either way. */
 static int invert_eq9(const tg_vehicle *veh, double v, double gamma,
                       const double target[3], double u[3]) {
@@ -165,7 +165,7 @@ int tg_recover(tg_point *points, int n_total, const tg_vehicle *veh,
     const double horizontal = sqrt(dx * dx + dy * dy);
     const double ds = sqrt(dx * dx + dy * dy + dz * dz);
     const double speed_sum = to->v + from->v;
-    double target[3], u[3];
+    double target[3], u[3], v_mid, gamma_mid;
     int failed = 0;
     if (!(ds > 0.0) || !(speed_sum > 0.0)) {
       /* Nothing is defined on such a segment; keep the previous state. */
@@ -188,11 +188,14 @@ int tg_recover(tg_point *points, int n_total, const tg_vehicle *veh,
       from->a = target[0];
       from->omega_gamma = target[1];
       from->omega_psi = target[2];
-      if (cos(to->gamma) < TG_MIN_COS_GAMMA) {
+      /* Midpoint state (tg_recover.h). */
+      v_mid = 0.5 * (from->v + to->v);
+      gamma_mid = 0.5 * (from->gamma + to->gamma);
+      if (cos(to->gamma) < TG_MIN_COS_GAMMA || cos(gamma_mid) < TG_MIN_COS_GAMMA) {
         from->thrust = from->bank = from->alpha = 0.0;
         failed = 1;
       } else {
-        failed = invert_eq9(veh, to->v, to->gamma, target, u) != 0;
+        failed = invert_eq9(veh, v_mid, gamma_mid, target, u) != 0;
         from->thrust = u[0];
         from->bank = u[1];
         from->alpha = u[2];

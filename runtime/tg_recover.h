@@ -41,10 +41,12 @@ extern "C" {
  * and psi0), and the controls of the segment i+1 that LEAVES P_i; the last
  * point repeats the controls of segment N+1.
  *
- * Eq. 9 for segment i is solved at the state at the segment's END,
- * (v_i, gamma_i), the same state at which problem.md evaluates the Table 4
- * bounds of that segment, so bounds on (a, omega_gamma, omega_psi) that
- * the SCP enforces translate into bounds on (thrust, bank, alpha).
+ * Eq. 9 for segment i is solved at the segment's MIDPOINT state
+ * vbar_i = (v_{i-1} + v_i)/2, gbar_i = (gamma_{i-1} + gamma_i)/2
+ * (gamma_0 = gamma0): a constant control flown along the segment then
+ * tracks the plan far better than one solved at the end state. The SCP
+ * enforces the bounds at that same state (tg_segment_constraints), so
+ * the recovered (thrust, bank, alpha) lie within their bounds.
  *
  * Newton stops when every residual of Eq. 9 is below 1e-12 (1 + |target|).
  * When it fails, the segment gets the iterate with the smallest residual.

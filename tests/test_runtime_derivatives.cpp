@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include "test_runtime_support.hpp"
+#include "verify/flight_model.hpp"
 
 namespace {
 
@@ -65,6 +66,165 @@ TEST_CASE("segment constraint Jacobian matches finite differences", "[runtime]")
         check_derivative(jac[r][l], (gp[r] - gm[r]) / (2 * h), 1e-3);
       }
     }
+  }
+}
+
+// The segment's quantities, recomputed here from Eqs. 14-18 so the test can
+// tell which branch of max(end, mid) each row took.
+struct SegmentState {
+  double acc, wg, wp, gamma, gbar, vb, vbar;
+};
+SegmentState segment_state(const double* y, bool first, double g0, double p0) {
+  const double* a = &y[TG_L_PREV];
+  const double* b = &y[TG_L_CUR];
+  tg_segment_geom cur, prv{};
+  tg_segment_geometry(a, b, &cur);
+  if (!first) {
+    tg_segment_geometry(&y[TG_L_PREV2], a, &prv);
+  } else {
+    prv.gamma = g0;
+    prv.psi = p0;
+  }
+  const double va = y[TG_L_VPREV], vb = y[TG_L_VCUR], k = (va + vb) / (2 * cur.ds);
+  return {(vb * vb - va * va) / (2 * cur.ds), (cur.gamma - prv.gamma) * k,
+          tg_wrap_angle(cur.psi - prv.psi) * k, cur.gamma, 0.5 * (cur.gamma + prv.gamma), vb,
+          0.5 * (va + vb)};
+}
+
+TEST_CASE("segment rows are max(Table 4 at the end, bounds at the midpoint)", "[runtime]") {
+  // Rows 2..7 of tg_segment_constraints equal the larger of the end-state
+  // Table 4 row and the midpoint row with a_lo*, a_hi*; both branches of every row
+  // are met, and the Jacobian matches finite differences in each, first
+  // segment (prev == NULL, gamma_0 given) included.
+  const tg_params prm = params();
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int branch[2][2][6] = {};  // [first][mid][row - 2]
+  int checked = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const bool first = trial % 3 == 0;
+    double x[TG_SEG_LOCALS];
+    // steep changes of path angle and speed now and then, so that the end
+    // and midpoint states differ enough for either branch to win
+    const double spread = trial % 2 ? 1.5 : 0.5;
+    for (int k = 0; k < 3; ++k) {
+      x[TG_L_PREV2 + k] = spread * u(rng);
+      x[TG_L_PREV + k] = (k == 0 ? 3.0 : 0.0) + spread * u(rng);
+      x[TG_L_CUR + k] = (k == 0 ? 6.0 : 0.0) + spread * u(rng);
+    }
+    x[TG_L_VPREV] = 10.0 + 2.0 * u(rng);
+    x[TG_L_VCUR] = 10.0 + 2.0 * u(rng);
+    const double g0 = 0.4 * u(rng), p0 = 0.3 * u(rng);
+    auto eval = [&](const double* y, double g[TG_SEG_ROWS], double (*jac)[TG_SEG_LOCALS]) {
+      tg_segment_constraints(&prm, first ? nullptr : &y[TG_L_PREV2], &y[TG_L_PREV], &y[TG_L_CUR],
+                             y[TG_L_VPREV], y[TG_L_VCUR], g0, p0, g, jac, nullptr);
+    };
+    double g[TG_SEG_ROWS], jac[TG_SEG_ROWS][TG_SEG_LOCALS];
+    eval(x, g, jac);
+    const SegmentState s = segment_state(x, first, g0, p0);
+    tg_state_rows end, mid;
+    tg_control_rows(&prm, s.vb, s.gamma, s.acc, s.wg, s.wp, 0, &end);
+    tg_control_rows(&prm, s.vbar, s.gbar, s.acc, s.wg, s.wp, 1, &mid);
+    bool use_mid[6], clear_of_kink[6];
+    for (int r = 0; r < 6; ++r) {
+      INFO("trial " << trial << " row " << r + 2);
+      CHECK(g[2 + r] == std::max(end.g[r], mid.g[r]));
+      use_mid[r] = mid.g[r] > end.g[r];
+      // central differences must not straddle the kink of the max
+      clear_of_kink[r] = std::fabs(mid.g[r] - end.g[r]) > 1e-4;
+      if (clear_of_kink[r]) ++branch[first][use_mid[r]][r];
+    }
+    for (int l = 0; l < TG_SEG_LOCALS; ++l) {
+      if (first && l < 3) continue;
+      const double h = 1e-6;
+      double xp[TG_SEG_LOCALS], xm[TG_SEG_LOCALS], gp[TG_SEG_ROWS], gm[TG_SEG_ROWS];
+      std::copy(x, x + TG_SEG_LOCALS, xp);
+      std::copy(x, x + TG_SEG_LOCALS, xm);
+      xp[l] += h;
+      xm[l] -= h;
+      eval(xp, gp, nullptr);
+      eval(xm, gm, nullptr);
+      for (int r = 0; r < TG_SEG_ROWS; ++r) {
+        if (r >= 2 && !clear_of_kink[r - 2]) continue;
+        INFO("trial " << trial << " row " << r << " local " << l << " first " << first
+                      << " mid " << (r >= 2 && use_mid[r - 2]));
+        // rows of size ~10 lose ~1e-9 to rounding in (g+ - g-) / 2h
+        check_derivative(jac[r][l], (gp[r] - gm[r]) / (2 * h), 1e-2);
+        ++checked;
+      }
+    }
+  }
+  for (int f = 0; f < 2; ++f)
+    for (int m = 0; m < 2; ++m)
+      for (int r = 0; r < 6; ++r) {
+        INFO("first " << f << " mid " << m << " row " << r + 2);
+        CHECK(branch[f][m][r] >= 10);
+      }
+  CHECK(checked > 100000);
+}
+
+TEST_CASE("control rows' partials match finite differences, both thrust bounds", "[runtime]") {
+  const tg_params prm = params();
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    const double v = 8 + 4 * u(rng), gamma = -0.7 + 1.4 * u(rng), acc = -2 + 4 * u(rng);
+    const double wg = -0.5 + 1.5 * u(rng), wp = -0.5 + u(rng);
+    const int exact = trial % 2;
+    tg_state_rows o, p, m;
+    tg_control_rows(&prm, v, gamma, acc, wg, wp, exact, &o);
+    const double h = 1e-6;
+    const double base[4] = {v, gamma, wg, wp};
+    for (int d = 0; d < 4; ++d) {
+      double xp[4], xm[4];
+      std::copy(base, base + 4, xp);
+      std::copy(base, base + 4, xm);
+      xp[d] += h;
+      xm[d] -= h;
+      tg_control_rows(&prm, xp[0], xp[1], acc, xp[2], xp[3], exact, &p);
+      tg_control_rows(&prm, xm[0], xm[1], acc, xm[2], xm[3], exact, &m);
+      const double* an[4] = {o.d_v, o.d_gamma, o.d_wg, o.d_wp};
+      for (int r = 0; r < 6; ++r) {
+        INFO("trial " << trial << " exact " << exact << " row " << r + 2 << " wrt " << d);
+        check_derivative(an[d][r], (p.g[r] - m.g[r]) / (2 * h), 1e-3);
+      }
+    }
+    // d/d acc: -1 on row 2, +1 on row 3, 0 elsewhere
+    tg_control_rows(&prm, v, gamma, acc + 1.0, wg, wp, exact, &p);
+    CHECK(p.g[0] - o.g[0] == Approx(-1.0).epsilon(1e-9));
+    CHECK(p.g[1] - o.g[1] == Approx(1.0).epsilon(1e-9));
+    for (int r = 2; r < 6; ++r) CHECK(p.g[r] == o.g[r]);
+  }
+}
+
+TEST_CASE("the runtime's a_lo*, a_hi* agree with the verifier's own", "[runtime]") {
+  // Two codes of docs/control_bounds.md's bounds: tg_control_rows (rows 2, 3
+  // with exact_thrust) and FlightModel::thrust_limited_a; Table 4 rows alike.
+  const trajgen::Spec spec = rt_test::default_spec();
+  const trajgen::FlightModel model(spec);
+  tg_params prm = params();
+  prm.k_induced = 1.0 / (3.14159265358979323846 * spec.vehicle.wingspan * spec.vehicle.wingspan /
+                         spec.vehicle.wing_area * spec.vehicle.oswald_efficiency);
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const double v = 8 + 4 * u(rng), gamma = -0.78 + 1.56 * u(rng), acc = -2 + 4 * u(rng);
+    const double wg = -0.5 + 1.5 * u(rng), wp = -0.5 + u(rng);
+    tg_state_rows star, t4;
+    tg_control_rows(&prm, v, gamma, acc, wg, wp, 1, &star);
+    tg_control_rows(&prm, v, gamma, acc, wg, wp, 0, &t4);
+    const trajgen::Table4Bounds b = model.table4(v, gamma);
+    INFO("trial " << trial);
+    const trajgen::Interval thrust = model.thrust_limited_a(v, gamma, wg, wp);
+    CHECK(acc - star.g[1] == Approx(thrust.hi).margin(1e-12));
+    CHECK(star.g[0] + acc == Approx(thrust.lo).margin(1e-12));
+    CHECK(acc - t4.g[1] == Approx(b.a.hi).margin(1e-12));
+    CHECK(t4.g[0] + acc == Approx(b.a.lo).margin(1e-12));
+    CHECK(t4.g[2] + wg == Approx(b.omega_gamma.lo).margin(1e-12));
+    CHECK(wg - t4.g[3] == Approx(b.omega_gamma.hi).margin(1e-12));
+    CHECK(t4.g[4] + wp == Approx(b.omega_psi.lo).margin(1e-12));
+    CHECK(wp - t4.g[5] == Approx(b.omega_psi.hi).margin(1e-12));
+    for (int r = 2; r < 6; ++r) CHECK(star.g[r] == t4.g[r]);
   }
 }
 

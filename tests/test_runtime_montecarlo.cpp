@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include "test_runtime_support.hpp"
 #include "verify/svg_plot.hpp"
@@ -49,6 +51,33 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
       INFO("seed " << seed);
       CHECK(rep.feasible);  // a feasible claim must survive the independent check
       if (rep.feasible) ++verified;
+      // The controls recovered at the midpoint state lie in their bounds
+      // (by construction of the segment rows, docs/control_bounds.md): the
+      // runtime's own and the verifier's independent recovery.
+      const auto& cb = spec.control_bounds;
+      for (size_t i = 0; i < pts.size(); ++i) {
+        INFO("point " << i);
+        CHECK(pts[i].thrust >= cb.thrust.lo - 1e-6);
+        CHECK(pts[i].thrust <= cb.thrust.hi + 1e-6);
+        CHECK(pts[i].alpha >= cb.alpha.lo - 1e-6);
+        CHECK(pts[i].alpha <= cb.alpha.hi + 1e-6);
+        CHECK(std::fabs(pts[i].bank) <= cb.bank.hi + 1e-6);
+      }
+      for (const char* check : {"thrust_bound", "alpha_bound", "bank_bound", "control_map"}) {
+        INFO(check);
+        CHECK(rep.summary_of(check).violated == 0);
+      }
+      CHECK(rep.flyability.computed);
+    }
+    if (seed % 10 == 0) {  // same bits out for the same input
+      std::vector<tg_point> again(pts.size());
+      tg_solve_info info2{};
+      const int status2 = tg_solve_with(ws.data(), ws.size() * sizeof(double), &set, &c.sc, again.data(),
+                                        &info2, nullptr, nullptr);
+      INFO("seed " << seed << " solved twice");
+      CHECK(status2 == status);
+      CHECK(info2.iterations == info.iterations);
+      CHECK(std::memcmp(again.data(), pts.data(), sizeof(tg_point) * pts.size()) == 0);
     }
     if (std::getenv("TG_PLOT"))  // experiment: pictures of every solve
       write_svg_plot(std::string(std::getenv("TG_PLOT")) + "/seed" + std::to_string(seed) + ".svg", spec, s,

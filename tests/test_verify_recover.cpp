@@ -18,9 +18,11 @@ TEST_CASE("tg_recover's controls reproduce a, omega_gamma, omega_psi through Eq.
   bool turns = false;
   for (int i = 0; i + 1 < n; ++i) {
     const auto& p = tr.points[i];
-    const auto& end = tr.points[i + 1];  // Eq. 9 at the state ending the segment
+    const auto& end = tr.points[i + 1];
+    // Eq. 9 at the segment's midpoint state (p carries gamma_i, end gamma_{i+1})
+    const double v_mid = 0.5 * (p.v + end.v), gamma_mid = 0.5 * (p.gamma + end.gamma);
     double out[3];
-    tg_recover_simplified_controls(&veh, end.v, end.gamma, p.thrust, p.bank, p.alpha, out);
+    tg_recover_simplified_controls(&veh, v_mid, gamma_mid, p.thrust, p.bank, p.alpha, out);
     CHECK(std::fabs(out[0] - p.a) <= 1e-10);
     CHECK(std::fabs(out[1] - p.omega_gamma) <= 1e-10);
     CHECK(std::fabs(out[2] - p.omega_psi) <= 1e-10);
@@ -120,14 +122,16 @@ TEST_CASE("tg_recover's Newton and the verifier's inversion agree over Table 4",
     pts[2].x += ds;
     const int rc = tg_recover(pts, 3, &veh, g0, p0);
     const SimplifiedControls target{pts[0].a, pts[0].omega_gamma, pts[0].omega_psi};
-    const Table4Bounds b = model.table4(v1, pts[1].gamma);
+    // both solve Eq. 9 at the midpoint state
+    const double v_mid = 0.5 * (v0 + v1), gamma_mid = 0.5 * (g0 + pts[1].gamma);
+    const Table4Bounds b = model.table4(v_mid, gamma_mid);
     const auto inside = [](double x, Interval i) { return x >= i.lo && x <= i.hi; };
     if (!inside(target.a, b.a) || !inside(target.omega_gamma, b.omega_gamma) ||
         !inside(target.omega_psi, b.omega_psi))
       continue;
     REQUIRE(rc == TG_RECOVER_OK);
     OriginalControls u;
-    REQUIRE(model.invert(v1, pts[1].gamma, target, u));
+    REQUIRE(model.invert(v_mid, gamma_mid, target, u));
     worst = std::max({worst, std::fabs(u.thrust - pts[0].thrust), std::fabs(u.bank - pts[0].bank),
                       std::fabs(u.alpha - pts[0].alpha)});
     ++compared;

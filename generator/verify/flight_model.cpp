@@ -63,6 +63,18 @@ Table4Bounds FlightModel::table4(double v, double gamma) const {
   return b;
 }
 
+Interval FlightModel::thrust_limited_a(double v, double gamma, double omega_gamma,
+                                       double omega_psi) const {
+  const double q = half_rho_s(v);  // the force 1/2 rho v^2 S
+  const double force = mass_ * std::hypot(v * omega_gamma + g_ * std::cos(gamma),
+                                          v * std::cos(gamma) * omega_psi);
+  const double alpha_bound = force / (q * cl_alpha_);  // lift alone carries the normal force
+  const double drag = q * cd0_ + k_ * force * force / q;  // induced drag at alpha_bound
+  const double weight_along = mass_ * g_ * std::sin(gamma);
+  return {-(drag + weight_along) / mass_,
+          (thrust_max_ * std::cos(alpha_bound) - drag - weight_along) / mass_};
+}
+
 bool FlightModel::invert(double v, double gamma, const SimplifiedControls& target,
                          OriginalControls& u) const {
   const double q = half_rho_s(v);

@@ -32,6 +32,13 @@ class FlightModel {
   SimplifiedControls simplified(double v, double gamma, const OriginalControls& u) const;
   // Table 4 at (v, gamma).
   Table4Bounds table4(double v, double gamma) const;
+  // The acceleration interval within which Eq. 9 solved at (v, gamma) needs
+  // 0 <= thrust <= T_max, given the turn rates (docs/control_bounds.md):
+  // lo = -(q S CD0 + K (M F)^2 / (q S) + M g sin(gamma)) / M (exact for T >= 0),
+  // hi = (T_max cos(abar) - q S CD0 - K (M F)^2 / (q S) - M g sin(gamma)) / M
+  // (sufficient for T <= T_max), F = |(v wg + g cos(gamma), v cos(gamma) wp)|,
+  // abar = M F / (q S CLa).
+  Interval thrust_limited_a(double v, double gamma, double omega_gamma, double omega_psi) const;
   // Solves Eq. 9 for u given the simplified controls at (v, gamma). The bank
   // angle and the total normal force follow in closed form; alpha then solves
   // one scalar equation (safeguarded Newton). Returns false when no solution

@@ -45,6 +45,8 @@ Kinematics recompute_kinematics(const Trajectory& trajectory, const Scenario& sc
     s.a = (k.v[i] * k.v[i] - k.v[i - 1] * k.v[i - 1]) / (2.0 * s.ds);
     s.omega_gamma = (s.gamma - k.gamma[i - 1]) * speed_sum / (2.0 * s.ds);
     s.omega_psi = wrap_to_pi(s.psi - k.psi[i - 1]) * speed_sum / (2.0 * s.ds);
+    s.v_mid = 0.5 * speed_sum;
+    s.gamma_mid = 0.5 * (k.gamma[i - 1] + s.gamma);
     k.t[i] = k.t[i - 1] + s.dt;
     k.gamma[i] = s.gamma;
     k.psi[i] = s.psi;

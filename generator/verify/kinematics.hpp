@@ -13,6 +13,9 @@ struct SegmentKinematics {
   double ds = 0, dt = 0;                  // Eqs. 12-13
   double gamma = 0, psi = 0;              // Eqs. 14-15
   double a = 0, omega_gamma = 0, omega_psi = 0;  // Eqs. 16-18
+  // The state at which Eq. 9 is solved for the segment's original controls:
+  // (v_{i-1} + v_i)/2, (gamma_{i-1} + gamma_i)/2 (docs/control_bounds.md).
+  double v_mid = 0, gamma_mid = 0;
   bool defined = false;                   // false for a zero-length segment
 };
 

@@ -236,7 +236,8 @@ VerifyReport verify_trajectory(const Spec& spec, const Scenario& sc, const Traje
     ledger.bound("a_bound", i, s.a, b.a, "a");
     ledger.bound("omega_gamma_bound", i, s.omega_gamma, b.omega_gamma, "omega_gamma");
     ledger.bound("omega_psi_bound", i, s.omega_psi, b.omega_psi, "omega_psi");
-    if (!model.invert(k.v[i], s.gamma, {s.a, s.omega_gamma, s.omega_psi}, recovered[i])) {
+    // Eq. 9 at the segment's midpoint state (docs/control_bounds.md).
+    if (!model.invert(s.v_mid, s.gamma_mid, {s.a, s.omega_gamma, s.omega_psi}, recovered[i])) {
       recovery_ok = false;
       report.notes.push_back(fmt::format("segment {}: Eq. 9 has no solution for its controls", i));
     }
@@ -262,7 +263,7 @@ VerifyReport verify_trajectory(const Spec& spec, const Scenario& sc, const Traje
     ledger.bound("bank_bound", i, p.bank, cb.bank, "bank");
     ledger.bound("thrust_bound", i, p.thrust, cb.thrust, "thrust");
     if (s.defined) {
-      const SimplifiedControls m = model.simplified(k.v[seg], s.gamma, {p.thrust, p.bank, p.alpha});
+      const SimplifiedControls m = model.simplified(s.v_mid, s.gamma_mid, {p.thrust, p.bank, p.alpha});
       const double err = std::max({std::fabs(m.a - s.a), std::fabs(m.omega_gamma - s.omega_gamma),
                                    std::fabs(m.omega_psi - s.omega_psi)});
       ledger.record("control_map", std::isnan(err) ? NAN : err, kTol, i, -1,
