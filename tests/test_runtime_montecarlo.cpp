@@ -94,10 +94,14 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
               "solve median %.2f ms, p99 %.2f ms, max %.2f ms\n",
               feasible, runs, verified, iters[runs / 2], median_ms, p99_ms, 1e3 * times.back());
   // Project targets: >= 99 feasible, median <= 5 SCP iterations, median
-  // <= 5 ms, p99 <= 25 ms. Measured (docs/scp_subproblem.md): 99/100, median
-  // 4 QP solves; these floors (with a margin) catch regressions. Iterations
-  // are deterministic, so they may be asserted; times are only printed.
-  CHECK(feasible >= 97);
-  CHECK(iters[iters.size() / 2] <= 5);
+  // <= 5 ms, p99 <= 25 ms. Measured: 99/100, median 4 QP solves with the
+  // Table 4 rows at the end state only; 93/100, median 6 since the rows also
+  // hold at the midpoint state where the controls are recovered (issue 8:
+  // the end-state rows let a dive be braked without thrust; docs/benchmarks.md,
+  // "Controls at the midpoint state"). These floors (with a margin) catch
+  // regressions. Iterations are deterministic, so they may be asserted;
+  // times are only printed.
+  CHECK(feasible >= 91);
+  CHECK(iters[iters.size() / 2] <= 6);
   CHECK(verified == feasible);
 }
