@@ -113,7 +113,9 @@ void tg_point_times(const double *pts, const double *v, int n_total, double *t);
  * l1 = sum over groups (point clearance: max over obstacles; segment: max of
  * its 8 rows; spacing: |c_i|) of the group's violation, the measure the SCP
  * merit uses; worst = the largest formats.md measure (absolute, except the
- * relative spacing). pts[N+2][3], v[N+2] (v[N+1] must equal v[N]).
+ * relative spacing), the segment rows taken as tg_segment_constraints gives
+ * them (with the midpoint rows: stricter than formats.md).
+ * pts[N+2][3], v[N+2] (v[N+1] must equal v[N]).
  * frozen_t: NULL for the true times (computed into t_scratch), else the times
  * at which to place moving obstacles (the SCP's model holds t fixed). */
 typedef struct {
