@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include "test_runtime_support.hpp"
 #include "verify/svg_plot.hpp"
@@ -52,6 +54,33 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
       // since issue 8) is not enforced by the runtime yet.
       CHECK(rep.feasible);
       if (rep.feasible) ++verified;
+      // The controls recovered at the midpoint state lie in their bounds
+      // (by construction of the segment rows, docs/control_bounds.md): the
+      // runtime's own and the verifier's independent recovery.
+      const auto& cb = spec.control_bounds;
+      for (size_t i = 0; i < pts.size(); ++i) {
+        INFO("point " << i);
+        CHECK(pts[i].thrust >= cb.thrust.lo - 1e-6);
+        CHECK(pts[i].thrust <= cb.thrust.hi + 1e-6);
+        CHECK(pts[i].alpha >= cb.alpha.lo - 1e-6);
+        CHECK(pts[i].alpha <= cb.alpha.hi + 1e-6);
+        CHECK(std::fabs(pts[i].bank) <= cb.bank.hi + 1e-6);
+      }
+      for (const char* check : {"thrust_bound", "alpha_bound", "bank_bound", "control_map"}) {
+        INFO(check);
+        CHECK(rep.summary_of(check).violated == 0);
+      }
+      CHECK(rep.flyability.computed);
+    }
+    if (seed % 10 == 0) {  // same bits out for the same input
+      std::vector<tg_point> again(pts.size());
+      tg_solve_info info2{};
+      const int status2 = tg_solve_with(ws.data(), ws.size() * sizeof(double), &set, &c.sc, again.data(),
+                                        &info2, nullptr, nullptr);
+      INFO("seed " << seed << " solved twice");
+      CHECK(status2 == status);
+      CHECK(info2.iterations == info.iterations);
+      CHECK(std::memcmp(again.data(), pts.data(), sizeof(tg_point) * pts.size()) == 0);
     }
     if (std::getenv("TG_PLOT"))  // experiment: pictures of every solve
       write_svg_plot(std::string(std::getenv("TG_PLOT")) + "/seed" + std::to_string(seed) + ".svg", spec, s,
@@ -68,10 +97,14 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
               "solve median %.2f ms, p99 %.2f ms, max %.2f ms\n",
               feasible, runs, verified, iters[runs / 2], median_ms, p99_ms, 1e3 * times.back());
   // Project targets: >= 99 feasible, median <= 5 SCP iterations, median
-  // <= 5 ms, p99 <= 25 ms. Measured (docs/scp_subproblem.md): 99/100, median
-  // 4 QP solves; these floors (with a margin) catch regressions. Iterations
-  // are deterministic, so they may be asserted; times are only printed.
-  CHECK(feasible >= 97);
-  CHECK(iters[iters.size() / 2] <= 5);
+  // <= 5 ms, p99 <= 25 ms. Measured: 99/100, median 4 QP solves with the
+  // Table 4 rows at the end state only; 93/100, median 6 since the rows also
+  // hold at the midpoint state where the controls are recovered (issue 8:
+  // the end-state rows let a dive be braked without thrust; docs/benchmarks.md,
+  // "Controls at the midpoint state"). These floors (with a margin) catch
+  // regressions. Iterations are deterministic, so they may be asserted;
+  // times are only printed.
+  CHECK(feasible >= 91);
+  CHECK(iters[iters.size() / 2] <= 6);
   CHECK(verified == feasible);
 }
