@@ -85,3 +85,9 @@ if(benchmark_FOUND)
 else()
   message(STATUS "bench: Google Benchmark not found, skipping the micro benchmarks")
 endif()
+
+# Same bits out: every result bit of the emitted solver on fixed QP sets, to
+# diff two versions of the emitter (docs/qp_solver.md, "Memory").
+add_executable(trajgen_qp_bits ${CMAKE_CURRENT_SOURCE_DIR}/qp_bits.cpp)
+target_link_libraries(trajgen_qp_bits PRIVATE trajgen_qp)
+target_compile_options(trajgen_qp_bits PRIVATE -Wall -Wextra)

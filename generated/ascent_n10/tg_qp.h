@@ -19,6 +19,8 @@
 #ifndef TG_QP_H
 #define TG_QP_H
 
+#include <stdint.h>
+
 #define TG_QP_N 81
 #define TG_QP_P 10
 #define TG_QP_M 259
@@ -46,13 +48,15 @@ enum {
   TG_QP_NUMERICAL_ERROR = 4     /* NaN/Inf in the data or iterates, or no progress */
 };
 
-/* Pattern of the data (read-only tables). */
-extern const int tg_qp_P_colptr[81 + 1];
-extern const int tg_qp_P_rowind[138];
-extern const int tg_qp_A_colptr[81 + 1];
-extern const int tg_qp_A_rowind[95];
-extern const int tg_qp_G_colptr[81 + 1];
-extern const int tg_qp_G_rowind[1443];
+/* Pattern of the data (read-only tables), each in the narrowest integer
+ * type that holds its values (chosen by the generator for this pattern;
+ * every index table of tg_qp.c likewise). */
+extern const uint8_t tg_qp_P_colptr[81 + 1];
+extern const uint8_t tg_qp_P_rowind[138];
+extern const uint8_t tg_qp_A_colptr[81 + 1];
+extern const uint8_t tg_qp_A_rowind[95];
+extern const uint16_t tg_qp_G_colptr[81 + 1];
+extern const uint16_t tg_qp_G_rowind[1443];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
@@ -94,23 +98,23 @@ typedef struct {
   double z[259];
   double s[259];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
-   * scaled iterates; they are unscaled on return.) */
-  double vals[1676];  /* scaled P, A, G values */
-  double qs[81], bs[10];
+   * scaled iterates; they are unscaled on return.) 29064 bytes
+   * in all (docs/qp_solver.md, "Memory"): the scaled data are not copied but
+   * formed from *data and the scales where used; arrays never live
+   * at the same time share scratch. */
+  const tg_qp_data *data; /* the data of the solve in progress */
   double cost_scale;
   double w[259];
   double reg_x; /* regularisation of the x pivots in the current factorisation */
-  double Lx[707], Dinv[91], scatter[91];
-  double H[747], W[259], wbz[259]; /* condensed matrix; per eliminated row: W, W b */
-  double rhs[350], sol[350], res[350], permuted[350];
+  double Lx[707], Dinv[91], W[259]; /* the factor; W per eliminated row */
+  double rhs[350];
+  double kkt[1050]; /* sol, res, permuted of the solves; the assembled matrix H and the factorisation's scatter vector */
   double rg[259];  /* G x + s - h (r_d and r_p live in rhs) */
-  double Px[81], Aty[81], Gtz[81];
-  /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
-  float col_scale[81], row_scale_a[10], row_scale_g[259];
-  float inv_col_scale[81], inv_row_scale_a[10], inv_row_scale_g[259];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
+  /* Ruiz scales 2^e, e in [-20, 20] (x columns, rows of A, rows of G). */
+  signed char scale_exp[350];
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

@@ -21,16 +21,14 @@
 #error "do not compile with -ffast-math or -ffinite-math-only: they remove the solver's NaN/Inf tests"
 #endif
 
-typedef unsigned short tg_qp_index;
-
 /* ---- pattern of the data ------------------------------------------------ */
-const int tg_qp_P_colptr[121 + 1] = { 0, 1, 3, 6, 7, 9, 12, 16, 17, 19, 22, 26, 27, 29, 32, 36, 37, 39, 42, 46, 47, 49, 52, 56, 57, 59,
+const uint8_t tg_qp_P_colptr[121 + 1] = { 0, 1, 3, 6, 7, 9, 12, 16, 17, 19, 22, 26, 27, 29, 32, 36, 37, 39, 42, 46, 47, 49, 52, 56, 57, 59,
   62, 66, 67, 69, 72, 76, 77, 79, 82, 86, 87, 89, 92, 96, 97, 99, 102, 106, 107, 109, 112, 116, 117,
   119, 122, 126, 127, 129, 132, 136, 137, 139, 142, 146, 147, 148, 149, 150, 151, 152, 153, 154,
   155, 156, 157, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 169, 170, 171, 172, 173,
   174, 175, 176, 177, 178, 179, 180, 181, 182, 183, 184, 185, 186, 187, 188, 189, 190, 191, 192,
   193, 194, 195, 196, 197, 198, 199, 200, 201, 202, 203, 204, 205, 206, 207, 208 };
-const int tg_qp_P_rowind[208] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6, 7, 4, 8, 5, 8, 9, 6, 8, 9, 10, 11, 8, 12, 9, 12,
+const uint8_t tg_qp_P_rowind[208] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6, 7, 4, 8, 5, 8, 9, 6, 8, 9, 10, 11, 8, 12, 9, 12,
   13, 10, 12, 13, 14, 15, 12, 16, 13, 16, 17, 14, 16, 17, 18, 19, 16, 20, 17, 20, 21, 18, 20, 21,
   22, 23, 20, 24, 21, 24, 25, 22, 24, 25, 26, 27, 24, 28, 25, 28, 29, 26, 28, 29, 30, 31, 28, 32,
   29, 32, 33, 30, 32, 33, 34, 35, 32, 36, 33, 36, 37, 34, 36, 37, 38, 39, 36, 40, 37, 40, 41, 38,
@@ -39,18 +37,18 @@ const int tg_qp_P_rowind[208] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6
   64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87,
   88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 105, 106, 107, 108, 109,
   110, 111, 112, 113, 114, 115, 116, 117, 118, 119, 120 };
-const int tg_qp_A_colptr[121 + 1] = { 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 34, 36, 38, 40, 42, 44, 46, 48, 50,
+const uint8_t tg_qp_A_colptr[121 + 1] = { 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 34, 36, 38, 40, 42, 44, 46, 48, 50,
   52, 54, 56, 58, 60, 62, 64, 66, 68, 70, 72, 74, 76, 78, 80, 82, 84, 86, 88, 90, 92, 94, 96, 98,
   100, 102, 104, 106, 108, 110, 112, 113, 114, 115, 116, 116, 116, 116, 116, 116, 116, 116, 116,
   116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116,
   116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116,
   118, 120, 122, 124, 126, 128, 130, 132, 134, 136, 138, 140, 142, 144, 145 };
-const int tg_qp_A_rowind[145] = { 0, 1, 0, 1, 0, 1, 0, 1, 1, 2, 1, 2, 1, 2, 1, 2, 2, 3, 2, 3, 2, 3, 2, 3, 3, 4, 3, 4, 3, 4, 3, 4, 4,
+const uint8_t tg_qp_A_rowind[145] = { 0, 1, 0, 1, 0, 1, 0, 1, 1, 2, 1, 2, 1, 2, 1, 2, 2, 3, 2, 3, 2, 3, 2, 3, 3, 4, 3, 4, 3, 4, 3, 4, 4,
   5, 4, 5, 4, 5, 4, 5, 5, 6, 5, 6, 5, 6, 5, 6, 6, 7, 6, 7, 6, 7, 6, 7, 7, 8, 7, 8, 7, 8, 7, 8, 8, 9,
   8, 9, 8, 9, 8, 9, 9, 10, 9, 10, 9, 10, 9, 10, 10, 11, 10, 11, 10, 11, 10, 11, 11, 12, 11, 12, 11,
   12, 11, 12, 12, 13, 12, 13, 12, 13, 12, 13, 13, 14, 13, 14, 13, 14, 13, 14, 14, 14, 14, 14, 0, 1,
   1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13, 14, 14 };
-const int tg_qp_G_colptr[121 + 1] = { 0, 34, 68, 102, 120, 156, 192, 228, 246, 282, 318, 354, 372, 408, 444, 480, 498, 534, 570, 606,
+const uint16_t tg_qp_G_colptr[121 + 1] = { 0, 34, 68, 102, 120, 156, 192, 228, 246, 282, 318, 354, 372, 408, 444, 480, 498, 534, 570, 606,
   624, 660, 696, 732, 750, 786, 822, 858, 876, 912, 948, 984, 1002, 1038, 1074, 1110, 1128, 1164,
   1200, 1236, 1254, 1290, 1326, 1362, 1380, 1416, 1452, 1488, 1506, 1542, 1578, 1614, 1632, 1668,
   1704, 1740, 1758, 1784, 1810, 1836, 1854, 1859, 1864, 1869, 1874, 1879, 1884, 1889, 1894, 1899,
@@ -58,7 +56,7 @@ const int tg_qp_G_colptr[121 + 1] = { 0, 34, 68, 102, 120, 156, 192, 228, 246, 2
   2028, 2037, 2046, 2055, 2064, 2073, 2076, 2079, 2082, 2085, 2088, 2091, 2094, 2097, 2100, 2103,
   2106, 2109, 2112, 2115, 2118, 2122, 2126, 2130, 2134, 2138, 2142, 2146, 2150, 2154, 2158, 2162,
   2166, 2170, 2174, 2178 };
-const int tg_qp_G_rowind[2178] = { 0, 1, 2, 3, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80,
+const uint16_t tg_qp_G_rowind[2178] = { 0, 1, 2, 3, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80,
   81, 82, 83, 188, 189, 190, 191, 264, 324, 0, 1, 2, 3, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70,
   71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 188, 189, 190, 191, 265, 325, 0, 1, 2, 3, 60,
   61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 188,
@@ -165,29 +163,85 @@ const int tg_qp_G_rowind[2178] = { 0, 1, 2, 3, 60, 61, 62, 63, 64, 65, 66, 67, 6
   26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49,
   50, 51, 52, 53, 54, 55, 56, 57, 58, 59 };
 
+#define NX TG_QP_N
+#define NY TG_QP_P
+#define NZ TG_QP_M
+#define DIM TG_QP_KKT_DIM
+#define FDIM TG_QP_FACTOR_DIM /* dimension of the factored matrix */
+#define FNNZ TG_QP_KKT_NNZ    /* its upper triangle */
+#define SCALING_BOUND 25
+/* Fraction of the step to the boundary of the positive orthant. */
+#define STEP_FRACTION 0.99
+/* Refinement: a block's residual target relative to the residual its step
+ * reduces, and the smallest target (keeps the ratios finite). */
+#define REFINE_RATIO 1e-2
+#define TARGET_MIN 1e-300
+#define REG_X_FLOOR 1e-2
+/* The start's solves: a few digits suffice, the point is shifted anyway. */
+#define START_ACCURACY 1e-4
+
+/* Ruiz factors are powers of two 2^e, e in [-SCALE_EXP_MAX, SCALE_EXP_MAX]
+ * (no data is scaled to 0/inf); the workspace keeps only e (scale_exp: the
+ * x columns, then the rows of A, then the rows of G, as the KKT vectors),
+ * a factor and its inverse are read from this table. */
+#define SCALE_EXP_MAX 20
+static const double pow2_table[2 * SCALE_EXP_MAX + 1] = {
+  9.5367431640625e-07, 1.9073486328125e-06, 3.814697265625e-06, 7.62939453125e-06, 1.52587890625e-05, 3.0517578125e-05,
+  6.103515625e-05, 0.0001220703125, 0.000244140625, 0.00048828125, 0.0009765625, 0.001953125,
+  0.00390625, 0.0078125, 0.015625, 0.03125, 0.0625, 0.125,
+  0.25, 0.5, 1.0, 2.0, 4.0, 8.0,
+  16.0, 32.0, 64.0, 128.0, 256.0, 512.0,
+  1024.0, 2048.0, 4096.0, 8192.0, 16384.0, 32768.0,
+  65536.0, 131072.0, 262144.0, 524288.0, 1048576.0
+};
+#define SCALE(w, i) (pow2_table[SCALE_EXP_MAX + (w)->scale_exp[i]])
+#define INV_SCALE(w, i) (pow2_table[SCALE_EXP_MAX - (w)->scale_exp[i]])
+
+/* The scaled data are never stored whole: a value times a product of
+ * powers of two is exact, so these equal the values the scaling passes
+ * would leave in a copy (as long as scaled data stay in the normal range).
+ * P also carries the cost scale; q, b, h are scaled where used. */
+#define RAW_P(w, k, i, j) ((w)->data->P[k] * (SCALE(w, i) * SCALE(w, j) * (w)->cost_scale))
+#define RAW_A(w, k, r, j) ((w)->data->A[k] * (SCALE(w, NX + (r)) * SCALE(w, j)))
+#define RAW_G(w, k, r, j) ((w)->data->G[k] * (SCALE(w, NX + NY + (r)) * SCALE(w, j)))
+#define QS(w, i) ((w)->data->q[i] * (SCALE(w, i) * (w)->cost_scale))
+#define BS(w, i) ((w)->data->b[i] * SCALE(w, NX + (i)))
+#define HS(w, i) ((w)->data->h[i] * SCALE(w, NX + NY + (i)))
+
+/* work->kkt holds sol, res and permuted of the solves (res and permuted
+ * also serve the norms of the scaling, the ray test and an iteration's
+ * A'y + G'z; sol also keeps the last direction for the ray test) and, in
+ * the condensed form, the assembled matrix H and the factorisation's
+ * scatter vector: the factorisation runs only when none of the three is
+ * live (before the solves that fill them, after the ray test). */
+#define SOL(w) ((w)->kkt)
+#define RES(w) ((w)->kkt + DIM)
+#define PERMUTED(w) ((w)->kkt + 2 * DIM)
+
 /* ---- condensed KKT structure ---------------------------------------------- */
 /* 384 of the 384 rows of G (those with at most 12 entries) are
  * eliminated: dz_E = W (G_E dx - r_E), W = (S_E/Z_E + reg)^-1, leaving
  *   [ P + G_E'W G_E   A'   G_K'   ]
  *   [ A               0    0      ]   (+ static regularisation)
  *   [ G_K             0   -S_K/Z_K ]
- * assembled into work->H every iteration from the tables below (permuted
- * upper triangle, diagonal last in a column). perm[k]: index in the full KKT
- * system of position k (x: < N, y: < N+P, kept z row: N+P+row). */
-static const tg_qp_index kkt_perm[136] = { 93, 95, 97, 99, 101, 103, 104, 105, 90, 73, 119, 74, 120, 135, 56, 57, 59, 89, 58, 72, 118, 134,
+ * assembled into H every iteration from the tables below (permuted upper
+ * triangle, diagonal last in a column). perm[k]: index in the full KKT
+ * system of position k (x: < N, y: < N+P, kept z row: N+P+row). Each table
+ * has the narrowest integer type that holds its values. */
+static const uint8_t kkt_perm[136] = { 93, 95, 97, 99, 101, 103, 104, 105, 90, 73, 119, 74, 120, 135, 56, 57, 59, 89, 58, 72, 118, 134,
   52, 53, 55, 88, 54, 102, 48, 49, 51, 87, 50, 70, 116, 71, 117, 132, 133, 44, 45, 47, 86, 46, 100,
   40, 41, 43, 85, 42, 68, 114, 69, 115, 130, 131, 36, 37, 39, 84, 38, 98, 32, 33, 35, 83, 34, 66,
   112, 67, 113, 128, 129, 28, 29, 31, 82, 30, 96, 24, 25, 27, 81, 26, 64, 110, 65, 111, 126, 127,
   20, 21, 23, 80, 22, 94, 16, 17, 19, 79, 18, 62, 108, 63, 109, 124, 125, 12, 13, 15, 78, 14, 92,
   91, 75, 60, 106, 121, 76, 3, 61, 107, 122, 0, 1, 2, 4, 5, 6, 7, 8, 9, 11, 77, 123, 10 };
-static const int kkt_colptr[136 + 1] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 13, 15, 18, 25, 33, 38, 42, 53, 54, 56, 59, 73, 88, 98, 102,
+static const uint16_t kkt_colptr[136 + 1] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 13, 15, 18, 25, 33, 38, 42, 53, 54, 56, 59, 73, 88, 98, 102,
   120, 121, 138, 156, 165, 169, 190, 191, 193, 194, 196, 199, 206, 224, 243, 253, 257, 279, 280,
   297, 315, 324, 328, 349, 350, 352, 353, 355, 358, 365, 383, 402, 412, 416, 438, 439, 456, 474,
   483, 487, 508, 509, 511, 512, 514, 517, 524, 542, 561, 571, 575, 597, 598, 615, 633, 642, 646,
   667, 668, 670, 671, 673, 676, 683, 701, 720, 730, 734, 756, 757, 774, 792, 801, 805, 826, 827,
   829, 830, 832, 835, 842, 860, 879, 889, 893, 915, 916, 917, 918, 919, 921, 923, 924, 928, 929,
   931, 935, 945, 956, 968, 985, 1003, 1022, 1032, 1056, 1081, 1097, 1108, 1118, 1147 };
-static const tg_qp_index kkt_rowind[1147] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 10, 11, 11, 12, 10, 12, 13, 6, 7, 8, 11, 12, 13, 14, 6, 7, 8, 11,
+static const uint8_t kkt_rowind[1147] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 10, 11, 11, 12, 10, 12, 13, 6, 7, 8, 11, 12, 13, 14, 6, 7, 8, 11,
   12, 13, 14, 15, 8, 13, 14, 15, 16, 14, 15, 16, 17, 6, 7, 8, 11, 12, 13, 14, 15, 16, 17, 18, 19,
   19, 20, 10, 20, 21, 5, 6, 7, 8, 9, 10, 13, 14, 15, 16, 17, 18, 21, 22, 5, 6, 7, 8, 9, 10, 13, 14,
   15, 16, 17, 18, 21, 22, 23, 13, 14, 15, 16, 17, 18, 21, 22, 23, 24, 22, 23, 24, 25, 5, 6, 7, 8, 9,
@@ -236,9 +290,8 @@ static const tg_qp_index kkt_rowind[1147] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 1
   127, 128, 129, 130, 131, 132, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 102, 121,
   126, 127, 128, 129, 130, 131, 132, 134, 0, 95, 96, 97, 98, 99, 100, 101, 102, 105, 107, 108, 109,
   110, 111, 112, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 135 };
-/* Position in H of each P value, each A value and each value of a kept row
- * of G (kept_val: its index in the G values). */
-static const int P_to_H[208] = { 944, 954, 955, 965, 966, 967, 927, 981, 984, 999, 1001, 1002, 1018, 1019, 1020, 1021, 1031, 1051,
+/* Position in H of each P value and each A value. */
+static const uint16_t P_to_H[208] = { 944, 954, 955, 965, 966, 967, 927, 981, 984, 999, 1001, 1002, 1018, 1019, 1020, 1021, 1031, 1051,
   1055, 1076, 1079, 1080, 1139, 1141, 1142, 1146, 1096, 1042, 859, 1067, 877, 878, 1132, 910, 911,
   914, 888, 850, 773, 869, 790, 791, 905, 821, 822, 825, 800, 767, 700, 785, 718, 719, 819, 751,
   752, 755, 729, 691, 614, 710, 631, 632, 746, 662, 663, 666, 641, 608, 541, 626, 559, 560, 660,
@@ -249,7 +302,7 @@ static const int P_to_H[208] = { 944, 954, 955, 965, 966, 967, 927, 981, 984, 99
   508, 511, 349, 352, 190, 193, 53, 9, 12, 917, 923, 1107, 892, 804, 733, 645, 574, 486, 415, 327,
   256, 168, 101, 41, 8, 916, 915, 0, 756, 1, 597, 2, 438, 3, 279, 4, 120, 5, 6, 7, 920, 930, 828,
   831, 669, 672, 510, 513, 351, 354, 192, 195, 55, 11, 14 };
-static const int A_to_H[145] = { 940, 943, 950, 953, 961, 964, 925, 932, 980, 1110, 997, 1111, 1015, 1112, 1024, 1113, 1114, 1041,
+static const uint16_t A_to_H[145] = { 940, 943, 950, 953, 961, 964, 925, 932, 980, 1110, 997, 1111, 1015, 1112, 1024, 1113, 1114, 1041,
   1115, 1065, 1145, 1127, 1116, 1081, 857, 858, 875, 876, 908, 909, 884, 885, 836, 766, 837, 783,
   839, 814, 838, 792, 698, 699, 716, 717, 749, 750, 725, 726, 677, 607, 678, 624, 680, 655, 679,
   633, 539, 540, 557, 558, 590, 591, 566, 567, 518, 448, 519, 465, 521, 496, 520, 474, 380, 381,
@@ -257,32 +310,13 @@ static const int A_to_H[145] = { 940, 943, 950, 953, 961, 964, 925, 932, 980, 11
   273, 248, 249, 200, 130, 201, 147, 203, 178, 202, 156, 71, 65, 85, 79, 114, 108, 94, 88, 23, 30,
   47, 34, 921, 931, 933, 1109, 1108, 832, 833, 840, 835, 673, 674, 681, 676, 514, 515, 522, 517,
   355, 356, 363, 358, 196, 197, 204, 199, 57, 56, 15, 16 };
-static const int kept_val[1] = { 0 };
-static const int kept_pos[1] = { 0 };
-/* Eliminated row e is row elim_row[e] of G; its values G[elim_val[a]] sit in
+/* (no row of G is kept) */
+/* Eliminated row e is row ELIM_ROW(e) of G; its values G[elim_val[a]] sit in
  * columns elim_col[a] for a in elim_ptr[e] .. elim_ptr[e+1]-1; pair_pos: for
  * each such row and each pair a <= b of its entries (a-major), the position
  * in H of the product g_a g_b. */
-static const int elim_row[384] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26,
-  27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50,
-  51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74,
-  75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98,
-  99, 100, 101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118,
-  119, 120, 121, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 135, 136, 137,
-  138, 139, 140, 141, 142, 143, 144, 145, 146, 147, 148, 149, 150, 151, 152, 153, 154, 155, 156,
-  157, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 169, 170, 171, 172, 173, 174, 175,
-  176, 177, 178, 179, 180, 181, 182, 183, 184, 185, 186, 187, 188, 189, 190, 191, 192, 193, 194,
-  195, 196, 197, 198, 199, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210, 211, 212, 213,
-  214, 215, 216, 217, 218, 219, 220, 221, 222, 223, 224, 225, 226, 227, 228, 229, 230, 231, 232,
-  233, 234, 235, 236, 237, 238, 239, 240, 241, 242, 243, 244, 245, 246, 247, 248, 249, 250, 251,
-  252, 253, 254, 255, 256, 257, 258, 259, 260, 261, 262, 263, 264, 265, 266, 267, 268, 269, 270,
-  271, 272, 273, 274, 275, 276, 277, 278, 279, 280, 281, 282, 283, 284, 285, 286, 287, 288, 289,
-  290, 291, 292, 293, 294, 295, 296, 297, 298, 299, 300, 301, 302, 303, 304, 305, 306, 307, 308,
-  309, 310, 311, 312, 313, 314, 315, 316, 317, 318, 319, 320, 321, 322, 323, 324, 325, 326, 327,
-  328, 329, 330, 331, 332, 333, 334, 335, 336, 337, 338, 339, 340, 341, 342, 343, 344, 345, 346,
-  347, 348, 349, 350, 351, 352, 353, 354, 355, 356, 357, 358, 359, 360, 361, 362, 363, 364, 365,
-  366, 367, 368, 369, 370, 371, 372, 373, 374, 375, 376, 377, 378, 379, 380, 381, 382, 383 };
-static const int elim_ptr[384 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115,
+#define ELIM_ROW(e) (e) /* every row of G, in order: no table */
+static const uint16_t elim_ptr[384 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115,
   120, 125, 130, 135, 140, 145, 150, 155, 160, 165, 170, 175, 180, 185, 190, 195, 200, 205, 210,
   215, 220, 225, 230, 235, 240, 245, 250, 255, 260, 265, 270, 275, 280, 285, 290, 295, 300, 305,
   310, 315, 320, 325, 330, 335, 340, 349, 358, 367, 376, 385, 394, 403, 412, 424, 436, 448, 460,
@@ -305,7 +339,7 @@ static const int elim_ptr[384 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50,
   2138, 2139, 2140, 2141, 2142, 2143, 2144, 2145, 2146, 2147, 2148, 2149, 2150, 2151, 2152, 2153,
   2154, 2155, 2156, 2157, 2158, 2159, 2160, 2161, 2162, 2163, 2164, 2165, 2166, 2167, 2168, 2169,
   2170, 2171, 2172, 2173, 2174, 2175, 2176, 2177, 2178 };
-static const int elim_val[2178] = { 0, 34, 68, 1854, 2118, 1, 35, 69, 1855, 2119, 2, 36, 70, 1856, 2120, 3, 37, 71, 1857, 2121, 120,
+static const uint16_t elim_val[2178] = { 0, 34, 68, 1854, 2118, 1, 35, 69, 1855, 2119, 2, 36, 70, 1856, 2120, 3, 37, 71, 1857, 2121, 120,
   156, 192, 1859, 2122, 121, 157, 193, 1860, 2123, 122, 158, 194, 1861, 2124, 123, 159, 195, 1862,
   2125, 246, 282, 318, 1864, 2126, 247, 283, 319, 1865, 2127, 248, 284, 320, 1866, 2128, 249, 285,
   321, 1867, 2129, 372, 408, 444, 1869, 2130, 373, 409, 445, 1870, 2131, 374, 410, 446, 1871, 2132,
@@ -429,7 +463,7 @@ static const int elim_val[2178] = { 0, 34, 68, 1854, 2118, 1, 35, 69, 1855, 2119
   443, 479, 497, 533, 569, 605, 623, 659, 695, 731, 749, 785, 821, 857, 875, 911, 947, 983, 1001,
   1037, 1073, 1109, 1127, 1163, 1199, 1235, 1253, 1289, 1325, 1361, 1379, 1415, 1451, 1487, 1505,
   1541, 1577, 1613, 1631, 1667, 1703, 1739, 1757, 1783, 1809, 1835, 1853 };
-static const tg_qp_index elim_col[2178] = { 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 4, 5, 6, 61, 107, 4, 5, 6,
+static const uint8_t elim_col[2178] = { 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 4, 5, 6, 61, 107, 4, 5, 6,
   61, 107, 4, 5, 6, 61, 107, 4, 5, 6, 61, 107, 8, 9, 10, 62, 108, 8, 9, 10, 62, 108, 8, 9, 10, 62,
   108, 8, 9, 10, 62, 108, 12, 13, 14, 63, 109, 12, 13, 14, 63, 109, 12, 13, 14, 63, 109, 12, 13, 14,
   63, 109, 16, 17, 18, 64, 110, 16, 17, 18, 64, 110, 16, 17, 18, 64, 110, 16, 17, 18, 64, 110, 20,
@@ -517,7 +551,7 @@ static const tg_qp_index elim_col[2178] = { 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 
   54, 55, 56, 57, 58, 59, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20,
   21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44,
   45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59 };
-static const int pair_pos[11488] = { 944, 954, 965, 938, 939, 955, 966, 948, 949, 967, 959, 960, 918, 919, 920, 944, 954, 965, 938,
+static const uint16_t pair_pos[11488] = { 944, 954, 965, 938, 939, 955, 966, 948, 949, 967, 959, 960, 918, 919, 920, 944, 954, 965, 938,
   939, 955, 966, 948, 949, 967, 959, 960, 918, 919, 920, 944, 954, 965, 938, 939, 955, 966, 948,
   949, 967, 959, 960, 918, 919, 920, 944, 954, 965, 938, 939, 955, 966, 948, 949, 967, 959, 960,
   918, 919, 920, 984, 1001, 1019, 978, 979, 1002, 1020, 995, 996, 1021, 1013, 1014, 928, 929, 930,
@@ -1128,10 +1162,9 @@ static const int pair_pos[11488] = { 944, 954, 965, 938, 939, 955, 966, 948, 949
   437, 411, 296, 314, 348, 323, 223, 242, 278, 252, 137, 155, 189, 164, 72, 87, 119, 97, 24, 32, 52,
   37 };
 #define ELIM_COUNT 384
-#define KEPT_NNZ 0
 
 /* ---- symbolic LDL' (ordering "amd", nnz(L) = 1094) ---------- */
-static const int L_colptr[136 + 1] = { 0, 9, 18, 27, 36, 45, 54, 63, 69, 76, 80, 85, 89, 93, 102, 114, 125, 135, 144, 152, 156, 161, 170,
+static const uint16_t L_colptr[136 + 1] = { 0, 9, 18, 27, 36, 45, 54, 63, 69, 76, 80, 85, 89, 93, 102, 114, 125, 135, 144, 152, 156, 161, 170,
   182, 193, 203, 212, 220, 229, 241, 252, 262, 271, 279, 283, 288, 292, 297, 307, 316, 328, 339,
   349, 358, 366, 375, 387, 398, 408, 417, 425, 429, 434, 438, 443, 453, 462, 474, 485, 495, 504,
   512, 521, 533, 544, 554, 563, 571, 575, 580, 584, 589, 599, 608, 620, 631, 641, 650, 658, 667,
@@ -1139,7 +1172,7 @@ static const int L_colptr[136 + 1] = { 0, 9, 18, 27, 36, 45, 54, 63, 69, 76, 80,
   846, 855, 863, 867, 872, 876, 881, 891, 900, 912, 923, 933, 942, 950, 959, 965, 969, 973, 978,
   983, 991, 999, 1003, 1008, 1016, 1028, 1039, 1049, 1058, 1066, 1073, 1079, 1084, 1088, 1091, 1093,
   1094, 1094 };
-static const tg_qp_index L_rowind[1094] = { 107, 108, 111, 126, 127, 128, 130, 131, 135, 90, 91, 94, 96, 97, 100, 107, 108, 111, 73, 74, 77,
+static const uint8_t L_rowind[1094] = { 107, 108, 111, 126, 127, 128, 130, 131, 135, 90, 91, 94, 96, 97, 100, 107, 108, 111, 73, 74, 77,
   79, 80, 83, 90, 91, 94, 56, 57, 60, 62, 63, 66, 73, 74, 77, 39, 40, 43, 45, 46, 49, 56, 57, 60,
   22, 23, 26, 28, 29, 32, 39, 40, 43, 14, 15, 18, 22, 23, 26, 28, 29, 32, 14, 15, 18, 22, 23, 26,
   14, 15, 16, 18, 22, 23, 26, 10, 22, 23, 26, 13, 21, 22, 23, 26, 12, 14, 15, 18, 13, 14, 15, 18,
@@ -1191,14 +1224,14 @@ static const tg_qp_index L_rowind[1094] = { 107, 108, 111, 126, 127, 128, 130, 1
 /* Row k of L: columns row_col[row_ptr[k] .. row_ptr[k+1]-1] ascending, and
  * the position of L(k, j) in L_rowind, which is also the end of the part of
  * column j that row k's elimination needs. */
-static const int row_ptr[136 + 1] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 2, 4, 10, 17, 21, 24, 34, 34, 35, 43, 56, 70, 79, 82, 99,
+static const uint16_t row_ptr[136 + 1] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 2, 4, 10, 17, 21, 24, 34, 34, 35, 43, 56, 70, 79, 82, 99,
   99, 115, 132, 140, 143, 163, 163, 164, 164, 165, 167, 181, 198, 216, 225, 228, 249, 249, 266, 284,
   293, 296, 317, 317, 318, 318, 319, 321, 336, 353, 371, 380, 383, 404, 404, 421, 439, 448, 451,
   472, 472, 473, 473, 474, 476, 491, 508, 526, 535, 538, 559, 559, 576, 594, 603, 606, 627, 627,
   628, 628, 629, 631, 646, 663, 681, 690, 693, 714, 714, 731, 749, 758, 761, 782, 782, 783, 783,
   784, 786, 801, 818, 836, 845, 848, 869, 869, 869, 869, 869, 870, 871, 871, 874, 874, 875, 879,
   888, 898, 909, 925, 942, 960, 969, 993, 1018, 1034, 1044, 1065, 1094 };
-static const tg_qp_index row_col[1094] = { 9, 11, 10, 12, 6, 7, 8, 11, 12, 13, 6, 7, 8, 11, 12, 13, 14, 8, 13, 14, 15, 14, 15, 16, 6, 7, 8,
+static const uint8_t row_col[1094] = { 9, 11, 10, 12, 6, 7, 8, 11, 12, 13, 6, 7, 8, 11, 12, 13, 14, 8, 13, 14, 15, 14, 15, 16, 6, 7, 8,
   11, 12, 13, 14, 15, 16, 17, 19, 10, 13, 14, 15, 16, 17, 18, 20, 5, 6, 7, 8, 9, 10, 13, 14, 15, 16,
   17, 18, 21, 5, 6, 7, 8, 9, 10, 13, 14, 15, 16, 17, 18, 21, 22, 13, 14, 15, 16, 17, 18, 21, 22, 23,
   22, 23, 24, 5, 6, 7, 8, 9, 10, 13, 14, 15, 16, 17, 18, 21, 22, 23, 24, 25, 5, 6, 14, 15, 16, 17,
@@ -1245,7 +1278,7 @@ static const tg_qp_index row_col[1094] = { 9, 11, 10, 12, 6, 7, 8, 11, 12, 13, 6
   102, 105, 106, 107, 108, 109, 110, 111, 121, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131,
   132, 133, 0, 95, 96, 97, 98, 99, 100, 101, 102, 105, 106, 107, 108, 109, 110, 111, 112, 123, 124,
   125, 126, 127, 128, 129, 130, 131, 132, 133, 134 };
-static const int row_pos[1094] = { 76, 85, 80, 89, 54, 63, 69, 86, 90, 93, 55, 64, 70, 87, 91, 94, 102, 71, 95, 103, 114, 104, 115,
+static const uint16_t row_pos[1094] = { 76, 85, 80, 89, 54, 63, 69, 86, 90, 93, 55, 64, 70, 87, 91, 94, 102, 71, 95, 103, 114, 104, 115,
   125, 56, 65, 72, 88, 92, 96, 105, 116, 126, 135, 152, 81, 97, 106, 117, 127, 136, 144, 156, 45,
   57, 66, 73, 77, 82, 98, 107, 118, 128, 137, 145, 161, 46, 58, 67, 74, 78, 83, 99, 108, 119, 129,
   138, 146, 162, 170, 100, 109, 120, 130, 139, 147, 163, 171, 182, 172, 183, 193, 47, 59, 68, 75,
@@ -1303,29 +1336,15 @@ static const int row_pos[1094] = { 76, 85, 80, 89, 54, 63, 69, 86, 90, 93, 55, 6
   890, 899, 911, 922, 932, 941, 949, 958, 1027, 1038, 1048, 1057, 1065, 1072, 1078, 1083, 1087,
   1090, 1092, 1093 };
 
-/* The scaled data, one array so that the KKT tables can index all of it. */
-#define PS(w) ((w)->vals)
-#define AS(w) ((w)->vals + TG_QP_P_NNZ)
-#define GS(w) ((w)->vals + TG_QP_P_NNZ + TG_QP_A_NNZ)
-
-#define NX TG_QP_N
-#define NY TG_QP_P
-#define NZ TG_QP_M
-#define DIM TG_QP_KKT_DIM
-#define FDIM TG_QP_FACTOR_DIM /* dimension of the factored matrix */
-#define SCALING_BOUND 25
-/* Fraction of the step to the boundary of the positive orthant. */
-#define STEP_FRACTION 0.99
-/* Refinement: a block's residual target relative to the residual its step
- * reduces, and the smallest target (keeps the ratios finite). */
-#define REFINE_RATIO 1e-2
-#define TARGET_MIN 1e-300
-#define REG_X_FLOOR 1e-2
-/* The start's solves: a few digits suffice, the point is shifted anyway. */
-#define START_ACCURACY 1e-4
-/* Ruiz factors are kept in [2^-20, 2^20] so that no data is scaled to 0/inf. */
-#define SCALE_MIN 9.5367431640625e-07
-#define SCALE_MAX 1048576.0
+/* The scaled data are formed where used (no copy in the workspace). */
+#define P_VAL(w, k, i, j) RAW_P(w, k, i, j)
+#define A_VAL(w, k, r, j) RAW_A(w, k, r, j)
+#define G_VAL(w, k, r, j) RAW_G(w, k, r, j)
+#define store_scaled_values(w) ((void)(w))
+/* The assembled matrix and the factorisation's scatter vector live in the
+ * vectors of the solves (dead while the factorisation runs). */
+#define HMAT(w) ((w)->kkt)
+#define SCATTER(w) ((w)->kkt + FNNZ)
 
 void tg_qp_default_settings(tg_qp_settings *settings) {
   settings->max_iterations = 40;
@@ -1357,12 +1376,12 @@ static double inf_norm(const double *v, int count) {
   return r;
 }
 
-/* max_i |v_i| * inv_scale_i: the infinity norm of a vector in unscaled
- * units (the inverse scales are exact powers of two). */
-static double unscaled_norm(const double *v, const float *inv_scale, int count) {
+/* max_i |v_i| 2^-e_i: the infinity norm of a vector in unscaled units (the
+ * inverse scales are exact powers of two). */
+static double unscaled_norm(const double *v, const signed char *e, int count) {
   double r = 0.0;
   int i;
-  for (i = 0; i < count; ++i) r = max_value(r, abs_value(v[i]) * inv_scale[i]);
+  for (i = 0; i < count; ++i) r = max_value(r, abs_value(v[i]) * pow2_table[SCALE_EXP_MAX - e[i]]);
   return r;
 }
 
@@ -1371,6 +1390,25 @@ static double dot(const double *a, const double *b, int count) {
   int i;
   for (i = 0; i < count; ++i) r += a[i] * b[i];
   return r;
+}
+
+/* q'v with the scaled q (as dot(qs, v) on a stored copy). */
+static double dot_q(const tg_qp_workspace *work, const double *v) {
+  double r = 0.0;
+  int i;
+  for (i = 0; i < NX; ++i) r += QS(work, i) * v[i];
+  return r;
+}
+
+/* The exponent k of pow2_inv_sqrt(v) = 2^k (the same steps). */
+static int pow2_inv_sqrt_exp(double v) {
+  int k = 0, i;
+  for (i = 0; i < 1100; ++i) {
+    if (v >= 2.0) { v *= 0.25; --k; }
+    else if (v < 0.5) { v *= 4.0; ++k; }
+    else break;
+  }
+  return k;
 }
 
 /* A power of two near the inverse square root of v, v > 0 finite: keeps
@@ -1393,107 +1431,127 @@ static void mul_P(const tg_qp_workspace *work, const double *v, double *out) {
   memset(out, 0, sizeof(double) * 121);
   for (j = 0; j < NX; ++j)
     for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-      int i = tg_qp_P_rowind[k];
-      out[i] += PS(work)[k] * v[j];
-      if (i != j) out[j] += PS(work)[k] * v[i];
+      const int i = tg_qp_P_rowind[k];
+      const double p = P_VAL(work, k, i, j);
+      out[i] += p * v[j];
+      if (i != j) out[j] += p * v[i];
     }
 }
 
-/* out = M v and out_t = M' u (M = A or G in CSC) in one pass over M. */
-static void mul_csc_both(const int *colptr, const int *rowind, const double *val, int rows,
-                         const double *v, double *out, const double *u, double *out_t) {
+/* out = A v and out_t = A' u in one pass over A. */
+static void mul_A_both(const tg_qp_workspace *work, const double *v, double *out, const double *u, double *out_t) {
   int j, k;
-  for (k = 0; k < rows; ++k) out[k] = 0.0;
+  for (k = 0; k < NY; ++k) out[k] = 0.0;
   for (j = 0; j < NX; ++j) {
     const double vj = v[j];
     double t = 0.0;
-    for (k = colptr[j]; k < colptr[j + 1]; ++k) {
-      const int r = rowind[k];
-      t += val[k] * u[r];
-      out[r] += val[k] * vj;
+    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
+      const int r = tg_qp_A_rowind[k];
+      const double a = A_VAL(work, k, r, j);
+      t += a * u[r];
+      out[r] += a * vj;
     }
     out_t[j] = t;
   }
 }
 
+/* The products of an iteration's residuals, with no P x, A'y, G'z stored:
+ * rhs_x = -(P x + q + A'y + G'z) (summed in this order), rhs_y = A x,
+ * rg = G x, t = A'y + G'z (for the certificate) and norms = the unscaled
+ * norms of P x, A'y, G'z (maxima taken in index order, as unscaled_norm).
+ * Returns x'Px. */
+static double residual_products(tg_qp_workspace *work, double *t, double *norms) {
+  const double *xs = work->x, *ys = work->y, *zs = work->z;
+  double *rhs = work->rhs, *rg = work->rg;
+  double xpx, na = 0.0, ng = 0.0;
+  int i, j, k;
+  mul_P(work, xs, rhs);
+  xpx = dot(xs, rhs, NX);
+  norms[0] = unscaled_norm(rhs, work->scale_exp, NX);
+  for (i = 0; i < NX; ++i) rhs[i] += QS(work, i);
+  mul_A_both(work, xs, rhs + NX, ys, t);
+  for (i = 0; i < NX; ++i) {
+    na = max_value(na, abs_value(t[i]) * INV_SCALE(work, i));
+    rhs[i] += t[i];
+  }
+  for (i = 0; i < NZ; ++i) rg[i] = 0.0;
+  for (j = 0; j < NX; ++j) {
+    const double vj = xs[j];
+    double g = 0.0;
+    for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
+      const int r = tg_qp_G_rowind[k];
+      const double val = G_VAL(work, k, r, j);
+      g += val * zs[r];
+      rg[r] += val * vj;
+    }
+    ng = max_value(ng, abs_value(g) * INV_SCALE(work, j));
+    rhs[j] = -(rhs[j] + g);
+    t[j] += g;
+  }
+  norms[1] = na;
+  norms[2] = ng;
+  return xpx;
+}
+
 /* ---- Ruiz equilibration with powers of two ------------------------------- */
-static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int passes) {
-  double *norm = work->permuted; /* column norms (x) then row norms (A, G) */
+/* Only the exponents change: the scaled values are formed from them where
+ * used (RAW_*), so a pass costs no write to any data. */
+static void scale_problem(tg_qp_workspace *work, int passes) {
+  double *norm = PERMUTED(work); /* column norms (x) then row norms (A, G) */
+  signed char *e = work->scale_exp;
   int it, i, j, k, changed;
-  memcpy(PS(work), data->P, sizeof(double) * TG_QP_P_NNZ);
-  memcpy(work->qs, data->q, sizeof(work->qs));
-  memcpy(AS(work), data->A, sizeof(double) * TG_QP_A_NNZ);
-  memcpy(work->bs, data->b, sizeof(work->bs));
-  memcpy(GS(work), data->G, sizeof(double) * TG_QP_G_NNZ);
-  for (i = 0; i < NX; ++i) work->col_scale[i] = 1.0f;
-  for (i = 0; i < NY; ++i) work->row_scale_a[i] = 1.0f;
-  for (i = 0; i < NZ; ++i) work->row_scale_g[i] = 1.0f;
+  for (i = 0; i < DIM; ++i) e[i] = 0;
   work->cost_scale = 1.0;
   for (it = 0; it < SCALING_BOUND && it < passes; ++it) {
     for (i = 0; i < DIM; ++i) norm[i] = 0.0;
     for (j = 0; j < NX; ++j) {
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-        double a = abs_value(PS(work)[k]);
+        double a;
         i = tg_qp_P_rowind[k];
+        a = abs_value(RAW_P(work, k, i, j));
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
       for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
-        double a = abs_value(AS(work)[k]);
+        double a = abs_value(RAW_A(work, k, tg_qp_A_rowind[k], j));
         i = NX + tg_qp_A_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
       for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
-        double a = abs_value(GS(work)[k]);
+        double a = abs_value(RAW_G(work, k, tg_qp_G_rowind[k], j));
         i = NX + NY + tg_qp_G_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
     }
-    /* norm[] becomes this pass's factor; a factor that would leave the
-     * allowed range of the accumulated scale is dropped. */
+    /* This pass's factor 2^f; a factor that would leave the allowed range
+     * of the accumulated scale is dropped (every norm is taken first). */
     changed = 0;
     for (i = 0; i < DIM; ++i) {
-      double f = norm[i] > 0.0 ? pow2_inv_sqrt(norm[i]) : 1.0;
-      double total = f * (i < NX ? work->col_scale[i]
-                          : i < NX + NY ? work->row_scale_a[i - NX] : work->row_scale_g[i - NX - NY]);
-      if (total < SCALE_MIN || total > SCALE_MAX) f = 1.0;
-      norm[i] = f;
-      changed |= f != 1.0;
+      int f = norm[i] > 0.0 ? pow2_inv_sqrt_exp(norm[i]) : 0;
+      if (e[i] + f < -SCALE_EXP_MAX || e[i] + f > SCALE_EXP_MAX) f = 0;
+      e[i] = (signed char)(e[i] + f);
+      changed |= f != 0;
     }
     /* Powers of two: a pass without change is a fixed point, so are all later ones. */
     if (!changed) break;
-    for (i = 0; i < NX; ++i) work->col_scale[i] = (float)(work->col_scale[i] * norm[i]);
-    for (i = 0; i < NY; ++i) work->row_scale_a[i] = (float)(work->row_scale_a[i] * norm[NX + i]);
-    for (i = 0; i < NZ; ++i) work->row_scale_g[i] = (float)(work->row_scale_g[i] * norm[NX + NY + i]);
-    for (j = 0; j < NX; ++j) {
-      for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k)
-        PS(work)[k] *= norm[j] * norm[tg_qp_P_rowind[k]];
-      for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k)
-        AS(work)[k] *= norm[j] * norm[NX + tg_qp_A_rowind[k]];
-      for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k)
-        GS(work)[k] *= norm[j] * norm[NX + NY + tg_qp_G_rowind[k]];
-    }
   }
-  for (i = 0; i < NX; ++i) work->qs[i] *= work->col_scale[i];
-  for (i = 0; i < NY; ++i) work->bs[i] *= work->row_scale_a[i];
-  for (i = 0; i < NX; ++i) work->inv_col_scale[i] = (float)(1.0 / work->col_scale[i]);
-  for (i = 0; i < NY; ++i) work->inv_row_scale_a[i] = (float)(1.0 / work->row_scale_a[i]);
-  for (i = 0; i < NZ; ++i) work->inv_row_scale_g[i] = (float)(1.0 / work->row_scale_g[i]);
   if (passes > 0) {
     /* Cost scale: a power of two bringing max(mean column norm of P, |q|) near 1. */
-    double pmean = 0.0, v, c = 1.0;
+    double pmean = 0.0, qmax = 0.0, v, c = 1.0;
     for (i = 0; i < NX; ++i) norm[i] = 0.0;
     for (j = 0; j < NX; ++j)
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-        double a = abs_value(PS(work)[k]);
+        const int r = tg_qp_P_rowind[k];
+        double a = abs_value(RAW_P(work, k, r, j));
         norm[j] = max_value(norm[j], a);
-        norm[tg_qp_P_rowind[k]] = max_value(norm[tg_qp_P_rowind[k]], a);
+        norm[r] = max_value(norm[r], a);
       }
     for (i = 0; i < NX; ++i) pmean += norm[i];
     pmean /= (double)NX;
-    v = max_value(pmean, inf_norm(work->qs, NX));
+    for (i = 0; i < NX; ++i) qmax = max_value(qmax, abs_value(QS(work, i)));
+    v = max_value(pmean, qmax);
     if (v > 0.0) {
       c = pow2_inv_sqrt(v);
       c *= c;
@@ -1501,31 +1559,34 @@ static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int pas
       if (c > 8192.0) c = 8192.0;
     }
     work->cost_scale = c;
-    for (k = 0; k < TG_QP_P_NNZ; ++k) PS(work)[k] *= c;
-    for (i = 0; i < NX; ++i) work->qs[i] *= c;
   }
+  store_scaled_values(work);
 }
 
 /* ---- condensed KKT: assembly, factorisation, solves ----------------------- */
 /* H = P + G_E'WG_E, A and G_K in the permuted upper pattern; the static
  * regularisation and -S_K/Z_K are added to the pivots by factor(). */
 static void assemble(tg_qp_workspace *work, double reg) {
-  double *restrict H = work->H;
+  double *restrict H = HMAT(work);
   double *restrict W = work->W;
-  const double *restrict g = GS(work);
+  double *restrict g = SCATTER(work); /* one row's scaled values; factor() clears it after */
+  const double *restrict G = work->data->G;
   const double *restrict w = work->w;
-  int e, a, b, k, t = 0;
-  memset(H, 0, sizeof(work->H));
-  for (k = 0; k < TG_QP_P_NNZ; ++k) H[P_to_H[k]] += PS(work)[k];
-  for (k = 0; k < TG_QP_A_NNZ; ++k) H[A_to_H[k]] = AS(work)[k];
-  for (k = 0; k < KEPT_NNZ; ++k) H[kept_pos[k]] = g[kept_val[k]];
+  int e, a, b, j, k, t = 0;
+  memset(H, 0, sizeof(double) * FNNZ);
+  for (j = 0; j < NX; ++j)
+    for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) H[P_to_H[k]] += P_VAL(work, k, tg_qp_P_rowind[k], j);
+  for (j = 0; j < NX; ++j)
+    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) H[A_to_H[k]] = A_VAL(work, k, tg_qp_A_rowind[k], j);
+
   for (e = 0; e < ELIM_COUNT; ++e) {
-    const int end = elim_ptr[e + 1];
-    const double We = 1.0 / (w[elim_row[e]] + reg);
+    const int row = ELIM_ROW(e), begin = elim_ptr[e], end = elim_ptr[e + 1];
+    const double We = 1.0 / (w[row] + reg), rs = SCALE(work, NX + NY + row);
     W[e] = We;
-    for (a = elim_ptr[e]; a < end; ++a) {
-      const double wga = We * g[elim_val[a]];
-      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * g[elim_val[b]];
+    for (a = begin; a < end; ++a) g[a - begin] = G[elim_val[a]] * (rs * SCALE(work, elim_col[a]));
+    for (a = begin; a < end; ++a) {
+      const double wga = We * g[a - begin];
+      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * g[b - begin];
     }
   }
 }
@@ -1535,14 +1596,14 @@ static void assemble(tg_qp_workspace *work, double reg) {
  * (x rows > 0, y and z rows < 0) or too small is replaced by +-dynamic_reg. */
 static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
   const double reg = settings->static_reg;
-  double *restrict y = work->scatter;
+  double *restrict y = SCATTER(work);
   double *restrict Lx = work->Lx;
   double *restrict Dinv = work->Dinv;
-  const double *restrict H = work->H;
+  const double *restrict H = HMAT(work);
   const double *restrict w = work->w;
   int k, t, q, regularised = 0, yz_regularised = 0;
   assemble(work, reg);
-  memset(y, 0, sizeof(work->scatter));
+  memset(y, 0, sizeof(double) * FDIM);
   for (k = 0; k < FDIM; ++k) {
     const int orig = kkt_perm[k], diag = kkt_colptr[k + 1] - 1;
     double d = (orig < NX ? work->reg_x : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg)) + H[diag];
@@ -1573,23 +1634,29 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
 
 /* x = K^-1 b for the full regularised KKT matrix through the condensed
  * factor: b_x += G_E'W b_E, solve for (x_x, x_y, x_K), then
- * x_E = W (G_E x_x - b_E). Vectors in full original order; x may alias b. */
+ * x_E = W (G_E x_x - b_E). Vectors in full original order; x may alias b.
+ * W b_E waits in x's eliminated rows and b_x + G_E'W b_E is accumulated in
+ * x's x part (both overwritten last), so the solve needs no scratch but t. */
 static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
-  double *restrict t = work->permuted;
-  double *restrict cx = work->scatter; /* condensed x right-hand side */
-  double *restrict wb = work->wbz;     /* W b_E, per eliminated row */
+  double *restrict t = PERMUTED(work);
   const double *restrict Lx = work->Lx;
   const double *restrict Dinv = work->Dinv;
   const double *restrict W = work->W;
-  const double *restrict g = GS(work);
+  const double *restrict G = work->data->G;
+  double *xe = x + NX + NY;
   int e, a, j, q;
-  for (e = 0; e < ELIM_COUNT; ++e) wb[e] = W[e] * b[NX + NY + elim_row[e]];
-  for (j = 0; j < NX; ++j) cx[j] = b[j];
-  for (e = 0; e < ELIM_COUNT; ++e)
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) cx[elim_col[a]] += g[elim_val[a]] * wb[e];
+  for (e = 0; e < ELIM_COUNT; ++e) xe[ELIM_ROW(e)] = W[e] * b[NX + NY + ELIM_ROW(e)];
+  for (j = 0; j < NX; ++j) x[j] = b[j];
+  for (e = 0; e < ELIM_COUNT; ++e) {
+    const double wb = xe[ELIM_ROW(e)], rs = SCALE(work, NX + NY + ELIM_ROW(e));
+    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) {
+      const int c = elim_col[a];
+      x[c] += G[elim_val[a]] * (rs * SCALE(work, c)) * wb;
+    }
+  }
   for (j = 0; j < FDIM; ++j) {
     const int o = kkt_perm[j];
-    t[j] = o < NX ? cx[o] : b[o];
+    t[j] = o < NX ? x[o] : b[o];
   }
   /* Forward solve by rows (a gather, no stores in the inner loop); the
    * subtractions happen in the same order as column by column. */
@@ -1606,9 +1673,13 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
   }
   for (j = 0; j < FDIM; ++j) x[kkt_perm[j]] = t[j];
   for (e = 0; e < ELIM_COUNT; ++e) {
+    const double rs = SCALE(work, NX + NY + ELIM_ROW(e));
     double gx = 0.0;
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) gx += g[elim_val[a]] * x[elim_col[a]];
-    x[NX + NY + elim_row[e]] = W[e] * gx - wb[e];
+    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) {
+      const int c = elim_col[a];
+      gx += G[elim_val[a]] * (rs * SCALE(work, c)) * x[c];
+    }
+    xe[ELIM_ROW(e)] = W[e] * gx - xe[ELIM_ROW(e)];
   }
 }
 
@@ -1623,13 +1694,15 @@ static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
     double t = out[j];
     for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
       const int r = NX + tg_qp_A_rowind[k];
-      t += AS(work)[k] * v[r];
-      out[r] += AS(work)[k] * vj;
+      const double a = A_VAL(work, k, r - NX, j);
+      t += a * v[r];
+      out[r] += a * vj;
     }
     for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
       const int r = NX + NY + tg_qp_G_rowind[k];
-      t += GS(work)[k] * v[r];
-      out[r] += GS(work)[k] * vj;
+      const double g = G_VAL(work, k, r - NX - NY, j);
+      t += g * v[r];
+      out[r] += g * vj;
     }
     out[j] = t;
   }
@@ -1639,16 +1712,16 @@ static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
 /* Largest ratio of a block's residual to its target (x, y, z blocks), in
  * the units of the original problem, as the stopping test measures them. */
 static double residual_ratio(const tg_qp_workspace *work, const double *res, const double *target) {
-  return max_value(max_value(unscaled_norm(res, work->inv_col_scale, NX) / (work->cost_scale * target[0]),
-                             unscaled_norm(res + NX, work->inv_row_scale_a, NY) / target[1]),
-                   unscaled_norm(res + NX + NY, work->inv_row_scale_g, NZ) / target[2]);
+  return max_value(max_value(unscaled_norm(res, work->scale_exp, NX) / (work->cost_scale * target[0]),
+                             unscaled_norm(res + NX, work->scale_exp + NX, NY) / target[1]),
+                   unscaled_norm(res + NX + NY, work->scale_exp + NX + NY, NZ) / target[2]);
 }
 
 /* Targets of the start's solves: START_ACCURACY relative to the largest block. */
 static void start_target(const tg_qp_workspace *work, double *target) {
-  const double tx = unscaled_norm(work->rhs, work->inv_col_scale, NX) / work->cost_scale;
-  const double ty = unscaled_norm(work->rhs + NX, work->inv_row_scale_a, NY);
-  const double tz = unscaled_norm(work->rhs + NX + NY, work->inv_row_scale_g, NZ);
+  const double tx = unscaled_norm(work->rhs, work->scale_exp, NX) / work->cost_scale;
+  const double ty = unscaled_norm(work->rhs + NX, work->scale_exp + NX, NY);
+  const double tz = unscaled_norm(work->rhs + NX + NY, work->scale_exp + NX + NY, NZ);
   const double t = START_ACCURACY * max_value(max_value(tx, ty), tz);
   target[0] = target[1] = target[2] = max_value(t, TARGET_MIN);
 }
@@ -1659,34 +1732,35 @@ static void start_target(const tg_qp_workspace *work, double *target) {
  * others' (r_c/z of far rows ~ their slacks): a target relative to the whole
  * vector was then met by doing nothing while the dual residual stalled. */
 static void kkt_solve(tg_qp_workspace *work, int refine_steps, double static_reg, const double *target) {
+  double *res = RES(work), *trial_res = PERMUTED(work);
   double best;
   int r, i;
-  ldl_solve(work, work->rhs, work->sol);
+  ldl_solve(work, work->rhs, SOL(work));
   /* Without dynamic regularisation, K_reg sol = rhs gives rhs - K sol =
    * +-static_reg sol up to rounding: when that is below the targets, the
    * residual product (as costly as the solve) is skipped. */
   if (!work->factor_regularised &&
-      max_value(max_value(work->reg_x * unscaled_norm(work->sol, work->inv_col_scale, NX) /
+      max_value(max_value(work->reg_x * unscaled_norm(SOL(work), work->scale_exp, NX) /
                               (work->cost_scale * target[0]),
-                          static_reg * unscaled_norm(work->sol + NX, work->inv_row_scale_a, NY) / target[1]),
-                static_reg * unscaled_norm(work->sol + NX + NY, work->inv_row_scale_g, NZ) / target[2]) <= 1.0)
+                          static_reg * unscaled_norm(SOL(work) + NX, work->scale_exp + NX, NY) / target[1]),
+                static_reg * unscaled_norm(SOL(work) + NX + NY, work->scale_exp + NX + NY, NZ) / target[2]) <= 1.0)
     return;
-  kkt_multiply(work, work->sol, work->res);
-  for (i = 0; i < DIM; ++i) work->res[i] = work->rhs[i] - work->res[i];
-  best = residual_ratio(work, work->res, target);
+  kkt_multiply(work, SOL(work), res);
+  for (i = 0; i < DIM; ++i) res[i] = work->rhs[i] - res[i];
+  best = residual_ratio(work, res, target);
   for (r = 0; r < refine_steps; ++r) {
     double trial;
     if (best <= 1.0) break; /* inexact Newton: relative accuracy suffices */
     /* res becomes the correction, then the trial solution sol + correction */
-    ldl_solve(work, work->res, work->res);
-    for (i = 0; i < DIM; ++i) work->res[i] += work->sol[i];
-    kkt_multiply(work, work->res, work->permuted);
-    for (i = 0; i < DIM; ++i) work->permuted[i] = work->rhs[i] - work->permuted[i];
-    trial = residual_ratio(work, work->permuted, target);
+    ldl_solve(work, res, res);
+    for (i = 0; i < DIM; ++i) res[i] += SOL(work)[i];
+    kkt_multiply(work, res, trial_res);
+    for (i = 0; i < DIM; ++i) trial_res[i] = work->rhs[i] - trial_res[i];
+    trial = residual_ratio(work, trial_res, target);
     if (!(trial < best)) break;
     best = trial;
-    memcpy(work->sol, work->res, sizeof(work->sol));
-    memcpy(work->res, work->permuted, sizeof(work->res));
+    memcpy(SOL(work), res, sizeof(double) * DIM);
+    memcpy(res, trial_res, sizeof(double) * DIM);
   }
 }
 
@@ -1696,11 +1770,11 @@ static void kkt_solve(tg_qp_workspace *work, int refine_steps, double static_reg
 static void unscale_results(tg_qp_workspace *work) {
   int i;
   double inv_c = 1.0 / work->cost_scale;
-  for (i = 0; i < NX; ++i) work->x[i] *= work->col_scale[i];
-  for (i = 0; i < NY; ++i) work->y[i] *= work->row_scale_a[i] * inv_c;
+  for (i = 0; i < NX; ++i) work->x[i] *= SCALE(work, i);
+  for (i = 0; i < NY; ++i) work->y[i] *= SCALE(work, NX + i) * inv_c;
   for (i = 0; i < NZ; ++i) {
-    work->z[i] *= work->row_scale_g[i] * inv_c;
-    work->s[i] *= work->inv_row_scale_g[i];
+    work->z[i] *= SCALE(work, NX + NY + i) * inv_c;
+    work->s[i] *= INV_SCALE(work, NX + NY + i);
   }
 }
 
@@ -1710,11 +1784,10 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   /* Scaled iterates and scratch (see the workspace in tg_qp.h). */
   /* Plain aliases (no restrict: the helpers below reach the same arrays through work). */
   double *xs = work->x, *ys = work->y, *zs = work->z, *ss = work->s;
-  double *rg = work->rg, *w = work->w, *sol = work->sol, *rhs = work->rhs;
-  const float *row_scale_g = work->row_scale_g;
+  double *rg = work->rg, *w = work->w, *sol = SOL(work), *rhs = work->rhs;
   int max_iterations = settings->max_iterations, refine = settings->refine_steps;
   int iter, i;
-  double inv_c, hnorm, target[3];
+  double inv_c, hnorm, qnorm = 0.0, bnorm = 0.0, target[3];
   if (max_iterations < 1) max_iterations = 1;
   if (max_iterations > TG_QP_MAX_ITERATIONS_BOUND) max_iterations = TG_QP_MAX_ITERATIONS_BOUND;
   if (refine < 0) refine = 0;
@@ -1725,9 +1798,13 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   if (!(all_finite(data->P, TG_QP_P_NNZ) && all_finite(data->q, NX) && all_finite(data->A, TG_QP_A_NNZ) &&
         all_finite(data->b, NY) && all_finite(data->G, TG_QP_G_NNZ) && all_finite(data->h, NZ)))
     return info->status;
-  scale_problem(work, data, settings->scaling_iterations);
+  work->data = data;
+  scale_problem(work, settings->scaling_iterations);
   inv_c = 1.0 / work->cost_scale;
-  hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is h_i row_scale_g_i (exact) */
+  hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is HS() (exact) */
+  /* |q|, |b| as the stopping test measures them (the same every iteration) */
+  for (i = 0; i < NX; ++i) qnorm = max_value(qnorm, abs_value(QS(work, i)) * INV_SCALE(work, i));
+  for (i = 0; i < NY; ++i) bnorm = max_value(bnorm, abs_value(BS(work, i)) * INV_SCALE(work, NX + i));
 
   /* Initial point. One factorisation with S/Z = I serves two solves (as in
    * ECOS): the primal part (rhs [0; b; h]) is min 1/2 x'Px + 1/2|s|^2 s.t.
@@ -1740,9 +1817,9 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   for (i = 0; i < NZ; ++i) w[i] = 1.0;
   work->reg_x = settings->static_reg;
   factor(work, settings);
-  for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
-  for (i = 0; i < NY; ++i) rhs[NX + i] = work->bs[i];
-  for (i = 0; i < NZ; ++i) rhs[NX + NY + i] = data->h[i] * row_scale_g[i];
+  for (i = 0; i < NX; ++i) rhs[i] = -QS(work, i);
+  for (i = 0; i < NY; ++i) rhs[NX + i] = BS(work, i);
+  for (i = 0; i < NZ; ++i) rhs[NX + NY + i] = HS(work, i);
   /* The start needs no more than relative accuracy on the whole vector. */
   start_target(work, target);
   kkt_solve(work, refine, settings->static_reg, target);
@@ -1751,7 +1828,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   if (NZ > 0) {
     double shift_s = 0.0, shift_z = 0.0, sz = 0.0, sum_s = 0.0, sum_z = 0.0;
     for (i = 0; i < NZ; ++i) ss[i] = sol[NX + NY + i]; /* Gx - h of the combined solve, for now */
-    for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
+    for (i = 0; i < NX; ++i) rhs[i] = -QS(work, i);
     for (i = NX; i < DIM; ++i) rhs[i] = 0.0;
     start_target(work, target);
     kkt_solve(work, refine, settings->static_reg, target);
@@ -1777,33 +1854,27 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
   }
   /* The first-iteration convergence test sees no previous direction. */
-  memset(sol, 0, sizeof(work->sol));
+  memset(sol, 0, sizeof(double) * DIM);
 
   for (iter = 0; iter <= TG_QP_MAX_ITERATIONS_BOUND; ++iter) {
-    double pres, dres, pnorm, dnorm, gap, pobj, xpx;
-    mul_P(work, xs, work->Px);
+    double pres, dres, pnorm, dnorm, gap, pobj, xpx, norms[3];
+    double *aty_gtz = RES(work); /* A'y + G'z, free until the ray test */
     /* The Newton right-hand side's x and y parts are -r_d and -r_p, the same
      * for both solves; A x and G x are accumulated in place first. */
-    mul_csc_both(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), NY, xs, rhs + NX, ys, work->Aty);
-    mul_csc_both(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), NZ, xs, rg, zs, work->Gtz); /* rg = Gx for now */
-    for (i = 0; i < NX; ++i) rhs[i] = -(work->Px[i] + work->qs[i] + work->Aty[i] + work->Gtz[i]);
+    xpx = residual_products(work, aty_gtz, norms); /* rg = Gx for now */
     /* Tests in the units of the original problem. */
-    dres = unscaled_norm(rhs, work->inv_col_scale, NX) * inv_c;
-    dnorm = max_value(max_value(unscaled_norm(work->Px, work->inv_col_scale, NX),
-                                unscaled_norm(work->qs, work->inv_col_scale, NX)),
-                      max_value(unscaled_norm(work->Aty, work->inv_col_scale, NX),
-                                unscaled_norm(work->Gtz, work->inv_col_scale, NX))) * inv_c;
-    pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->inv_row_scale_a, NY),
-                                unscaled_norm(work->bs, work->inv_row_scale_a, NY)),
-                      max_value(max_value(unscaled_norm(rg, work->inv_row_scale_g, NZ), hnorm),
-                                unscaled_norm(ss, work->inv_row_scale_g, NZ)));
-    for (i = 0; i < NY; ++i) rhs[NX + i] = -(rhs[NX + i] - work->bs[i]);
-    for (i = 0; i < NZ; ++i) rg[i] += ss[i] - data->h[i] * row_scale_g[i];
-    pres = max_value(unscaled_norm(rhs + NX, work->inv_row_scale_a, NY),
-                     unscaled_norm(rg, work->inv_row_scale_g, NZ));
+    dres = unscaled_norm(rhs, work->scale_exp, NX) * inv_c;
+    dnorm = max_value(max_value(norms[0], qnorm), max_value(norms[1], norms[2])) * inv_c;
+    pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
+                                bnorm),
+                      max_value(max_value(unscaled_norm(rg, work->scale_exp + NX + NY, NZ), hnorm),
+                                unscaled_norm(ss, work->scale_exp + NX + NY, NZ)));
+    for (i = 0; i < NY; ++i) rhs[NX + i] = -(rhs[NX + i] - BS(work, i));
+    for (i = 0; i < NZ; ++i) rg[i] += ss[i] - HS(work, i);
+    pres = max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
+                     unscaled_norm(rg, work->scale_exp + NX + NY, NZ));
     gap = dot(ss, zs, NZ) * inv_c;
-    xpx = dot(xs, work->Px, NX);
-    pobj = (0.5 * xpx + dot(work->qs, xs, NX)) * inv_c;
+    pobj = (0.5 * xpx + dot_q(work, xs)) * inv_c;
     info->iterations = iter;
     info->primal_residual = pres;
     info->dual_residual = dres;
@@ -1820,11 +1891,13 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       break;
     }
     { /* Primal infeasibility: the iterates (y, z >= 0) as a Farkas certificate. */
-      double certificate = -dot(work->bs, ys, NY);
-      for (i = 0; i < NZ; ++i) certificate -= data->h[i] * row_scale_g[i] * zs[i];
+      double certificate = 0.0;
+      for (i = 0; i < NY; ++i) certificate += BS(work, i) * ys[i];
+      certificate = -certificate;
+      for (i = 0; i < NZ; ++i) certificate -= HS(work, i) * zs[i];
       if (certificate > 0.0) {
         double r = 0.0;
-        for (i = 0; i < NX; ++i) r = max_value(r, abs_value(work->Aty[i] + work->Gtz[i]) * work->inv_col_scale[i]);
+        for (i = 0; i < NX; ++i) r = max_value(r, abs_value(aty_gtz[i]) * INV_SCALE(work, i));
         if (r <= settings->tol_infeas * certificate) {
           info->status = TG_QP_PRIMAL_INFEASIBLE;
           info->infeasibility_residual = r / certificate;
@@ -1833,16 +1906,16 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       }
     }
     { /* Dual infeasibility: the last direction dx as a ray of descent. */
-      double descent = -dot(work->qs, sol, NX) * inv_c;
+      double descent = -dot_q(work, sol) * inv_c;
       /* Only a step that dominates the iterate can be a ray: skips the product otherwise. */
       if (descent > 0.0 && inf_norm(sol, NX) >= 0.5 * inf_norm(xs, NX)) {
-        double r, *ray = work->permuted, *image = work->res;
+        double r, *ray = PERMUTED(work), *image = RES(work);
         memset(ray + NX, 0, sizeof(double) * (NY + NZ));
         memcpy(ray, sol, sizeof(double) * NX);
         kkt_multiply(work, ray, image);
-        r = unscaled_norm(image, work->inv_col_scale, NX) * inv_c;
-        r = max_value(r, unscaled_norm(image + NX, work->inv_row_scale_a, NY));
-        for (i = 0; i < NZ; ++i) r = max_value(r, image[NX + NY + i] * work->inv_row_scale_g[i]);
+        r = unscaled_norm(image, work->scale_exp, NX) * inv_c;
+        r = max_value(r, unscaled_norm(image + NX, work->scale_exp + NX, NY));
+        for (i = 0; i < NZ; ++i) r = max_value(r, image[NX + NY + i] * INV_SCALE(work, NX + NY + i));
         if (r <= settings->tol_infeas * descent) {
           info->status = TG_QP_DUAL_INFEASIBLE;
           info->infeasibility_residual = r / descent;
@@ -1857,9 +1930,9 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
 
     {
-      /* dz_aff is kept in work->res between the two solves (free then), the
-       * combined ds in work->res after the second; ds_aff = -s - w dz_aff. */
-      double *dz_aff = work->res;
+      /* dz_aff is kept in RES between the two solves (free then), the
+       * combined ds in RES after the second; ds_aff = -s - w dz_aff. */
+      double *dz_aff = RES(work);
       double alpha, mu, mu_aff, sigma;
       /* Refinement targets (inexact Newton). A residual e left in a block
        * moves that block's residual to (1 - alpha) r + alpha e (the z
@@ -1877,8 +1950,8 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
         target[0] = max_value(max_value(REFINE_RATIO * dres,
                                         0.1 * gap_ratio * (settings->tol_abs + settings->tol_rel * dnorm)),
                               TARGET_MIN);
-        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->inv_row_scale_a, NY), floor_p);
-        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->inv_row_scale_g, NZ), floor_p);
+        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->scale_exp + NX, NY), floor_p);
+        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->scale_exp + NX + NY, NZ), floor_p);
       }
       for (i = 0; i < NZ; ++i) w[i] = ss[i] / zs[i];
       /* x pivots: static_reg, lowered with mu (to REG_X_FLOOR of it). A
@@ -1925,7 +1998,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       kkt_solve(work, refine, settings->static_reg, target);
       {
         /* ds = -(r_c + s dz) / z = -(rhs_z + r_g) - w dz, r_c / z being rhs_z + r_g. */
-        double *ds = work->res;
+        double *ds = RES(work);
         alpha = 1.0 / STEP_FRACTION;
         for (i = 0; i < NZ; ++i) {
           const double dz = sol[NX + NY + i], dsi = -(rhs[NX + NY + i] + rg[i]) - w[i] * dz;

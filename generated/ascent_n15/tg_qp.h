@@ -19,6 +19,8 @@
 #ifndef TG_QP_H
 #define TG_QP_H
 
+#include <stdint.h>
+
 #define TG_QP_N 121
 #define TG_QP_P 15
 #define TG_QP_M 384
@@ -46,13 +48,15 @@ enum {
   TG_QP_NUMERICAL_ERROR = 4     /* NaN/Inf in the data or iterates, or no progress */
 };
 
-/* Pattern of the data (read-only tables). */
-extern const int tg_qp_P_colptr[121 + 1];
-extern const int tg_qp_P_rowind[208];
-extern const int tg_qp_A_colptr[121 + 1];
-extern const int tg_qp_A_rowind[145];
-extern const int tg_qp_G_colptr[121 + 1];
-extern const int tg_qp_G_rowind[2178];
+/* Pattern of the data (read-only tables), each in the narrowest integer
+ * type that holds its values (chosen by the generator for this pattern;
+ * every index table of tg_qp.c likewise). */
+extern const uint8_t tg_qp_P_colptr[121 + 1];
+extern const uint8_t tg_qp_P_rowind[208];
+extern const uint8_t tg_qp_A_colptr[121 + 1];
+extern const uint8_t tg_qp_A_rowind[145];
+extern const uint16_t tg_qp_G_colptr[121 + 1];
+extern const uint16_t tg_qp_G_rowind[2178];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
@@ -94,23 +98,23 @@ typedef struct {
   double z[384];
   double s[384];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
-   * scaled iterates; they are unscaled on return.) */
-  double vals[2531];  /* scaled P, A, G values */
-  double qs[121], bs[15];
+   * scaled iterates; they are unscaled on return.) 43488 bytes
+   * in all (docs/qp_solver.md, "Memory"): the scaled data are not copied but
+   * formed from *data and the scales where used; arrays never live
+   * at the same time share scratch. */
+  const tg_qp_data *data; /* the data of the solve in progress */
   double cost_scale;
   double w[384];
   double reg_x; /* regularisation of the x pivots in the current factorisation */
-  double Lx[1094], Dinv[136], scatter[136];
-  double H[1147], W[384], wbz[384]; /* condensed matrix; per eliminated row: W, W b */
-  double rhs[520], sol[520], res[520], permuted[520];
+  double Lx[1094], Dinv[136], W[384]; /* the factor; W per eliminated row */
+  double rhs[520];
+  double kkt[1560]; /* sol, res, permuted of the solves; the assembled matrix H and the factorisation's scatter vector */
   double rg[384];  /* G x + s - h (r_d and r_p live in rhs) */
-  double Px[121], Aty[121], Gtz[121];
-  /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
-  float col_scale[121], row_scale_a[15], row_scale_g[384];
-  float inv_col_scale[121], inv_row_scale_a[15], inv_row_scale_g[384];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
+  /* Ruiz scales 2^e, e in [-20, 20] (x columns, rows of A, rows of G). */
+  signed char scale_exp[520];
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

@@ -19,6 +19,8 @@
 #ifndef TG_QP_H
 #define TG_QP_H
 
+#include <stdint.h>
+
 #define TG_QP_N 241
 #define TG_QP_P 30
 #define TG_QP_M 759
@@ -46,13 +48,15 @@ enum {
   TG_QP_NUMERICAL_ERROR = 4     /* NaN/Inf in the data or iterates, or no progress */
 };
 
-/* Pattern of the data (read-only tables). */
-extern const int tg_qp_P_colptr[241 + 1];
-extern const int tg_qp_P_rowind[418];
-extern const int tg_qp_A_colptr[241 + 1];
-extern const int tg_qp_A_rowind[295];
-extern const int tg_qp_G_colptr[241 + 1];
-extern const int tg_qp_G_rowind[4383];
+/* Pattern of the data (read-only tables), each in the narrowest integer
+ * type that holds its values (chosen by the generator for this pattern;
+ * every index table of tg_qp.c likewise). */
+extern const uint16_t tg_qp_P_colptr[241 + 1];
+extern const uint8_t tg_qp_P_rowind[418];
+extern const uint16_t tg_qp_A_colptr[241 + 1];
+extern const uint8_t tg_qp_A_rowind[295];
+extern const uint16_t tg_qp_G_colptr[241 + 1];
+extern const uint16_t tg_qp_G_rowind[4383];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
@@ -94,23 +98,23 @@ typedef struct {
   double z[759];
   double s[759];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
-   * scaled iterates; they are unscaled on return.) */
-  double vals[5096];  /* scaled P, A, G values */
-  double qs[241], bs[30];
+   * scaled iterates; they are unscaled on return.) 86784 bytes
+   * in all (docs/qp_solver.md, "Memory"): the scaled data are not copied but
+   * formed from *data and the scales where used; arrays never live
+   * at the same time share scratch. */
+  const tg_qp_data *data; /* the data of the solve in progress */
   double cost_scale;
   double w[759];
   double reg_x; /* regularisation of the x pivots in the current factorisation */
-  double Lx[2257], Dinv[271], scatter[271];
-  double H[2347], W[759], wbz[759]; /* condensed matrix; per eliminated row: W, W b */
-  double rhs[1030], sol[1030], res[1030], permuted[1030];
+  double Lx[2257], Dinv[271], W[759]; /* the factor; W per eliminated row */
+  double rhs[1030];
+  double kkt[3090]; /* sol, res, permuted of the solves; the assembled matrix H and the factorisation's scatter vector */
   double rg[759];  /* G x + s - h (r_d and r_p live in rhs) */
-  double Px[241], Aty[241], Gtz[241];
-  /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
-  float col_scale[241], row_scale_a[30], row_scale_g[759];
-  float inv_col_scale[241], inv_row_scale_a[30], inv_row_scale_g[759];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
+  /* Ruiz scales 2^e, e in [-20, 20] (x columns, rows of A, rows of G). */
+  signed char scale_exp[1030];
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

@@ -21,22 +21,20 @@
 #error "do not compile with -ffast-math or -ffinite-math-only: they remove the solver's NaN/Inf tests"
 #endif
 
-typedef unsigned short tg_qp_index;
-
 /* ---- pattern of the data ------------------------------------------------ */
-const int tg_qp_P_colptr[41 + 1] = { 0, 1, 3, 6, 7, 9, 12, 16, 17, 19, 22, 26, 27, 29, 32, 36, 37, 39, 42, 46, 47, 48, 49, 50, 51, 52,
+const uint8_t tg_qp_P_colptr[41 + 1] = { 0, 1, 3, 6, 7, 9, 12, 16, 17, 19, 22, 26, 27, 29, 32, 36, 37, 39, 42, 46, 47, 48, 49, 50, 51, 52,
   53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68 };
-const int tg_qp_P_rowind[68] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6, 7, 4, 8, 5, 8, 9, 6, 8, 9, 10, 11, 8, 12, 9, 12,
+const uint8_t tg_qp_P_rowind[68] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6, 7, 4, 8, 5, 8, 9, 6, 8, 9, 10, 11, 8, 12, 9, 12,
   13, 10, 12, 13, 14, 15, 12, 16, 13, 16, 17, 14, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27,
   28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40 };
-const int tg_qp_A_colptr[41 + 1] = { 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 33, 34, 35, 36, 36, 36, 36, 36, 36,
+const uint8_t tg_qp_A_colptr[41 + 1] = { 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 33, 34, 35, 36, 36, 36, 36, 36, 36,
   36, 36, 36, 36, 36, 36, 36, 36, 36, 36, 36, 38, 40, 42, 44, 45 };
-const int tg_qp_A_rowind[45] = { 0, 1, 0, 1, 0, 1, 0, 1, 1, 2, 1, 2, 1, 2, 1, 2, 2, 3, 2, 3, 2, 3, 2, 3, 3, 4, 3, 4, 3, 4, 3, 4, 4,
+const uint8_t tg_qp_A_rowind[45] = { 0, 1, 0, 1, 0, 1, 0, 1, 1, 2, 1, 2, 1, 2, 1, 2, 2, 3, 2, 3, 2, 3, 2, 3, 3, 4, 3, 4, 3, 4, 3, 4, 4,
   4, 4, 4, 0, 1, 1, 2, 2, 3, 3, 4, 4 };
-const int tg_qp_G_colptr[41 + 1] = { 0, 34, 68, 102, 120, 156, 192, 228, 246, 282, 318, 354, 372, 408, 444, 480, 498, 524, 550, 576,
+const uint16_t tg_qp_G_colptr[41 + 1] = { 0, 34, 68, 102, 120, 156, 192, 228, 246, 282, 318, 354, 372, 408, 444, 480, 498, 524, 550, 576,
   594, 599, 604, 609, 614, 619, 628, 637, 646, 655, 664, 673, 676, 679, 682, 685, 688, 692, 696,
   700, 704, 708 };
-const int tg_qp_G_rowind[708] = { 0, 1, 2, 3, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40,
+const uint8_t tg_qp_G_rowind[708] = { 0, 1, 2, 3, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40,
   41, 42, 43, 68, 69, 70, 71, 94, 114, 0, 1, 2, 3, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31,
   32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 68, 69, 70, 71, 95, 115, 0, 1, 2, 3, 20, 21, 22,
   23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 68, 69, 70,
@@ -66,21 +64,77 @@ const int tg_qp_G_rowind[708] = { 0, 1, 2, 3, 20, 21, 22, 23, 24, 25, 26, 27, 28
   54, 55, 56, 57, 58, 59, 87, 60, 61, 62, 63, 64, 65, 66, 67, 88, 68, 69, 89, 70, 71, 90, 72, 73,
   91, 74, 75, 92, 76, 77, 93, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19 };
 
+#define NX TG_QP_N
+#define NY TG_QP_P
+#define NZ TG_QP_M
+#define DIM TG_QP_KKT_DIM
+#define FDIM TG_QP_FACTOR_DIM /* dimension of the factored matrix */
+#define FNNZ TG_QP_KKT_NNZ    /* its upper triangle */
+#define SCALING_BOUND 25
+/* Fraction of the step to the boundary of the positive orthant. */
+#define STEP_FRACTION 0.99
+/* Refinement: a block's residual target relative to the residual its step
+ * reduces, and the smallest target (keeps the ratios finite). */
+#define REFINE_RATIO 1e-2
+#define TARGET_MIN 1e-300
+#define REG_X_FLOOR 1e-2
+/* The start's solves: a few digits suffice, the point is shifted anyway. */
+#define START_ACCURACY 1e-4
+
+/* Ruiz factors are powers of two 2^e, e in [-SCALE_EXP_MAX, SCALE_EXP_MAX]
+ * (no data is scaled to 0/inf); the workspace keeps only e (scale_exp: the
+ * x columns, then the rows of A, then the rows of G, as the KKT vectors),
+ * a factor and its inverse are read from this table. */
+#define SCALE_EXP_MAX 20
+static const double pow2_table[2 * SCALE_EXP_MAX + 1] = {
+  9.5367431640625e-07, 1.9073486328125e-06, 3.814697265625e-06, 7.62939453125e-06, 1.52587890625e-05, 3.0517578125e-05,
+  6.103515625e-05, 0.0001220703125, 0.000244140625, 0.00048828125, 0.0009765625, 0.001953125,
+  0.00390625, 0.0078125, 0.015625, 0.03125, 0.0625, 0.125,
+  0.25, 0.5, 1.0, 2.0, 4.0, 8.0,
+  16.0, 32.0, 64.0, 128.0, 256.0, 512.0,
+  1024.0, 2048.0, 4096.0, 8192.0, 16384.0, 32768.0,
+  65536.0, 131072.0, 262144.0, 524288.0, 1048576.0
+};
+#define SCALE(w, i) (pow2_table[SCALE_EXP_MAX + (w)->scale_exp[i]])
+#define INV_SCALE(w, i) (pow2_table[SCALE_EXP_MAX - (w)->scale_exp[i]])
+
+/* The scaled data are never stored whole: a value times a product of
+ * powers of two is exact, so these equal the values the scaling passes
+ * would leave in a copy (as long as scaled data stay in the normal range).
+ * P also carries the cost scale; q, b, h are scaled where used. */
+#define RAW_P(w, k, i, j) ((w)->data->P[k] * (SCALE(w, i) * SCALE(w, j) * (w)->cost_scale))
+#define RAW_A(w, k, r, j) ((w)->data->A[k] * (SCALE(w, NX + (r)) * SCALE(w, j)))
+#define RAW_G(w, k, r, j) ((w)->data->G[k] * (SCALE(w, NX + NY + (r)) * SCALE(w, j)))
+#define QS(w, i) ((w)->data->q[i] * (SCALE(w, i) * (w)->cost_scale))
+#define BS(w, i) ((w)->data->b[i] * SCALE(w, NX + (i)))
+#define HS(w, i) ((w)->data->h[i] * SCALE(w, NX + NY + (i)))
+
+/* work->kkt holds sol, res and permuted of the solves (res and permuted
+ * also serve the norms of the scaling, the ray test and an iteration's
+ * A'y + G'z; sol also keeps the last direction for the ray test) and, in
+ * the condensed form, the assembled matrix H and the factorisation's
+ * scatter vector: the factorisation runs only when none of the three is
+ * live (before the solves that fill them, after the ray test). */
+#define SOL(w) ((w)->kkt)
+#define RES(w) ((w)->kkt + DIM)
+#define PERMUTED(w) ((w)->kkt + 2 * DIM)
+
 /* ---- condensed KKT structure ---------------------------------------------- */
 /* 134 of the 134 rows of G (those with at most 12 entries) are
  * eliminated: dz_E = W (G_E dx - r_E), W = (S_E/Z_E + reg)^-1, leaving
  *   [ P + G_E'W G_E   A'   G_K'   ]
  *   [ A               0    0      ]   (+ static regularisation)
  *   [ G_K             0   -S_K/Z_K ]
- * assembled into work->H every iteration from the tables below (permuted
- * upper triangle, diagonal last in a column). perm[k]: index in the full KKT
- * system of position k (x: < N, y: < N+P, kept z row: N+P+row). */
-static const tg_qp_index kkt_perm[46] = { 33, 34, 35, 30, 23, 39, 24, 40, 45, 16, 17, 19, 29, 18, 22, 38, 44, 12, 13, 15, 28, 14, 32, 31,
+ * assembled into H every iteration from the tables below (permuted upper
+ * triangle, diagonal last in a column). perm[k]: index in the full KKT
+ * system of position k (x: < N, y: < N+P, kept z row: N+P+row). Each table
+ * has the narrowest integer type that holds its values. */
+static const uint8_t kkt_perm[46] = { 33, 34, 35, 30, 23, 39, 24, 40, 45, 16, 17, 19, 29, 18, 22, 38, 44, 12, 13, 15, 28, 14, 32, 31,
   25, 20, 36, 41, 26, 3, 21, 37, 42, 0, 1, 2, 4, 5, 6, 7, 8, 9, 11, 27, 43, 10 };
-static const int kkt_colptr[46 + 1] = { 0, 1, 2, 3, 4, 5, 7, 8, 10, 13, 20, 28, 33, 37, 48, 49, 51, 54, 68, 83, 93, 97, 115, 116, 117,
+static const uint16_t kkt_colptr[46 + 1] = { 0, 1, 2, 3, 4, 5, 7, 8, 10, 13, 20, 28, 33, 37, 48, 49, 51, 54, 68, 83, 93, 97, 115, 116, 117,
   118, 119, 121, 123, 124, 128, 129, 131, 135, 145, 156, 168, 185, 203, 222, 232, 256, 281, 297,
   308, 318, 347 };
-static const tg_qp_index kkt_rowind[347] = { 0, 1, 2, 3, 4, 4, 5, 6, 6, 7, 5, 7, 8, 1, 2, 3, 6, 7, 8, 9, 1, 2, 3, 6, 7, 8, 9, 10, 3, 8, 9, 10,
+static const uint8_t kkt_rowind[347] = { 0, 1, 2, 3, 4, 4, 5, 6, 6, 7, 5, 7, 8, 1, 2, 3, 6, 7, 8, 9, 1, 2, 3, 6, 7, 8, 9, 10, 3, 8, 9, 10,
   11, 9, 10, 11, 12, 1, 2, 3, 6, 7, 8, 9, 10, 11, 12, 13, 14, 14, 15, 5, 15, 16, 0, 1, 2, 3, 4, 5,
   8, 9, 10, 11, 12, 13, 16, 17, 0, 1, 2, 3, 4, 5, 8, 9, 10, 11, 12, 13, 16, 17, 18, 8, 9, 10, 11,
   12, 13, 16, 17, 18, 19, 17, 18, 19, 20, 0, 1, 2, 3, 4, 5, 8, 9, 10, 11, 12, 13, 16, 17, 18, 19,
@@ -94,35 +148,28 @@ static const tg_qp_index kkt_rowind[347] = { 0, 1, 2, 3, 4, 4, 5, 6, 6, 7, 5, 7,
   20, 21, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 15,
   31, 36, 37, 38, 39, 40, 41, 42, 44, 0, 1, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22,
   33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45 };
-/* Position in H of each P value, each A value and each value of a kept row
- * of G (kept_val: its index in the G values). */
-static const int P_to_H[68] = { 144, 154, 155, 165, 166, 167, 127, 181, 184, 199, 201, 202, 218, 219, 220, 221, 231, 251, 255,
+/* Position in H of each P value and each A value. */
+static const uint16_t P_to_H[68] = { 144, 154, 155, 165, 166, 167, 127, 181, 184, 199, 201, 202, 218, 219, 220, 221, 231, 251, 255,
   276, 279, 280, 339, 341, 342, 346, 296, 242, 67, 267, 81, 82, 332, 110, 111, 114, 92, 61, 19, 76,
   26, 27, 108, 43, 44, 47, 32, 118, 128, 48, 4, 7, 117, 123, 307, 96, 36, 3, 116, 115, 0, 1, 2, 120,
   130, 50, 6, 9 };
-static const int A_to_H[45] = { 140, 143, 150, 153, 161, 164, 125, 132, 180, 310, 197, 311, 215, 312, 224, 313, 314, 241, 315,
+static const uint16_t A_to_H[45] = { 140, 143, 150, 153, 161, 164, 125, 132, 180, 310, 197, 311, 215, 312, 224, 313, 314, 241, 315,
   265, 345, 327, 316, 281, 66, 60, 80, 74, 109, 103, 89, 83, 18, 25, 42, 29, 121, 131, 133, 309,
   308, 52, 51, 10, 11 };
-static const int kept_val[1] = { 0 };
-static const int kept_pos[1] = { 0 };
-/* Eliminated row e is row elim_row[e] of G; its values G[elim_val[a]] sit in
+/* (no row of G is kept) */
+/* Eliminated row e is row ELIM_ROW(e) of G; its values G[elim_val[a]] sit in
  * columns elim_col[a] for a in elim_ptr[e] .. elim_ptr[e+1]-1; pair_pos: for
  * each such row and each pair a <= b of its entries (a-major), the position
  * in H of the product g_a g_b. */
-static const int elim_row[134] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26,
-  27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50,
-  51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74,
-  75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98,
-  99, 100, 101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118,
-  119, 120, 121, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133 };
-static const int elim_ptr[134 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115,
+#define ELIM_ROW(e) (e) /* every row of G, in order: no table */
+static const uint16_t elim_ptr[134 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115,
   120, 125, 130, 135, 140, 149, 158, 167, 176, 185, 194, 203, 212, 224, 236, 248, 260, 272, 284,
   296, 308, 320, 332, 344, 356, 368, 380, 392, 404, 416, 428, 440, 452, 464, 476, 488, 500, 508,
   516, 524, 532, 540, 548, 556, 564, 571, 578, 588, 598, 608, 618, 628, 638, 645, 652, 653, 654,
   655, 656, 657, 658, 659, 660, 661, 662, 663, 664, 665, 666, 667, 668, 669, 670, 671, 672, 673,
   674, 675, 676, 677, 678, 679, 680, 681, 682, 683, 684, 685, 686, 687, 688, 689, 690, 691, 692,
   693, 694, 695, 696, 697, 698, 699, 700, 701, 702, 703, 704, 705, 706, 707, 708 };
-static const int elim_val[708] = { 0, 34, 68, 594, 688, 1, 35, 69, 595, 689, 2, 36, 70, 596, 690, 3, 37, 71, 597, 691, 120, 156, 192,
+static const uint16_t elim_val[708] = { 0, 34, 68, 594, 688, 1, 35, 69, 595, 689, 2, 36, 70, 596, 690, 3, 37, 71, 597, 691, 120, 156, 192,
   599, 692, 121, 157, 193, 600, 693, 122, 158, 194, 601, 694, 123, 159, 195, 602, 695, 246, 282,
   318, 604, 696, 247, 283, 319, 605, 697, 248, 284, 320, 606, 698, 249, 285, 321, 607, 699, 372,
   408, 444, 609, 700, 373, 409, 445, 610, 701, 374, 410, 446, 611, 702, 375, 411, 447, 612, 703,
@@ -158,7 +205,7 @@ static const int elim_val[708] = { 0, 34, 68, 594, 688, 1, 35, 69, 595, 689, 2, 
   618, 627, 636, 645, 654, 663, 672, 675, 678, 681, 684, 687, 32, 66, 100, 118, 154, 190, 226, 244,
   280, 316, 352, 370, 406, 442, 478, 496, 522, 548, 574, 592, 33, 67, 101, 119, 155, 191, 227, 245,
   281, 317, 353, 371, 407, 443, 479, 497, 523, 549, 575, 593 };
-static const tg_qp_index elim_col[708] = { 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 4, 5, 6, 21, 37, 4, 5, 6, 21,
+static const uint8_t elim_col[708] = { 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 4, 5, 6, 21, 37, 4, 5, 6, 21,
   37, 4, 5, 6, 21, 37, 4, 5, 6, 21, 37, 8, 9, 10, 22, 38, 8, 9, 10, 22, 38, 8, 9, 10, 22, 38, 8, 9,
   10, 22, 38, 12, 13, 14, 23, 39, 12, 13, 14, 23, 39, 12, 13, 14, 23, 39, 12, 13, 14, 23, 39, 16,
   17, 18, 24, 40, 16, 17, 18, 24, 40, 16, 17, 18, 24, 40, 16, 17, 18, 24, 40, 0, 1, 2, 3, 25, 0, 1,
@@ -184,7 +231,7 @@ static const tg_qp_index elim_col[708] = { 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 0, 
   34, 12, 13, 14, 16, 17, 18, 35, 12, 13, 14, 16, 17, 18, 35, 20, 21, 22, 23, 24, 25, 26, 27, 28,
   29, 30, 31, 32, 33, 34, 35, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
   0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19 };
-static const int pair_pos[3438] = { 144, 154, 165, 138, 139, 155, 166, 148, 149, 167, 159, 160, 118, 119, 120, 144, 154, 165, 138,
+static const uint16_t pair_pos[3438] = { 144, 154, 165, 138, 139, 155, 166, 148, 149, 167, 159, 160, 118, 119, 120, 144, 154, 165, 138,
   139, 155, 166, 148, 149, 167, 159, 160, 118, 119, 120, 144, 154, 165, 138, 139, 155, 166, 148,
   149, 167, 159, 160, 118, 119, 120, 144, 154, 165, 138, 139, 155, 166, 148, 149, 167, 159, 160,
   118, 119, 120, 184, 201, 219, 178, 179, 202, 220, 195, 196, 221, 213, 214, 128, 129, 130, 184,
@@ -356,13 +403,12 @@ static const int pair_pos[3438] = { 144, 154, 165, 138, 139, 155, 166, 148, 149,
   47, 32, 144, 155, 167, 127, 184, 202, 221, 231, 255, 280, 346, 296, 67, 82, 114, 92, 19, 27, 47,
   32 };
 #define ELIM_COUNT 134
-#define KEPT_NNZ 0
 
 /* ---- symbolic LDL' (ordering "amd", nnz(L) = 319) ---------- */
-static const int L_colptr[46 + 1] = { 0, 9, 18, 24, 31, 35, 40, 44, 48, 57, 69, 80, 90, 99, 107, 111, 116, 125, 137, 148, 158, 167, 175,
+static const uint16_t L_colptr[46 + 1] = { 0, 9, 18, 24, 31, 35, 40, 44, 48, 57, 69, 80, 90, 99, 107, 111, 116, 125, 137, 148, 158, 167, 175,
   184, 190, 194, 198, 203, 208, 216, 224, 228, 233, 241, 253, 264, 274, 283, 291, 298, 304, 309,
   313, 316, 318, 319, 319 };
-static const tg_qp_index L_rowind[319] = { 17, 18, 21, 36, 37, 38, 40, 41, 45, 9, 10, 13, 17, 18, 21, 40, 41, 45, 9, 10, 13, 17, 18, 21, 9,
+static const uint8_t L_rowind[319] = { 17, 18, 21, 36, 37, 38, 40, 41, 45, 9, 10, 13, 17, 18, 21, 40, 41, 45, 9, 10, 13, 17, 18, 21, 9,
   10, 11, 13, 17, 18, 21, 5, 17, 18, 21, 8, 16, 17, 18, 21, 7, 9, 10, 13, 8, 9, 10, 13, 9, 10, 11,
   13, 16, 17, 18, 19, 21, 10, 11, 12, 13, 16, 17, 18, 19, 21, 40, 41, 45, 11, 12, 13, 16, 17, 18,
   19, 21, 40, 41, 45, 12, 13, 16, 17, 18, 19, 21, 40, 41, 45, 13, 16, 17, 18, 19, 21, 40, 41, 45,
@@ -379,9 +425,9 @@ static const tg_qp_index L_rowind[319] = { 17, 18, 21, 36, 37, 38, 40, 41, 45, 9
 /* Row k of L: columns row_col[row_ptr[k] .. row_ptr[k+1]-1] ascending, and
  * the position of L(k, j) in L_rowind, which is also the end of the part of
  * column j that row k's elimination needs. */
-static const int row_ptr[46 + 1] = { 0, 0, 0, 0, 0, 0, 1, 1, 2, 4, 10, 17, 21, 24, 34, 34, 35, 43, 56, 70, 79, 82, 99, 99, 99, 99, 99,
+static const uint16_t row_ptr[46 + 1] = { 0, 0, 0, 0, 0, 0, 1, 1, 2, 4, 10, 17, 21, 24, 34, 34, 35, 43, 56, 70, 79, 82, 99, 99, 99, 99, 99,
   100, 101, 101, 104, 104, 105, 109, 118, 128, 139, 155, 172, 190, 199, 222, 246, 261, 271, 291, 319 };
-static const tg_qp_index row_col[319] = { 4, 6, 5, 7, 1, 2, 3, 6, 7, 8, 1, 2, 3, 6, 7, 8, 9, 3, 8, 9, 10, 9, 10, 11, 1, 2, 3, 6, 7, 8, 9,
+static const uint8_t row_col[319] = { 4, 6, 5, 7, 1, 2, 3, 6, 7, 8, 1, 2, 3, 6, 7, 8, 9, 3, 8, 9, 10, 9, 10, 11, 1, 2, 3, 6, 7, 8, 9,
   10, 11, 12, 14, 5, 8, 9, 10, 11, 12, 13, 15, 0, 1, 2, 3, 4, 5, 8, 9, 10, 11, 12, 13, 16, 0, 1, 2,
   3, 4, 5, 8, 9, 10, 11, 12, 13, 16, 17, 8, 9, 10, 11, 12, 13, 16, 17, 18, 17, 18, 19, 0, 1, 2, 3,
   4, 5, 8, 9, 10, 11, 12, 13, 16, 17, 18, 19, 20, 25, 26, 24, 27, 28, 30, 26, 27, 29, 31, 22, 23,
@@ -394,7 +440,7 @@ static const tg_qp_index row_col[319] = { 4, 6, 5, 7, 1, 2, 3, 6, 7, 8, 1, 2, 3,
   40, 41, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 15, 16, 17, 18, 19, 20, 21, 31, 32, 33, 34, 35,
   36, 37, 38, 39, 40, 41, 42, 43, 0, 1, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 33,
   34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44 };
-static const int row_pos[319] = { 31, 40, 35, 44, 9, 18, 24, 41, 45, 48, 10, 19, 25, 42, 46, 49, 57, 26, 50, 58, 69, 59, 70, 80, 11,
+static const uint16_t row_pos[319] = { 31, 40, 35, 44, 9, 18, 24, 41, 45, 48, 10, 19, 25, 42, 46, 49, 57, 26, 50, 58, 69, 59, 70, 80, 11,
   20, 27, 43, 47, 51, 60, 71, 81, 90, 107, 36, 52, 61, 72, 82, 91, 99, 111, 0, 12, 21, 28, 32, 37,
   53, 62, 73, 83, 92, 100, 116, 1, 13, 22, 29, 33, 38, 54, 63, 74, 84, 93, 101, 117, 125, 55, 64,
   75, 85, 94, 102, 118, 126, 137, 127, 138, 148, 2, 14, 23, 30, 34, 39, 56, 65, 76, 86, 95, 103,
@@ -411,29 +457,15 @@ static const int row_pos[319] = { 31, 40, 35, 44, 9, 18, 24, 41, 45, 48, 10, 19,
   17, 68, 79, 89, 98, 106, 110, 115, 124, 136, 147, 157, 166, 174, 183, 252, 263, 273, 282, 290,
   297, 303, 308, 312, 315, 317, 318 };
 
-/* The scaled data, one array so that the KKT tables can index all of it. */
-#define PS(w) ((w)->vals)
-#define AS(w) ((w)->vals + TG_QP_P_NNZ)
-#define GS(w) ((w)->vals + TG_QP_P_NNZ + TG_QP_A_NNZ)
-
-#define NX TG_QP_N
-#define NY TG_QP_P
-#define NZ TG_QP_M
-#define DIM TG_QP_KKT_DIM
-#define FDIM TG_QP_FACTOR_DIM /* dimension of the factored matrix */
-#define SCALING_BOUND 25
-/* Fraction of the step to the boundary of the positive orthant. */
-#define STEP_FRACTION 0.99
-/* Refinement: a block's residual target relative to the residual its step
- * reduces, and the smallest target (keeps the ratios finite). */
-#define REFINE_RATIO 1e-2
-#define TARGET_MIN 1e-300
-#define REG_X_FLOOR 1e-2
-/* The start's solves: a few digits suffice, the point is shifted anyway. */
-#define START_ACCURACY 1e-4
-/* Ruiz factors are kept in [2^-20, 2^20] so that no data is scaled to 0/inf. */
-#define SCALE_MIN 9.5367431640625e-07
-#define SCALE_MAX 1048576.0
+/* The scaled data are formed where used (no copy in the workspace). */
+#define P_VAL(w, k, i, j) RAW_P(w, k, i, j)
+#define A_VAL(w, k, r, j) RAW_A(w, k, r, j)
+#define G_VAL(w, k, r, j) RAW_G(w, k, r, j)
+#define store_scaled_values(w) ((void)(w))
+/* The assembled matrix and the factorisation's scatter vector live in the
+ * vectors of the solves (dead while the factorisation runs). */
+#define HMAT(w) ((w)->kkt)
+#define SCATTER(w) ((w)->kkt + FNNZ)
 
 void tg_qp_default_settings(tg_qp_settings *settings) {
   settings->max_iterations = 40;
@@ -465,12 +497,12 @@ static double inf_norm(const double *v, int count) {
   return r;
 }
 
-/* max_i |v_i| * inv_scale_i: the infinity norm of a vector in unscaled
- * units (the inverse scales are exact powers of two). */
-static double unscaled_norm(const double *v, const float *inv_scale, int count) {
+/* max_i |v_i| 2^-e_i: the infinity norm of a vector in unscaled units (the
+ * inverse scales are exact powers of two). */
+static double unscaled_norm(const double *v, const signed char *e, int count) {
   double r = 0.0;
   int i;
-  for (i = 0; i < count; ++i) r = max_value(r, abs_value(v[i]) * inv_scale[i]);
+  for (i = 0; i < count; ++i) r = max_value(r, abs_value(v[i]) * pow2_table[SCALE_EXP_MAX - e[i]]);
   return r;
 }
 
@@ -479,6 +511,25 @@ static double dot(const double *a, const double *b, int count) {
   int i;
   for (i = 0; i < count; ++i) r += a[i] * b[i];
   return r;
+}
+
+/* q'v with the scaled q (as dot(qs, v) on a stored copy). */
+static double dot_q(const tg_qp_workspace *work, const double *v) {
+  double r = 0.0;
+  int i;
+  for (i = 0; i < NX; ++i) r += QS(work, i) * v[i];
+  return r;
+}
+
+/* The exponent k of pow2_inv_sqrt(v) = 2^k (the same steps). */
+static int pow2_inv_sqrt_exp(double v) {
+  int k = 0, i;
+  for (i = 0; i < 1100; ++i) {
+    if (v >= 2.0) { v *= 0.25; --k; }
+    else if (v < 0.5) { v *= 4.0; ++k; }
+    else break;
+  }
+  return k;
 }
 
 /* A power of two near the inverse square root of v, v > 0 finite: keeps
@@ -501,107 +552,127 @@ static void mul_P(const tg_qp_workspace *work, const double *v, double *out) {
   memset(out, 0, sizeof(double) * 41);
   for (j = 0; j < NX; ++j)
     for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-      int i = tg_qp_P_rowind[k];
-      out[i] += PS(work)[k] * v[j];
-      if (i != j) out[j] += PS(work)[k] * v[i];
+      const int i = tg_qp_P_rowind[k];
+      const double p = P_VAL(work, k, i, j);
+      out[i] += p * v[j];
+      if (i != j) out[j] += p * v[i];
     }
 }
 
-/* out = M v and out_t = M' u (M = A or G in CSC) in one pass over M. */
-static void mul_csc_both(const int *colptr, const int *rowind, const double *val, int rows,
-                         const double *v, double *out, const double *u, double *out_t) {
+/* out = A v and out_t = A' u in one pass over A. */
+static void mul_A_both(const tg_qp_workspace *work, const double *v, double *out, const double *u, double *out_t) {
   int j, k;
-  for (k = 0; k < rows; ++k) out[k] = 0.0;
+  for (k = 0; k < NY; ++k) out[k] = 0.0;
   for (j = 0; j < NX; ++j) {
     const double vj = v[j];
     double t = 0.0;
-    for (k = colptr[j]; k < colptr[j + 1]; ++k) {
-      const int r = rowind[k];
-      t += val[k] * u[r];
-      out[r] += val[k] * vj;
+    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
+      const int r = tg_qp_A_rowind[k];
+      const double a = A_VAL(work, k, r, j);
+      t += a * u[r];
+      out[r] += a * vj;
     }
     out_t[j] = t;
   }
 }
 
+/* The products of an iteration's residuals, with no P x, A'y, G'z stored:
+ * rhs_x = -(P x + q + A'y + G'z) (summed in this order), rhs_y = A x,
+ * rg = G x, t = A'y + G'z (for the certificate) and norms = the unscaled
+ * norms of P x, A'y, G'z (maxima taken in index order, as unscaled_norm).
+ * Returns x'Px. */
+static double residual_products(tg_qp_workspace *work, double *t, double *norms) {
+  const double *xs = work->x, *ys = work->y, *zs = work->z;
+  double *rhs = work->rhs, *rg = work->rg;
+  double xpx, na = 0.0, ng = 0.0;
+  int i, j, k;
+  mul_P(work, xs, rhs);
+  xpx = dot(xs, rhs, NX);
+  norms[0] = unscaled_norm(rhs, work->scale_exp, NX);
+  for (i = 0; i < NX; ++i) rhs[i] += QS(work, i);
+  mul_A_both(work, xs, rhs + NX, ys, t);
+  for (i = 0; i < NX; ++i) {
+    na = max_value(na, abs_value(t[i]) * INV_SCALE(work, i));
+    rhs[i] += t[i];
+  }
+  for (i = 0; i < NZ; ++i) rg[i] = 0.0;
+  for (j = 0; j < NX; ++j) {
+    const double vj = xs[j];
+    double g = 0.0;
+    for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
+      const int r = tg_qp_G_rowind[k];
+      const double val = G_VAL(work, k, r, j);
+      g += val * zs[r];
+      rg[r] += val * vj;
+    }
+    ng = max_value(ng, abs_value(g) * INV_SCALE(work, j));
+    rhs[j] = -(rhs[j] + g);
+    t[j] += g;
+  }
+  norms[1] = na;
+  norms[2] = ng;
+  return xpx;
+}
+
 /* ---- Ruiz equilibration with powers of two ------------------------------- */
-static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int passes) {
-  double *norm = work->permuted; /* column norms (x) then row norms (A, G) */
+/* Only the exponents change: the scaled values are formed from them where
+ * used (RAW_*), so a pass costs no write to any data. */
+static void scale_problem(tg_qp_workspace *work, int passes) {
+  double *norm = PERMUTED(work); /* column norms (x) then row norms (A, G) */
+  signed char *e = work->scale_exp;
   int it, i, j, k, changed;
-  memcpy(PS(work), data->P, sizeof(double) * TG_QP_P_NNZ);
-  memcpy(work->qs, data->q, sizeof(work->qs));
-  memcpy(AS(work), data->A, sizeof(double) * TG_QP_A_NNZ);
-  memcpy(work->bs, data->b, sizeof(work->bs));
-  memcpy(GS(work), data->G, sizeof(double) * TG_QP_G_NNZ);
-  for (i = 0; i < NX; ++i) work->col_scale[i] = 1.0f;
-  for (i = 0; i < NY; ++i) work->row_scale_a[i] = 1.0f;
-  for (i = 0; i < NZ; ++i) work->row_scale_g[i] = 1.0f;
+  for (i = 0; i < DIM; ++i) e[i] = 0;
   work->cost_scale = 1.0;
   for (it = 0; it < SCALING_BOUND && it < passes; ++it) {
     for (i = 0; i < DIM; ++i) norm[i] = 0.0;
     for (j = 0; j < NX; ++j) {
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-        double a = abs_value(PS(work)[k]);
+        double a;
         i = tg_qp_P_rowind[k];
+        a = abs_value(RAW_P(work, k, i, j));
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
       for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
-        double a = abs_value(AS(work)[k]);
+        double a = abs_value(RAW_A(work, k, tg_qp_A_rowind[k], j));
         i = NX + tg_qp_A_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
       for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
-        double a = abs_value(GS(work)[k]);
+        double a = abs_value(RAW_G(work, k, tg_qp_G_rowind[k], j));
         i = NX + NY + tg_qp_G_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
     }
-    /* norm[] becomes this pass's factor; a factor that would leave the
-     * allowed range of the accumulated scale is dropped. */
+    /* This pass's factor 2^f; a factor that would leave the allowed range
+     * of the accumulated scale is dropped (every norm is taken first). */
     changed = 0;
     for (i = 0; i < DIM; ++i) {
-      double f = norm[i] > 0.0 ? pow2_inv_sqrt(norm[i]) : 1.0;
-      double total = f * (i < NX ? work->col_scale[i]
-                          : i < NX + NY ? work->row_scale_a[i - NX] : work->row_scale_g[i - NX - NY]);
-      if (total < SCALE_MIN || total > SCALE_MAX) f = 1.0;
-      norm[i] = f;
-      changed |= f != 1.0;
+      int f = norm[i] > 0.0 ? pow2_inv_sqrt_exp(norm[i]) : 0;
+      if (e[i] + f < -SCALE_EXP_MAX || e[i] + f > SCALE_EXP_MAX) f = 0;
+      e[i] = (signed char)(e[i] + f);
+      changed |= f != 0;
     }
     /* Powers of two: a pass without change is a fixed point, so are all later ones. */
     if (!changed) break;
-    for (i = 0; i < NX; ++i) work->col_scale[i] = (float)(work->col_scale[i] * norm[i]);
-    for (i = 0; i < NY; ++i) work->row_scale_a[i] = (float)(work->row_scale_a[i] * norm[NX + i]);
-    for (i = 0; i < NZ; ++i) work->row_scale_g[i] = (float)(work->row_scale_g[i] * norm[NX + NY + i]);
-    for (j = 0; j < NX; ++j) {
-      for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k)
-        PS(work)[k] *= norm[j] * norm[tg_qp_P_rowind[k]];
-      for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k)
-        AS(work)[k] *= norm[j] * norm[NX + tg_qp_A_rowind[k]];
-      for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k)
-        GS(work)[k] *= norm[j] * norm[NX + NY + tg_qp_G_rowind[k]];
-    }
   }
-  for (i = 0; i < NX; ++i) work->qs[i] *= work->col_scale[i];
-  for (i = 0; i < NY; ++i) work->bs[i] *= work->row_scale_a[i];
-  for (i = 0; i < NX; ++i) work->inv_col_scale[i] = (float)(1.0 / work->col_scale[i]);
-  for (i = 0; i < NY; ++i) work->inv_row_scale_a[i] = (float)(1.0 / work->row_scale_a[i]);
-  for (i = 0; i < NZ; ++i) work->inv_row_scale_g[i] = (float)(1.0 / work->row_scale_g[i]);
   if (passes > 0) {
     /* Cost scale: a power of two bringing max(mean column norm of P, |q|) near 1. */
-    double pmean = 0.0, v, c = 1.0;
+    double pmean = 0.0, qmax = 0.0, v, c = 1.0;
     for (i = 0; i < NX; ++i) norm[i] = 0.0;
     for (j = 0; j < NX; ++j)
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-        double a = abs_value(PS(work)[k]);
+        const int r = tg_qp_P_rowind[k];
+        double a = abs_value(RAW_P(work, k, r, j));
         norm[j] = max_value(norm[j], a);
-        norm[tg_qp_P_rowind[k]] = max_value(norm[tg_qp_P_rowind[k]], a);
+        norm[r] = max_value(norm[r], a);
       }
     for (i = 0; i < NX; ++i) pmean += norm[i];
     pmean /= (double)NX;
-    v = max_value(pmean, inf_norm(work->qs, NX));
+    for (i = 0; i < NX; ++i) qmax = max_value(qmax, abs_value(QS(work, i)));
+    v = max_value(pmean, qmax);
     if (v > 0.0) {
       c = pow2_inv_sqrt(v);
       c *= c;
@@ -609,31 +680,34 @@ static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int pas
       if (c > 8192.0) c = 8192.0;
     }
     work->cost_scale = c;
-    for (k = 0; k < TG_QP_P_NNZ; ++k) PS(work)[k] *= c;
-    for (i = 0; i < NX; ++i) work->qs[i] *= c;
   }
+  store_scaled_values(work);
 }
 
 /* ---- condensed KKT: assembly, factorisation, solves ----------------------- */
 /* H = P + G_E'WG_E, A and G_K in the permuted upper pattern; the static
  * regularisation and -S_K/Z_K are added to the pivots by factor(). */
 static void assemble(tg_qp_workspace *work, double reg) {
-  double *restrict H = work->H;
+  double *restrict H = HMAT(work);
   double *restrict W = work->W;
-  const double *restrict g = GS(work);
+  double *restrict g = SCATTER(work); /* one row's scaled values; factor() clears it after */
+  const double *restrict G = work->data->G;
   const double *restrict w = work->w;
-  int e, a, b, k, t = 0;
-  memset(H, 0, sizeof(work->H));
-  for (k = 0; k < TG_QP_P_NNZ; ++k) H[P_to_H[k]] += PS(work)[k];
-  for (k = 0; k < TG_QP_A_NNZ; ++k) H[A_to_H[k]] = AS(work)[k];
-  for (k = 0; k < KEPT_NNZ; ++k) H[kept_pos[k]] = g[kept_val[k]];
+  int e, a, b, j, k, t = 0;
+  memset(H, 0, sizeof(double) * FNNZ);
+  for (j = 0; j < NX; ++j)
+    for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) H[P_to_H[k]] += P_VAL(work, k, tg_qp_P_rowind[k], j);
+  for (j = 0; j < NX; ++j)
+    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) H[A_to_H[k]] = A_VAL(work, k, tg_qp_A_rowind[k], j);
+
   for (e = 0; e < ELIM_COUNT; ++e) {
-    const int end = elim_ptr[e + 1];
-    const double We = 1.0 / (w[elim_row[e]] + reg);
+    const int row = ELIM_ROW(e), begin = elim_ptr[e], end = elim_ptr[e + 1];
+    const double We = 1.0 / (w[row] + reg), rs = SCALE(work, NX + NY + row);
     W[e] = We;
-    for (a = elim_ptr[e]; a < end; ++a) {
-      const double wga = We * g[elim_val[a]];
-      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * g[elim_val[b]];
+    for (a = begin; a < end; ++a) g[a - begin] = G[elim_val[a]] * (rs * SCALE(work, elim_col[a]));
+    for (a = begin; a < end; ++a) {
+      const double wga = We * g[a - begin];
+      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * g[b - begin];
     }
   }
 }
@@ -643,14 +717,14 @@ static void assemble(tg_qp_workspace *work, double reg) {
  * (x rows > 0, y and z rows < 0) or too small is replaced by +-dynamic_reg. */
 static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
   const double reg = settings->static_reg;
-  double *restrict y = work->scatter;
+  double *restrict y = SCATTER(work);
   double *restrict Lx = work->Lx;
   double *restrict Dinv = work->Dinv;
-  const double *restrict H = work->H;
+  const double *restrict H = HMAT(work);
   const double *restrict w = work->w;
   int k, t, q, regularised = 0, yz_regularised = 0;
   assemble(work, reg);
-  memset(y, 0, sizeof(work->scatter));
+  memset(y, 0, sizeof(double) * FDIM);
   for (k = 0; k < FDIM; ++k) {
     const int orig = kkt_perm[k], diag = kkt_colptr[k + 1] - 1;
     double d = (orig < NX ? work->reg_x : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg)) + H[diag];
@@ -681,23 +755,29 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
 
 /* x = K^-1 b for the full regularised KKT matrix through the condensed
  * factor: b_x += G_E'W b_E, solve for (x_x, x_y, x_K), then
- * x_E = W (G_E x_x - b_E). Vectors in full original order; x may alias b. */
+ * x_E = W (G_E x_x - b_E). Vectors in full original order; x may alias b.
+ * W b_E waits in x's eliminated rows and b_x + G_E'W b_E is accumulated in
+ * x's x part (both overwritten last), so the solve needs no scratch but t. */
 static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
-  double *restrict t = work->permuted;
-  double *restrict cx = work->scatter; /* condensed x right-hand side */
-  double *restrict wb = work->wbz;     /* W b_E, per eliminated row */
+  double *restrict t = PERMUTED(work);
   const double *restrict Lx = work->Lx;
   const double *restrict Dinv = work->Dinv;
   const double *restrict W = work->W;
-  const double *restrict g = GS(work);
+  const double *restrict G = work->data->G;
+  double *xe = x + NX + NY;
   int e, a, j, q;
-  for (e = 0; e < ELIM_COUNT; ++e) wb[e] = W[e] * b[NX + NY + elim_row[e]];
-  for (j = 0; j < NX; ++j) cx[j] = b[j];
-  for (e = 0; e < ELIM_COUNT; ++e)
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) cx[elim_col[a]] += g[elim_val[a]] * wb[e];
+  for (e = 0; e < ELIM_COUNT; ++e) xe[ELIM_ROW(e)] = W[e] * b[NX + NY + ELIM_ROW(e)];
+  for (j = 0; j < NX; ++j) x[j] = b[j];
+  for (e = 0; e < ELIM_COUNT; ++e) {
+    const double wb = xe[ELIM_ROW(e)], rs = SCALE(work, NX + NY + ELIM_ROW(e));
+    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) {
+      const int c = elim_col[a];
+      x[c] += G[elim_val[a]] * (rs * SCALE(work, c)) * wb;
+    }
+  }
   for (j = 0; j < FDIM; ++j) {
     const int o = kkt_perm[j];
-    t[j] = o < NX ? cx[o] : b[o];
+    t[j] = o < NX ? x[o] : b[o];
   }
   /* Forward solve by rows (a gather, no stores in the inner loop); the
    * subtractions happen in the same order as column by column. */
@@ -714,9 +794,13 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
   }
   for (j = 0; j < FDIM; ++j) x[kkt_perm[j]] = t[j];
   for (e = 0; e < ELIM_COUNT; ++e) {
+    const double rs = SCALE(work, NX + NY + ELIM_ROW(e));
     double gx = 0.0;
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) gx += g[elim_val[a]] * x[elim_col[a]];
-    x[NX + NY + elim_row[e]] = W[e] * gx - wb[e];
+    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) {
+      const int c = elim_col[a];
+      gx += G[elim_val[a]] * (rs * SCALE(work, c)) * x[c];
+    }
+    xe[ELIM_ROW(e)] = W[e] * gx - xe[ELIM_ROW(e)];
   }
 }
 
@@ -731,13 +815,15 @@ static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
     double t = out[j];
     for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
       const int r = NX + tg_qp_A_rowind[k];
-      t += AS(work)[k] * v[r];
-      out[r] += AS(work)[k] * vj;
+      const double a = A_VAL(work, k, r - NX, j);
+      t += a * v[r];
+      out[r] += a * vj;
     }
     for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
       const int r = NX + NY + tg_qp_G_rowind[k];
-      t += GS(work)[k] * v[r];
-      out[r] += GS(work)[k] * vj;
+      const double g = G_VAL(work, k, r - NX - NY, j);
+      t += g * v[r];
+      out[r] += g * vj;
     }
     out[j] = t;
   }
@@ -747,16 +833,16 @@ static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
 /* Largest ratio of a block's residual to its target (x, y, z blocks), in
  * the units of the original problem, as the stopping test measures them. */
 static double residual_ratio(const tg_qp_workspace *work, const double *res, const double *target) {
-  return max_value(max_value(unscaled_norm(res, work->inv_col_scale, NX) / (work->cost_scale * target[0]),
-                             unscaled_norm(res + NX, work->inv_row_scale_a, NY) / target[1]),
-                   unscaled_norm(res + NX + NY, work->inv_row_scale_g, NZ) / target[2]);
+  return max_value(max_value(unscaled_norm(res, work->scale_exp, NX) / (work->cost_scale * target[0]),
+                             unscaled_norm(res + NX, work->scale_exp + NX, NY) / target[1]),
+                   unscaled_norm(res + NX + NY, work->scale_exp + NX + NY, NZ) / target[2]);
 }
 
 /* Targets of the start's solves: START_ACCURACY relative to the largest block. */
 static void start_target(const tg_qp_workspace *work, double *target) {
-  const double tx = unscaled_norm(work->rhs, work->inv_col_scale, NX) / work->cost_scale;
-  const double ty = unscaled_norm(work->rhs + NX, work->inv_row_scale_a, NY);
-  const double tz = unscaled_norm(work->rhs + NX + NY, work->inv_row_scale_g, NZ);
+  const double tx = unscaled_norm(work->rhs, work->scale_exp, NX) / work->cost_scale;
+  const double ty = unscaled_norm(work->rhs + NX, work->scale_exp + NX, NY);
+  const double tz = unscaled_norm(work->rhs + NX + NY, work->scale_exp + NX + NY, NZ);
   const double t = START_ACCURACY * max_value(max_value(tx, ty), tz);
   target[0] = target[1] = target[2] = max_value(t, TARGET_MIN);
 }
@@ -767,34 +853,35 @@ static void start_target(const tg_qp_workspace *work, double *target) {
  * others' (r_c/z of far rows ~ their slacks): a target relative to the whole
  * vector was then met by doing nothing while the dual residual stalled. */
 static void kkt_solve(tg_qp_workspace *work, int refine_steps, double static_reg, const double *target) {
+  double *res = RES(work), *trial_res = PERMUTED(work);
   double best;
   int r, i;
-  ldl_solve(work, work->rhs, work->sol);
+  ldl_solve(work, work->rhs, SOL(work));
   /* Without dynamic regularisation, K_reg sol = rhs gives rhs - K sol =
    * +-static_reg sol up to rounding: when that is below the targets, the
    * residual product (as costly as the solve) is skipped. */
   if (!work->factor_regularised &&
-      max_value(max_value(work->reg_x * unscaled_norm(work->sol, work->inv_col_scale, NX) /
+      max_value(max_value(work->reg_x * unscaled_norm(SOL(work), work->scale_exp, NX) /
                               (work->cost_scale * target[0]),
-                          static_reg * unscaled_norm(work->sol + NX, work->inv_row_scale_a, NY) / target[1]),
-                static_reg * unscaled_norm(work->sol + NX + NY, work->inv_row_scale_g, NZ) / target[2]) <= 1.0)
+                          static_reg * unscaled_norm(SOL(work) + NX, work->scale_exp + NX, NY) / target[1]),
+                static_reg * unscaled_norm(SOL(work) + NX + NY, work->scale_exp + NX + NY, NZ) / target[2]) <= 1.0)
     return;
-  kkt_multiply(work, work->sol, work->res);
-  for (i = 0; i < DIM; ++i) work->res[i] = work->rhs[i] - work->res[i];
-  best = residual_ratio(work, work->res, target);
+  kkt_multiply(work, SOL(work), res);
+  for (i = 0; i < DIM; ++i) res[i] = work->rhs[i] - res[i];
+  best = residual_ratio(work, res, target);
   for (r = 0; r < refine_steps; ++r) {
     double trial;
     if (best <= 1.0) break; /* inexact Newton: relative accuracy suffices */
     /* res becomes the correction, then the trial solution sol + correction */
-    ldl_solve(work, work->res, work->res);
-    for (i = 0; i < DIM; ++i) work->res[i] += work->sol[i];
-    kkt_multiply(work, work->res, work->permuted);
-    for (i = 0; i < DIM; ++i) work->permuted[i] = work->rhs[i] - work->permuted[i];
-    trial = residual_ratio(work, work->permuted, target);
+    ldl_solve(work, res, res);
+    for (i = 0; i < DIM; ++i) res[i] += SOL(work)[i];
+    kkt_multiply(work, res, trial_res);
+    for (i = 0; i < DIM; ++i) trial_res[i] = work->rhs[i] - trial_res[i];
+    trial = residual_ratio(work, trial_res, target);
     if (!(trial < best)) break;
     best = trial;
-    memcpy(work->sol, work->res, sizeof(work->sol));
-    memcpy(work->res, work->permuted, sizeof(work->res));
+    memcpy(SOL(work), res, sizeof(double) * DIM);
+    memcpy(res, trial_res, sizeof(double) * DIM);
   }
 }
 
@@ -804,11 +891,11 @@ static void kkt_solve(tg_qp_workspace *work, int refine_steps, double static_reg
 static void unscale_results(tg_qp_workspace *work) {
   int i;
   double inv_c = 1.0 / work->cost_scale;
-  for (i = 0; i < NX; ++i) work->x[i] *= work->col_scale[i];
-  for (i = 0; i < NY; ++i) work->y[i] *= work->row_scale_a[i] * inv_c;
+  for (i = 0; i < NX; ++i) work->x[i] *= SCALE(work, i);
+  for (i = 0; i < NY; ++i) work->y[i] *= SCALE(work, NX + i) * inv_c;
   for (i = 0; i < NZ; ++i) {
-    work->z[i] *= work->row_scale_g[i] * inv_c;
-    work->s[i] *= work->inv_row_scale_g[i];
+    work->z[i] *= SCALE(work, NX + NY + i) * inv_c;
+    work->s[i] *= INV_SCALE(work, NX + NY + i);
   }
 }
 
@@ -818,11 +905,10 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   /* Scaled iterates and scratch (see the workspace in tg_qp.h). */
   /* Plain aliases (no restrict: the helpers below reach the same arrays through work). */
   double *xs = work->x, *ys = work->y, *zs = work->z, *ss = work->s;
-  double *rg = work->rg, *w = work->w, *sol = work->sol, *rhs = work->rhs;
-  const float *row_scale_g = work->row_scale_g;
+  double *rg = work->rg, *w = work->w, *sol = SOL(work), *rhs = work->rhs;
   int max_iterations = settings->max_iterations, refine = settings->refine_steps;
   int iter, i;
-  double inv_c, hnorm, target[3];
+  double inv_c, hnorm, qnorm = 0.0, bnorm = 0.0, target[3];
   if (max_iterations < 1) max_iterations = 1;
   if (max_iterations > TG_QP_MAX_ITERATIONS_BOUND) max_iterations = TG_QP_MAX_ITERATIONS_BOUND;
   if (refine < 0) refine = 0;
@@ -833,9 +919,13 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   if (!(all_finite(data->P, TG_QP_P_NNZ) && all_finite(data->q, NX) && all_finite(data->A, TG_QP_A_NNZ) &&
         all_finite(data->b, NY) && all_finite(data->G, TG_QP_G_NNZ) && all_finite(data->h, NZ)))
     return info->status;
-  scale_problem(work, data, settings->scaling_iterations);
+  work->data = data;
+  scale_problem(work, settings->scaling_iterations);
   inv_c = 1.0 / work->cost_scale;
-  hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is h_i row_scale_g_i (exact) */
+  hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is HS() (exact) */
+  /* |q|, |b| as the stopping test measures them (the same every iteration) */
+  for (i = 0; i < NX; ++i) qnorm = max_value(qnorm, abs_value(QS(work, i)) * INV_SCALE(work, i));
+  for (i = 0; i < NY; ++i) bnorm = max_value(bnorm, abs_value(BS(work, i)) * INV_SCALE(work, NX + i));
 
   /* Initial point. One factorisation with S/Z = I serves two solves (as in
    * ECOS): the primal part (rhs [0; b; h]) is min 1/2 x'Px + 1/2|s|^2 s.t.
@@ -848,9 +938,9 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   for (i = 0; i < NZ; ++i) w[i] = 1.0;
   work->reg_x = settings->static_reg;
   factor(work, settings);
-  for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
-  for (i = 0; i < NY; ++i) rhs[NX + i] = work->bs[i];
-  for (i = 0; i < NZ; ++i) rhs[NX + NY + i] = data->h[i] * row_scale_g[i];
+  for (i = 0; i < NX; ++i) rhs[i] = -QS(work, i);
+  for (i = 0; i < NY; ++i) rhs[NX + i] = BS(work, i);
+  for (i = 0; i < NZ; ++i) rhs[NX + NY + i] = HS(work, i);
   /* The start needs no more than relative accuracy on the whole vector. */
   start_target(work, target);
   kkt_solve(work, refine, settings->static_reg, target);
@@ -859,7 +949,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   if (NZ > 0) {
     double shift_s = 0.0, shift_z = 0.0, sz = 0.0, sum_s = 0.0, sum_z = 0.0;
     for (i = 0; i < NZ; ++i) ss[i] = sol[NX + NY + i]; /* Gx - h of the combined solve, for now */
-    for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
+    for (i = 0; i < NX; ++i) rhs[i] = -QS(work, i);
     for (i = NX; i < DIM; ++i) rhs[i] = 0.0;
     start_target(work, target);
     kkt_solve(work, refine, settings->static_reg, target);
@@ -885,33 +975,27 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
   }
   /* The first-iteration convergence test sees no previous direction. */
-  memset(sol, 0, sizeof(work->sol));
+  memset(sol, 0, sizeof(double) * DIM);
 
   for (iter = 0; iter <= TG_QP_MAX_ITERATIONS_BOUND; ++iter) {
-    double pres, dres, pnorm, dnorm, gap, pobj, xpx;
-    mul_P(work, xs, work->Px);
+    double pres, dres, pnorm, dnorm, gap, pobj, xpx, norms[3];
+    double *aty_gtz = RES(work); /* A'y + G'z, free until the ray test */
     /* The Newton right-hand side's x and y parts are -r_d and -r_p, the same
      * for both solves; A x and G x are accumulated in place first. */
-    mul_csc_both(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), NY, xs, rhs + NX, ys, work->Aty);
-    mul_csc_both(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), NZ, xs, rg, zs, work->Gtz); /* rg = Gx for now */
-    for (i = 0; i < NX; ++i) rhs[i] = -(work->Px[i] + work->qs[i] + work->Aty[i] + work->Gtz[i]);
+    xpx = residual_products(work, aty_gtz, norms); /* rg = Gx for now */
     /* Tests in the units of the original problem. */
-    dres = unscaled_norm(rhs, work->inv_col_scale, NX) * inv_c;
-    dnorm = max_value(max_value(unscaled_norm(work->Px, work->inv_col_scale, NX),
-                                unscaled_norm(work->qs, work->inv_col_scale, NX)),
-                      max_value(unscaled_norm(work->Aty, work->inv_col_scale, NX),
-                                unscaled_norm(work->Gtz, work->inv_col_scale, NX))) * inv_c;
-    pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->inv_row_scale_a, NY),
-                                unscaled_norm(work->bs, work->inv_row_scale_a, NY)),
-                      max_value(max_value(unscaled_norm(rg, work->inv_row_scale_g, NZ), hnorm),
-                                unscaled_norm(ss, work->inv_row_scale_g, NZ)));
-    for (i = 0; i < NY; ++i) rhs[NX + i] = -(rhs[NX + i] - work->bs[i]);
-    for (i = 0; i < NZ; ++i) rg[i] += ss[i] - data->h[i] * row_scale_g[i];
-    pres = max_value(unscaled_norm(rhs + NX, work->inv_row_scale_a, NY),
-                     unscaled_norm(rg, work->inv_row_scale_g, NZ));
+    dres = unscaled_norm(rhs, work->scale_exp, NX) * inv_c;
+    dnorm = max_value(max_value(norms[0], qnorm), max_value(norms[1], norms[2])) * inv_c;
+    pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
+                                bnorm),
+                      max_value(max_value(unscaled_norm(rg, work->scale_exp + NX + NY, NZ), hnorm),
+                                unscaled_norm(ss, work->scale_exp + NX + NY, NZ)));
+    for (i = 0; i < NY; ++i) rhs[NX + i] = -(rhs[NX + i] - BS(work, i));
+    for (i = 0; i < NZ; ++i) rg[i] += ss[i] - HS(work, i);
+    pres = max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
+                     unscaled_norm(rg, work->scale_exp + NX + NY, NZ));
     gap = dot(ss, zs, NZ) * inv_c;
-    xpx = dot(xs, work->Px, NX);
-    pobj = (0.5 * xpx + dot(work->qs, xs, NX)) * inv_c;
+    pobj = (0.5 * xpx + dot_q(work, xs)) * inv_c;
     info->iterations = iter;
     info->primal_residual = pres;
     info->dual_residual = dres;
@@ -928,11 +1012,13 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       break;
     }
     { /* Primal infeasibility: the iterates (y, z >= 0) as a Farkas certificate. */
-      double certificate = -dot(work->bs, ys, NY);
-      for (i = 0; i < NZ; ++i) certificate -= data->h[i] * row_scale_g[i] * zs[i];
+      double certificate = 0.0;
+      for (i = 0; i < NY; ++i) certificate += BS(work, i) * ys[i];
+      certificate = -certificate;
+      for (i = 0; i < NZ; ++i) certificate -= HS(work, i) * zs[i];
       if (certificate > 0.0) {
         double r = 0.0;
-        for (i = 0; i < NX; ++i) r = max_value(r, abs_value(work->Aty[i] + work->Gtz[i]) * work->inv_col_scale[i]);
+        for (i = 0; i < NX; ++i) r = max_value(r, abs_value(aty_gtz[i]) * INV_SCALE(work, i));
         if (r <= settings->tol_infeas * certificate) {
           info->status = TG_QP_PRIMAL_INFEASIBLE;
           info->infeasibility_residual = r / certificate;
@@ -941,16 +1027,16 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       }
     }
     { /* Dual infeasibility: the last direction dx as a ray of descent. */
-      double descent = -dot(work->qs, sol, NX) * inv_c;
+      double descent = -dot_q(work, sol) * inv_c;
       /* Only a step that dominates the iterate can be a ray: skips the product otherwise. */
       if (descent > 0.0 && inf_norm(sol, NX) >= 0.5 * inf_norm(xs, NX)) {
-        double r, *ray = work->permuted, *image = work->res;
+        double r, *ray = PERMUTED(work), *image = RES(work);
         memset(ray + NX, 0, sizeof(double) * (NY + NZ));
         memcpy(ray, sol, sizeof(double) * NX);
         kkt_multiply(work, ray, image);
-        r = unscaled_norm(image, work->inv_col_scale, NX) * inv_c;
-        r = max_value(r, unscaled_norm(image + NX, work->inv_row_scale_a, NY));
-        for (i = 0; i < NZ; ++i) r = max_value(r, image[NX + NY + i] * work->inv_row_scale_g[i]);
+        r = unscaled_norm(image, work->scale_exp, NX) * inv_c;
+        r = max_value(r, unscaled_norm(image + NX, work->scale_exp + NX, NY));
+        for (i = 0; i < NZ; ++i) r = max_value(r, image[NX + NY + i] * INV_SCALE(work, NX + NY + i));
         if (r <= settings->tol_infeas * descent) {
           info->status = TG_QP_DUAL_INFEASIBLE;
           info->infeasibility_residual = r / descent;
@@ -965,9 +1051,9 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
 
     {
-      /* dz_aff is kept in work->res between the two solves (free then), the
-       * combined ds in work->res after the second; ds_aff = -s - w dz_aff. */
-      double *dz_aff = work->res;
+      /* dz_aff is kept in RES between the two solves (free then), the
+       * combined ds in RES after the second; ds_aff = -s - w dz_aff. */
+      double *dz_aff = RES(work);
       double alpha, mu, mu_aff, sigma;
       /* Refinement targets (inexact Newton). A residual e left in a block
        * moves that block's residual to (1 - alpha) r + alpha e (the z
@@ -985,8 +1071,8 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
         target[0] = max_value(max_value(REFINE_RATIO * dres,
                                         0.1 * gap_ratio * (settings->tol_abs + settings->tol_rel * dnorm)),
                               TARGET_MIN);
-        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->inv_row_scale_a, NY), floor_p);
-        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->inv_row_scale_g, NZ), floor_p);
+        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->scale_exp + NX, NY), floor_p);
+        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->scale_exp + NX + NY, NZ), floor_p);
       }
       for (i = 0; i < NZ; ++i) w[i] = ss[i] / zs[i];
       /* x pivots: static_reg, lowered with mu (to REG_X_FLOOR of it). A
@@ -1033,7 +1119,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       kkt_solve(work, refine, settings->static_reg, target);
       {
         /* ds = -(r_c + s dz) / z = -(rhs_z + r_g) - w dz, r_c / z being rhs_z + r_g. */
-        double *ds = work->res;
+        double *ds = RES(work);
         alpha = 1.0 / STEP_FRACTION;
         for (i = 0; i < NZ; ++i) {
           const double dz = sol[NX + NY + i], dsi = -(rhs[NX + NY + i] + rg[i]) - w[i] * dz;

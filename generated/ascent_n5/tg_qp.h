@@ -19,6 +19,8 @@
 #ifndef TG_QP_H
 #define TG_QP_H
 
+#include <stdint.h>
+
 #define TG_QP_N 41
 #define TG_QP_P 5
 #define TG_QP_M 134
@@ -46,13 +48,15 @@ enum {
   TG_QP_NUMERICAL_ERROR = 4     /* NaN/Inf in the data or iterates, or no progress */
 };
 
-/* Pattern of the data (read-only tables). */
-extern const int tg_qp_P_colptr[41 + 1];
-extern const int tg_qp_P_rowind[68];
-extern const int tg_qp_A_colptr[41 + 1];
-extern const int tg_qp_A_rowind[45];
-extern const int tg_qp_G_colptr[41 + 1];
-extern const int tg_qp_G_rowind[708];
+/* Pattern of the data (read-only tables), each in the narrowest integer
+ * type that holds its values (chosen by the generator for this pattern;
+ * every index table of tg_qp.c likewise). */
+extern const uint8_t tg_qp_P_colptr[41 + 1];
+extern const uint8_t tg_qp_P_rowind[68];
+extern const uint8_t tg_qp_A_colptr[41 + 1];
+extern const uint8_t tg_qp_A_rowind[45];
+extern const uint16_t tg_qp_G_colptr[41 + 1];
+extern const uint8_t tg_qp_G_rowind[708];
 
 /* Arrays sized by a zero count get one (unused) element to stay C99. */
 typedef struct {
@@ -94,23 +98,23 @@ typedef struct {
   double z[134];
   double s[134];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
-   * scaled iterates; they are unscaled on return.) */
-  double vals[821];  /* scaled P, A, G values */
-  double qs[41], bs[5];
+   * scaled iterates; they are unscaled on return.) 14624 bytes
+   * in all (docs/qp_solver.md, "Memory"): the scaled data are not copied but
+   * formed from *data and the scales where used; arrays never live
+   * at the same time share scratch. */
+  const tg_qp_data *data; /* the data of the solve in progress */
   double cost_scale;
   double w[134];
   double reg_x; /* regularisation of the x pivots in the current factorisation */
-  double Lx[319], Dinv[46], scatter[46];
-  double H[347], W[134], wbz[134]; /* condensed matrix; per eliminated row: W, W b */
-  double rhs[180], sol[180], res[180], permuted[180];
+  double Lx[319], Dinv[46], W[134]; /* the factor; W per eliminated row */
+  double rhs[180];
+  double kkt[540]; /* sol, res, permuted of the solves; the assembled matrix H and the factorisation's scatter vector */
   double rg[134];  /* G x + s - h (r_d and r_p live in rhs) */
-  double Px[41], Aty[41], Gtz[41];
-  /* Ruiz scales and inverses: powers of two in [2^-20, 2^20], exact as floats. */
-  float col_scale[41], row_scale_a[5], row_scale_g[134];
-  float inv_col_scale[41], inv_row_scale_a[5], inv_row_scale_g[134];
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
+  /* Ruiz scales 2^e, e in [-20, 20] (x columns, rows of A, rows of G). */
+  signed char scale_exp[180];
 } tg_qp_workspace;
 
 void tg_qp_default_settings(tg_qp_settings *settings);

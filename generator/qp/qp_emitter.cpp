@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <fmt/format.h>
 #include "qp/condensed_structure.hpp"
@@ -33,21 +34,60 @@ std::string upper(std::string s) {
 
 std::string alloc(long long count) { return std::to_string(std::max(count, 1LL)); }
 
-// sizeof(workspace) as the C compiler will lay it out (doubles and ints only).
+// The solves' sol, res and permuted (3 dim); the condensed factorisation's
+// H and scatter vector live there too (never at the same time).
+long long scratch_doubles(int dim, bool condensed, int factor_dim, long long factor_nnz) {
+  return std::max(3LL * dim, condensed ? factor_nnz + factor_dim : 0LL);
+}
+
+// The narrowest C integer type that holds every value (C99 <stdint.h>).
+std::string index_type(const std::vector<int>& values) {
+  int lo = 0, hi = 0;
+  for (int v : values) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (lo >= 0) return hi <= 0xFF ? "uint8_t" : hi <= 0xFFFF ? "uint16_t" : "int32_t";
+  if (lo >= -128 && hi <= 127) return "int8_t";
+  return lo >= -32768 && hi <= 32767 ? "int16_t" : "int32_t";
+}
+
+// sizeof(workspace) as the C compiler will lay it out: one pointer (8 bytes
+// with its padding before the doubles, on 64- and 32-bit targets alike),
+// doubles, three ints, one signed char per KKT unknown (the scale exponents),
+// padding to 8.
 long long workspace_bytes(const QpPattern& qp, int dim, bool condensed, int factor_dim, long long factor_nnz,
                           long long l_nnz, long long eliminated) {
   auto a = [](long long c) { return std::max(c, 1LL); };
   long long n = a(qp.n), p = a(qp.p), m = a(qp.m);
   long long doubles = n + p + 2 * m                       // x y z s (the scaled iterates during a solve)
-                      + a(static_cast<long long>(qp.P.nnz()) + qp.A.nnz() + qp.G.nnz()) + n + p  // scaled data
                       + 1                                 // cost scale
                       + m + 1                             // w = S/Z, reg_x
                       + a(l_nnz) + factor_dim             // Lx Dinv
-                      + (condensed ? factor_dim + factor_nnz + 2 * a(eliminated) : 0)  // scatter H W wbz
-                      + 4 * dim                           // rhs sol res permuted
-                      + m + 3 * n;                        // r_g, P x, A'y, G'z
-  long long bytes = doubles * 8 + 2 * (n + p + m) * 4     // + Ruiz scales and inverses (floats)
-                    + 3 * 4;                              // + three ints
+                      + (condensed ? a(eliminated)        // W
+                                   : a(static_cast<long long>(qp.P.nnz()) + qp.A.nnz() + qp.G.nnz()))  // vals
+                      + dim                               // rhs
+                      + scratch_doubles(dim, condensed, factor_dim, factor_nnz)  // sol res permuted | H scatter
+                      + m;                                // r_g
+  long long bytes = 8 + doubles * 8 + 3 * 4 + dim;        // data pointer, ..., three ints, scale exponents
+  return (bytes + 7) / 8 * 8;
+}
+
+// The memory measure of the near-tie rule below: the workspace of the layout
+// the rule was calibrated with (before the memory work of issue 12: scaled
+// copy of P, A, G, four KKT vectors, separate scratch; docs/qp_solver.md,
+// "Memory"). Kept so that the automatic choice, and so every result, stays
+// as it was: with the new sizes 29 of 68 test patterns (random SCP-like,
+// Maros-Meszaros) would move to a condensed form; that is a policy change to
+// measure on its own, not part of a same-bits memory change.
+long long tie_break_footprint(const QpPattern& qp, int dim, bool condensed, int factor_dim, long long factor_nnz,
+                              long long l_nnz, long long eliminated) {
+  auto a = [](long long c) { return std::max(c, 1LL); };
+  long long n = a(qp.n), p = a(qp.p), m = a(qp.m);
+  long long doubles = n + p + 2 * m + a(static_cast<long long>(qp.P.nnz()) + qp.A.nnz() + qp.G.nnz()) + n + p + 1 +
+                      m + 1 + a(l_nnz) + factor_dim +
+                      (condensed ? factor_dim + factor_nnz + 2 * a(eliminated) : 0) + 4 * dim + m + 3 * n;
+  long long bytes = doubles * 8 + 2 * (n + p + m) * 4 + 3 * 4;
   return (bytes + 7) / 8 * 8;
 }
 
@@ -69,8 +109,9 @@ long long modelled_instructions(long long ldl_flops, long long assembly_flops, l
 }
 
 // Forms whose modelled instructions are within this factor of the best count
-// as equal; of those the smallest workspace wins (less memory traffic: the
-// condensed form measured ~15 % faster at equal instruction counts).
+// as equal; of those the smallest footprint wins (less memory traffic: the
+// condensed form measured ~15 % faster at equal instruction counts;
+// tie_break_footprint above).
 constexpr double kInstructionTie = 1.05;
 
 }  // namespace
@@ -98,12 +139,14 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   struct Candidate {
     int limit = -1;  // -1: the full form
     long long flops = 0, instructions = 0, workspace = 0;
+    long long footprint = 0;  // the near-tie rule's memory measure (tie_break_footprint)
   };
   Candidate full_candidate;
   full_candidate.flops =
       full_sym.factor_flops + static_cast<long long>(kSolvesPerIteration * (full_sym.solve_flops + mult));
   full_candidate.instructions = modelled_instructions(full_sym.factor_flops, 0, full_sym.solve_flops, 0);
   full_candidate.workspace = workspace_bytes(pattern, dim, false, full.dim, full.nnz(), full_sym.l_nnz(), 0);
+  full_candidate.footprint = tie_break_footprint(pattern, dim, false, full.dim, full.nnz(), full_sym.l_nnz(), 0);
   // Candidate row limits: every distinct row length of G (automatic) or the one asked for.
   std::vector<int> limits;
   if (options.kkt_form == KktForm::condensed) {
@@ -127,9 +170,11 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
     k.instructions = modelled_instructions(s.factor_flops, c.assembly_flops, s.solve_flops, condensed_gprod_flops(c));
     k.workspace = workspace_bytes(pattern, dim, true, c.kkt.dim, c.kkt.nnz(), s.l_nnz(),
                                   static_cast<long long>(c.elim_rows.size()));
+    k.footprint = tie_break_footprint(pattern, dim, true, c.kkt.dim, c.kkt.nnz(), s.l_nnz(),
+                                      static_cast<long long>(c.elim_rows.size()));
     condensed_candidates.push_back(k);
   }
-  // Fewest modelled instructions; near-ties go to the smaller workspace.
+  // Fewest modelled instructions; near-ties go to the smaller footprint.
   auto pick = [](const std::vector<Candidate>& all) {
     long long best = -1;
     for (const Candidate& k : all)
@@ -137,7 +182,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
     const Candidate* chosen = nullptr;
     for (const Candidate& k : all)
       if (k.instructions <= kInstructionTie * static_cast<double>(best) &&
-          (!chosen || k.workspace < chosen->workspace))
+          (!chosen || k.footprint < chosen->footprint))
         chosen = &k;
     return chosen ? *chosen : Candidate{};
   };
@@ -216,43 +261,79 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   v["DEFAULT_TOL_REL"] = c_double(options.tolerance);
   v["DEFAULT_TOL_INFEAS"] = c_double(1e-8);
   v["ORDERING"] = report.ordering;
-  v["IDX_T"] = dim <= 65535 ? "unsigned short" : "int";  // perm holds full KKT indices
-  v["P_COLPTR"] = c_int_array(pattern.P.colptr);
-  v["P_ROWIND"] = c_int_array(pattern.P.rowind);
-  v["A_COLPTR"] = c_int_array(pattern.A.colptr);
-  v["A_ROWIND"] = c_int_array(pattern.A.rowind);
-  v["G_COLPTR"] = c_int_array(pattern.G.colptr);
-  v["G_ROWIND"] = c_int_array(pattern.G.rowind);
-  v["KKT_PERM"] = c_int_array(kkt.perm);
-  v["KKT_COLPTR"] = c_int_array(kkt.colptr);
-  v["KKT_ROWIND"] = c_int_array(kkt.rowind);
+  // Every index table: its initialiser NAME and its type NAME_T.
+  auto table = [&v](const std::string& name, const std::vector<int>& values) {
+    v[name] = c_int_array(values);
+    v[name + "_T"] = index_type(values);
+  };
+  {
+    std::vector<std::string> pow2;
+    for (int e = -20; e <= 20; ++e) pow2.push_back(c_double(std::ldexp(1.0, e)));
+    std::string t = "{";
+    for (size_t i = 0; i < pow2.size(); ++i) t += (i % 6 == 0 ? "\n  " : " ") + pow2[i] + (i + 1 < pow2.size() ? "," : "");
+    v["POW2_TABLE"] = t + "\n}";
+  }
+  table("P_COLPTR", pattern.P.colptr);
+  table("P_ROWIND", pattern.P.rowind);
+  table("A_COLPTR", pattern.A.colptr);
+  table("A_ROWIND", pattern.A.rowind);
+  table("G_COLPTR", pattern.G.colptr);
+  table("G_ROWIND", pattern.G.rowind);
+  table("KKT_PERM", kkt.perm);
+  table("KKT_COLPTR", kkt.colptr);
+  table("KKT_ROWIND", kkt.rowind);
+  v["WORKSPACE_BYTES"] = std::to_string(report.workspace_bytes);
+  v["SCRATCH"] = std::to_string(scratch_doubles(dim, condensed, kkt.dim, kkt.nnz()));
   if (condensed) {
-    std::vector<int> kept_val, kept_pos;
-    for (int k = 0; k < pattern.G.nnz(); ++k)
-      if (kkt.G_to_kkt[k] >= 0) {
-        kept_val.push_back(k);
-        kept_pos.push_back(kkt.G_to_kkt[k]);
-      }
-    v["P_TO_H"] = c_int_array(kkt.P_to_kkt);
-    v["A_TO_H"] = c_int_array(kkt.A_to_kkt);
-    v["KEPT_NNZ"] = std::to_string(kept_val.size());
-    v["KEPT_NNZ_ALLOC"] = alloc(static_cast<long long>(kept_val.size()));
-    v["KEPT_VAL"] = c_int_array(kept_val);
-    v["KEPT_POS"] = c_int_array(kept_pos);
+    // Kept entries of G: value index, column (for its scale) and position in H.
+    std::vector<int> kept_val, kept_col, kept_pos;
+    for (int j = 0; j < pattern.n; ++j)
+      for (int k = pattern.G.colptr[j]; k < pattern.G.colptr[j + 1]; ++k)
+        if (kkt.G_to_kkt[k] >= 0) {
+          kept_val.push_back(k);
+          kept_col.push_back(j);
+          kept_pos.push_back(kkt.G_to_kkt[k]);
+        }
+    table("P_TO_H", kkt.P_to_kkt);
+    table("A_TO_H", kkt.A_to_kkt);
+    if (kept_val.empty()) {
+      v["KEPT_TABLES"] = "/* (no row of G is kept) */";
+      v["KEPT_ASSEMBLY"] = "";
+    } else {
+      v["KEPT_TABLES"] = fmt::format(
+          "/* Kept rows of G: value index, its column and its position in H. */\n"
+          "static const {} kept_val[{}] = {};\nstatic const {} kept_col[{}] = {};\n"
+          "static const {} kept_pos[{}] = {};\n#define KEPT_NNZ {}",
+          index_type(kept_val), kept_val.size(), c_int_array(kept_val), index_type(kept_col), kept_col.size(),
+          c_int_array(kept_col), index_type(kept_pos), kept_pos.size(), c_int_array(kept_pos), kept_val.size());
+      v["KEPT_ASSEMBLY"] = fmt::format(
+          "  for (k = 0; k < KEPT_NNZ; ++k)\n"
+          "    H[kept_pos[k]] = G_VAL(work, kept_val[k], {}_G_rowind[kept_val[k]], kept_col[k]);",
+          pl);
+    }
+    // Eliminated rows in order: when they are all rows of G, elim_row is the
+    // identity and not emitted.
+    bool identity = true;
+    for (size_t e = 0; e < cond.elim_rows.size(); ++e) identity &= cond.elim_rows[e] == static_cast<int>(e);
+    if (identity) {
+      v["ELIM_ROW_TABLE"] = "#define ELIM_ROW(e) (e) /* every row of G, in order: no table */";
+    } else {
+      v["ELIM_ROW_TABLE"] = fmt::format("static const {} elim_row[{}] = {};\n#define ELIM_ROW(e) (elim_row[e])",
+                                        index_type(cond.elim_rows), alloc(eliminated), c_int_array(cond.elim_rows));
+    }
     v["ELIM_COUNT"] = std::to_string(eliminated);
     v["ELIM_MAX_NNZ"] = std::to_string(best_limit);
     v["ELIM_ALLOC"] = alloc(eliminated);
     v["ELIM_NNZ_ALLOC"] = alloc(cond.elim_g_nnz());
-    v["ELIM_ROW"] = c_int_array(cond.elim_rows);
-    v["ELIM_PTR"] = c_int_array(cond.g_ptr);
-    v["ELIM_VAL"] = c_int_array(cond.g_val);
-    v["ELIM_COL"] = c_int_array(cond.g_col);
-    v["PAIR_POS"] = c_int_array(cond.pair_pos);
+    table("ELIM_PTR", cond.g_ptr);
+    table("ELIM_VAL", cond.g_val);
+    table("ELIM_COL", cond.g_col);
+    table("PAIR_POS", cond.pair_pos);
     v["PAIRS_ALLOC"] = alloc(static_cast<long long>(cond.pair_pos.size()));
-    v["FACTOR_WORKSPACE"] = fmt::format(
-        "  double Lx[{}], Dinv[{}], scatter[{}];\n"
-        "  double H[{}], W[{}], wbz[{}]; /* condensed matrix; per eliminated row: W, W b */",
-        alloc(sym.l_nnz()), kkt.dim, kkt.dim, kkt.nnz(), alloc(eliminated), alloc(eliminated));
+    v["FACTOR_WORKSPACE"] = fmt::format("  double Lx[{}], Dinv[{}], W[{}]; /* the factor; W per eliminated row */",
+                                        alloc(sym.l_nnz()), kkt.dim, alloc(eliminated));
+    v["VALS_NOTE"] = "";
+    v["SCRATCH_NOTE"] = "; the assembled matrix H and the factorisation's scatter vector";
   } else {
     // Where each KKT entry's value comes from in the concatenated scaled data.
     std::vector<int> value(kkt.nnz(), -1);
@@ -260,15 +341,19 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
     for (int k = 0; k < pn; ++k) value[kkt.P_to_kkt[k]] = k;
     for (int k = 0; k < an; ++k) value[kkt.A_to_kkt[k]] = pn + k;
     for (int k = 0; k < pattern.G.nnz(); ++k) value[kkt.G_to_kkt[k]] = pn + an + k;
-    v["KKT_VALUE"] = c_int_array(value);
-    v["FACTOR_WORKSPACE"] = fmt::format("  double Lx[{}], Dinv[{}];", alloc(sym.l_nnz()), kkt.dim);
+    table("KKT_VALUE", value);
+    v["FACTOR_WORKSPACE"] = fmt::format(
+        "  double vals[{}];  /* scaled P, A, G values (the factorisation reads them) */\n  double Lx[{}], Dinv[{}];",
+        alloc(static_cast<long long>(pattern.P.nnz()) + pattern.A.nnz() + pattern.G.nnz()), alloc(sym.l_nnz()),
+        kkt.dim);
+    v["VALS_NOTE"] = " (but for the full form's copy, vals, that its factorisation reads)";
+    v["SCRATCH_NOTE"] = "";
   }
-  v["VALS_ALLOC"] = alloc(static_cast<long long>(pattern.P.nnz()) + pattern.A.nnz() + pattern.G.nnz());
-  v["L_COLPTR"] = c_int_array(sym.L_colptr);
-  v["L_ROWIND"] = c_int_array(sym.L_rowind);
-  v["ROW_PTR"] = c_int_array(sym.row_ptr);
-  v["ROW_COL"] = c_int_array(sym.row_col);
-  v["ROW_POS"] = c_int_array(sym.row_pos);
+  table("L_COLPTR", sym.L_colptr);
+  table("L_ROWIND", sym.L_rowind);
+  table("ROW_PTR", sym.row_ptr);
+  table("ROW_COL", sym.row_col);
+  table("ROW_POS", sym.row_pos);
 
   std::filesystem::create_directories(dir);
   write_file(dir / (pl + ".h"), fill_template(read_template("tg_qp.h.in"), v, "tg_qp.h.in"));

@@ -12,7 +12,8 @@ namespace trajgen {
 // by default: dimension n + p, H = P + G'WG assembled every iteration);
 // automatic: of full and condensed with every possible row limit, the one
 // with the fewest modelled instructions per IPM iteration (near-ties: the
-// smaller workspace).
+// smaller memory footprint, measured as the workspace of the layout the rule
+// was calibrated with; qp_emitter.cpp, tie_break_footprint).
 enum class KktForm { automatic, full, condensed };
 
 struct EmitOptions {
@@ -42,7 +43,7 @@ struct FactorReport {
   // row limit; 0 when not analysed): flops (one factorisation, ~2.5 solves
   // with their KKT products) and instructions (calibrated by callgrind). The
   // automatic choice takes the fewest instructions, near-ties (5 %) going to
-  // the smaller workspace.
+  // the smaller footprint (tie_break_footprint in qp_emitter.cpp).
   long long full_iteration_flops = 0, condensed_iteration_flops = 0;
   long long full_iteration_instructions = 0, condensed_iteration_instructions = 0;
 };
