@@ -883,10 +883,12 @@ static const uint16_t row_pos[707] = { 49, 58, 53, 62, 27, 36, 42, 59, 63, 66, 2
 #define A_VAL(w, k, r, j) RAW_A(w, k, r, j)
 #define G_VAL(w, k, r, j) RAW_G(w, k, r, j)
 #define store_scaled_values(w) ((void)(w))
-/* The assembled matrix and the factorisation's scatter vector live in the
- * vectors of the solves (dead while the factorisation runs). */
+/* The assembled matrix, the factorisation's scatter vector and the scales
+ * of the factored unknowns live in the vectors of the solves (dead while
+ * the factorisation runs). */
 #define HMAT(w) ((w)->kkt)
 #define SCATTER(w) ((w)->kkt + FNNZ)
+#define DSCALE(w) ((w)->kkt + FNNZ + FDIM)
 
 void tg_qp_default_settings(tg_qp_settings *settings) {
   settings->max_iterations = 40;
@@ -1001,13 +1003,29 @@ static void mul_A_both(const tg_qp_workspace *work, const double *v, double *out
  * rhs_x = -(P x + q + A'y + G'z) (summed in this order), rhs_y = A x,
  * rg = G x, t = A'y + G'z (for the certificate) and norms = the unscaled
  * norms of P x, A'y, G'z (maxima taken in index order, as unscaled_norm).
- * Returns x'Px. */
+ * Returns x'Px. P and G are used as given: x and z are multiplied by their
+ * scales first (xc, zr), each sum is taken in units divided by its row's or
+ * column's scale and multiplied back; with powers of two every step is
+ * exact, so these are the bits of the products with the scaled data. */
 static double residual_products(tg_qp_workspace *work, double *t, double *norms) {
   const double *xs = work->x, *ys = work->y, *zs = work->z;
+  const double *P = work->data->P, *G = work->data->G;
+  const double cost = work->cost_scale;
   double *rhs = work->rhs, *rg = work->rg;
+  double *xc = PERMUTED(work), *zr = PERMUTED(work) + NX; /* free until the ray test */
   double xpx, na = 0.0, ng = 0.0;
   int i, j, k;
-  mul_P(work, xs, rhs);
+  for (j = 0; j < NX; ++j) xc[j] = SCALE(work, j) * xs[j];
+  for (i = 0; i < NZ; ++i) zr[i] = SCALE(work, NX + NY + i) * zs[i];
+  memset(rhs, 0, sizeof(double) * 81);
+  for (j = 0; j < NX; ++j)
+    for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
+      const int r = tg_qp_P_rowind[k];
+      const double p = P[k] * cost;
+      rhs[r] += p * xc[j];
+      if (r != j) rhs[j] += p * xc[r];
+    }
+  for (j = 0; j < NX; ++j) rhs[j] *= SCALE(work, j); /* P x */
   xpx = dot(xs, rhs, NX);
   norms[0] = unscaled_norm(rhs, work->scale_exp, NX);
   for (i = 0; i < NX; ++i) rhs[i] += QS(work, i);
@@ -1018,18 +1036,19 @@ static double residual_products(tg_qp_workspace *work, double *t, double *norms)
   }
   for (i = 0; i < NZ; ++i) rg[i] = 0.0;
   for (j = 0; j < NX; ++j) {
-    const double vj = xs[j];
+    const double vj = xc[j];
     double g = 0.0;
     for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
       const int r = tg_qp_G_rowind[k];
-      const double val = G_VAL(work, k, r, j);
-      g += val * zs[r];
-      rg[r] += val * vj;
+      g += G[k] * zr[r];
+      rg[r] += G[k] * vj;
     }
+    g *= SCALE(work, j); /* (G'z)_j */
     ng = max_value(ng, abs_value(g) * INV_SCALE(work, j));
     rhs[j] = -(rhs[j] + g);
     t[j] += g;
   }
+  for (i = 0; i < NZ; ++i) rg[i] *= SCALE(work, NX + NY + i); /* G x */
   norms[1] = na;
   norms[2] = ng;
   return xpx;
@@ -1106,29 +1125,31 @@ static void scale_problem(tg_qp_workspace *work, int passes) {
 }
 
 /* ---- condensed KKT: assembly, factorisation, solves ----------------------- */
-/* H = P + G_E'WG_E, A and G_K in the permuted upper pattern; the static
+/* H = P + G_E'WG_E, A and G_K in the permuted upper pattern, assembled in
+ * the units of the data as given (P times the cost scale): the scaled
+ * matrix is D H D, D the Ruiz scales of the factored unknowns, and factor()
+ * applies D as it reads H. Every product with a power of two is exact, so
+ * this gives the bits of assembling the scaled matrix (W_e is taken times
+ * rs_e^2, the row's scale squared, for the same reason). The static
  * regularisation and -S_K/Z_K are added to the pivots by factor(). */
 static void assemble(tg_qp_workspace *work, double reg) {
   double *restrict H = HMAT(work);
   double *restrict W = work->W;
-  double *restrict g = SCATTER(work); /* one row's scaled values; factor() clears it after */
   const double *restrict G = work->data->G;
   const double *restrict w = work->w;
-  int e, a, b, j, k, t = 0;
+  const double cost = work->cost_scale;
+  int e, a, b, k, t = 0;
   memset(H, 0, sizeof(double) * FNNZ);
-  for (j = 0; j < NX; ++j)
-    for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) H[P_to_H[k]] += P_VAL(work, k, tg_qp_P_rowind[k], j);
-  for (j = 0; j < NX; ++j)
-    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) H[A_to_H[k]] = A_VAL(work, k, tg_qp_A_rowind[k], j);
+  for (k = 0; k < TG_QP_P_NNZ; ++k) H[P_to_H[k]] += work->data->P[k] * cost;
+  for (k = 0; k < TG_QP_A_NNZ; ++k) H[A_to_H[k]] = work->data->A[k];
 
   for (e = 0; e < ELIM_COUNT; ++e) {
-    const int row = ELIM_ROW(e), begin = elim_ptr[e], end = elim_ptr[e + 1];
-    const double We = 1.0 / (w[row] + reg), rs = SCALE(work, NX + NY + row);
+    const int row = ELIM_ROW(e), end = elim_ptr[e + 1];
+    const double We = 1.0 / (w[row] + reg), rs = SCALE(work, NX + NY + row), Wr = We * rs * rs;
     W[e] = We;
-    for (a = begin; a < end; ++a) g[a - begin] = G[elim_val[a]] * (rs * SCALE(work, elim_col[a]));
-    for (a = begin; a < end; ++a) {
-      const double wga = We * g[a - begin];
-      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * g[b - begin];
+    for (a = elim_ptr[e]; a < end; ++a) {
+      const double wga = Wr * G[elim_val[a]];
+      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * G[elim_val[b]];
     }
   }
 }
@@ -1139,6 +1160,7 @@ static void assemble(tg_qp_workspace *work, double reg) {
 static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
   const double reg = settings->static_reg;
   double *restrict y = SCATTER(work);
+  double *restrict dsc = DSCALE(work); /* D in factor order */
   double *restrict Lx = work->Lx;
   double *restrict Dinv = work->Dinv;
   const double *restrict H = HMAT(work);
@@ -1146,10 +1168,15 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
   int k, t, q, regularised = 0, yz_regularised = 0;
   assemble(work, reg);
   memset(y, 0, sizeof(double) * FDIM);
+  for (k = 0; k < FDIM; ++k) dsc[k] = SCALE(work, kkt_perm[k]);
   for (k = 0; k < FDIM; ++k) {
     const int orig = kkt_perm[k], diag = kkt_colptr[k + 1] - 1;
-    double d = (orig < NX ? work->reg_x : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg)) + H[diag];
-    for (q = kkt_colptr[k]; q < diag; ++q) y[kkt_rowind[q]] = H[q];
+    const double dk = dsc[k];
+    double d = (orig < NX ? work->reg_x : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg)) + H[diag] * (dk * dk);
+    for (q = kkt_colptr[k]; q < diag; ++q) {
+      const int r = kkt_rowind[q];
+      y[r] = H[q] * (dsc[r] * dk);
+    }
     for (t = row_ptr[k]; t < row_ptr[k + 1]; ++t) {
       const int j = row_col[t], pos = row_pos[t];
       const double yj = y[j];
@@ -1178,7 +1205,11 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
  * factor: b_x += G_E'W b_E, solve for (x_x, x_y, x_K), then
  * x_E = W (G_E x_x - b_E). Vectors in full original order; x may alias b.
  * W b_E waits in x's eliminated rows and b_x + G_E'W b_E is accumulated in
- * x's x part (both overwritten last), so the solve needs no scratch but t. */
+ * x's x part (both overwritten last), so the solve needs no scratch but t.
+ * The G products use the data as given: the sums are taken in units
+ * divided by the column scale (b_x + G_E'W b_E) or the row scale (G_E x_x)
+ * and multiplied back, exact with powers of two (the bits of products with
+ * the scaled G). */
 static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
   double *restrict t = PERMUTED(work);
   const double *restrict Lx = work->Lx;
@@ -1188,14 +1219,12 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
   double *xe = x + NX + NY;
   int e, a, j, q;
   for (e = 0; e < ELIM_COUNT; ++e) xe[ELIM_ROW(e)] = W[e] * b[NX + NY + ELIM_ROW(e)];
-  for (j = 0; j < NX; ++j) x[j] = b[j];
+  for (j = 0; j < NX; ++j) x[j] = b[j] * INV_SCALE(work, j);
   for (e = 0; e < ELIM_COUNT; ++e) {
-    const double wb = xe[ELIM_ROW(e)], rs = SCALE(work, NX + NY + ELIM_ROW(e));
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) {
-      const int c = elim_col[a];
-      x[c] += G[elim_val[a]] * (rs * SCALE(work, c)) * wb;
-    }
+    const double wb = SCALE(work, NX + NY + ELIM_ROW(e)) * xe[ELIM_ROW(e)];
+    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) x[elim_col[a]] += G[elim_val[a]] * wb;
   }
+  for (j = 0; j < NX; ++j) x[j] *= SCALE(work, j);
   for (j = 0; j < FDIM; ++j) {
     const int o = kkt_perm[j];
     t[j] = o < NX ? x[o] : b[o];
@@ -1214,14 +1243,12 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
     t[j] = tj;
   }
   for (j = 0; j < FDIM; ++j) x[kkt_perm[j]] = t[j];
+  /* t is free now: x_x times the column scales, by column */
+  for (j = 0; j < NX; ++j) t[j] = x[j] * SCALE(work, j);
   for (e = 0; e < ELIM_COUNT; ++e) {
-    const double rs = SCALE(work, NX + NY + ELIM_ROW(e));
     double gx = 0.0;
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) {
-      const int c = elim_col[a];
-      gx += G[elim_val[a]] * (rs * SCALE(work, c)) * x[c];
-    }
-    xe[ELIM_ROW(e)] = W[e] * gx - xe[ELIM_ROW(e)];
+    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) gx += G[elim_val[a]] * t[elim_col[a]];
+    xe[ELIM_ROW(e)] = W[e] * (SCALE(work, NX + NY + ELIM_ROW(e)) * gx) - xe[ELIM_ROW(e)];
   }
 }
 

@@ -35,9 +35,10 @@ std::string upper(std::string s) {
 std::string alloc(long long count) { return std::to_string(std::max(count, 1LL)); }
 
 // The solves' sol, res and permuted (3 dim); the condensed factorisation's
-// H and scatter vector live there too (never at the same time).
+// H, scatter vector and scales of the factored unknowns live there too
+// (never at the same time).
 long long scratch_doubles(int dim, bool condensed, int factor_dim, long long factor_nnz) {
-  return std::max(3LL * dim, condensed ? factor_nnz + factor_dim : 0LL);
+  return std::max(3LL * dim, condensed ? factor_nnz + 2LL * factor_dim : 0LL);
 }
 
 // The narrowest C integer type that holds every value (C99 <stdint.h>).
@@ -285,15 +286,13 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   v["WORKSPACE_BYTES"] = std::to_string(report.workspace_bytes);
   v["SCRATCH"] = std::to_string(scratch_doubles(dim, condensed, kkt.dim, kkt.nnz()));
   if (condensed) {
-    // Kept entries of G: value index, column (for its scale) and position in H.
-    std::vector<int> kept_val, kept_col, kept_pos;
-    for (int j = 0; j < pattern.n; ++j)
-      for (int k = pattern.G.colptr[j]; k < pattern.G.colptr[j + 1]; ++k)
-        if (kkt.G_to_kkt[k] >= 0) {
-          kept_val.push_back(k);
-          kept_col.push_back(j);
-          kept_pos.push_back(kkt.G_to_kkt[k]);
-        }
+    // Kept entries of G: value index and position in H.
+    std::vector<int> kept_val, kept_pos;
+    for (int k = 0; k < pattern.G.nnz(); ++k)
+      if (kkt.G_to_kkt[k] >= 0) {
+        kept_val.push_back(k);
+        kept_pos.push_back(kkt.G_to_kkt[k]);
+      }
     table("P_TO_H", kkt.P_to_kkt);
     table("A_TO_H", kkt.A_to_kkt);
     if (kept_val.empty()) {
@@ -301,15 +300,14 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
       v["KEPT_ASSEMBLY"] = "";
     } else {
       v["KEPT_TABLES"] = fmt::format(
-          "/* Kept rows of G: value index, its column and its position in H. */\n"
-          "static const {} kept_val[{}] = {};\nstatic const {} kept_col[{}] = {};\n"
+          "/* Kept rows of G: value index and its position in H. */\n"
+          "static const {} kept_val[{}] = {};\n"
           "static const {} kept_pos[{}] = {};\n#define KEPT_NNZ {}",
-          index_type(kept_val), kept_val.size(), c_int_array(kept_val), index_type(kept_col), kept_col.size(),
-          c_int_array(kept_col), index_type(kept_pos), kept_pos.size(), c_int_array(kept_pos), kept_val.size());
+          index_type(kept_val), kept_val.size(), c_int_array(kept_val), index_type(kept_pos), kept_pos.size(),
+          c_int_array(kept_pos), kept_val.size());
       v["KEPT_ASSEMBLY"] = fmt::format(
           "  for (k = 0; k < KEPT_NNZ; ++k)\n"
-          "    H[kept_pos[k]] = G_VAL(work, kept_val[k], {}_G_rowind[kept_val[k]], kept_col[k]);",
-          pl);
+          "    H[kept_pos[k]] = G[kept_val[k]];");
     }
     // Eliminated rows in order: when they are all rows of G, elim_row is the
     // identity and not emitted.
