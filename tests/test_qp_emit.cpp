@@ -193,6 +193,50 @@ TEST_CASE("the workspace of the SCP-sized solver fits in 256 KiB", "[qp][emit]")
   }
 }
 
+TEST_CASE("index tables have the narrowest type; identity and empty tables are not emitted", "[qp][emit]") {
+  // Issue 12, item 2 (docs/qp_solver.md, "Memory"): every index of the
+  // SCP-sized pattern fits in 16 bits.
+  QpPattern pattern = scp_like_pattern(ScpLikeSize{});
+  for (const NamedKktForm& form : kkt_forms()) {
+    INFO(form.name << " form");
+    fs::path dir = make_temp_dir("trajgen-test-tables");
+    emit_qp_solver(pattern, form.options, dir);
+    const std::string c = slurp(dir / "tg_qp.c"), h = slurp(dir / "tg_qp.h");
+    CHECK(c.find("static const int ") == std::string::npos);
+    CHECK(c.find("static const int32_t ") == std::string::npos);
+    CHECK(c.find("\nconst int ") == std::string::npos);
+    CHECK(h.find("extern const int") == std::string::npos);
+    CHECK(h.find("extern const uint16_t tg_qp_G_rowind[") != std::string::npos);  // m = 1241
+    CHECK(h.find("extern const uint8_t tg_qp_P_rowind[") != std::string::npos);   // n = 211
+    if (form.options.kkt_form == KktForm::condensed) {
+      const bool all_rows = form.options.condense_max_row_nnz > 1000;
+      // All rows eliminated: elim_row would be the identity, no row kept.
+      CHECK((c.find("static const uint16_t elim_row[") == std::string::npos) == all_rows);
+      CHECK((c.find("#define ELIM_ROW(e) (e)") != std::string::npos) == all_rows);
+      CHECK((c.find("kept_val[") == std::string::npos) == all_rows);
+    }
+    fs::remove_all(dir);
+  }
+}
+
+TEST_CASE("the condensed workspace of the SCP-sized solver fits in 128 KiB", "[qp][emit]") {
+  // No scaled copy of the data, scales as exponents, H in the solves' vectors
+  // (docs/qp_solver.md, "Memory"); was 225 760 bytes.
+  QpPattern pattern = scp_like_pattern(ScpLikeSize{});
+  EmitOptions options;
+  options.kkt_form = KktForm::condensed;
+  fs::path dir = make_temp_dir("trajgen-test-ws128");
+  CompiledQpSolver solver(pattern, dir, options);
+  KnownOptimumQp k = make_known_optimum_qp(pattern, 7, true);
+  std::vector<QpRunResult> r = solver.run({k.qp});
+  REQUIRE(r.size() == 1);
+  CHECK(r[0].status == 0);
+  INFO(solver.workspace_bytes() << " bytes");
+  CHECK(solver.workspace_bytes() == solver.report().workspace_bytes);
+  CHECK(solver.workspace_bytes() <= 128 * 1024);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("a custom prefix names every exported symbol", "[qp][emit]") {
   QpPattern pattern = scp_like_pattern(ScpLikeSize{3, 1, 2, 3, 3, 1});
   fs::path dir = make_temp_dir("trajgen-test-prefix");

@@ -367,9 +367,10 @@ static const double pow2_table[2 * SCALE_EXP_MAX + 1] = {
 /* work->kkt holds sol, res and permuted of the solves (res and permuted
  * also serve the norms of the scaling, the ray test and an iteration's
  * A'y + G'z; sol also keeps the last direction for the ray test) and, in
- * the condensed form, the assembled matrix H and the factorisation's
- * scatter vector: the factorisation runs only when none of the three is
- * live (before the solves that fill them, after the ray test). */
+ * the condensed form, the assembled matrix H, the factorisation's scatter
+ * vector and the scales of the factored unknowns: the factorisation runs
+ * only when none of the three is live (before the solves that fill them,
+ * after the ray test). */
 #define SOL(w) ((w)->kkt)
 #define RES(w) ((w)->kkt + DIM)
 #define PERMUTED(w) ((w)->kkt + 2 * DIM)
