@@ -28,7 +28,8 @@ struct Form {
   EmitOptions options;
 };
 
-// $QP_BITS_LIMITS (e.g. "6 13"): more forms, condensed with those row limits.
+// $QP_BITS_LIMITS (e.g. "6 13"): more forms, condensed with those row limits
+// (not with $QP_BITS_AUTOMATIC_ONLY).
 std::vector<Form> forms() {
   std::vector<Form> f(4);
   if (const char* e = std::getenv("QP_BITS_LIMITS")) {
@@ -50,6 +51,8 @@ std::vector<Form> forms() {
   f[3].name = "condensed<=4";
   f[3].options.kkt_form = KktForm::condensed;
   f[3].options.condense_max_row_nnz = 4;
+  // $QP_BITS_AUTOMATIC_ONLY=1: only the automatic form (large sets).
+  if (const char* e = std::getenv("QP_BITS_AUTOMATIC_ONLY"); e && std::string(e) == "1") f.resize(1);
   return f;
 }
 

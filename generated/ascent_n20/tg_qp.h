@@ -108,7 +108,7 @@ typedef struct {
   double reg_x; /* regularisation of the x pivots in the current factorisation */
   double Lx[1482], Dinv[181], W[509]; /* the factor; W per eliminated row */
   double rhs[690];
-  double kkt[2070]; /* sol, res, permuted of the solves; the assembled matrix H and the factorisation's scatter vector */
+  double kkt[2070]; /* sol, res, permuted of the solves; while factoring: H, its scatter vector, the factored unknowns' scales */
   double rg[509];  /* G x + s - h (r_d and r_p live in rhs) */
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */

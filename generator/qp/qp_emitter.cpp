@@ -331,7 +331,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
     v["FACTOR_WORKSPACE"] = fmt::format("  double Lx[{}], Dinv[{}], W[{}]; /* the factor; W per eliminated row */",
                                         alloc(sym.l_nnz()), kkt.dim, alloc(eliminated));
     v["VALS_NOTE"] = "";
-    v["SCRATCH_NOTE"] = "; the assembled matrix H and the factorisation's scatter vector";
+    v["SCRATCH_NOTE"] = "; while factoring: H, its scatter vector, the factored unknowns' scales";
   } else {
     // Where each KKT entry's value comes from in the concatenated scaled data.
     std::vector<int> value(kkt.nnz(), -1);
