@@ -21,16 +21,14 @@
 #error "do not compile with -ffast-math or -ffinite-math-only: they remove the solver's NaN/Inf tests"
 #endif
 
-typedef unsigned short tg_qp_index;
-
 /* ---- pattern of the data ------------------------------------------------ */
-const int tg_qp_P_colptr[121 + 1] = { 0, 1, 3, 6, 7, 9, 12, 16, 17, 19, 22, 26, 27, 29, 32, 36, 37, 39, 42, 46, 47, 49, 52, 56, 57, 59,
+const uint8_t tg_qp_P_colptr[121 + 1] = { 0, 1, 3, 6, 7, 9, 12, 16, 17, 19, 22, 26, 27, 29, 32, 36, 37, 39, 42, 46, 47, 49, 52, 56, 57, 59,
   62, 66, 67, 69, 72, 76, 77, 79, 82, 86, 87, 89, 92, 96, 97, 99, 102, 106, 107, 109, 112, 116, 117,
   119, 122, 126, 127, 129, 132, 136, 137, 139, 142, 146, 147, 148, 149, 150, 151, 152, 153, 154,
   155, 156, 157, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 169, 170, 171, 172, 173,
   174, 175, 176, 177, 178, 179, 180, 181, 182, 183, 184, 185, 186, 187, 188, 189, 190, 191, 192,
   193, 194, 195, 196, 197, 198, 199, 200, 201, 202, 203, 204, 205, 206, 207, 208 };
-const int tg_qp_P_rowind[208] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6, 7, 4, 8, 5, 8, 9, 6, 8, 9, 10, 11, 8, 12, 9, 12,
+const uint8_t tg_qp_P_rowind[208] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6, 7, 4, 8, 5, 8, 9, 6, 8, 9, 10, 11, 8, 12, 9, 12,
   13, 10, 12, 13, 14, 15, 12, 16, 13, 16, 17, 14, 16, 17, 18, 19, 16, 20, 17, 20, 21, 18, 20, 21,
   22, 23, 20, 24, 21, 24, 25, 22, 24, 25, 26, 27, 24, 28, 25, 28, 29, 26, 28, 29, 30, 31, 28, 32,
   29, 32, 33, 30, 32, 33, 34, 35, 32, 36, 33, 36, 37, 34, 36, 37, 38, 39, 36, 40, 37, 40, 41, 38,
@@ -39,18 +37,18 @@ const int tg_qp_P_rowind[208] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6
   64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87,
   88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 105, 106, 107, 108, 109,
   110, 111, 112, 113, 114, 115, 116, 117, 118, 119, 120 };
-const int tg_qp_A_colptr[121 + 1] = { 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 34, 36, 38, 40, 42, 44, 46, 48, 50,
+const uint8_t tg_qp_A_colptr[121 + 1] = { 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 34, 36, 38, 40, 42, 44, 46, 48, 50,
   52, 54, 56, 58, 60, 62, 64, 66, 68, 70, 72, 74, 76, 78, 80, 82, 84, 86, 88, 90, 92, 94, 96, 98,
   100, 102, 104, 106, 108, 110, 112, 113, 114, 115, 116, 116, 116, 116, 116, 116, 116, 116, 116,
   116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116,
   116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116, 116,
   118, 120, 122, 124, 126, 128, 130, 132, 134, 136, 138, 140, 142, 144, 145 };
-const int tg_qp_A_rowind[145] = { 0, 1, 0, 1, 0, 1, 0, 1, 1, 2, 1, 2, 1, 2, 1, 2, 2, 3, 2, 3, 2, 3, 2, 3, 3, 4, 3, 4, 3, 4, 3, 4, 4,
+const uint8_t tg_qp_A_rowind[145] = { 0, 1, 0, 1, 0, 1, 0, 1, 1, 2, 1, 2, 1, 2, 1, 2, 2, 3, 2, 3, 2, 3, 2, 3, 3, 4, 3, 4, 3, 4, 3, 4, 4,
   5, 4, 5, 4, 5, 4, 5, 5, 6, 5, 6, 5, 6, 5, 6, 6, 7, 6, 7, 6, 7, 6, 7, 7, 8, 7, 8, 7, 8, 7, 8, 8, 9,
   8, 9, 8, 9, 8, 9, 9, 10, 9, 10, 9, 10, 9, 10, 10, 11, 10, 11, 10, 11, 10, 11, 11, 12, 11, 12, 11,
   12, 11, 12, 12, 13, 12, 13, 12, 13, 12, 13, 13, 14, 13, 14, 13, 14, 13, 14, 14, 14, 14, 14, 0, 1,
   1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13, 14, 14 };
-const int tg_qp_G_colptr[121 + 1] = { 0, 38, 76, 114, 132, 172, 212, 252, 270, 310, 350, 390, 408, 448, 488, 528, 546, 586, 626, 666,
+const uint16_t tg_qp_G_colptr[121 + 1] = { 0, 38, 76, 114, 132, 172, 212, 252, 270, 310, 350, 390, 408, 448, 488, 528, 546, 586, 626, 666,
   684, 724, 764, 804, 822, 862, 902, 942, 960, 1000, 1040, 1080, 1098, 1138, 1178, 1218, 1236, 1276,
   1316, 1356, 1374, 1414, 1454, 1494, 1512, 1552, 1592, 1632, 1650, 1690, 1730, 1770, 1788, 1828,
   1868, 1908, 1926, 1956, 1986, 2016, 2034, 2039, 2044, 2049, 2054, 2059, 2064, 2069, 2074, 2079,
@@ -58,7 +56,7 @@ const int tg_qp_G_colptr[121 + 1] = { 0, 38, 76, 114, 132, 172, 212, 252, 270, 3
   2230, 2241, 2252, 2263, 2274, 2285, 2288, 2291, 2294, 2297, 2300, 2303, 2306, 2309, 2312, 2315,
   2318, 2321, 2324, 2327, 2330, 2338, 2346, 2354, 2362, 2370, 2378, 2386, 2394, 2402, 2410, 2418,
   2426, 2434, 2442, 2450 };
-const int tg_qp_G_rowind[2450] = { 0, 1, 2, 3, 60, 61, 62, 63, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 105, 106,
+const uint16_t tg_qp_G_rowind[2450] = { 0, 1, 2, 3, 60, 61, 62, 63, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 105, 106,
   107, 108, 109, 110, 111, 112, 113, 114, 115, 220, 221, 222, 223, 296, 356, 0, 1, 2, 3, 60, 61, 62,
   63, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111,
   112, 113, 114, 115, 220, 221, 222, 223, 297, 357, 0, 1, 2, 3, 60, 61, 62, 63, 92, 93, 94, 95, 96,
@@ -180,29 +178,86 @@ const int tg_qp_G_rowind[2450] = { 0, 1, 2, 3, 60, 61, 62, 63, 92, 93, 94, 95, 9
   43, 80, 81, 82, 83, 44, 45, 46, 47, 82, 83, 84, 85, 48, 49, 50, 51, 84, 85, 86, 87, 52, 53, 54,
   55, 86, 87, 88, 89, 56, 57, 58, 59, 88, 89, 90, 91 };
 
+#define NX TG_QP_N
+#define NY TG_QP_P
+#define NZ TG_QP_M
+#define DIM TG_QP_KKT_DIM
+#define FDIM TG_QP_FACTOR_DIM /* dimension of the factored matrix */
+#define FNNZ TG_QP_KKT_NNZ    /* its upper triangle */
+#define SCALING_BOUND 25
+/* Fraction of the step to the boundary of the positive orthant. */
+#define STEP_FRACTION 0.99
+/* Refinement: a block's residual target relative to the residual its step
+ * reduces, and the smallest target (keeps the ratios finite). */
+#define REFINE_RATIO 1e-2
+#define TARGET_MIN 1e-300
+#define REG_X_FLOOR 1e-2
+/* The start's solves: a few digits suffice, the point is shifted anyway. */
+#define START_ACCURACY 1e-4
+
+/* Ruiz factors are powers of two 2^e, e in [-SCALE_EXP_MAX, SCALE_EXP_MAX]
+ * (no data is scaled to 0/inf); the workspace keeps only e (scale_exp: the
+ * x columns, then the rows of A, then the rows of G, as the KKT vectors),
+ * a factor and its inverse are read from this table. */
+#define SCALE_EXP_MAX 20
+static const double pow2_table[2 * SCALE_EXP_MAX + 1] = {
+  9.5367431640625e-07, 1.9073486328125e-06, 3.814697265625e-06, 7.62939453125e-06, 1.52587890625e-05, 3.0517578125e-05,
+  6.103515625e-05, 0.0001220703125, 0.000244140625, 0.00048828125, 0.0009765625, 0.001953125,
+  0.00390625, 0.0078125, 0.015625, 0.03125, 0.0625, 0.125,
+  0.25, 0.5, 1.0, 2.0, 4.0, 8.0,
+  16.0, 32.0, 64.0, 128.0, 256.0, 512.0,
+  1024.0, 2048.0, 4096.0, 8192.0, 16384.0, 32768.0,
+  65536.0, 131072.0, 262144.0, 524288.0, 1048576.0
+};
+#define SCALE(w, i) (pow2_table[SCALE_EXP_MAX + (w)->scale_exp[i]])
+#define INV_SCALE(w, i) (pow2_table[SCALE_EXP_MAX - (w)->scale_exp[i]])
+
+/* The scaled data are never stored whole: a value times a product of
+ * powers of two is exact, so these equal the values the scaling passes
+ * would leave in a copy (as long as scaled data stay in the normal range).
+ * P also carries the cost scale; q, b, h are scaled where used. */
+#define RAW_P(w, k, i, j) ((w)->data->P[k] * (SCALE(w, i) * SCALE(w, j) * (w)->cost_scale))
+#define RAW_A(w, k, r, j) ((w)->data->A[k] * (SCALE(w, NX + (r)) * SCALE(w, j)))
+#define RAW_G(w, k, r, j) ((w)->data->G[k] * (SCALE(w, NX + NY + (r)) * SCALE(w, j)))
+#define QS(w, i) ((w)->data->q[i] * (SCALE(w, i) * (w)->cost_scale))
+#define BS(w, i) ((w)->data->b[i] * SCALE(w, NX + (i)))
+#define HS(w, i) ((w)->data->h[i] * SCALE(w, NX + NY + (i)))
+
+/* work->kkt holds sol, res and permuted of the solves (res and permuted
+ * also serve the norms of the scaling, the ray test and an iteration's
+ * A'y + G'z; sol also keeps the last direction for the ray test) and, in
+ * the condensed form, the assembled matrix H, the factorisation's scatter
+ * vector and the scales of the factored unknowns: the factorisation runs
+ * only when none of the three is live (before the solves that fill them,
+ * after the ray test). */
+#define SOL(w) ((w)->kkt)
+#define RES(w) ((w)->kkt + DIM)
+#define PERMUTED(w) ((w)->kkt + 2 * DIM)
+
 /* ---- condensed KKT structure ---------------------------------------------- */
 /* 416 of the 416 rows of G (those with at most 12 entries) are
  * eliminated: dz_E = W (G_E dx - r_E), W = (S_E/Z_E + reg)^-1, leaving
  *   [ P + G_E'W G_E   A'   G_K'   ]
  *   [ A               0    0      ]   (+ static regularisation)
  *   [ G_K             0   -S_K/Z_K ]
- * assembled into work->H every iteration from the tables below (permuted
- * upper triangle, diagonal last in a column). perm[k]: index in the full KKT
- * system of position k (x: < N, y: < N+P, kept z row: N+P+row). */
-static const tg_qp_index kkt_perm[136] = { 61, 60, 121, 75, 91, 106, 3, 122, 76, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 73,
+ * assembled into H every iteration from the tables below (permuted upper
+ * triangle, diagonal last in a column). perm[k]: index in the full KKT
+ * system of position k (x: < N, y: < N+P, kept z row: N+P+row). Each table
+ * has the narrowest integer type that holds its values. */
+static const uint8_t kkt_perm[136] = { 61, 60, 121, 75, 91, 106, 3, 122, 76, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 73,
   74, 105, 90, 120, 135, 56, 57, 59, 89, 58, 72, 119, 134, 52, 53, 55, 88, 54, 71, 118, 133, 48, 49,
   51, 87, 50, 70, 117, 132, 44, 45, 47, 86, 46, 69, 116, 131, 40, 41, 43, 85, 42, 68, 115, 130, 36,
   37, 39, 84, 38, 67, 114, 129, 32, 33, 35, 83, 34, 66, 113, 128, 28, 29, 31, 82, 30, 65, 112, 127,
   24, 25, 27, 81, 26, 64, 111, 126, 20, 21, 23, 80, 22, 63, 110, 125, 16, 17, 19, 79, 18, 62, 109,
   124, 12, 13, 15, 78, 14, 108, 123, 0, 1, 2, 4, 5, 6, 107, 7, 8, 9, 11, 77, 10 };
-static const int kkt_colptr[136 + 1] = { 0, 1, 2, 3, 4, 5, 9, 12, 15, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34,
+static const uint16_t kkt_colptr[136 + 1] = { 0, 1, 2, 3, 4, 5, 9, 12, 15, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34,
   35, 38, 40, 47, 55, 60, 65, 76, 77, 85, 87, 102, 118, 128, 133, 152, 153, 161, 163, 182, 202, 212,
   217, 240, 241, 249, 251, 270, 290, 300, 305, 328, 329, 337, 339, 358, 378, 388, 393, 416, 417,
   425, 427, 446, 466, 476, 481, 504, 505, 513, 515, 534, 554, 564, 569, 592, 593, 601, 603, 622,
   642, 652, 657, 680, 681, 689, 691, 710, 730, 740, 745, 768, 769, 777, 779, 798, 818, 828, 833,
   856, 857, 865, 867, 886, 906, 916, 921, 944, 945, 953, 955, 974, 994, 1004, 1009, 1032, 1040,
   1042, 1052, 1063, 1075, 1094, 1114, 1135, 1148, 1159, 1186, 1214, 1231, 1244, 1275 };
-static const tg_qp_index kkt_rowind[1275] = { 0, 1, 2, 3, 4, 1, 2, 3, 5, 2, 3, 6, 5, 6, 7, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+static const uint8_t kkt_rowind[1275] = { 0, 1, 2, 3, 4, 1, 2, 3, 5, 2, 3, 6, 5, 6, 7, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
   20, 21, 22, 23, 24, 25, 23, 25, 26, 26, 27, 21, 23, 24, 25, 26, 27, 28, 21, 23, 24, 25, 26, 27,
   28, 29, 25, 27, 28, 29, 30, 26, 28, 29, 30, 31, 21, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33,
   22, 26, 27, 28, 29, 31, 32, 34, 34, 35, 20, 21, 22, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 35,
@@ -258,9 +313,8 @@ static const tg_qp_index kkt_rowind[1275] = { 0, 1, 2, 3, 4, 1, 2, 3, 5, 2, 3, 6
   130, 131, 132, 133, 121, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 9, 10, 11,
   108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118, 119, 120, 121, 122, 123, 124, 125, 126,
   127, 128, 129, 130, 131, 132, 133, 134, 135 };
-/* Position in H of each P value, each A value and each value of a kept row
- * of G (kept_val: its index in the G values). */
-static const int P_to_H[208] = { 1051, 1061, 1062, 1072, 1073, 1074, 11, 1090, 1093, 1110, 1112, 1113, 1131, 1132, 1133, 1134,
+/* Position in H of each P value and each A value. */
+static const uint16_t P_to_H[208] = { 1051, 1061, 1062, 1072, 1073, 1074, 11, 1090, 1093, 1110, 1112, 1113, 1131, 1132, 1133, 1134,
   1158, 1180, 1185, 1208, 1212, 1213, 1267, 1270, 1271, 1274, 1230, 1170, 973, 1198, 992, 993, 1259,
   1027, 1028, 1031, 1003, 966, 885, 986, 904, 905, 1024, 939, 940, 943, 915, 878, 797, 898, 816,
   817, 936, 851, 852, 855, 827, 790, 709, 810, 728, 729, 848, 763, 764, 767, 739, 702, 621, 722,
@@ -271,7 +325,7 @@ static const int P_to_H[208] = { 1051, 1061, 1062, 1072, 1073, 1074, 11, 1090, 1
   944, 856, 768, 680, 592, 504, 416, 328, 240, 152, 76, 31, 32, 3, 17, 1243, 1008, 920, 832, 744,
   656, 568, 480, 392, 304, 216, 132, 64, 34, 4, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30,
   33, 8, 1147, 1039, 952, 864, 776, 688, 600, 512, 424, 336, 248, 160, 84, 37 };
-static const int A_to_H[145] = { 1043, 1048, 1053, 1058, 1064, 1069, 9, 13, 1079, 1089, 1098, 1108, 1118, 1128, 1149, 1151, 1176,
+static const uint16_t A_to_H[145] = { 1043, 1048, 1053, 1058, 1064, 1069, 9, 13, 1079, 1089, 1098, 1108, 1118, 1128, 1149, 1151, 1176,
   1169, 1203, 1196, 1261, 1254, 1220, 1214, 972, 965, 991, 984, 1026, 1019, 1000, 994, 884, 877,
   903, 896, 938, 931, 912, 906, 796, 789, 815, 808, 850, 843, 824, 818, 708, 701, 727, 720, 762,
   755, 736, 730, 620, 613, 639, 632, 674, 667, 648, 642, 532, 525, 551, 544, 586, 579, 560, 554,
@@ -279,34 +333,13 @@ static const int A_to_H[145] = { 1043, 1048, 1053, 1058, 1064, 1069, 9, 13, 1079
   280, 322, 315, 296, 290, 180, 173, 199, 192, 234, 227, 208, 202, 100, 93, 115, 108, 146, 139, 124,
   118, 45, 52, 70, 56, 6, 12, 1137, 1140, 1040, 1034, 953, 947, 865, 859, 777, 771, 689, 683, 601,
   595, 513, 507, 425, 419, 337, 331, 249, 243, 161, 155, 85, 79, 38 };
-static const int kept_val[1] = { 0 };
-static const int kept_pos[1] = { 0 };
-/* Eliminated row e is row elim_row[e] of G; its values G[elim_val[a]] sit in
+/* (no row of G is kept) */
+/* Eliminated row e is row ELIM_ROW(e) of G; its values G[elim_val[a]] sit in
  * columns elim_col[a] for a in elim_ptr[e] .. elim_ptr[e+1]-1; pair_pos: for
  * each such row and each pair a <= b of its entries (a-major), the position
  * in H of the product g_a g_b. */
-static const int elim_row[416] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26,
-  27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50,
-  51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74,
-  75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98,
-  99, 100, 101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118,
-  119, 120, 121, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 135, 136, 137,
-  138, 139, 140, 141, 142, 143, 144, 145, 146, 147, 148, 149, 150, 151, 152, 153, 154, 155, 156,
-  157, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 169, 170, 171, 172, 173, 174, 175,
-  176, 177, 178, 179, 180, 181, 182, 183, 184, 185, 186, 187, 188, 189, 190, 191, 192, 193, 194,
-  195, 196, 197, 198, 199, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210, 211, 212, 213,
-  214, 215, 216, 217, 218, 219, 220, 221, 222, 223, 224, 225, 226, 227, 228, 229, 230, 231, 232,
-  233, 234, 235, 236, 237, 238, 239, 240, 241, 242, 243, 244, 245, 246, 247, 248, 249, 250, 251,
-  252, 253, 254, 255, 256, 257, 258, 259, 260, 261, 262, 263, 264, 265, 266, 267, 268, 269, 270,
-  271, 272, 273, 274, 275, 276, 277, 278, 279, 280, 281, 282, 283, 284, 285, 286, 287, 288, 289,
-  290, 291, 292, 293, 294, 295, 296, 297, 298, 299, 300, 301, 302, 303, 304, 305, 306, 307, 308,
-  309, 310, 311, 312, 313, 314, 315, 316, 317, 318, 319, 320, 321, 322, 323, 324, 325, 326, 327,
-  328, 329, 330, 331, 332, 333, 334, 335, 336, 337, 338, 339, 340, 341, 342, 343, 344, 345, 346,
-  347, 348, 349, 350, 351, 352, 353, 354, 355, 356, 357, 358, 359, 360, 361, 362, 363, 364, 365,
-  366, 367, 368, 369, 370, 371, 372, 373, 374, 375, 376, 377, 378, 379, 380, 381, 382, 383, 384,
-  385, 386, 387, 388, 389, 390, 391, 392, 393, 394, 395, 396, 397, 398, 399, 400, 401, 402, 403,
-  404, 405, 406, 407, 408, 409, 410, 411, 412, 413, 414, 415 };
-static const int elim_ptr[416 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115,
+#define ELIM_ROW(e) (e) /* every row of G, in order: no table */
+static const uint16_t elim_ptr[416 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115,
   120, 125, 130, 135, 140, 145, 150, 155, 160, 165, 170, 175, 180, 185, 190, 195, 200, 205, 210,
   215, 220, 225, 230, 235, 240, 245, 250, 255, 260, 265, 270, 275, 280, 285, 290, 295, 300, 305,
   310, 319, 328, 337, 346, 355, 364, 373, 382, 391, 400, 409, 418, 427, 436, 445, 454, 463, 472,
@@ -331,7 +364,7 @@ static const int elim_ptr[416 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50,
   2412, 2413, 2414, 2415, 2416, 2417, 2418, 2419, 2420, 2421, 2422, 2423, 2424, 2425, 2426, 2427,
   2428, 2429, 2430, 2431, 2432, 2433, 2434, 2435, 2436, 2437, 2438, 2439, 2440, 2441, 2442, 2443,
   2444, 2445, 2446, 2447, 2448, 2449, 2450 };
-static const int elim_val[2450] = { 0, 38, 76, 2034, 2330, 1, 39, 77, 2035, 2331, 2, 40, 78, 2036, 2332, 3, 41, 79, 2037, 2333, 132,
+static const uint16_t elim_val[2450] = { 0, 38, 76, 2034, 2330, 1, 39, 77, 2035, 2331, 2, 40, 78, 2036, 2332, 3, 41, 79, 2037, 2333, 132,
   172, 212, 2039, 2338, 133, 173, 213, 2040, 2339, 134, 174, 214, 2041, 2340, 135, 175, 215, 2042,
   2341, 270, 310, 350, 2044, 2346, 271, 311, 351, 2045, 2347, 272, 312, 352, 2046, 2348, 273, 313,
   353, 2047, 2349, 408, 448, 488, 2049, 2354, 409, 449, 489, 2050, 2355, 410, 450, 490, 2051, 2356,
@@ -473,7 +506,7 @@ static const int elim_val[2450] = { 0, 38, 76, 2034, 2330, 1, 39, 77, 2035, 2331
   683, 723, 763, 803, 821, 861, 901, 941, 959, 999, 1039, 1079, 1097, 1137, 1177, 1217, 1235, 1275,
   1315, 1355, 1373, 1413, 1453, 1493, 1511, 1551, 1591, 1631, 1649, 1689, 1729, 1769, 1787, 1827,
   1867, 1907, 1925, 1955, 1985, 2015, 2033 };
-static const tg_qp_index elim_col[2450] = { 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 4, 5, 6, 61, 107, 4, 5, 6,
+static const uint8_t elim_col[2450] = { 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 4, 5, 6, 61, 107, 4, 5, 6,
   61, 107, 4, 5, 6, 61, 107, 4, 5, 6, 61, 107, 8, 9, 10, 62, 108, 8, 9, 10, 62, 108, 8, 9, 10, 62,
   108, 8, 9, 10, 62, 108, 12, 13, 14, 63, 109, 12, 13, 14, 63, 109, 12, 13, 14, 63, 109, 12, 13, 14,
   63, 109, 16, 17, 18, 64, 110, 16, 17, 18, 64, 110, 16, 17, 18, 64, 110, 16, 17, 18, 64, 110, 20,
@@ -573,7 +606,7 @@ static const tg_qp_index elim_col[2450] = { 0, 1, 2, 60, 106, 0, 1, 2, 60, 106, 
   7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31,
   32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55,
   56, 57, 58, 59 };
-static const int pair_pos[12808] = { 1051, 1061, 1072, 1042, 1046, 1062, 1073, 1052, 1056, 1074, 1063, 1067, 1, 5, 8, 1051, 1061, 1072,
+static const uint16_t pair_pos[12808] = { 1051, 1061, 1072, 1042, 1046, 1062, 1073, 1052, 1056, 1074, 1063, 1067, 1, 5, 8, 1051, 1061, 1072,
   1042, 1046, 1062, 1073, 1052, 1056, 1074, 1063, 1067, 1, 5, 8, 1051, 1061, 1072, 1042, 1046, 1062,
   1073, 1052, 1056, 1074, 1063, 1067, 1, 5, 8, 1051, 1061, 1072, 1042, 1046, 1062, 1073, 1052, 1056,
   1074, 1063, 1067, 1, 5, 8, 1093, 1112, 1132, 1075, 1144, 1113, 1133, 1094, 1145, 1134, 1114, 1146,
@@ -1267,10 +1300,9 @@ static const int pair_pos[12808] = { 1051, 1061, 1072, 1042, 1046, 1062, 1073, 1
   651, 533, 553, 591, 563, 445, 465, 503, 475, 357, 377, 415, 387, 269, 289, 327, 299, 181, 201,
   239, 211, 101, 117, 151, 127, 46, 54, 75, 59 };
 #define ELIM_COUNT 416
-#define KEPT_NNZ 0
 
 /* ---- symbolic LDL' (ordering "amd", nnz(L) = 1182) ---------- */
-static const int L_colptr[136 + 1] = { 0, 4, 8, 13, 18, 24, 34, 44, 53, 61, 70, 79, 88, 97, 106, 115, 124, 133, 142, 151, 160, 169, 178,
+static const uint16_t L_colptr[136 + 1] = { 0, 4, 8, 13, 18, 24, 34, 44, 53, 61, 70, 79, 88, 97, 106, 115, 124, 133, 142, 151, 160, 169, 178,
   182, 186, 192, 200, 210, 220, 232, 243, 253, 262, 270, 274, 284, 294, 306, 317, 327, 336, 344,
   348, 358, 368, 380, 391, 401, 410, 418, 422, 432, 442, 454, 465, 475, 484, 492, 496, 506, 516,
   528, 539, 549, 558, 566, 570, 580, 590, 602, 613, 623, 632, 640, 644, 654, 664, 676, 687, 697,
@@ -1278,7 +1310,7 @@ static const int L_colptr[136 + 1] = { 0, 4, 8, 13, 18, 24, 34, 44, 53, 61, 70, 
   876, 886, 898, 909, 919, 928, 936, 940, 950, 960, 972, 983, 993, 1002, 1010, 1014, 1024, 1034,
   1046, 1057, 1067, 1076, 1084, 1094, 1104, 1116, 1127, 1137, 1146, 1154, 1161, 1167, 1172, 1176,
   1179, 1181, 1182, 1182 };
-static const tg_qp_index L_rowind[1182] = { 126, 127, 128, 129, 5, 123, 124, 125, 5, 6, 123, 124, 125, 5, 6, 123, 124, 125, 123, 124, 125,
+static const uint8_t L_rowind[1182] = { 126, 127, 128, 129, 5, 123, 124, 125, 5, 6, 123, 124, 125, 5, 6, 123, 124, 125, 123, 124, 125,
   126, 127, 128, 6, 7, 8, 123, 124, 125, 126, 127, 128, 129, 7, 8, 123, 124, 125, 126, 127, 128,
   129, 130, 8, 123, 124, 125, 126, 127, 128, 129, 130, 123, 124, 125, 126, 127, 128, 129, 130, 123,
   124, 125, 126, 127, 128, 131, 132, 135, 116, 117, 120, 126, 127, 128, 131, 132, 135, 108, 109,
@@ -1336,14 +1368,14 @@ static const tg_qp_index L_rowind[1182] = { 126, 127, 128, 129, 5, 123, 124, 125
 /* Row k of L: columns row_col[row_ptr[k] .. row_ptr[k+1]-1] ascending, and
  * the position of L(k, j) in L_rowind, which is also the end of the part of
  * column j that row k's elimination needs. */
-static const int row_ptr[136 + 1] = { 0, 0, 0, 0, 0, 0, 3, 6, 8, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11,
+static const uint16_t row_ptr[136 + 1] = { 0, 0, 0, 0, 0, 0, 3, 6, 8, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11,
   13, 14, 20, 27, 32, 37, 47, 47, 55, 56, 70, 85, 95, 100, 118, 118, 126, 127, 145, 164, 174, 179,
   201, 201, 209, 210, 228, 247, 257, 262, 284, 284, 292, 293, 311, 330, 340, 345, 367, 367, 375,
   376, 394, 413, 423, 428, 450, 450, 458, 459, 477, 496, 506, 511, 533, 533, 541, 542, 560, 579,
   589, 594, 616, 616, 624, 625, 643, 662, 672, 677, 699, 699, 707, 708, 726, 745, 755, 760, 782,
   782, 790, 791, 809, 828, 838, 843, 865, 865, 873, 874, 892, 911, 921, 926, 948, 956, 957, 966,
   976, 987, 1005, 1024, 1044, 1057, 1068, 1094, 1121, 1139, 1152, 1182 };
-static const tg_qp_index row_col[1182] = { 1, 2, 3, 2, 3, 5, 5, 6, 5, 6, 7, 23, 25, 26, 21, 23, 24, 25, 26, 27, 21, 23, 24, 25, 26, 27, 28,
+static const uint8_t row_col[1182] = { 1, 2, 3, 2, 3, 5, 5, 6, 5, 6, 7, 23, 25, 26, 21, 23, 24, 25, 26, 27, 21, 23, 24, 25, 26, 27, 28,
   25, 26, 27, 28, 29, 26, 27, 28, 29, 30, 21, 23, 24, 25, 26, 27, 28, 29, 30, 31, 22, 26, 27, 28,
   29, 30, 31, 32, 34, 20, 21, 22, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 35, 20, 21, 22, 24, 25,
   26, 27, 28, 29, 30, 31, 32, 34, 35, 36, 27, 28, 29, 30, 31, 32, 34, 35, 36, 37, 34, 35, 36, 37,
@@ -1395,7 +1427,7 @@ static const tg_qp_index row_col[1182] = { 1, 2, 3, 2, 3, 5, 5, 6, 5, 6, 7, 23, 
   129, 130, 131, 132, 121, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 9, 10, 11,
   108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118, 119, 120, 121, 122, 123, 124, 125, 126,
   127, 128, 129, 130, 131, 132, 133, 134 };
-static const int row_pos[1182] = { 4, 8, 13, 9, 14, 24, 25, 34, 26, 35, 44, 182, 192, 200, 169, 183, 186, 193, 201, 210, 170, 184,
+static const uint16_t row_pos[1182] = { 4, 8, 13, 9, 14, 24, 25, 34, 26, 35, 44, 182, 192, 200, 169, 183, 186, 193, 201, 210, 170, 184,
   187, 194, 202, 211, 220, 195, 203, 212, 221, 232, 204, 213, 222, 233, 243, 171, 185, 188, 196,
   205, 214, 223, 234, 244, 253, 178, 206, 215, 224, 235, 245, 254, 262, 274, 160, 172, 179, 189,
   197, 207, 216, 225, 236, 246, 255, 263, 275, 284, 161, 173, 180, 190, 198, 208, 217, 226, 237,
@@ -1459,29 +1491,17 @@ static const int row_pos[1182] = { 4, 8, 13, 9, 14, 24, 25, 34, 26, 35, 44, 182,
   1033, 1045, 1056, 1066, 1075, 1083, 1093, 1103, 1115, 1126, 1136, 1145, 1153, 1160, 1166, 1171,
   1175, 1178, 1180, 1181 };
 
-/* The scaled data, one array so that the KKT tables can index all of it. */
-#define PS(w) ((w)->vals)
-#define AS(w) ((w)->vals + TG_QP_P_NNZ)
-#define GS(w) ((w)->vals + TG_QP_P_NNZ + TG_QP_A_NNZ)
-
-#define NX TG_QP_N
-#define NY TG_QP_P
-#define NZ TG_QP_M
-#define DIM TG_QP_KKT_DIM
-#define FDIM TG_QP_FACTOR_DIM /* dimension of the factored matrix */
-#define SCALING_BOUND 25
-/* Fraction of the step to the boundary of the positive orthant. */
-#define STEP_FRACTION 0.99
-/* Refinement: a block's residual target relative to the residual its step
- * reduces, and the smallest target (keeps the ratios finite). */
-#define REFINE_RATIO 1e-2
-#define TARGET_MIN 1e-300
-#define REG_X_FLOOR 1e-2
-/* The start's solves: a few digits suffice, the point is shifted anyway. */
-#define START_ACCURACY 1e-4
-/* Ruiz factors are kept in [2^-20, 2^20] so that no data is scaled to 0/inf. */
-#define SCALE_MIN 9.5367431640625e-07
-#define SCALE_MAX 1048576.0
+/* The scaled data are formed where used (no copy in the workspace). */
+#define P_VAL(w, k, i, j) RAW_P(w, k, i, j)
+#define A_VAL(w, k, r, j) RAW_A(w, k, r, j)
+#define G_VAL(w, k, r, j) RAW_G(w, k, r, j)
+#define store_scaled_values(w) ((void)(w))
+/* The assembled matrix, the factorisation's scatter vector and the scales
+ * of the factored unknowns live in the vectors of the solves (dead while
+ * the factorisation runs). */
+#define HMAT(w) ((w)->kkt)
+#define SCATTER(w) ((w)->kkt + FNNZ)
+#define DSCALE(w) ((w)->kkt + FNNZ + FDIM)
 
 void tg_qp_default_settings(tg_qp_settings *settings) {
   settings->max_iterations = 40;
@@ -1513,12 +1533,12 @@ static double inf_norm(const double *v, int count) {
   return r;
 }
 
-/* max_i |v_i| * inv_scale_i: the infinity norm of a vector in unscaled
- * units (the inverse scales are exact powers of two). */
-static double unscaled_norm(const double *v, const float *inv_scale, int count) {
+/* max_i |v_i| 2^-e_i: the infinity norm of a vector in unscaled units (the
+ * inverse scales are exact powers of two). */
+static double unscaled_norm(const double *v, const signed char *e, int count) {
   double r = 0.0;
   int i;
-  for (i = 0; i < count; ++i) r = max_value(r, abs_value(v[i]) * inv_scale[i]);
+  for (i = 0; i < count; ++i) r = max_value(r, abs_value(v[i]) * pow2_table[SCALE_EXP_MAX - e[i]]);
   return r;
 }
 
@@ -1527,6 +1547,25 @@ static double dot(const double *a, const double *b, int count) {
   int i;
   for (i = 0; i < count; ++i) r += a[i] * b[i];
   return r;
+}
+
+/* q'v with the scaled q (as dot(qs, v) on a stored copy). */
+static double dot_q(const tg_qp_workspace *work, const double *v) {
+  double r = 0.0;
+  int i;
+  for (i = 0; i < NX; ++i) r += QS(work, i) * v[i];
+  return r;
+}
+
+/* The exponent k of pow2_inv_sqrt(v) = 2^k (the same steps). */
+static int pow2_inv_sqrt_exp(double v) {
+  int k = 0, i;
+  for (i = 0; i < 1100; ++i) {
+    if (v >= 2.0) { v *= 0.25; --k; }
+    else if (v < 0.5) { v *= 4.0; ++k; }
+    else break;
+  }
+  return k;
 }
 
 /* A power of two near the inverse square root of v, v > 0 finite: keeps
@@ -1549,107 +1588,144 @@ static void mul_P(const tg_qp_workspace *work, const double *v, double *out) {
   memset(out, 0, sizeof(double) * 121);
   for (j = 0; j < NX; ++j)
     for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-      int i = tg_qp_P_rowind[k];
-      out[i] += PS(work)[k] * v[j];
-      if (i != j) out[j] += PS(work)[k] * v[i];
+      const int i = tg_qp_P_rowind[k];
+      const double p = P_VAL(work, k, i, j);
+      out[i] += p * v[j];
+      if (i != j) out[j] += p * v[i];
     }
 }
 
-/* out = M v and out_t = M' u (M = A or G in CSC) in one pass over M. */
-static void mul_csc_both(const int *colptr, const int *rowind, const double *val, int rows,
-                         const double *v, double *out, const double *u, double *out_t) {
+/* out = A v and out_t = A' u in one pass over A. */
+static void mul_A_both(const tg_qp_workspace *work, const double *v, double *out, const double *u, double *out_t) {
   int j, k;
-  for (k = 0; k < rows; ++k) out[k] = 0.0;
+  for (k = 0; k < NY; ++k) out[k] = 0.0;
   for (j = 0; j < NX; ++j) {
     const double vj = v[j];
     double t = 0.0;
-    for (k = colptr[j]; k < colptr[j + 1]; ++k) {
-      const int r = rowind[k];
-      t += val[k] * u[r];
-      out[r] += val[k] * vj;
+    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
+      const int r = tg_qp_A_rowind[k];
+      const double a = A_VAL(work, k, r, j);
+      t += a * u[r];
+      out[r] += a * vj;
     }
     out_t[j] = t;
   }
 }
 
+/* The products of an iteration's residuals, with no P x, A'y, G'z stored:
+ * rhs_x = -(P x + q + A'y + G'z) (summed in this order), rhs_y = A x,
+ * rg = G x, t = A'y + G'z (for the certificate) and norms = the unscaled
+ * norms of P x, A'y, G'z (maxima taken in index order, as unscaled_norm).
+ * Returns x'Px. P and G are used as given: x and z are multiplied by their
+ * scales first (xc, zr), each sum is taken in units divided by its row's or
+ * column's scale and multiplied back; with powers of two every step is
+ * exact, so these are the bits of the products with the scaled data. */
+static double residual_products(tg_qp_workspace *work, double *t, double *norms) {
+  const double *xs = work->x, *ys = work->y, *zs = work->z;
+  const double *P = work->data->P, *G = work->data->G;
+  const double cost = work->cost_scale;
+  double *rhs = work->rhs, *rg = work->rg;
+  double *xc = PERMUTED(work), *zr = PERMUTED(work) + NX; /* free until the ray test */
+  double xpx, na = 0.0, ng = 0.0;
+  int i, j, k;
+  for (j = 0; j < NX; ++j) xc[j] = SCALE(work, j) * xs[j];
+  for (i = 0; i < NZ; ++i) zr[i] = SCALE(work, NX + NY + i) * zs[i];
+  memset(rhs, 0, sizeof(double) * 121);
+  for (j = 0; j < NX; ++j)
+    for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
+      const int r = tg_qp_P_rowind[k];
+      const double p = P[k] * cost;
+      rhs[r] += p * xc[j];
+      if (r != j) rhs[j] += p * xc[r];
+    }
+  for (j = 0; j < NX; ++j) rhs[j] *= SCALE(work, j); /* P x */
+  xpx = dot(xs, rhs, NX);
+  norms[0] = unscaled_norm(rhs, work->scale_exp, NX);
+  for (i = 0; i < NX; ++i) rhs[i] += QS(work, i);
+  mul_A_both(work, xs, rhs + NX, ys, t);
+  for (i = 0; i < NX; ++i) {
+    na = max_value(na, abs_value(t[i]) * INV_SCALE(work, i));
+    rhs[i] += t[i];
+  }
+  for (i = 0; i < NZ; ++i) rg[i] = 0.0;
+  for (j = 0; j < NX; ++j) {
+    const double vj = xc[j];
+    double g = 0.0;
+    for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
+      const int r = tg_qp_G_rowind[k];
+      g += G[k] * zr[r];
+      rg[r] += G[k] * vj;
+    }
+    g *= SCALE(work, j); /* (G'z)_j */
+    ng = max_value(ng, abs_value(g) * INV_SCALE(work, j));
+    rhs[j] = -(rhs[j] + g);
+    t[j] += g;
+  }
+  for (i = 0; i < NZ; ++i) rg[i] *= SCALE(work, NX + NY + i); /* G x */
+  norms[1] = na;
+  norms[2] = ng;
+  return xpx;
+}
+
 /* ---- Ruiz equilibration with powers of two ------------------------------- */
-static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int passes) {
-  double *norm = work->permuted; /* column norms (x) then row norms (A, G) */
+/* Only the exponents change: the scaled values are formed from them where
+ * used (RAW_*), so a pass costs no write to any data. */
+static void scale_problem(tg_qp_workspace *work, int passes) {
+  double *norm = PERMUTED(work); /* column norms (x) then row norms (A, G) */
+  signed char *e = work->scale_exp;
   int it, i, j, k, changed;
-  memcpy(PS(work), data->P, sizeof(double) * TG_QP_P_NNZ);
-  memcpy(work->qs, data->q, sizeof(work->qs));
-  memcpy(AS(work), data->A, sizeof(double) * TG_QP_A_NNZ);
-  memcpy(work->bs, data->b, sizeof(work->bs));
-  memcpy(GS(work), data->G, sizeof(double) * TG_QP_G_NNZ);
-  for (i = 0; i < NX; ++i) work->col_scale[i] = 1.0f;
-  for (i = 0; i < NY; ++i) work->row_scale_a[i] = 1.0f;
-  for (i = 0; i < NZ; ++i) work->row_scale_g[i] = 1.0f;
+  for (i = 0; i < DIM; ++i) e[i] = 0;
   work->cost_scale = 1.0;
   for (it = 0; it < SCALING_BOUND && it < passes; ++it) {
     for (i = 0; i < DIM; ++i) norm[i] = 0.0;
     for (j = 0; j < NX; ++j) {
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-        double a = abs_value(PS(work)[k]);
+        double a;
         i = tg_qp_P_rowind[k];
+        a = abs_value(RAW_P(work, k, i, j));
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
       for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
-        double a = abs_value(AS(work)[k]);
+        double a = abs_value(RAW_A(work, k, tg_qp_A_rowind[k], j));
         i = NX + tg_qp_A_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
       for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
-        double a = abs_value(GS(work)[k]);
+        double a = abs_value(RAW_G(work, k, tg_qp_G_rowind[k], j));
         i = NX + NY + tg_qp_G_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
     }
-    /* norm[] becomes this pass's factor; a factor that would leave the
-     * allowed range of the accumulated scale is dropped. */
+    /* This pass's factor 2^f; a factor that would leave the allowed range
+     * of the accumulated scale is dropped (every norm is taken first). */
     changed = 0;
     for (i = 0; i < DIM; ++i) {
-      double f = norm[i] > 0.0 ? pow2_inv_sqrt(norm[i]) : 1.0;
-      double total = f * (i < NX ? work->col_scale[i]
-                          : i < NX + NY ? work->row_scale_a[i - NX] : work->row_scale_g[i - NX - NY]);
-      if (total < SCALE_MIN || total > SCALE_MAX) f = 1.0;
-      norm[i] = f;
-      changed |= f != 1.0;
+      int f = norm[i] > 0.0 ? pow2_inv_sqrt_exp(norm[i]) : 0;
+      if (e[i] + f < -SCALE_EXP_MAX || e[i] + f > SCALE_EXP_MAX) f = 0;
+      e[i] = (signed char)(e[i] + f);
+      changed |= f != 0;
     }
     /* Powers of two: a pass without change is a fixed point, so are all later ones. */
     if (!changed) break;
-    for (i = 0; i < NX; ++i) work->col_scale[i] = (float)(work->col_scale[i] * norm[i]);
-    for (i = 0; i < NY; ++i) work->row_scale_a[i] = (float)(work->row_scale_a[i] * norm[NX + i]);
-    for (i = 0; i < NZ; ++i) work->row_scale_g[i] = (float)(work->row_scale_g[i] * norm[NX + NY + i]);
-    for (j = 0; j < NX; ++j) {
-      for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k)
-        PS(work)[k] *= norm[j] * norm[tg_qp_P_rowind[k]];
-      for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k)
-        AS(work)[k] *= norm[j] * norm[NX + tg_qp_A_rowind[k]];
-      for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k)
-        GS(work)[k] *= norm[j] * norm[NX + NY + tg_qp_G_rowind[k]];
-    }
   }
-  for (i = 0; i < NX; ++i) work->qs[i] *= work->col_scale[i];
-  for (i = 0; i < NY; ++i) work->bs[i] *= work->row_scale_a[i];
-  for (i = 0; i < NX; ++i) work->inv_col_scale[i] = (float)(1.0 / work->col_scale[i]);
-  for (i = 0; i < NY; ++i) work->inv_row_scale_a[i] = (float)(1.0 / work->row_scale_a[i]);
-  for (i = 0; i < NZ; ++i) work->inv_row_scale_g[i] = (float)(1.0 / work->row_scale_g[i]);
   if (passes > 0) {
     /* Cost scale: a power of two bringing max(mean column norm of P, |q|) near 1. */
-    double pmean = 0.0, v, c = 1.0;
+    double pmean = 0.0, qmax = 0.0, v, c = 1.0;
     for (i = 0; i < NX; ++i) norm[i] = 0.0;
     for (j = 0; j < NX; ++j)
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-        double a = abs_value(PS(work)[k]);
+        const int r = tg_qp_P_rowind[k];
+        double a = abs_value(RAW_P(work, k, r, j));
         norm[j] = max_value(norm[j], a);
-        norm[tg_qp_P_rowind[k]] = max_value(norm[tg_qp_P_rowind[k]], a);
+        norm[r] = max_value(norm[r], a);
       }
     for (i = 0; i < NX; ++i) pmean += norm[i];
     pmean /= (double)NX;
-    v = max_value(pmean, inf_norm(work->qs, NX));
+    for (i = 0; i < NX; ++i) qmax = max_value(qmax, abs_value(QS(work, i)));
+    v = max_value(pmean, qmax);
     if (v > 0.0) {
       c = pow2_inv_sqrt(v);
       c *= c;
@@ -1657,31 +1733,36 @@ static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int pas
       if (c > 8192.0) c = 8192.0;
     }
     work->cost_scale = c;
-    for (k = 0; k < TG_QP_P_NNZ; ++k) PS(work)[k] *= c;
-    for (i = 0; i < NX; ++i) work->qs[i] *= c;
   }
+  store_scaled_values(work);
 }
 
 /* ---- condensed KKT: assembly, factorisation, solves ----------------------- */
-/* H = P + G_E'WG_E, A and G_K in the permuted upper pattern; the static
+/* H = P + G_E'WG_E, A and G_K in the permuted upper pattern, assembled in
+ * the units of the data as given (P times the cost scale): the scaled
+ * matrix is D H D, D the Ruiz scales of the factored unknowns, and factor()
+ * applies D as it reads H. Every product with a power of two is exact, so
+ * this gives the bits of assembling the scaled matrix (W_e is taken times
+ * rs_e^2, the row's scale squared, for the same reason). The static
  * regularisation and -S_K/Z_K are added to the pivots by factor(). */
 static void assemble(tg_qp_workspace *work, double reg) {
-  double *restrict H = work->H;
+  double *restrict H = HMAT(work);
   double *restrict W = work->W;
-  const double *restrict g = GS(work);
+  const double *restrict G = work->data->G;
   const double *restrict w = work->w;
+  const double cost = work->cost_scale;
   int e, a, b, k, t = 0;
-  memset(H, 0, sizeof(work->H));
-  for (k = 0; k < TG_QP_P_NNZ; ++k) H[P_to_H[k]] += PS(work)[k];
-  for (k = 0; k < TG_QP_A_NNZ; ++k) H[A_to_H[k]] = AS(work)[k];
-  for (k = 0; k < KEPT_NNZ; ++k) H[kept_pos[k]] = g[kept_val[k]];
+  memset(H, 0, sizeof(double) * FNNZ);
+  for (k = 0; k < TG_QP_P_NNZ; ++k) H[P_to_H[k]] += work->data->P[k] * cost;
+  for (k = 0; k < TG_QP_A_NNZ; ++k) H[A_to_H[k]] = work->data->A[k];
+
   for (e = 0; e < ELIM_COUNT; ++e) {
-    const int end = elim_ptr[e + 1];
-    const double We = 1.0 / (w[elim_row[e]] + reg);
+    const int row = ELIM_ROW(e), end = elim_ptr[e + 1];
+    const double We = 1.0 / (w[row] + reg), rs = SCALE(work, NX + NY + row), Wr = We * rs * rs;
     W[e] = We;
     for (a = elim_ptr[e]; a < end; ++a) {
-      const double wga = We * g[elim_val[a]];
-      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * g[elim_val[b]];
+      const double wga = Wr * G[elim_val[a]];
+      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * G[elim_val[b]];
     }
   }
 }
@@ -1691,18 +1772,24 @@ static void assemble(tg_qp_workspace *work, double reg) {
  * (x rows > 0, y and z rows < 0) or too small is replaced by +-dynamic_reg. */
 static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
   const double reg = settings->static_reg;
-  double *restrict y = work->scatter;
+  double *restrict y = SCATTER(work);
+  double *restrict dsc = DSCALE(work); /* D in factor order */
   double *restrict Lx = work->Lx;
   double *restrict Dinv = work->Dinv;
-  const double *restrict H = work->H;
+  const double *restrict H = HMAT(work);
   const double *restrict w = work->w;
   int k, t, q, regularised = 0, yz_regularised = 0;
   assemble(work, reg);
-  memset(y, 0, sizeof(work->scatter));
+  memset(y, 0, sizeof(double) * FDIM);
+  for (k = 0; k < FDIM; ++k) dsc[k] = SCALE(work, kkt_perm[k]);
   for (k = 0; k < FDIM; ++k) {
     const int orig = kkt_perm[k], diag = kkt_colptr[k + 1] - 1;
-    double d = (orig < NX ? work->reg_x : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg)) + H[diag];
-    for (q = kkt_colptr[k]; q < diag; ++q) y[kkt_rowind[q]] = H[q];
+    const double dk = dsc[k];
+    double d = (orig < NX ? work->reg_x : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg)) + H[diag] * (dk * dk);
+    for (q = kkt_colptr[k]; q < diag; ++q) {
+      const int r = kkt_rowind[q];
+      y[r] = H[q] * (dsc[r] * dk);
+    }
     for (t = row_ptr[k]; t < row_ptr[k + 1]; ++t) {
       const int j = row_col[t], pos = row_pos[t];
       const double yj = y[j];
@@ -1729,23 +1816,31 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
 
 /* x = K^-1 b for the full regularised KKT matrix through the condensed
  * factor: b_x += G_E'W b_E, solve for (x_x, x_y, x_K), then
- * x_E = W (G_E x_x - b_E). Vectors in full original order; x may alias b. */
+ * x_E = W (G_E x_x - b_E). Vectors in full original order; x may alias b.
+ * W b_E waits in x's eliminated rows and b_x + G_E'W b_E is accumulated in
+ * x's x part (both overwritten last), so the solve needs no scratch but t.
+ * The G products use the data as given: the sums are taken in units
+ * divided by the column scale (b_x + G_E'W b_E) or the row scale (G_E x_x)
+ * and multiplied back, exact with powers of two (the bits of products with
+ * the scaled G). */
 static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
-  double *restrict t = work->permuted;
-  double *restrict cx = work->scatter; /* condensed x right-hand side */
-  double *restrict wb = work->wbz;     /* W b_E, per eliminated row */
+  double *restrict t = PERMUTED(work);
   const double *restrict Lx = work->Lx;
   const double *restrict Dinv = work->Dinv;
   const double *restrict W = work->W;
-  const double *restrict g = GS(work);
+  const double *restrict G = work->data->G;
+  double *xe = x + NX + NY;
   int e, a, j, q;
-  for (e = 0; e < ELIM_COUNT; ++e) wb[e] = W[e] * b[NX + NY + elim_row[e]];
-  for (j = 0; j < NX; ++j) cx[j] = b[j];
-  for (e = 0; e < ELIM_COUNT; ++e)
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) cx[elim_col[a]] += g[elim_val[a]] * wb[e];
+  for (e = 0; e < ELIM_COUNT; ++e) xe[ELIM_ROW(e)] = W[e] * b[NX + NY + ELIM_ROW(e)];
+  for (j = 0; j < NX; ++j) x[j] = b[j] * INV_SCALE(work, j);
+  for (e = 0; e < ELIM_COUNT; ++e) {
+    const double wb = SCALE(work, NX + NY + ELIM_ROW(e)) * xe[ELIM_ROW(e)];
+    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) x[elim_col[a]] += G[elim_val[a]] * wb;
+  }
+  for (j = 0; j < NX; ++j) x[j] *= SCALE(work, j);
   for (j = 0; j < FDIM; ++j) {
     const int o = kkt_perm[j];
-    t[j] = o < NX ? cx[o] : b[o];
+    t[j] = o < NX ? x[o] : b[o];
   }
   /* Forward solve by rows (a gather, no stores in the inner loop); the
    * subtractions happen in the same order as column by column. */
@@ -1761,10 +1856,12 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
     t[j] = tj;
   }
   for (j = 0; j < FDIM; ++j) x[kkt_perm[j]] = t[j];
+  /* t is free now: x_x times the column scales, by column */
+  for (j = 0; j < NX; ++j) t[j] = x[j] * SCALE(work, j);
   for (e = 0; e < ELIM_COUNT; ++e) {
     double gx = 0.0;
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) gx += g[elim_val[a]] * x[elim_col[a]];
-    x[NX + NY + elim_row[e]] = W[e] * gx - wb[e];
+    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) gx += G[elim_val[a]] * t[elim_col[a]];
+    xe[ELIM_ROW(e)] = W[e] * (SCALE(work, NX + NY + ELIM_ROW(e)) * gx) - xe[ELIM_ROW(e)];
   }
 }
 
@@ -1779,13 +1876,15 @@ static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
     double t = out[j];
     for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
       const int r = NX + tg_qp_A_rowind[k];
-      t += AS(work)[k] * v[r];
-      out[r] += AS(work)[k] * vj;
+      const double a = A_VAL(work, k, r - NX, j);
+      t += a * v[r];
+      out[r] += a * vj;
     }
     for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
       const int r = NX + NY + tg_qp_G_rowind[k];
-      t += GS(work)[k] * v[r];
-      out[r] += GS(work)[k] * vj;
+      const double g = G_VAL(work, k, r - NX - NY, j);
+      t += g * v[r];
+      out[r] += g * vj;
     }
     out[j] = t;
   }
@@ -1795,16 +1894,16 @@ static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
 /* Largest ratio of a block's residual to its target (x, y, z blocks), in
  * the units of the original problem, as the stopping test measures them. */
 static double residual_ratio(const tg_qp_workspace *work, const double *res, const double *target) {
-  return max_value(max_value(unscaled_norm(res, work->inv_col_scale, NX) / (work->cost_scale * target[0]),
-                             unscaled_norm(res + NX, work->inv_row_scale_a, NY) / target[1]),
-                   unscaled_norm(res + NX + NY, work->inv_row_scale_g, NZ) / target[2]);
+  return max_value(max_value(unscaled_norm(res, work->scale_exp, NX) / (work->cost_scale * target[0]),
+                             unscaled_norm(res + NX, work->scale_exp + NX, NY) / target[1]),
+                   unscaled_norm(res + NX + NY, work->scale_exp + NX + NY, NZ) / target[2]);
 }
 
 /* Targets of the start's solves: START_ACCURACY relative to the largest block. */
 static void start_target(const tg_qp_workspace *work, double *target) {
-  const double tx = unscaled_norm(work->rhs, work->inv_col_scale, NX) / work->cost_scale;
-  const double ty = unscaled_norm(work->rhs + NX, work->inv_row_scale_a, NY);
-  const double tz = unscaled_norm(work->rhs + NX + NY, work->inv_row_scale_g, NZ);
+  const double tx = unscaled_norm(work->rhs, work->scale_exp, NX) / work->cost_scale;
+  const double ty = unscaled_norm(work->rhs + NX, work->scale_exp + NX, NY);
+  const double tz = unscaled_norm(work->rhs + NX + NY, work->scale_exp + NX + NY, NZ);
   const double t = START_ACCURACY * max_value(max_value(tx, ty), tz);
   target[0] = target[1] = target[2] = max_value(t, TARGET_MIN);
 }
@@ -1815,34 +1914,35 @@ static void start_target(const tg_qp_workspace *work, double *target) {
  * others' (r_c/z of far rows ~ their slacks): a target relative to the whole
  * vector was then met by doing nothing while the dual residual stalled. */
 static void kkt_solve(tg_qp_workspace *work, int refine_steps, double static_reg, const double *target) {
+  double *res = RES(work), *trial_res = PERMUTED(work);
   double best;
   int r, i;
-  ldl_solve(work, work->rhs, work->sol);
+  ldl_solve(work, work->rhs, SOL(work));
   /* Without dynamic regularisation, K_reg sol = rhs gives rhs - K sol =
    * +-static_reg sol up to rounding: when that is below the targets, the
    * residual product (as costly as the solve) is skipped. */
   if (!work->factor_regularised &&
-      max_value(max_value(work->reg_x * unscaled_norm(work->sol, work->inv_col_scale, NX) /
+      max_value(max_value(work->reg_x * unscaled_norm(SOL(work), work->scale_exp, NX) /
                               (work->cost_scale * target[0]),
-                          static_reg * unscaled_norm(work->sol + NX, work->inv_row_scale_a, NY) / target[1]),
-                static_reg * unscaled_norm(work->sol + NX + NY, work->inv_row_scale_g, NZ) / target[2]) <= 1.0)
+                          static_reg * unscaled_norm(SOL(work) + NX, work->scale_exp + NX, NY) / target[1]),
+                static_reg * unscaled_norm(SOL(work) + NX + NY, work->scale_exp + NX + NY, NZ) / target[2]) <= 1.0)
     return;
-  kkt_multiply(work, work->sol, work->res);
-  for (i = 0; i < DIM; ++i) work->res[i] = work->rhs[i] - work->res[i];
-  best = residual_ratio(work, work->res, target);
+  kkt_multiply(work, SOL(work), res);
+  for (i = 0; i < DIM; ++i) res[i] = work->rhs[i] - res[i];
+  best = residual_ratio(work, res, target);
   for (r = 0; r < refine_steps; ++r) {
     double trial;
     if (best <= 1.0) break; /* inexact Newton: relative accuracy suffices */
     /* res becomes the correction, then the trial solution sol + correction */
-    ldl_solve(work, work->res, work->res);
-    for (i = 0; i < DIM; ++i) work->res[i] += work->sol[i];
-    kkt_multiply(work, work->res, work->permuted);
-    for (i = 0; i < DIM; ++i) work->permuted[i] = work->rhs[i] - work->permuted[i];
-    trial = residual_ratio(work, work->permuted, target);
+    ldl_solve(work, res, res);
+    for (i = 0; i < DIM; ++i) res[i] += SOL(work)[i];
+    kkt_multiply(work, res, trial_res);
+    for (i = 0; i < DIM; ++i) trial_res[i] = work->rhs[i] - trial_res[i];
+    trial = residual_ratio(work, trial_res, target);
     if (!(trial < best)) break;
     best = trial;
-    memcpy(work->sol, work->res, sizeof(work->sol));
-    memcpy(work->res, work->permuted, sizeof(work->res));
+    memcpy(SOL(work), res, sizeof(double) * DIM);
+    memcpy(res, trial_res, sizeof(double) * DIM);
   }
 }
 
@@ -1852,11 +1952,11 @@ static void kkt_solve(tg_qp_workspace *work, int refine_steps, double static_reg
 static void unscale_results(tg_qp_workspace *work) {
   int i;
   double inv_c = 1.0 / work->cost_scale;
-  for (i = 0; i < NX; ++i) work->x[i] *= work->col_scale[i];
-  for (i = 0; i < NY; ++i) work->y[i] *= work->row_scale_a[i] * inv_c;
+  for (i = 0; i < NX; ++i) work->x[i] *= SCALE(work, i);
+  for (i = 0; i < NY; ++i) work->y[i] *= SCALE(work, NX + i) * inv_c;
   for (i = 0; i < NZ; ++i) {
-    work->z[i] *= work->row_scale_g[i] * inv_c;
-    work->s[i] *= work->inv_row_scale_g[i];
+    work->z[i] *= SCALE(work, NX + NY + i) * inv_c;
+    work->s[i] *= INV_SCALE(work, NX + NY + i);
   }
 }
 
@@ -1866,11 +1966,10 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   /* Scaled iterates and scratch (see the workspace in tg_qp.h). */
   /* Plain aliases (no restrict: the helpers below reach the same arrays through work). */
   double *xs = work->x, *ys = work->y, *zs = work->z, *ss = work->s;
-  double *rg = work->rg, *w = work->w, *sol = work->sol, *rhs = work->rhs;
-  const float *row_scale_g = work->row_scale_g;
+  double *rg = work->rg, *w = work->w, *sol = SOL(work), *rhs = work->rhs;
   int max_iterations = settings->max_iterations, refine = settings->refine_steps;
   int iter, i;
-  double inv_c, hnorm, target[3];
+  double inv_c, hnorm, qnorm = 0.0, bnorm = 0.0, target[3];
   if (max_iterations < 1) max_iterations = 1;
   if (max_iterations > TG_QP_MAX_ITERATIONS_BOUND) max_iterations = TG_QP_MAX_ITERATIONS_BOUND;
   if (refine < 0) refine = 0;
@@ -1881,9 +1980,13 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   if (!(all_finite(data->P, TG_QP_P_NNZ) && all_finite(data->q, NX) && all_finite(data->A, TG_QP_A_NNZ) &&
         all_finite(data->b, NY) && all_finite(data->G, TG_QP_G_NNZ) && all_finite(data->h, NZ)))
     return info->status;
-  scale_problem(work, data, settings->scaling_iterations);
+  work->data = data;
+  scale_problem(work, settings->scaling_iterations);
   inv_c = 1.0 / work->cost_scale;
-  hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is h_i row_scale_g_i (exact) */
+  hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is HS() (exact) */
+  /* |q|, |b| as the stopping test measures them (the same every iteration) */
+  for (i = 0; i < NX; ++i) qnorm = max_value(qnorm, abs_value(QS(work, i)) * INV_SCALE(work, i));
+  for (i = 0; i < NY; ++i) bnorm = max_value(bnorm, abs_value(BS(work, i)) * INV_SCALE(work, NX + i));
 
   /* Initial point. One factorisation with S/Z = I serves two solves (as in
    * ECOS): the primal part (rhs [0; b; h]) is min 1/2 x'Px + 1/2|s|^2 s.t.
@@ -1896,9 +1999,9 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   for (i = 0; i < NZ; ++i) w[i] = 1.0;
   work->reg_x = settings->static_reg;
   factor(work, settings);
-  for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
-  for (i = 0; i < NY; ++i) rhs[NX + i] = work->bs[i];
-  for (i = 0; i < NZ; ++i) rhs[NX + NY + i] = data->h[i] * row_scale_g[i];
+  for (i = 0; i < NX; ++i) rhs[i] = -QS(work, i);
+  for (i = 0; i < NY; ++i) rhs[NX + i] = BS(work, i);
+  for (i = 0; i < NZ; ++i) rhs[NX + NY + i] = HS(work, i);
   /* The start needs no more than relative accuracy on the whole vector. */
   start_target(work, target);
   kkt_solve(work, refine, settings->static_reg, target);
@@ -1907,7 +2010,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   if (NZ > 0) {
     double shift_s = 0.0, shift_z = 0.0, sz = 0.0, sum_s = 0.0, sum_z = 0.0;
     for (i = 0; i < NZ; ++i) ss[i] = sol[NX + NY + i]; /* Gx - h of the combined solve, for now */
-    for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
+    for (i = 0; i < NX; ++i) rhs[i] = -QS(work, i);
     for (i = NX; i < DIM; ++i) rhs[i] = 0.0;
     start_target(work, target);
     kkt_solve(work, refine, settings->static_reg, target);
@@ -1933,33 +2036,27 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
   }
   /* The first-iteration convergence test sees no previous direction. */
-  memset(sol, 0, sizeof(work->sol));
+  memset(sol, 0, sizeof(double) * DIM);
 
   for (iter = 0; iter <= TG_QP_MAX_ITERATIONS_BOUND; ++iter) {
-    double pres, dres, pnorm, dnorm, gap, pobj, xpx;
-    mul_P(work, xs, work->Px);
+    double pres, dres, pnorm, dnorm, gap, pobj, xpx, norms[3];
+    double *aty_gtz = RES(work); /* A'y + G'z, free until the ray test */
     /* The Newton right-hand side's x and y parts are -r_d and -r_p, the same
      * for both solves; A x and G x are accumulated in place first. */
-    mul_csc_both(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), NY, xs, rhs + NX, ys, work->Aty);
-    mul_csc_both(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), NZ, xs, rg, zs, work->Gtz); /* rg = Gx for now */
-    for (i = 0; i < NX; ++i) rhs[i] = -(work->Px[i] + work->qs[i] + work->Aty[i] + work->Gtz[i]);
+    xpx = residual_products(work, aty_gtz, norms); /* rg = Gx for now */
     /* Tests in the units of the original problem. */
-    dres = unscaled_norm(rhs, work->inv_col_scale, NX) * inv_c;
-    dnorm = max_value(max_value(unscaled_norm(work->Px, work->inv_col_scale, NX),
-                                unscaled_norm(work->qs, work->inv_col_scale, NX)),
-                      max_value(unscaled_norm(work->Aty, work->inv_col_scale, NX),
-                                unscaled_norm(work->Gtz, work->inv_col_scale, NX))) * inv_c;
-    pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->inv_row_scale_a, NY),
-                                unscaled_norm(work->bs, work->inv_row_scale_a, NY)),
-                      max_value(max_value(unscaled_norm(rg, work->inv_row_scale_g, NZ), hnorm),
-                                unscaled_norm(ss, work->inv_row_scale_g, NZ)));
-    for (i = 0; i < NY; ++i) rhs[NX + i] = -(rhs[NX + i] - work->bs[i]);
-    for (i = 0; i < NZ; ++i) rg[i] += ss[i] - data->h[i] * row_scale_g[i];
-    pres = max_value(unscaled_norm(rhs + NX, work->inv_row_scale_a, NY),
-                     unscaled_norm(rg, work->inv_row_scale_g, NZ));
+    dres = unscaled_norm(rhs, work->scale_exp, NX) * inv_c;
+    dnorm = max_value(max_value(norms[0], qnorm), max_value(norms[1], norms[2])) * inv_c;
+    pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
+                                bnorm),
+                      max_value(max_value(unscaled_norm(rg, work->scale_exp + NX + NY, NZ), hnorm),
+                                unscaled_norm(ss, work->scale_exp + NX + NY, NZ)));
+    for (i = 0; i < NY; ++i) rhs[NX + i] = -(rhs[NX + i] - BS(work, i));
+    for (i = 0; i < NZ; ++i) rg[i] += ss[i] - HS(work, i);
+    pres = max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
+                     unscaled_norm(rg, work->scale_exp + NX + NY, NZ));
     gap = dot(ss, zs, NZ) * inv_c;
-    xpx = dot(xs, work->Px, NX);
-    pobj = (0.5 * xpx + dot(work->qs, xs, NX)) * inv_c;
+    pobj = (0.5 * xpx + dot_q(work, xs)) * inv_c;
     info->iterations = iter;
     info->primal_residual = pres;
     info->dual_residual = dres;
@@ -1976,11 +2073,13 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       break;
     }
     { /* Primal infeasibility: the iterates (y, z >= 0) as a Farkas certificate. */
-      double certificate = -dot(work->bs, ys, NY);
-      for (i = 0; i < NZ; ++i) certificate -= data->h[i] * row_scale_g[i] * zs[i];
+      double certificate = 0.0;
+      for (i = 0; i < NY; ++i) certificate += BS(work, i) * ys[i];
+      certificate = -certificate;
+      for (i = 0; i < NZ; ++i) certificate -= HS(work, i) * zs[i];
       if (certificate > 0.0) {
         double r = 0.0;
-        for (i = 0; i < NX; ++i) r = max_value(r, abs_value(work->Aty[i] + work->Gtz[i]) * work->inv_col_scale[i]);
+        for (i = 0; i < NX; ++i) r = max_value(r, abs_value(aty_gtz[i]) * INV_SCALE(work, i));
         if (r <= settings->tol_infeas * certificate) {
           info->status = TG_QP_PRIMAL_INFEASIBLE;
           info->infeasibility_residual = r / certificate;
@@ -1989,16 +2088,16 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       }
     }
     { /* Dual infeasibility: the last direction dx as a ray of descent. */
-      double descent = -dot(work->qs, sol, NX) * inv_c;
+      double descent = -dot_q(work, sol) * inv_c;
       /* Only a step that dominates the iterate can be a ray: skips the product otherwise. */
       if (descent > 0.0 && inf_norm(sol, NX) >= 0.5 * inf_norm(xs, NX)) {
-        double r, *ray = work->permuted, *image = work->res;
+        double r, *ray = PERMUTED(work), *image = RES(work);
         memset(ray + NX, 0, sizeof(double) * (NY + NZ));
         memcpy(ray, sol, sizeof(double) * NX);
         kkt_multiply(work, ray, image);
-        r = unscaled_norm(image, work->inv_col_scale, NX) * inv_c;
-        r = max_value(r, unscaled_norm(image + NX, work->inv_row_scale_a, NY));
-        for (i = 0; i < NZ; ++i) r = max_value(r, image[NX + NY + i] * work->inv_row_scale_g[i]);
+        r = unscaled_norm(image, work->scale_exp, NX) * inv_c;
+        r = max_value(r, unscaled_norm(image + NX, work->scale_exp + NX, NY));
+        for (i = 0; i < NZ; ++i) r = max_value(r, image[NX + NY + i] * INV_SCALE(work, NX + NY + i));
         if (r <= settings->tol_infeas * descent) {
           info->status = TG_QP_DUAL_INFEASIBLE;
           info->infeasibility_residual = r / descent;
@@ -2013,9 +2112,9 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
 
     {
-      /* dz_aff is kept in work->res between the two solves (free then), the
-       * combined ds in work->res after the second; ds_aff = -s - w dz_aff. */
-      double *dz_aff = work->res;
+      /* dz_aff is kept in RES between the two solves (free then), the
+       * combined ds in RES after the second; ds_aff = -s - w dz_aff. */
+      double *dz_aff = RES(work);
       double alpha, mu, mu_aff, sigma;
       /* Refinement targets (inexact Newton). A residual e left in a block
        * moves that block's residual to (1 - alpha) r + alpha e (the z
@@ -2033,8 +2132,8 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
         target[0] = max_value(max_value(REFINE_RATIO * dres,
                                         0.1 * gap_ratio * (settings->tol_abs + settings->tol_rel * dnorm)),
                               TARGET_MIN);
-        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->inv_row_scale_a, NY), floor_p);
-        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->inv_row_scale_g, NZ), floor_p);
+        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->scale_exp + NX, NY), floor_p);
+        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->scale_exp + NX + NY, NZ), floor_p);
       }
       for (i = 0; i < NZ; ++i) w[i] = ss[i] / zs[i];
       /* x pivots: static_reg, lowered with mu (to REG_X_FLOOR of it). A
@@ -2081,7 +2180,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       kkt_solve(work, refine, settings->static_reg, target);
       {
         /* ds = -(r_c + s dz) / z = -(rhs_z + r_g) - w dz, r_c / z being rhs_z + r_g. */
-        double *ds = work->res;
+        double *ds = RES(work);
         alpha = 1.0 / STEP_FRACTION;
         for (i = 0; i < NZ; ++i) {
           const double dz = sol[NX + NY + i], dsi = -(rhs[NX + NY + i] + rg[i]) - w[i] * dz;

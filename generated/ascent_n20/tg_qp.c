@@ -21,10 +21,8 @@
 #error "do not compile with -ffast-math or -ffinite-math-only: they remove the solver's NaN/Inf tests"
 #endif
 
-typedef unsigned short tg_qp_index;
-
 /* ---- pattern of the data ------------------------------------------------ */
-const int tg_qp_P_colptr[161 + 1] = { 0, 1, 3, 6, 7, 9, 12, 16, 17, 19, 22, 26, 27, 29, 32, 36, 37, 39, 42, 46, 47, 49, 52, 56, 57, 59,
+const uint16_t tg_qp_P_colptr[161 + 1] = { 0, 1, 3, 6, 7, 9, 12, 16, 17, 19, 22, 26, 27, 29, 32, 36, 37, 39, 42, 46, 47, 49, 52, 56, 57, 59,
   62, 66, 67, 69, 72, 76, 77, 79, 82, 86, 87, 89, 92, 96, 97, 99, 102, 106, 107, 109, 112, 116, 117,
   119, 122, 126, 127, 129, 132, 136, 137, 139, 142, 146, 147, 149, 152, 156, 157, 159, 162, 166,
   167, 169, 172, 176, 177, 179, 182, 186, 187, 189, 192, 196, 197, 198, 199, 200, 201, 202, 203,
@@ -32,7 +30,7 @@ const int tg_qp_P_colptr[161 + 1] = { 0, 1, 3, 6, 7, 9, 12, 16, 17, 19, 22, 26, 
   223, 224, 225, 226, 227, 228, 229, 230, 231, 232, 233, 234, 235, 236, 237, 238, 239, 240, 241,
   242, 243, 244, 245, 246, 247, 248, 249, 250, 251, 252, 253, 254, 255, 256, 257, 258, 259, 260,
   261, 262, 263, 264, 265, 266, 267, 268, 269, 270, 271, 272, 273, 274, 275, 276, 277, 278 };
-const int tg_qp_P_rowind[278] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6, 7, 4, 8, 5, 8, 9, 6, 8, 9, 10, 11, 8, 12, 9, 12,
+const uint8_t tg_qp_P_rowind[278] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6, 7, 4, 8, 5, 8, 9, 6, 8, 9, 10, 11, 8, 12, 9, 12,
   13, 10, 12, 13, 14, 15, 12, 16, 13, 16, 17, 14, 16, 17, 18, 19, 16, 20, 17, 20, 21, 18, 20, 21,
   22, 23, 20, 24, 21, 24, 25, 22, 24, 25, 26, 27, 24, 28, 25, 28, 29, 26, 28, 29, 30, 31, 28, 32,
   29, 32, 33, 30, 32, 33, 34, 35, 32, 36, 33, 36, 37, 34, 36, 37, 38, 39, 36, 40, 37, 40, 41, 38,
@@ -44,7 +42,7 @@ const int tg_qp_P_rowind[278] = { 0, 0, 1, 0, 1, 2, 3, 0, 4, 1, 4, 5, 2, 4, 5, 6
   105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118, 119, 120, 121, 122, 123,
   124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 135, 136, 137, 138, 139, 140, 141, 142,
   143, 144, 145, 146, 147, 148, 149, 150, 151, 152, 153, 154, 155, 156, 157, 158, 159, 160 };
-const int tg_qp_A_colptr[161 + 1] = { 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 34, 36, 38, 40, 42, 44, 46, 48, 50,
+const uint8_t tg_qp_A_colptr[161 + 1] = { 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 34, 36, 38, 40, 42, 44, 46, 48, 50,
   52, 54, 56, 58, 60, 62, 64, 66, 68, 70, 72, 74, 76, 78, 80, 82, 84, 86, 88, 90, 92, 94, 96, 98,
   100, 102, 104, 106, 108, 110, 112, 114, 116, 118, 120, 122, 124, 126, 128, 130, 132, 134, 136,
   138, 140, 142, 144, 146, 148, 150, 152, 153, 154, 155, 156, 156, 156, 156, 156, 156, 156, 156,
@@ -52,14 +50,14 @@ const int tg_qp_A_colptr[161 + 1] = { 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22,
   156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156,
   156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 156, 158, 160, 162,
   164, 166, 168, 170, 172, 174, 176, 178, 180, 182, 184, 186, 188, 190, 192, 194, 195 };
-const int tg_qp_A_rowind[195] = { 0, 1, 0, 1, 0, 1, 0, 1, 1, 2, 1, 2, 1, 2, 1, 2, 2, 3, 2, 3, 2, 3, 2, 3, 3, 4, 3, 4, 3, 4, 3, 4, 4,
+const uint8_t tg_qp_A_rowind[195] = { 0, 1, 0, 1, 0, 1, 0, 1, 1, 2, 1, 2, 1, 2, 1, 2, 2, 3, 2, 3, 2, 3, 2, 3, 3, 4, 3, 4, 3, 4, 3, 4, 4,
   5, 4, 5, 4, 5, 4, 5, 5, 6, 5, 6, 5, 6, 5, 6, 6, 7, 6, 7, 6, 7, 6, 7, 7, 8, 7, 8, 7, 8, 7, 8, 8, 9,
   8, 9, 8, 9, 8, 9, 9, 10, 9, 10, 9, 10, 9, 10, 10, 11, 10, 11, 10, 11, 10, 11, 11, 12, 11, 12, 11,
   12, 11, 12, 12, 13, 12, 13, 12, 13, 12, 13, 13, 14, 13, 14, 13, 14, 13, 14, 14, 15, 14, 15, 14,
   15, 14, 15, 15, 16, 15, 16, 15, 16, 15, 16, 16, 17, 16, 17, 16, 17, 16, 17, 17, 18, 17, 18, 17,
   18, 17, 18, 18, 19, 18, 19, 18, 19, 18, 19, 19, 19, 19, 19, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6,
   7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13, 14, 14, 15, 15, 16, 16, 17, 17, 18, 18, 19, 19 };
-const int tg_qp_G_colptr[161 + 1] = { 0, 38, 76, 114, 132, 172, 212, 252, 270, 310, 350, 390, 408, 448, 488, 528, 546, 586, 626, 666,
+const uint16_t tg_qp_G_colptr[161 + 1] = { 0, 38, 76, 114, 132, 172, 212, 252, 270, 310, 350, 390, 408, 448, 488, 528, 546, 586, 626, 666,
   684, 724, 764, 804, 822, 862, 902, 942, 960, 1000, 1040, 1080, 1098, 1138, 1178, 1218, 1236, 1276,
   1316, 1356, 1374, 1414, 1454, 1494, 1512, 1552, 1592, 1632, 1650, 1690, 1730, 1770, 1788, 1828,
   1868, 1908, 1926, 1966, 2006, 2046, 2064, 2104, 2144, 2184, 2202, 2242, 2282, 2322, 2340, 2380,
@@ -69,7 +67,7 @@ const int tg_qp_G_colptr[161 + 1] = { 0, 38, 76, 114, 132, 172, 212, 252, 270, 3
   3022, 3033, 3044, 3055, 3058, 3061, 3064, 3067, 3070, 3073, 3076, 3079, 3082, 3085, 3088, 3091,
   3094, 3097, 3100, 3103, 3106, 3109, 3112, 3115, 3123, 3131, 3139, 3147, 3155, 3163, 3171, 3179,
   3187, 3195, 3203, 3211, 3219, 3227, 3235, 3243, 3251, 3259, 3267, 3275 };
-const int tg_qp_G_rowind[3275] = { 0, 1, 2, 3, 80, 81, 82, 83, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 135,
+const uint16_t tg_qp_G_rowind[3275] = { 0, 1, 2, 3, 80, 81, 82, 83, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 135,
   136, 137, 138, 139, 140, 141, 142, 143, 144, 145, 290, 291, 292, 293, 391, 471, 0, 1, 2, 3, 80,
   81, 82, 83, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 135, 136, 137, 138,
   139, 140, 141, 142, 143, 144, 145, 290, 291, 292, 293, 392, 472, 0, 1, 2, 3, 80, 81, 82, 83, 122,
@@ -234,16 +232,73 @@ const int tg_qp_G_rowind[3275] = { 0, 1, 2, 3, 80, 81, 82, 83, 122, 123, 124, 12
   65, 66, 67, 112, 113, 114, 115, 68, 69, 70, 71, 114, 115, 116, 117, 72, 73, 74, 75, 116, 117, 118,
   119, 76, 77, 78, 79, 118, 119, 120, 121 };
 
+#define NX TG_QP_N
+#define NY TG_QP_P
+#define NZ TG_QP_M
+#define DIM TG_QP_KKT_DIM
+#define FDIM TG_QP_FACTOR_DIM /* dimension of the factored matrix */
+#define FNNZ TG_QP_KKT_NNZ    /* its upper triangle */
+#define SCALING_BOUND 25
+/* Fraction of the step to the boundary of the positive orthant. */
+#define STEP_FRACTION 0.99
+/* Refinement: a block's residual target relative to the residual its step
+ * reduces, and the smallest target (keeps the ratios finite). */
+#define REFINE_RATIO 1e-2
+#define TARGET_MIN 1e-300
+#define REG_X_FLOOR 1e-2
+/* The start's solves: a few digits suffice, the point is shifted anyway. */
+#define START_ACCURACY 1e-4
+
+/* Ruiz factors are powers of two 2^e, e in [-SCALE_EXP_MAX, SCALE_EXP_MAX]
+ * (no data is scaled to 0/inf); the workspace keeps only e (scale_exp: the
+ * x columns, then the rows of A, then the rows of G, as the KKT vectors),
+ * a factor and its inverse are read from this table. */
+#define SCALE_EXP_MAX 20
+static const double pow2_table[2 * SCALE_EXP_MAX + 1] = {
+  9.5367431640625e-07, 1.9073486328125e-06, 3.814697265625e-06, 7.62939453125e-06, 1.52587890625e-05, 3.0517578125e-05,
+  6.103515625e-05, 0.0001220703125, 0.000244140625, 0.00048828125, 0.0009765625, 0.001953125,
+  0.00390625, 0.0078125, 0.015625, 0.03125, 0.0625, 0.125,
+  0.25, 0.5, 1.0, 2.0, 4.0, 8.0,
+  16.0, 32.0, 64.0, 128.0, 256.0, 512.0,
+  1024.0, 2048.0, 4096.0, 8192.0, 16384.0, 32768.0,
+  65536.0, 131072.0, 262144.0, 524288.0, 1048576.0
+};
+#define SCALE(w, i) (pow2_table[SCALE_EXP_MAX + (w)->scale_exp[i]])
+#define INV_SCALE(w, i) (pow2_table[SCALE_EXP_MAX - (w)->scale_exp[i]])
+
+/* The scaled data are never stored whole: a value times a product of
+ * powers of two is exact, so these equal the values the scaling passes
+ * would leave in a copy (as long as scaled data stay in the normal range).
+ * P also carries the cost scale; q, b, h are scaled where used. */
+#define RAW_P(w, k, i, j) ((w)->data->P[k] * (SCALE(w, i) * SCALE(w, j) * (w)->cost_scale))
+#define RAW_A(w, k, r, j) ((w)->data->A[k] * (SCALE(w, NX + (r)) * SCALE(w, j)))
+#define RAW_G(w, k, r, j) ((w)->data->G[k] * (SCALE(w, NX + NY + (r)) * SCALE(w, j)))
+#define QS(w, i) ((w)->data->q[i] * (SCALE(w, i) * (w)->cost_scale))
+#define BS(w, i) ((w)->data->b[i] * SCALE(w, NX + (i)))
+#define HS(w, i) ((w)->data->h[i] * SCALE(w, NX + NY + (i)))
+
+/* work->kkt holds sol, res and permuted of the solves (res and permuted
+ * also serve the norms of the scaling, the ray test and an iteration's
+ * A'y + G'z; sol also keeps the last direction for the ray test) and, in
+ * the condensed form, the assembled matrix H, the factorisation's scatter
+ * vector and the scales of the factored unknowns: the factorisation runs
+ * only when none of the three is live (before the solves that fill them,
+ * after the ray test). */
+#define SOL(w) ((w)->kkt)
+#define RES(w) ((w)->kkt + DIM)
+#define PERMUTED(w) ((w)->kkt + 2 * DIM)
+
 /* ---- condensed KKT structure ---------------------------------------------- */
 /* 551 of the 551 rows of G (those with at most 12 entries) are
  * eliminated: dz_E = W (G_E dx - r_E), W = (S_E/Z_E + reg)^-1, leaving
  *   [ P + G_E'W G_E   A'   G_K'   ]
  *   [ A               0    0      ]   (+ static regularisation)
  *   [ G_K             0   -S_K/Z_K ]
- * assembled into work->H every iteration from the tables below (permuted
- * upper triangle, diagonal last in a column). perm[k]: index in the full KKT
- * system of position k (x: < N, y: < N+P, kept z row: N+P+row). */
-static const tg_qp_index kkt_perm[181] = { 81, 80, 161, 100, 121, 141, 3, 162, 101, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132,
+ * assembled into H every iteration from the tables below (permuted upper
+ * triangle, diagonal last in a column). perm[k]: index in the full KKT
+ * system of position k (x: < N, y: < N+P, kept z row: N+P+row). Each table
+ * has the narrowest integer type that holds its values. */
+static const uint8_t kkt_perm[181] = { 81, 80, 161, 100, 121, 141, 3, 162, 101, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132,
   133, 134, 135, 136, 137, 138, 139, 98, 99, 140, 120, 160, 180, 76, 77, 79, 119, 78, 97, 159, 179,
   72, 73, 75, 118, 74, 96, 158, 178, 68, 69, 71, 117, 70, 95, 157, 177, 64, 65, 67, 116, 66, 94,
   156, 176, 60, 61, 63, 115, 62, 93, 155, 175, 56, 57, 59, 114, 58, 92, 154, 174, 52, 53, 55, 113,
@@ -252,7 +307,7 @@ static const tg_qp_index kkt_perm[181] = { 81, 80, 161, 100, 121, 141, 3, 162, 1
   28, 29, 31, 107, 30, 85, 147, 167, 24, 25, 27, 106, 26, 84, 146, 166, 20, 21, 23, 105, 22, 83,
   145, 165, 16, 17, 19, 104, 18, 82, 144, 164, 12, 13, 15, 103, 14, 143, 163, 0, 1, 2, 4, 5, 6, 142,
   7, 8, 9, 11, 102, 10 };
-static const int kkt_colptr[181 + 1] = { 0, 1, 2, 3, 4, 5, 9, 12, 15, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34,
+static const uint16_t kkt_colptr[181 + 1] = { 0, 1, 2, 3, 4, 5, 9, 12, 15, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34,
   35, 36, 37, 38, 39, 40, 43, 45, 52, 60, 65, 70, 81, 82, 90, 92, 107, 123, 133, 138, 157, 158, 166,
   168, 187, 207, 217, 222, 245, 246, 254, 256, 275, 295, 305, 310, 333, 334, 342, 344, 363, 383,
   393, 398, 421, 422, 430, 432, 451, 471, 481, 486, 509, 510, 518, 520, 539, 559, 569, 574, 597,
@@ -262,7 +317,7 @@ static const int kkt_colptr[181 + 1] = { 0, 1, 2, 3, 4, 5, 9, 12, 15, 18, 19, 20
   1190, 1213, 1214, 1222, 1224, 1243, 1263, 1273, 1278, 1301, 1302, 1310, 1312, 1331, 1351, 1361,
   1366, 1389, 1390, 1398, 1400, 1419, 1439, 1449, 1454, 1477, 1485, 1487, 1497, 1508, 1520, 1539,
   1559, 1580, 1593, 1604, 1631, 1659, 1676, 1689, 1720 };
-static const tg_qp_index kkt_rowind[1720] = { 0, 1, 2, 3, 4, 1, 2, 3, 5, 2, 3, 6, 5, 6, 7, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+static const uint8_t kkt_rowind[1720] = { 0, 1, 2, 3, 4, 1, 2, 3, 5, 2, 3, 6, 5, 6, 7, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
   20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 28, 30, 31, 31, 32, 26, 28, 29, 30, 31, 32, 33, 26,
   28, 29, 30, 31, 32, 33, 34, 30, 32, 33, 34, 35, 31, 33, 34, 35, 36, 26, 28, 29, 30, 31, 32, 33,
   34, 35, 36, 37, 38, 27, 31, 32, 33, 34, 36, 37, 39, 39, 40, 25, 26, 27, 29, 30, 31, 32, 33, 34,
@@ -341,9 +396,8 @@ static const tg_qp_index kkt_rowind[1720] = { 0, 1, 2, 3, 4, 1, 2, 3, 5, 2, 3, 6
   177, 178, 166, 168, 169, 170, 171, 172, 173, 174, 175, 176, 177, 178, 179, 9, 10, 11, 153, 154,
   155, 156, 157, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 169, 170, 171, 172, 173,
   174, 175, 176, 177, 178, 179, 180 };
-/* Position in H of each P value, each A value and each value of a kept row
- * of G (kept_val: its index in the G values). */
-static const int P_to_H[278] = { 1496, 1506, 1507, 1517, 1518, 1519, 11, 1535, 1538, 1555, 1557, 1558, 1576, 1577, 1578, 1579,
+/* Position in H of each P value and each A value. */
+static const uint16_t P_to_H[278] = { 1496, 1506, 1507, 1517, 1518, 1519, 11, 1535, 1538, 1555, 1557, 1558, 1576, 1577, 1578, 1579,
   1603, 1625, 1630, 1653, 1657, 1658, 1712, 1715, 1716, 1719, 1675, 1615, 1418, 1643, 1437, 1438,
   1704, 1472, 1473, 1476, 1448, 1411, 1330, 1431, 1349, 1350, 1469, 1384, 1385, 1388, 1360, 1323,
   1242, 1343, 1261, 1262, 1381, 1296, 1297, 1300, 1272, 1235, 1154, 1255, 1173, 1174, 1293, 1208,
@@ -359,7 +413,7 @@ static const int P_to_H[278] = { 1496, 1506, 1507, 1517, 1518, 1519, 11, 1535, 1
   221, 137, 69, 39, 4, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 38,
   8, 1592, 1484, 1397, 1309, 1221, 1133, 1045, 957, 869, 781, 693, 605, 517, 429, 341, 253, 165, 89,
   42 };
-static const int A_to_H[195] = { 1488, 1493, 1498, 1503, 1509, 1514, 9, 13, 1524, 1534, 1543, 1553, 1563, 1573, 1594, 1596, 1621,
+static const uint16_t A_to_H[195] = { 1488, 1493, 1498, 1503, 1509, 1514, 9, 13, 1524, 1534, 1543, 1553, 1563, 1573, 1594, 1596, 1621,
   1614, 1648, 1641, 1706, 1699, 1665, 1659, 1417, 1410, 1436, 1429, 1471, 1464, 1445, 1439, 1329,
   1322, 1348, 1341, 1383, 1376, 1357, 1351, 1241, 1234, 1260, 1253, 1295, 1288, 1269, 1263, 1153,
   1146, 1172, 1165, 1207, 1200, 1181, 1175, 1065, 1058, 1084, 1077, 1119, 1112, 1093, 1087, 977,
@@ -370,41 +424,13 @@ static const int A_to_H[195] = { 1488, 1493, 1498, 1503, 1509, 1514, 9, 13, 1524
   232, 213, 207, 105, 98, 120, 113, 151, 144, 129, 123, 50, 57, 75, 61, 6, 12, 1582, 1585, 1485,
   1479, 1398, 1392, 1310, 1304, 1222, 1216, 1134, 1128, 1046, 1040, 958, 952, 870, 864, 782, 776,
   694, 688, 606, 600, 518, 512, 430, 424, 342, 336, 254, 248, 166, 160, 90, 84, 43 };
-static const int kept_val[1] = { 0 };
-static const int kept_pos[1] = { 0 };
-/* Eliminated row e is row elim_row[e] of G; its values G[elim_val[a]] sit in
+/* (no row of G is kept) */
+/* Eliminated row e is row ELIM_ROW(e) of G; its values G[elim_val[a]] sit in
  * columns elim_col[a] for a in elim_ptr[e] .. elim_ptr[e+1]-1; pair_pos: for
  * each such row and each pair a <= b of its entries (a-major), the position
  * in H of the product g_a g_b. */
-static const int elim_row[551] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26,
-  27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50,
-  51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74,
-  75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98,
-  99, 100, 101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118,
-  119, 120, 121, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 135, 136, 137,
-  138, 139, 140, 141, 142, 143, 144, 145, 146, 147, 148, 149, 150, 151, 152, 153, 154, 155, 156,
-  157, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 169, 170, 171, 172, 173, 174, 175,
-  176, 177, 178, 179, 180, 181, 182, 183, 184, 185, 186, 187, 188, 189, 190, 191, 192, 193, 194,
-  195, 196, 197, 198, 199, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210, 211, 212, 213,
-  214, 215, 216, 217, 218, 219, 220, 221, 222, 223, 224, 225, 226, 227, 228, 229, 230, 231, 232,
-  233, 234, 235, 236, 237, 238, 239, 240, 241, 242, 243, 244, 245, 246, 247, 248, 249, 250, 251,
-  252, 253, 254, 255, 256, 257, 258, 259, 260, 261, 262, 263, 264, 265, 266, 267, 268, 269, 270,
-  271, 272, 273, 274, 275, 276, 277, 278, 279, 280, 281, 282, 283, 284, 285, 286, 287, 288, 289,
-  290, 291, 292, 293, 294, 295, 296, 297, 298, 299, 300, 301, 302, 303, 304, 305, 306, 307, 308,
-  309, 310, 311, 312, 313, 314, 315, 316, 317, 318, 319, 320, 321, 322, 323, 324, 325, 326, 327,
-  328, 329, 330, 331, 332, 333, 334, 335, 336, 337, 338, 339, 340, 341, 342, 343, 344, 345, 346,
-  347, 348, 349, 350, 351, 352, 353, 354, 355, 356, 357, 358, 359, 360, 361, 362, 363, 364, 365,
-  366, 367, 368, 369, 370, 371, 372, 373, 374, 375, 376, 377, 378, 379, 380, 381, 382, 383, 384,
-  385, 386, 387, 388, 389, 390, 391, 392, 393, 394, 395, 396, 397, 398, 399, 400, 401, 402, 403,
-  404, 405, 406, 407, 408, 409, 410, 411, 412, 413, 414, 415, 416, 417, 418, 419, 420, 421, 422,
-  423, 424, 425, 426, 427, 428, 429, 430, 431, 432, 433, 434, 435, 436, 437, 438, 439, 440, 441,
-  442, 443, 444, 445, 446, 447, 448, 449, 450, 451, 452, 453, 454, 455, 456, 457, 458, 459, 460,
-  461, 462, 463, 464, 465, 466, 467, 468, 469, 470, 471, 472, 473, 474, 475, 476, 477, 478, 479,
-  480, 481, 482, 483, 484, 485, 486, 487, 488, 489, 490, 491, 492, 493, 494, 495, 496, 497, 498,
-  499, 500, 501, 502, 503, 504, 505, 506, 507, 508, 509, 510, 511, 512, 513, 514, 515, 516, 517,
-  518, 519, 520, 521, 522, 523, 524, 525, 526, 527, 528, 529, 530, 531, 532, 533, 534, 535, 536,
-  537, 538, 539, 540, 541, 542, 543, 544, 545, 546, 547, 548, 549, 550 };
-static const int elim_ptr[551 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115,
+#define ELIM_ROW(e) (e) /* every row of G, in order: no table */
+static const uint16_t elim_ptr[551 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115,
   120, 125, 130, 135, 140, 145, 150, 155, 160, 165, 170, 175, 180, 185, 190, 195, 200, 205, 210,
   215, 220, 225, 230, 235, 240, 245, 250, 255, 260, 265, 270, 275, 280, 285, 290, 295, 300, 305,
   310, 315, 320, 325, 330, 335, 340, 345, 350, 355, 360, 365, 370, 375, 380, 385, 390, 395, 400,
@@ -437,7 +463,7 @@ static const int elim_ptr[551 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50,
   3232, 3233, 3234, 3235, 3236, 3237, 3238, 3239, 3240, 3241, 3242, 3243, 3244, 3245, 3246, 3247,
   3248, 3249, 3250, 3251, 3252, 3253, 3254, 3255, 3256, 3257, 3258, 3259, 3260, 3261, 3262, 3263,
   3264, 3265, 3266, 3267, 3268, 3269, 3270, 3271, 3272, 3273, 3274, 3275 };
-static const int elim_val[3275] = { 0, 38, 76, 2724, 3115, 1, 39, 77, 2725, 3116, 2, 40, 78, 2726, 3117, 3, 41, 79, 2727, 3118, 132,
+static const uint16_t elim_val[3275] = { 0, 38, 76, 2724, 3115, 1, 39, 77, 2725, 3116, 2, 40, 78, 2726, 3117, 3, 41, 79, 2727, 3118, 132,
   172, 212, 2729, 3123, 133, 173, 213, 2730, 3124, 134, 174, 214, 2731, 3125, 135, 175, 215, 2732,
   3126, 270, 310, 350, 2734, 3131, 271, 311, 351, 2735, 3132, 272, 312, 352, 2736, 3133, 273, 313,
   353, 2737, 3134, 408, 448, 488, 2739, 3139, 409, 449, 489, 2740, 3140, 410, 450, 490, 2741, 3141,
@@ -630,7 +656,7 @@ static const int elim_val[3275] = { 0, 38, 76, 2724, 3115, 1, 39, 77, 2725, 3116
   1217, 1235, 1275, 1315, 1355, 1373, 1413, 1453, 1493, 1511, 1551, 1591, 1631, 1649, 1689, 1729,
   1769, 1787, 1827, 1867, 1907, 1925, 1965, 2005, 2045, 2063, 2103, 2143, 2183, 2201, 2241, 2281,
   2321, 2339, 2379, 2419, 2459, 2477, 2517, 2557, 2597, 2615, 2645, 2675, 2705, 2723 };
-static const tg_qp_index elim_col[3275] = { 0, 1, 2, 80, 141, 0, 1, 2, 80, 141, 0, 1, 2, 80, 141, 0, 1, 2, 80, 141, 4, 5, 6, 81, 142, 4, 5, 6,
+static const uint8_t elim_col[3275] = { 0, 1, 2, 80, 141, 0, 1, 2, 80, 141, 0, 1, 2, 80, 141, 0, 1, 2, 80, 141, 4, 5, 6, 81, 142, 4, 5, 6,
   81, 142, 4, 5, 6, 81, 142, 4, 5, 6, 81, 142, 8, 9, 10, 82, 143, 8, 9, 10, 82, 143, 8, 9, 10, 82,
   143, 8, 9, 10, 82, 143, 12, 13, 14, 83, 144, 12, 13, 14, 83, 144, 12, 13, 14, 83, 144, 12, 13, 14,
   83, 144, 16, 17, 18, 84, 145, 16, 17, 18, 84, 145, 16, 17, 18, 84, 145, 16, 17, 18, 84, 145, 20,
@@ -766,7 +792,7 @@ static const tg_qp_index elim_col[3275] = { 0, 1, 2, 80, 141, 0, 1, 2, 80, 141, 
   29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52,
   53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76,
   77, 78, 79 };
-static const int pair_pos[17283] = { 1496, 1506, 1517, 1487, 1491, 1507, 1518, 1497, 1501, 1519, 1508, 1512, 1, 5, 8, 1496, 1506, 1517,
+static const uint16_t pair_pos[17283] = { 1496, 1506, 1517, 1487, 1491, 1507, 1518, 1497, 1501, 1519, 1508, 1512, 1, 5, 8, 1496, 1506, 1517,
   1487, 1491, 1507, 1518, 1497, 1501, 1519, 1508, 1512, 1, 5, 8, 1496, 1506, 1517, 1487, 1491, 1507,
   1518, 1497, 1501, 1519, 1508, 1512, 1, 5, 8, 1496, 1506, 1517, 1487, 1491, 1507, 1518, 1497, 1501,
   1519, 1508, 1512, 1, 5, 8, 1538, 1557, 1577, 1520, 1589, 1558, 1578, 1539, 1590, 1579, 1559, 1591,
@@ -1741,10 +1767,9 @@ static const int pair_pos[17283] = { 1496, 1506, 1517, 1487, 1491, 1507, 1518, 1
   470, 508, 480, 362, 382, 420, 392, 274, 294, 332, 304, 186, 206, 244, 216, 106, 122, 156, 132, 51,
   59, 80, 64 };
 #define ELIM_COUNT 551
-#define KEPT_NNZ 0
 
 /* ---- symbolic LDL' (ordering "amd", nnz(L) = 1597) ---------- */
-static const int L_colptr[181 + 1] = { 0, 4, 8, 13, 18, 24, 34, 44, 53, 61, 70, 79, 88, 97, 106, 115, 124, 133, 142, 151, 160, 169, 178,
+static const uint16_t L_colptr[181 + 1] = { 0, 4, 8, 13, 18, 24, 34, 44, 53, 61, 70, 79, 88, 97, 106, 115, 124, 133, 142, 151, 160, 169, 178,
   187, 196, 205, 214, 223, 227, 231, 237, 245, 255, 265, 277, 288, 298, 307, 315, 319, 329, 339,
   351, 362, 372, 381, 389, 393, 403, 413, 425, 436, 446, 455, 463, 467, 477, 487, 499, 510, 520,
   529, 537, 541, 551, 561, 573, 584, 594, 603, 611, 615, 625, 635, 647, 658, 668, 677, 685, 689,
@@ -1755,7 +1780,7 @@ static const int L_colptr[181 + 1] = { 0, 4, 8, 13, 18, 24, 34, 44, 53, 61, 70, 
   1343, 1351, 1355, 1365, 1375, 1387, 1398, 1408, 1417, 1425, 1429, 1439, 1449, 1461, 1472, 1482,
   1491, 1499, 1509, 1519, 1531, 1542, 1552, 1561, 1569, 1576, 1582, 1587, 1591, 1594, 1596, 1597,
   1597 };
-static const tg_qp_index L_rowind[1597] = { 171, 172, 173, 174, 5, 168, 169, 170, 5, 6, 168, 169, 170, 5, 6, 168, 169, 170, 168, 169, 170,
+static const uint8_t L_rowind[1597] = { 171, 172, 173, 174, 5, 168, 169, 170, 5, 6, 168, 169, 170, 5, 6, 168, 169, 170, 168, 169, 170,
   171, 172, 173, 6, 7, 8, 168, 169, 170, 171, 172, 173, 174, 7, 8, 168, 169, 170, 171, 172, 173,
   174, 175, 8, 168, 169, 170, 171, 172, 173, 174, 175, 168, 169, 170, 171, 172, 173, 174, 175, 168,
   169, 170, 171, 172, 173, 176, 177, 180, 161, 162, 165, 171, 172, 173, 176, 177, 180, 153, 154,
@@ -1835,7 +1860,7 @@ static const tg_qp_index L_rowind[1597] = { 171, 172, 173, 174, 5, 168, 169, 170
 /* Row k of L: columns row_col[row_ptr[k] .. row_ptr[k+1]-1] ascending, and
  * the position of L(k, j) in L_rowind, which is also the end of the part of
  * column j that row k's elimination needs. */
-static const int row_ptr[181 + 1] = { 0, 0, 0, 0, 0, 0, 3, 6, 8, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11,
+static const uint16_t row_ptr[181 + 1] = { 0, 0, 0, 0, 0, 0, 3, 6, 8, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11,
   11, 11, 11, 11, 11, 13, 14, 20, 27, 32, 37, 47, 47, 55, 56, 70, 85, 95, 100, 118, 118, 126, 127,
   145, 164, 174, 179, 201, 201, 209, 210, 228, 247, 257, 262, 284, 284, 292, 293, 311, 330, 340,
   345, 367, 367, 375, 376, 394, 413, 423, 428, 450, 450, 458, 459, 477, 496, 506, 511, 533, 533,
@@ -1845,7 +1870,7 @@ static const int row_ptr[181 + 1] = { 0, 0, 0, 0, 0, 0, 3, 6, 8, 11, 11, 11, 11,
   1114, 1122, 1123, 1141, 1160, 1170, 1175, 1197, 1197, 1205, 1206, 1224, 1243, 1253, 1258, 1280,
   1280, 1288, 1289, 1307, 1326, 1336, 1341, 1363, 1371, 1372, 1381, 1391, 1402, 1420, 1439, 1459,
   1472, 1483, 1509, 1536, 1554, 1567, 1597 };
-static const tg_qp_index row_col[1597] = { 1, 2, 3, 2, 3, 5, 5, 6, 5, 6, 7, 28, 30, 31, 26, 28, 29, 30, 31, 32, 26, 28, 29, 30, 31, 32, 33,
+static const uint8_t row_col[1597] = { 1, 2, 3, 2, 3, 5, 5, 6, 5, 6, 7, 28, 30, 31, 26, 28, 29, 30, 31, 32, 26, 28, 29, 30, 31, 32, 33,
   30, 31, 32, 33, 34, 31, 32, 33, 34, 35, 26, 28, 29, 30, 31, 32, 33, 34, 35, 36, 27, 31, 32, 33,
   34, 35, 36, 37, 39, 25, 26, 27, 29, 30, 31, 32, 33, 34, 35, 36, 37, 39, 40, 25, 26, 27, 29, 30,
   31, 32, 33, 34, 35, 36, 37, 39, 40, 41, 32, 33, 34, 35, 36, 37, 39, 40, 41, 42, 39, 40, 41, 42,
@@ -1918,7 +1943,7 @@ static const tg_qp_index row_col[1597] = { 1, 2, 3, 2, 3, 5, 5, 6, 5, 6, 7, 28, 
   167, 168, 169, 170, 171, 172, 173, 174, 175, 176, 177, 166, 167, 168, 169, 170, 171, 172, 173,
   174, 175, 176, 177, 178, 9, 10, 11, 153, 154, 155, 156, 157, 158, 159, 160, 161, 162, 163, 164,
   165, 166, 167, 168, 169, 170, 171, 172, 173, 174, 175, 176, 177, 178, 179 };
-static const int row_pos[1597] = { 4, 8, 13, 9, 14, 24, 25, 34, 26, 35, 44, 227, 237, 245, 214, 228, 231, 238, 246, 255, 215, 229,
+static const uint16_t row_pos[1597] = { 4, 8, 13, 9, 14, 24, 25, 34, 26, 35, 44, 227, 237, 245, 214, 228, 231, 238, 246, 255, 215, 229,
   232, 239, 247, 256, 265, 240, 248, 257, 266, 277, 249, 258, 267, 278, 288, 216, 230, 233, 241,
   250, 259, 268, 279, 289, 298, 223, 251, 260, 269, 280, 290, 299, 307, 319, 205, 217, 224, 234,
   242, 252, 261, 270, 281, 291, 300, 308, 320, 329, 206, 218, 225, 235, 243, 253, 262, 271, 282,
@@ -2008,29 +2033,17 @@ static const int row_pos[1597] = { 4, 8, 13, 9, 14, 24, 25, 34, 26, 35, 44, 227,
   1460, 1471, 1481, 1490, 1498, 1508, 1518, 1530, 1541, 1551, 1560, 1568, 1575, 1581, 1586, 1590,
   1593, 1595, 1596 };
 
-/* The scaled data, one array so that the KKT tables can index all of it. */
-#define PS(w) ((w)->vals)
-#define AS(w) ((w)->vals + TG_QP_P_NNZ)
-#define GS(w) ((w)->vals + TG_QP_P_NNZ + TG_QP_A_NNZ)
-
-#define NX TG_QP_N
-#define NY TG_QP_P
-#define NZ TG_QP_M
-#define DIM TG_QP_KKT_DIM
-#define FDIM TG_QP_FACTOR_DIM /* dimension of the factored matrix */
-#define SCALING_BOUND 25
-/* Fraction of the step to the boundary of the positive orthant. */
-#define STEP_FRACTION 0.99
-/* Refinement: a block's residual target relative to the residual its step
- * reduces, and the smallest target (keeps the ratios finite). */
-#define REFINE_RATIO 1e-2
-#define TARGET_MIN 1e-300
-#define REG_X_FLOOR 1e-2
-/* The start's solves: a few digits suffice, the point is shifted anyway. */
-#define START_ACCURACY 1e-4
-/* Ruiz factors are kept in [2^-20, 2^20] so that no data is scaled to 0/inf. */
-#define SCALE_MIN 9.5367431640625e-07
-#define SCALE_MAX 1048576.0
+/* The scaled data are formed where used (no copy in the workspace). */
+#define P_VAL(w, k, i, j) RAW_P(w, k, i, j)
+#define A_VAL(w, k, r, j) RAW_A(w, k, r, j)
+#define G_VAL(w, k, r, j) RAW_G(w, k, r, j)
+#define store_scaled_values(w) ((void)(w))
+/* The assembled matrix, the factorisation's scatter vector and the scales
+ * of the factored unknowns live in the vectors of the solves (dead while
+ * the factorisation runs). */
+#define HMAT(w) ((w)->kkt)
+#define SCATTER(w) ((w)->kkt + FNNZ)
+#define DSCALE(w) ((w)->kkt + FNNZ + FDIM)
 
 void tg_qp_default_settings(tg_qp_settings *settings) {
   settings->max_iterations = 40;
@@ -2062,12 +2075,12 @@ static double inf_norm(const double *v, int count) {
   return r;
 }
 
-/* max_i |v_i| * inv_scale_i: the infinity norm of a vector in unscaled
- * units (the inverse scales are exact powers of two). */
-static double unscaled_norm(const double *v, const float *inv_scale, int count) {
+/* max_i |v_i| 2^-e_i: the infinity norm of a vector in unscaled units (the
+ * inverse scales are exact powers of two). */
+static double unscaled_norm(const double *v, const signed char *e, int count) {
   double r = 0.0;
   int i;
-  for (i = 0; i < count; ++i) r = max_value(r, abs_value(v[i]) * inv_scale[i]);
+  for (i = 0; i < count; ++i) r = max_value(r, abs_value(v[i]) * pow2_table[SCALE_EXP_MAX - e[i]]);
   return r;
 }
 
@@ -2076,6 +2089,25 @@ static double dot(const double *a, const double *b, int count) {
   int i;
   for (i = 0; i < count; ++i) r += a[i] * b[i];
   return r;
+}
+
+/* q'v with the scaled q (as dot(qs, v) on a stored copy). */
+static double dot_q(const tg_qp_workspace *work, const double *v) {
+  double r = 0.0;
+  int i;
+  for (i = 0; i < NX; ++i) r += QS(work, i) * v[i];
+  return r;
+}
+
+/* The exponent k of pow2_inv_sqrt(v) = 2^k (the same steps). */
+static int pow2_inv_sqrt_exp(double v) {
+  int k = 0, i;
+  for (i = 0; i < 1100; ++i) {
+    if (v >= 2.0) { v *= 0.25; --k; }
+    else if (v < 0.5) { v *= 4.0; ++k; }
+    else break;
+  }
+  return k;
 }
 
 /* A power of two near the inverse square root of v, v > 0 finite: keeps
@@ -2098,107 +2130,144 @@ static void mul_P(const tg_qp_workspace *work, const double *v, double *out) {
   memset(out, 0, sizeof(double) * 161);
   for (j = 0; j < NX; ++j)
     for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-      int i = tg_qp_P_rowind[k];
-      out[i] += PS(work)[k] * v[j];
-      if (i != j) out[j] += PS(work)[k] * v[i];
+      const int i = tg_qp_P_rowind[k];
+      const double p = P_VAL(work, k, i, j);
+      out[i] += p * v[j];
+      if (i != j) out[j] += p * v[i];
     }
 }
 
-/* out = M v and out_t = M' u (M = A or G in CSC) in one pass over M. */
-static void mul_csc_both(const int *colptr, const int *rowind, const double *val, int rows,
-                         const double *v, double *out, const double *u, double *out_t) {
+/* out = A v and out_t = A' u in one pass over A. */
+static void mul_A_both(const tg_qp_workspace *work, const double *v, double *out, const double *u, double *out_t) {
   int j, k;
-  for (k = 0; k < rows; ++k) out[k] = 0.0;
+  for (k = 0; k < NY; ++k) out[k] = 0.0;
   for (j = 0; j < NX; ++j) {
     const double vj = v[j];
     double t = 0.0;
-    for (k = colptr[j]; k < colptr[j + 1]; ++k) {
-      const int r = rowind[k];
-      t += val[k] * u[r];
-      out[r] += val[k] * vj;
+    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
+      const int r = tg_qp_A_rowind[k];
+      const double a = A_VAL(work, k, r, j);
+      t += a * u[r];
+      out[r] += a * vj;
     }
     out_t[j] = t;
   }
 }
 
+/* The products of an iteration's residuals, with no P x, A'y, G'z stored:
+ * rhs_x = -(P x + q + A'y + G'z) (summed in this order), rhs_y = A x,
+ * rg = G x, t = A'y + G'z (for the certificate) and norms = the unscaled
+ * norms of P x, A'y, G'z (maxima taken in index order, as unscaled_norm).
+ * Returns x'Px. P and G are used as given: x and z are multiplied by their
+ * scales first (xc, zr), each sum is taken in units divided by its row's or
+ * column's scale and multiplied back; with powers of two every step is
+ * exact, so these are the bits of the products with the scaled data. */
+static double residual_products(tg_qp_workspace *work, double *t, double *norms) {
+  const double *xs = work->x, *ys = work->y, *zs = work->z;
+  const double *P = work->data->P, *G = work->data->G;
+  const double cost = work->cost_scale;
+  double *rhs = work->rhs, *rg = work->rg;
+  double *xc = PERMUTED(work), *zr = PERMUTED(work) + NX; /* free until the ray test */
+  double xpx, na = 0.0, ng = 0.0;
+  int i, j, k;
+  for (j = 0; j < NX; ++j) xc[j] = SCALE(work, j) * xs[j];
+  for (i = 0; i < NZ; ++i) zr[i] = SCALE(work, NX + NY + i) * zs[i];
+  memset(rhs, 0, sizeof(double) * 161);
+  for (j = 0; j < NX; ++j)
+    for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
+      const int r = tg_qp_P_rowind[k];
+      const double p = P[k] * cost;
+      rhs[r] += p * xc[j];
+      if (r != j) rhs[j] += p * xc[r];
+    }
+  for (j = 0; j < NX; ++j) rhs[j] *= SCALE(work, j); /* P x */
+  xpx = dot(xs, rhs, NX);
+  norms[0] = unscaled_norm(rhs, work->scale_exp, NX);
+  for (i = 0; i < NX; ++i) rhs[i] += QS(work, i);
+  mul_A_both(work, xs, rhs + NX, ys, t);
+  for (i = 0; i < NX; ++i) {
+    na = max_value(na, abs_value(t[i]) * INV_SCALE(work, i));
+    rhs[i] += t[i];
+  }
+  for (i = 0; i < NZ; ++i) rg[i] = 0.0;
+  for (j = 0; j < NX; ++j) {
+    const double vj = xc[j];
+    double g = 0.0;
+    for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
+      const int r = tg_qp_G_rowind[k];
+      g += G[k] * zr[r];
+      rg[r] += G[k] * vj;
+    }
+    g *= SCALE(work, j); /* (G'z)_j */
+    ng = max_value(ng, abs_value(g) * INV_SCALE(work, j));
+    rhs[j] = -(rhs[j] + g);
+    t[j] += g;
+  }
+  for (i = 0; i < NZ; ++i) rg[i] *= SCALE(work, NX + NY + i); /* G x */
+  norms[1] = na;
+  norms[2] = ng;
+  return xpx;
+}
+
 /* ---- Ruiz equilibration with powers of two ------------------------------- */
-static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int passes) {
-  double *norm = work->permuted; /* column norms (x) then row norms (A, G) */
+/* Only the exponents change: the scaled values are formed from them where
+ * used (RAW_*), so a pass costs no write to any data. */
+static void scale_problem(tg_qp_workspace *work, int passes) {
+  double *norm = PERMUTED(work); /* column norms (x) then row norms (A, G) */
+  signed char *e = work->scale_exp;
   int it, i, j, k, changed;
-  memcpy(PS(work), data->P, sizeof(double) * TG_QP_P_NNZ);
-  memcpy(work->qs, data->q, sizeof(work->qs));
-  memcpy(AS(work), data->A, sizeof(double) * TG_QP_A_NNZ);
-  memcpy(work->bs, data->b, sizeof(work->bs));
-  memcpy(GS(work), data->G, sizeof(double) * TG_QP_G_NNZ);
-  for (i = 0; i < NX; ++i) work->col_scale[i] = 1.0f;
-  for (i = 0; i < NY; ++i) work->row_scale_a[i] = 1.0f;
-  for (i = 0; i < NZ; ++i) work->row_scale_g[i] = 1.0f;
+  for (i = 0; i < DIM; ++i) e[i] = 0;
   work->cost_scale = 1.0;
   for (it = 0; it < SCALING_BOUND && it < passes; ++it) {
     for (i = 0; i < DIM; ++i) norm[i] = 0.0;
     for (j = 0; j < NX; ++j) {
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-        double a = abs_value(PS(work)[k]);
+        double a;
         i = tg_qp_P_rowind[k];
+        a = abs_value(RAW_P(work, k, i, j));
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
       for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
-        double a = abs_value(AS(work)[k]);
+        double a = abs_value(RAW_A(work, k, tg_qp_A_rowind[k], j));
         i = NX + tg_qp_A_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
       for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
-        double a = abs_value(GS(work)[k]);
+        double a = abs_value(RAW_G(work, k, tg_qp_G_rowind[k], j));
         i = NX + NY + tg_qp_G_rowind[k];
         norm[j] = max_value(norm[j], a);
         norm[i] = max_value(norm[i], a);
       }
     }
-    /* norm[] becomes this pass's factor; a factor that would leave the
-     * allowed range of the accumulated scale is dropped. */
+    /* This pass's factor 2^f; a factor that would leave the allowed range
+     * of the accumulated scale is dropped (every norm is taken first). */
     changed = 0;
     for (i = 0; i < DIM; ++i) {
-      double f = norm[i] > 0.0 ? pow2_inv_sqrt(norm[i]) : 1.0;
-      double total = f * (i < NX ? work->col_scale[i]
-                          : i < NX + NY ? work->row_scale_a[i - NX] : work->row_scale_g[i - NX - NY]);
-      if (total < SCALE_MIN || total > SCALE_MAX) f = 1.0;
-      norm[i] = f;
-      changed |= f != 1.0;
+      int f = norm[i] > 0.0 ? pow2_inv_sqrt_exp(norm[i]) : 0;
+      if (e[i] + f < -SCALE_EXP_MAX || e[i] + f > SCALE_EXP_MAX) f = 0;
+      e[i] = (signed char)(e[i] + f);
+      changed |= f != 0;
     }
     /* Powers of two: a pass without change is a fixed point, so are all later ones. */
     if (!changed) break;
-    for (i = 0; i < NX; ++i) work->col_scale[i] = (float)(work->col_scale[i] * norm[i]);
-    for (i = 0; i < NY; ++i) work->row_scale_a[i] = (float)(work->row_scale_a[i] * norm[NX + i]);
-    for (i = 0; i < NZ; ++i) work->row_scale_g[i] = (float)(work->row_scale_g[i] * norm[NX + NY + i]);
-    for (j = 0; j < NX; ++j) {
-      for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k)
-        PS(work)[k] *= norm[j] * norm[tg_qp_P_rowind[k]];
-      for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k)
-        AS(work)[k] *= norm[j] * norm[NX + tg_qp_A_rowind[k]];
-      for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k)
-        GS(work)[k] *= norm[j] * norm[NX + NY + tg_qp_G_rowind[k]];
-    }
   }
-  for (i = 0; i < NX; ++i) work->qs[i] *= work->col_scale[i];
-  for (i = 0; i < NY; ++i) work->bs[i] *= work->row_scale_a[i];
-  for (i = 0; i < NX; ++i) work->inv_col_scale[i] = (float)(1.0 / work->col_scale[i]);
-  for (i = 0; i < NY; ++i) work->inv_row_scale_a[i] = (float)(1.0 / work->row_scale_a[i]);
-  for (i = 0; i < NZ; ++i) work->inv_row_scale_g[i] = (float)(1.0 / work->row_scale_g[i]);
   if (passes > 0) {
     /* Cost scale: a power of two bringing max(mean column norm of P, |q|) near 1. */
-    double pmean = 0.0, v, c = 1.0;
+    double pmean = 0.0, qmax = 0.0, v, c = 1.0;
     for (i = 0; i < NX; ++i) norm[i] = 0.0;
     for (j = 0; j < NX; ++j)
       for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
-        double a = abs_value(PS(work)[k]);
+        const int r = tg_qp_P_rowind[k];
+        double a = abs_value(RAW_P(work, k, r, j));
         norm[j] = max_value(norm[j], a);
-        norm[tg_qp_P_rowind[k]] = max_value(norm[tg_qp_P_rowind[k]], a);
+        norm[r] = max_value(norm[r], a);
       }
     for (i = 0; i < NX; ++i) pmean += norm[i];
     pmean /= (double)NX;
-    v = max_value(pmean, inf_norm(work->qs, NX));
+    for (i = 0; i < NX; ++i) qmax = max_value(qmax, abs_value(QS(work, i)));
+    v = max_value(pmean, qmax);
     if (v > 0.0) {
       c = pow2_inv_sqrt(v);
       c *= c;
@@ -2206,31 +2275,36 @@ static void scale_problem(tg_qp_workspace *work, const tg_qp_data *data, int pas
       if (c > 8192.0) c = 8192.0;
     }
     work->cost_scale = c;
-    for (k = 0; k < TG_QP_P_NNZ; ++k) PS(work)[k] *= c;
-    for (i = 0; i < NX; ++i) work->qs[i] *= c;
   }
+  store_scaled_values(work);
 }
 
 /* ---- condensed KKT: assembly, factorisation, solves ----------------------- */
-/* H = P + G_E'WG_E, A and G_K in the permuted upper pattern; the static
+/* H = P + G_E'WG_E, A and G_K in the permuted upper pattern, assembled in
+ * the units of the data as given (P times the cost scale): the scaled
+ * matrix is D H D, D the Ruiz scales of the factored unknowns, and factor()
+ * applies D as it reads H. Every product with a power of two is exact, so
+ * this gives the bits of assembling the scaled matrix (W_e is taken times
+ * rs_e^2, the row's scale squared, for the same reason). The static
  * regularisation and -S_K/Z_K are added to the pivots by factor(). */
 static void assemble(tg_qp_workspace *work, double reg) {
-  double *restrict H = work->H;
+  double *restrict H = HMAT(work);
   double *restrict W = work->W;
-  const double *restrict g = GS(work);
+  const double *restrict G = work->data->G;
   const double *restrict w = work->w;
+  const double cost = work->cost_scale;
   int e, a, b, k, t = 0;
-  memset(H, 0, sizeof(work->H));
-  for (k = 0; k < TG_QP_P_NNZ; ++k) H[P_to_H[k]] += PS(work)[k];
-  for (k = 0; k < TG_QP_A_NNZ; ++k) H[A_to_H[k]] = AS(work)[k];
-  for (k = 0; k < KEPT_NNZ; ++k) H[kept_pos[k]] = g[kept_val[k]];
+  memset(H, 0, sizeof(double) * FNNZ);
+  for (k = 0; k < TG_QP_P_NNZ; ++k) H[P_to_H[k]] += work->data->P[k] * cost;
+  for (k = 0; k < TG_QP_A_NNZ; ++k) H[A_to_H[k]] = work->data->A[k];
+
   for (e = 0; e < ELIM_COUNT; ++e) {
-    const int end = elim_ptr[e + 1];
-    const double We = 1.0 / (w[elim_row[e]] + reg);
+    const int row = ELIM_ROW(e), end = elim_ptr[e + 1];
+    const double We = 1.0 / (w[row] + reg), rs = SCALE(work, NX + NY + row), Wr = We * rs * rs;
     W[e] = We;
     for (a = elim_ptr[e]; a < end; ++a) {
-      const double wga = We * g[elim_val[a]];
-      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * g[elim_val[b]];
+      const double wga = Wr * G[elim_val[a]];
+      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * G[elim_val[b]];
     }
   }
 }
@@ -2240,18 +2314,24 @@ static void assemble(tg_qp_workspace *work, double reg) {
  * (x rows > 0, y and z rows < 0) or too small is replaced by +-dynamic_reg. */
 static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
   const double reg = settings->static_reg;
-  double *restrict y = work->scatter;
+  double *restrict y = SCATTER(work);
+  double *restrict dsc = DSCALE(work); /* D in factor order */
   double *restrict Lx = work->Lx;
   double *restrict Dinv = work->Dinv;
-  const double *restrict H = work->H;
+  const double *restrict H = HMAT(work);
   const double *restrict w = work->w;
   int k, t, q, regularised = 0, yz_regularised = 0;
   assemble(work, reg);
-  memset(y, 0, sizeof(work->scatter));
+  memset(y, 0, sizeof(double) * FDIM);
+  for (k = 0; k < FDIM; ++k) dsc[k] = SCALE(work, kkt_perm[k]);
   for (k = 0; k < FDIM; ++k) {
     const int orig = kkt_perm[k], diag = kkt_colptr[k + 1] - 1;
-    double d = (orig < NX ? work->reg_x : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg)) + H[diag];
-    for (q = kkt_colptr[k]; q < diag; ++q) y[kkt_rowind[q]] = H[q];
+    const double dk = dsc[k];
+    double d = (orig < NX ? work->reg_x : orig < NX + NY ? -reg : -(w[orig - NX - NY] + reg)) + H[diag] * (dk * dk);
+    for (q = kkt_colptr[k]; q < diag; ++q) {
+      const int r = kkt_rowind[q];
+      y[r] = H[q] * (dsc[r] * dk);
+    }
     for (t = row_ptr[k]; t < row_ptr[k + 1]; ++t) {
       const int j = row_col[t], pos = row_pos[t];
       const double yj = y[j];
@@ -2278,23 +2358,31 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
 
 /* x = K^-1 b for the full regularised KKT matrix through the condensed
  * factor: b_x += G_E'W b_E, solve for (x_x, x_y, x_K), then
- * x_E = W (G_E x_x - b_E). Vectors in full original order; x may alias b. */
+ * x_E = W (G_E x_x - b_E). Vectors in full original order; x may alias b.
+ * W b_E waits in x's eliminated rows and b_x + G_E'W b_E is accumulated in
+ * x's x part (both overwritten last), so the solve needs no scratch but t.
+ * The G products use the data as given: the sums are taken in units
+ * divided by the column scale (b_x + G_E'W b_E) or the row scale (G_E x_x)
+ * and multiplied back, exact with powers of two (the bits of products with
+ * the scaled G). */
 static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
-  double *restrict t = work->permuted;
-  double *restrict cx = work->scatter; /* condensed x right-hand side */
-  double *restrict wb = work->wbz;     /* W b_E, per eliminated row */
+  double *restrict t = PERMUTED(work);
   const double *restrict Lx = work->Lx;
   const double *restrict Dinv = work->Dinv;
   const double *restrict W = work->W;
-  const double *restrict g = GS(work);
+  const double *restrict G = work->data->G;
+  double *xe = x + NX + NY;
   int e, a, j, q;
-  for (e = 0; e < ELIM_COUNT; ++e) wb[e] = W[e] * b[NX + NY + elim_row[e]];
-  for (j = 0; j < NX; ++j) cx[j] = b[j];
-  for (e = 0; e < ELIM_COUNT; ++e)
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) cx[elim_col[a]] += g[elim_val[a]] * wb[e];
+  for (e = 0; e < ELIM_COUNT; ++e) xe[ELIM_ROW(e)] = W[e] * b[NX + NY + ELIM_ROW(e)];
+  for (j = 0; j < NX; ++j) x[j] = b[j] * INV_SCALE(work, j);
+  for (e = 0; e < ELIM_COUNT; ++e) {
+    const double wb = SCALE(work, NX + NY + ELIM_ROW(e)) * xe[ELIM_ROW(e)];
+    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) x[elim_col[a]] += G[elim_val[a]] * wb;
+  }
+  for (j = 0; j < NX; ++j) x[j] *= SCALE(work, j);
   for (j = 0; j < FDIM; ++j) {
     const int o = kkt_perm[j];
-    t[j] = o < NX ? cx[o] : b[o];
+    t[j] = o < NX ? x[o] : b[o];
   }
   /* Forward solve by rows (a gather, no stores in the inner loop); the
    * subtractions happen in the same order as column by column. */
@@ -2310,10 +2398,12 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
     t[j] = tj;
   }
   for (j = 0; j < FDIM; ++j) x[kkt_perm[j]] = t[j];
+  /* t is free now: x_x times the column scales, by column */
+  for (j = 0; j < NX; ++j) t[j] = x[j] * SCALE(work, j);
   for (e = 0; e < ELIM_COUNT; ++e) {
     double gx = 0.0;
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) gx += g[elim_val[a]] * x[elim_col[a]];
-    x[NX + NY + elim_row[e]] = W[e] * gx - wb[e];
+    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) gx += G[elim_val[a]] * t[elim_col[a]];
+    xe[ELIM_ROW(e)] = W[e] * (SCALE(work, NX + NY + ELIM_ROW(e)) * gx) - xe[ELIM_ROW(e)];
   }
 }
 
@@ -2328,13 +2418,15 @@ static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
     double t = out[j];
     for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
       const int r = NX + tg_qp_A_rowind[k];
-      t += AS(work)[k] * v[r];
-      out[r] += AS(work)[k] * vj;
+      const double a = A_VAL(work, k, r - NX, j);
+      t += a * v[r];
+      out[r] += a * vj;
     }
     for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
       const int r = NX + NY + tg_qp_G_rowind[k];
-      t += GS(work)[k] * v[r];
-      out[r] += GS(work)[k] * vj;
+      const double g = G_VAL(work, k, r - NX - NY, j);
+      t += g * v[r];
+      out[r] += g * vj;
     }
     out[j] = t;
   }
@@ -2344,16 +2436,16 @@ static void kkt_multiply(tg_qp_workspace *work, const double *v, double *out) {
 /* Largest ratio of a block's residual to its target (x, y, z blocks), in
  * the units of the original problem, as the stopping test measures them. */
 static double residual_ratio(const tg_qp_workspace *work, const double *res, const double *target) {
-  return max_value(max_value(unscaled_norm(res, work->inv_col_scale, NX) / (work->cost_scale * target[0]),
-                             unscaled_norm(res + NX, work->inv_row_scale_a, NY) / target[1]),
-                   unscaled_norm(res + NX + NY, work->inv_row_scale_g, NZ) / target[2]);
+  return max_value(max_value(unscaled_norm(res, work->scale_exp, NX) / (work->cost_scale * target[0]),
+                             unscaled_norm(res + NX, work->scale_exp + NX, NY) / target[1]),
+                   unscaled_norm(res + NX + NY, work->scale_exp + NX + NY, NZ) / target[2]);
 }
 
 /* Targets of the start's solves: START_ACCURACY relative to the largest block. */
 static void start_target(const tg_qp_workspace *work, double *target) {
-  const double tx = unscaled_norm(work->rhs, work->inv_col_scale, NX) / work->cost_scale;
-  const double ty = unscaled_norm(work->rhs + NX, work->inv_row_scale_a, NY);
-  const double tz = unscaled_norm(work->rhs + NX + NY, work->inv_row_scale_g, NZ);
+  const double tx = unscaled_norm(work->rhs, work->scale_exp, NX) / work->cost_scale;
+  const double ty = unscaled_norm(work->rhs + NX, work->scale_exp + NX, NY);
+  const double tz = unscaled_norm(work->rhs + NX + NY, work->scale_exp + NX + NY, NZ);
   const double t = START_ACCURACY * max_value(max_value(tx, ty), tz);
   target[0] = target[1] = target[2] = max_value(t, TARGET_MIN);
 }
@@ -2364,34 +2456,35 @@ static void start_target(const tg_qp_workspace *work, double *target) {
  * others' (r_c/z of far rows ~ their slacks): a target relative to the whole
  * vector was then met by doing nothing while the dual residual stalled. */
 static void kkt_solve(tg_qp_workspace *work, int refine_steps, double static_reg, const double *target) {
+  double *res = RES(work), *trial_res = PERMUTED(work);
   double best;
   int r, i;
-  ldl_solve(work, work->rhs, work->sol);
+  ldl_solve(work, work->rhs, SOL(work));
   /* Without dynamic regularisation, K_reg sol = rhs gives rhs - K sol =
    * +-static_reg sol up to rounding: when that is below the targets, the
    * residual product (as costly as the solve) is skipped. */
   if (!work->factor_regularised &&
-      max_value(max_value(work->reg_x * unscaled_norm(work->sol, work->inv_col_scale, NX) /
+      max_value(max_value(work->reg_x * unscaled_norm(SOL(work), work->scale_exp, NX) /
                               (work->cost_scale * target[0]),
-                          static_reg * unscaled_norm(work->sol + NX, work->inv_row_scale_a, NY) / target[1]),
-                static_reg * unscaled_norm(work->sol + NX + NY, work->inv_row_scale_g, NZ) / target[2]) <= 1.0)
+                          static_reg * unscaled_norm(SOL(work) + NX, work->scale_exp + NX, NY) / target[1]),
+                static_reg * unscaled_norm(SOL(work) + NX + NY, work->scale_exp + NX + NY, NZ) / target[2]) <= 1.0)
     return;
-  kkt_multiply(work, work->sol, work->res);
-  for (i = 0; i < DIM; ++i) work->res[i] = work->rhs[i] - work->res[i];
-  best = residual_ratio(work, work->res, target);
+  kkt_multiply(work, SOL(work), res);
+  for (i = 0; i < DIM; ++i) res[i] = work->rhs[i] - res[i];
+  best = residual_ratio(work, res, target);
   for (r = 0; r < refine_steps; ++r) {
     double trial;
     if (best <= 1.0) break; /* inexact Newton: relative accuracy suffices */
     /* res becomes the correction, then the trial solution sol + correction */
-    ldl_solve(work, work->res, work->res);
-    for (i = 0; i < DIM; ++i) work->res[i] += work->sol[i];
-    kkt_multiply(work, work->res, work->permuted);
-    for (i = 0; i < DIM; ++i) work->permuted[i] = work->rhs[i] - work->permuted[i];
-    trial = residual_ratio(work, work->permuted, target);
+    ldl_solve(work, res, res);
+    for (i = 0; i < DIM; ++i) res[i] += SOL(work)[i];
+    kkt_multiply(work, res, trial_res);
+    for (i = 0; i < DIM; ++i) trial_res[i] = work->rhs[i] - trial_res[i];
+    trial = residual_ratio(work, trial_res, target);
     if (!(trial < best)) break;
     best = trial;
-    memcpy(work->sol, work->res, sizeof(work->sol));
-    memcpy(work->res, work->permuted, sizeof(work->res));
+    memcpy(SOL(work), res, sizeof(double) * DIM);
+    memcpy(res, trial_res, sizeof(double) * DIM);
   }
 }
 
@@ -2401,11 +2494,11 @@ static void kkt_solve(tg_qp_workspace *work, int refine_steps, double static_reg
 static void unscale_results(tg_qp_workspace *work) {
   int i;
   double inv_c = 1.0 / work->cost_scale;
-  for (i = 0; i < NX; ++i) work->x[i] *= work->col_scale[i];
-  for (i = 0; i < NY; ++i) work->y[i] *= work->row_scale_a[i] * inv_c;
+  for (i = 0; i < NX; ++i) work->x[i] *= SCALE(work, i);
+  for (i = 0; i < NY; ++i) work->y[i] *= SCALE(work, NX + i) * inv_c;
   for (i = 0; i < NZ; ++i) {
-    work->z[i] *= work->row_scale_g[i] * inv_c;
-    work->s[i] *= work->inv_row_scale_g[i];
+    work->z[i] *= SCALE(work, NX + NY + i) * inv_c;
+    work->s[i] *= INV_SCALE(work, NX + NY + i);
   }
 }
 
@@ -2415,11 +2508,10 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   /* Scaled iterates and scratch (see the workspace in tg_qp.h). */
   /* Plain aliases (no restrict: the helpers below reach the same arrays through work). */
   double *xs = work->x, *ys = work->y, *zs = work->z, *ss = work->s;
-  double *rg = work->rg, *w = work->w, *sol = work->sol, *rhs = work->rhs;
-  const float *row_scale_g = work->row_scale_g;
+  double *rg = work->rg, *w = work->w, *sol = SOL(work), *rhs = work->rhs;
   int max_iterations = settings->max_iterations, refine = settings->refine_steps;
   int iter, i;
-  double inv_c, hnorm, target[3];
+  double inv_c, hnorm, qnorm = 0.0, bnorm = 0.0, target[3];
   if (max_iterations < 1) max_iterations = 1;
   if (max_iterations > TG_QP_MAX_ITERATIONS_BOUND) max_iterations = TG_QP_MAX_ITERATIONS_BOUND;
   if (refine < 0) refine = 0;
@@ -2430,9 +2522,13 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   if (!(all_finite(data->P, TG_QP_P_NNZ) && all_finite(data->q, NX) && all_finite(data->A, TG_QP_A_NNZ) &&
         all_finite(data->b, NY) && all_finite(data->G, TG_QP_G_NNZ) && all_finite(data->h, NZ)))
     return info->status;
-  scale_problem(work, data, settings->scaling_iterations);
+  work->data = data;
+  scale_problem(work, settings->scaling_iterations);
   inv_c = 1.0 / work->cost_scale;
-  hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is h_i row_scale_g_i (exact) */
+  hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is HS() (exact) */
+  /* |q|, |b| as the stopping test measures them (the same every iteration) */
+  for (i = 0; i < NX; ++i) qnorm = max_value(qnorm, abs_value(QS(work, i)) * INV_SCALE(work, i));
+  for (i = 0; i < NY; ++i) bnorm = max_value(bnorm, abs_value(BS(work, i)) * INV_SCALE(work, NX + i));
 
   /* Initial point. One factorisation with S/Z = I serves two solves (as in
    * ECOS): the primal part (rhs [0; b; h]) is min 1/2 x'Px + 1/2|s|^2 s.t.
@@ -2445,9 +2541,9 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   for (i = 0; i < NZ; ++i) w[i] = 1.0;
   work->reg_x = settings->static_reg;
   factor(work, settings);
-  for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
-  for (i = 0; i < NY; ++i) rhs[NX + i] = work->bs[i];
-  for (i = 0; i < NZ; ++i) rhs[NX + NY + i] = data->h[i] * row_scale_g[i];
+  for (i = 0; i < NX; ++i) rhs[i] = -QS(work, i);
+  for (i = 0; i < NY; ++i) rhs[NX + i] = BS(work, i);
+  for (i = 0; i < NZ; ++i) rhs[NX + NY + i] = HS(work, i);
   /* The start needs no more than relative accuracy on the whole vector. */
   start_target(work, target);
   kkt_solve(work, refine, settings->static_reg, target);
@@ -2456,7 +2552,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   if (NZ > 0) {
     double shift_s = 0.0, shift_z = 0.0, sz = 0.0, sum_s = 0.0, sum_z = 0.0;
     for (i = 0; i < NZ; ++i) ss[i] = sol[NX + NY + i]; /* Gx - h of the combined solve, for now */
-    for (i = 0; i < NX; ++i) rhs[i] = -work->qs[i];
+    for (i = 0; i < NX; ++i) rhs[i] = -QS(work, i);
     for (i = NX; i < DIM; ++i) rhs[i] = 0.0;
     start_target(work, target);
     kkt_solve(work, refine, settings->static_reg, target);
@@ -2482,33 +2578,27 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
   }
   /* The first-iteration convergence test sees no previous direction. */
-  memset(sol, 0, sizeof(work->sol));
+  memset(sol, 0, sizeof(double) * DIM);
 
   for (iter = 0; iter <= TG_QP_MAX_ITERATIONS_BOUND; ++iter) {
-    double pres, dres, pnorm, dnorm, gap, pobj, xpx;
-    mul_P(work, xs, work->Px);
+    double pres, dres, pnorm, dnorm, gap, pobj, xpx, norms[3];
+    double *aty_gtz = RES(work); /* A'y + G'z, free until the ray test */
     /* The Newton right-hand side's x and y parts are -r_d and -r_p, the same
      * for both solves; A x and G x are accumulated in place first. */
-    mul_csc_both(tg_qp_A_colptr, tg_qp_A_rowind, AS(work), NY, xs, rhs + NX, ys, work->Aty);
-    mul_csc_both(tg_qp_G_colptr, tg_qp_G_rowind, GS(work), NZ, xs, rg, zs, work->Gtz); /* rg = Gx for now */
-    for (i = 0; i < NX; ++i) rhs[i] = -(work->Px[i] + work->qs[i] + work->Aty[i] + work->Gtz[i]);
+    xpx = residual_products(work, aty_gtz, norms); /* rg = Gx for now */
     /* Tests in the units of the original problem. */
-    dres = unscaled_norm(rhs, work->inv_col_scale, NX) * inv_c;
-    dnorm = max_value(max_value(unscaled_norm(work->Px, work->inv_col_scale, NX),
-                                unscaled_norm(work->qs, work->inv_col_scale, NX)),
-                      max_value(unscaled_norm(work->Aty, work->inv_col_scale, NX),
-                                unscaled_norm(work->Gtz, work->inv_col_scale, NX))) * inv_c;
-    pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->inv_row_scale_a, NY),
-                                unscaled_norm(work->bs, work->inv_row_scale_a, NY)),
-                      max_value(max_value(unscaled_norm(rg, work->inv_row_scale_g, NZ), hnorm),
-                                unscaled_norm(ss, work->inv_row_scale_g, NZ)));
-    for (i = 0; i < NY; ++i) rhs[NX + i] = -(rhs[NX + i] - work->bs[i]);
-    for (i = 0; i < NZ; ++i) rg[i] += ss[i] - data->h[i] * row_scale_g[i];
-    pres = max_value(unscaled_norm(rhs + NX, work->inv_row_scale_a, NY),
-                     unscaled_norm(rg, work->inv_row_scale_g, NZ));
+    dres = unscaled_norm(rhs, work->scale_exp, NX) * inv_c;
+    dnorm = max_value(max_value(norms[0], qnorm), max_value(norms[1], norms[2])) * inv_c;
+    pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
+                                bnorm),
+                      max_value(max_value(unscaled_norm(rg, work->scale_exp + NX + NY, NZ), hnorm),
+                                unscaled_norm(ss, work->scale_exp + NX + NY, NZ)));
+    for (i = 0; i < NY; ++i) rhs[NX + i] = -(rhs[NX + i] - BS(work, i));
+    for (i = 0; i < NZ; ++i) rg[i] += ss[i] - HS(work, i);
+    pres = max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
+                     unscaled_norm(rg, work->scale_exp + NX + NY, NZ));
     gap = dot(ss, zs, NZ) * inv_c;
-    xpx = dot(xs, work->Px, NX);
-    pobj = (0.5 * xpx + dot(work->qs, xs, NX)) * inv_c;
+    pobj = (0.5 * xpx + dot_q(work, xs)) * inv_c;
     info->iterations = iter;
     info->primal_residual = pres;
     info->dual_residual = dres;
@@ -2525,11 +2615,13 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       break;
     }
     { /* Primal infeasibility: the iterates (y, z >= 0) as a Farkas certificate. */
-      double certificate = -dot(work->bs, ys, NY);
-      for (i = 0; i < NZ; ++i) certificate -= data->h[i] * row_scale_g[i] * zs[i];
+      double certificate = 0.0;
+      for (i = 0; i < NY; ++i) certificate += BS(work, i) * ys[i];
+      certificate = -certificate;
+      for (i = 0; i < NZ; ++i) certificate -= HS(work, i) * zs[i];
       if (certificate > 0.0) {
         double r = 0.0;
-        for (i = 0; i < NX; ++i) r = max_value(r, abs_value(work->Aty[i] + work->Gtz[i]) * work->inv_col_scale[i]);
+        for (i = 0; i < NX; ++i) r = max_value(r, abs_value(aty_gtz[i]) * INV_SCALE(work, i));
         if (r <= settings->tol_infeas * certificate) {
           info->status = TG_QP_PRIMAL_INFEASIBLE;
           info->infeasibility_residual = r / certificate;
@@ -2538,16 +2630,16 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       }
     }
     { /* Dual infeasibility: the last direction dx as a ray of descent. */
-      double descent = -dot(work->qs, sol, NX) * inv_c;
+      double descent = -dot_q(work, sol) * inv_c;
       /* Only a step that dominates the iterate can be a ray: skips the product otherwise. */
       if (descent > 0.0 && inf_norm(sol, NX) >= 0.5 * inf_norm(xs, NX)) {
-        double r, *ray = work->permuted, *image = work->res;
+        double r, *ray = PERMUTED(work), *image = RES(work);
         memset(ray + NX, 0, sizeof(double) * (NY + NZ));
         memcpy(ray, sol, sizeof(double) * NX);
         kkt_multiply(work, ray, image);
-        r = unscaled_norm(image, work->inv_col_scale, NX) * inv_c;
-        r = max_value(r, unscaled_norm(image + NX, work->inv_row_scale_a, NY));
-        for (i = 0; i < NZ; ++i) r = max_value(r, image[NX + NY + i] * work->inv_row_scale_g[i]);
+        r = unscaled_norm(image, work->scale_exp, NX) * inv_c;
+        r = max_value(r, unscaled_norm(image + NX, work->scale_exp + NX, NY));
+        for (i = 0; i < NZ; ++i) r = max_value(r, image[NX + NY + i] * INV_SCALE(work, NX + NY + i));
         if (r <= settings->tol_infeas * descent) {
           info->status = TG_QP_DUAL_INFEASIBLE;
           info->infeasibility_residual = r / descent;
@@ -2562,9 +2654,9 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
 
     {
-      /* dz_aff is kept in work->res between the two solves (free then), the
-       * combined ds in work->res after the second; ds_aff = -s - w dz_aff. */
-      double *dz_aff = work->res;
+      /* dz_aff is kept in RES between the two solves (free then), the
+       * combined ds in RES after the second; ds_aff = -s - w dz_aff. */
+      double *dz_aff = RES(work);
       double alpha, mu, mu_aff, sigma;
       /* Refinement targets (inexact Newton). A residual e left in a block
        * moves that block's residual to (1 - alpha) r + alpha e (the z
@@ -2582,8 +2674,8 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
         target[0] = max_value(max_value(REFINE_RATIO * dres,
                                         0.1 * gap_ratio * (settings->tol_abs + settings->tol_rel * dnorm)),
                               TARGET_MIN);
-        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->inv_row_scale_a, NY), floor_p);
-        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->inv_row_scale_g, NZ), floor_p);
+        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->scale_exp + NX, NY), floor_p);
+        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->scale_exp + NX + NY, NZ), floor_p);
       }
       for (i = 0; i < NZ; ++i) w[i] = ss[i] / zs[i];
       /* x pivots: static_reg, lowered with mu (to REG_X_FLOOR of it). A
@@ -2630,7 +2722,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
       kkt_solve(work, refine, settings->static_reg, target);
       {
         /* ds = -(r_c + s dz) / z = -(rhs_z + r_g) - w dz, r_c / z being rhs_z + r_g. */
-        double *ds = work->res;
+        double *ds = RES(work);
         alpha = 1.0 / STEP_FRACTION;
         for (i = 0; i < NZ; ++i) {
           const double dz = sol[NX + NY + i], dsi = -(rhs[NX + NY + i] + rg[i]) - w[i] * dz;
