@@ -117,7 +117,7 @@ typedef struct {
   double scratch_x[TG_QP_N];
   int shape_order[TG_START_SHAPES];
   double lambda[TG_N]; /* multipliers of the spacing equations, last QP */
-  tg_qp_data soc;       /* second-order correction QP */
+  double lambda_prev[TG_N]; /* the multipliers the last QP was built with */
   double row_lin[TG_QP_M], row_true[TG_QP_M];
   /* Obstacle slots (docs/scp_subproblem.md, "Obstacle slots"): the obstacle
    * held by slot k of point i (-1: idle), kept from one QP to the next. */
@@ -916,11 +916,22 @@ static void solve_in_loop(tg_loop *L, const tg_qp_data *data, int *usable) {
                 L->observer, L->ctx, usable);
 }
 
-/* Multipliers of the spacing equations of the QP just solved. */
+/* Multipliers of the spacing equations of the QP just solved; the ones it
+ * was built with go to lambda_prev. */
 static void keep_spacing_multipliers(tg_scp_workspace *ws) {
   int i;
+  memcpy(ws->lambda_prev, ws->lambda, sizeof ws->lambda);
   for (i = 0; i < TG_N; ++i)
     ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
+}
+
+static void swap_multipliers(tg_scp_workspace *ws) {
+  int i;
+  for (i = 0; i < TG_N; ++i) {
+    const double keep = ws->lambda[i];
+    ws->lambda[i] = ws->lambda_prev[i];
+    ws->lambda_prev[i] = keep;
+  }
 }
 
 static void accept_trial(tg_scp_workspace *ws) {
@@ -1012,18 +1023,24 @@ static double second_order_correction(tg_loop *L, double ratio) {
   memcpy(ws->scratch_x, ws->qp.x, sizeof ws->scratch_x);
   for (i = TG_NW; i < TG_NW + TG_N_SLACKS; ++i) ws->scratch_x[i] = 0.0;
   row_values(&ws->data, ws->scratch_x, ws->row_lin);
-  /* true rows at the trial point and its true times */
+  /* true rows at the trial point and its true times: its QP, assembled in
+   * place of this one (no second QP's worth of RAM) with the same slots, so
+   * the rows line up */
   memcpy(ws->t_keep, ws->t, sizeof ws->t);
-  /* same slots as the QP it corrects: its rows must line up */
-  assemble(ws, &ws->soc, ws->tpts, ws->tv, 1, 0, &L->prm, L->sc, L->radius, L->set.proximal,
+  assemble(ws, &ws->data, ws->tpts, ws->tv, 1, 0, &L->prm, L->sc, L->radius, L->set.proximal,
            L->set.penalty, L->set.clearance_margin, 1.0);
   point_to_x(ws->tpts, ws->tv, ws->scratch_x);
   for (i = 1; i <= TG_N; ++i) ws->scratch_x[TG_VAR_TIME + i - 1] = ws->t[i];
+  row_values(&ws->data, ws->scratch_x, ws->row_true);
+  /* this step's QP again, bit for bit: the same point, slots, radius and
+   * the multipliers it was built with (the solve has replaced them) */
+  swap_multipliers(ws);
+  assemble(ws, &ws->data, ws->pts, ws->v, 1, 0, &L->prm, L->sc, L->radius, L->set.proximal,
+           L->set.penalty, L->set.clearance_margin, 1.0);
+  swap_multipliers(ws);
   memcpy(ws->t, ws->t_keep, sizeof ws->t);
-  row_values(&ws->soc, ws->scratch_x, ws->row_true);
-  memcpy(&ws->soc, &ws->data, sizeof ws->soc);
-  for (i = 0; i < TG_ROW_SLACK; ++i) ws->soc.h[i] -= ws->row_true[i] - ws->row_lin[i];
-  solve_in_loop(L, &ws->soc, &usable2);
+  for (i = 0; i < TG_ROW_SLACK; ++i) ws->data.h[i] -= ws->row_true[i] - ws->row_lin[i];
+  solve_in_loop(L, &ws->data, &usable2);
   if (usable2) { /* solved or at its limit, and finite */
     const double step2 = take_trial(ws);
     tg_evaluate(&L->prm, L->sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &L->trial);

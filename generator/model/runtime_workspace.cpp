@@ -48,7 +48,7 @@ long long runtime_workspace_bytes(const ScpStructure& st, long long qp_workspace
   s.doubles(qp.n);               // scratch_x
   s.ints(kStartShapes);          // shape_order
   s.doubles(N);                  // lambda
-  s.add(data, 8);                // soc
+  s.doubles(N);                  // lambda_prev
   s.doubles(qp.m);               // row_lin
   s.doubles(qp.m);               // row_true
   s.ints(N * at_least_one(st.slots));      // slot_obstacle
