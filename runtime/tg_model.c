@@ -275,6 +275,20 @@ double tg_segment_time(const double a[3], const double b[3], double va, double v
   return 2.0 * sg.ds / vs;
 }
 
+double tg_clearance_level(const tg_params *prm, const tg_obstacle *obs) {
+  const double *a = obs->semi_axes, *p = obs->exponents;
+  double a_min = a[0], p_max = p[0], m;
+  int k;
+  if (!(prm->standoff > 0.0)) return prm->eps_s;
+  for (k = 1; k < 3; ++k) {
+    if (a[k] < a_min) a_min = a[k];
+    if (p[k] > p_max) p_max = p[k];
+  }
+  m = p_max * log(1.0 + prm->standoff / a_min);
+  if (!(p[0] == p[1] && p[1] == p[2])) m += log(2.0);
+  return m > prm->eps_s ? m : prm->eps_s;
+}
+
 double tg_clearance_rate(const tg_obstacle *obs, const double grad_h[3]) {
   return -(grad_h[0] * obs->velocity[0] + grad_h[1] * obs->velocity[1] +
            grad_h[2] * obs->velocity[2]);
@@ -392,7 +406,7 @@ void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
     for (j = 0; j < sc->n_obstacles; ++j) {
       const double h = tg_obstacle_clearance(&sc->obstacles[j], p, t[i], NULL);
       cost += tg_robustness(prm->robustness, h, NULL, NULL, NULL);
-      group = tg_worse(group, prm->eps_s - h);
+      group = tg_worse(group, tg_clearance_level(prm, &sc->obstacles[j]) - h);
     }
     group = tg_worse(group, tg_is_finite(t[i]) ? 0.0 : TG_NONFINITE_VIOLATION);
     l1 += group;
@@ -415,9 +429,10 @@ void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
     for (j = 0; j < sc->n_obstacles && prm->segment_clearance; ++j) {
       const tg_obstacle *o = &sc->obstacles[j];
       const double *a = &pts[3 * (i - 1)], *b = &pts[3 * i];
-      /* the screen is exact: a pair it skips has h > eps_s all along */
-      if (!tg_segment_near(o, a, b, t[i - 1], t[i], prm->eps_s, 0.0)) continue;
-      group = tg_worse(group, prm->eps_s - tg_segment_min_clearance(o, a, b, t[i - 1], t[i], v[i - 1],
+      const double level = tg_clearance_level(prm, o);
+      /* the screen is exact: a pair it skips has h > level all along */
+      if (!tg_segment_near(o, a, b, t[i - 1], t[i], level, 0.0)) continue;
+      group = tg_worse(group, level - tg_segment_min_clearance(o, a, b, t[i - 1], t[i], v[i - 1],
                                                                       v[i], NULL, NULL));
     }
     l1 += group;

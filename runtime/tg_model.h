@@ -22,6 +22,7 @@ typedef struct {
   double gamma_lo, gamma_hi;
   double kappa, beta, eta, robustness;
   double eps_s, eps_c;
+  double standoff; /* metres from every body the clearance must also keep (spec "standoff") */
   int segment_clearance; /* 1: the segments' clearance counts too (the runtime's setting) */
 } tg_params;
 
@@ -79,6 +80,13 @@ double tg_spacing(const double p0[3], const double p1[3], const double p2[3], do
 /* Flight time of the segment a -> b (Eq. 13), dt = 2 |b - a| / (va + vb), and
  * its derivatives wrt (a, b, va, vb) in grad[8] (may be NULL). */
 double tg_segment_time(const double a[3], const double b[3], double va, double vb, double grad[8]);
+
+/* The clearance level obstacle obs asks for, eps_j = max(eps_s, m_j): m_j
+ * turns the metric standoff d = prm->standoff into h, so that h >= eps_j
+ * keeps every point at least d from the body (docs/scp_subproblem.md,
+ * "Standoff"): p ln(1 + d/a_min) when the three exponents are equal,
+ * ln 2 + p_max ln(1 + d/a_min) otherwise; eps_s when d = 0. */
+double tg_clearance_level(const tg_params *prm, const tg_obstacle *obs);
 
 /* dh/dt at fixed p: the obstacle's centre moves, dh/dt = -dh/dp . v_o. */
 double tg_clearance_rate(const tg_obstacle *obs, const double grad_h[3]);

@@ -125,6 +125,7 @@ typedef struct {
   int segment_slot_obstacle[TG_SEGMENT_SLOT_TABLE]; /* the same per segment */
   double obs_h[TG_OBSTACLE_TABLE], obs_gh[3 * TG_OBSTACLE_TABLE]; /* h, grad h at one point */
   double obs_tau[TG_OBSTACLE_TABLE]; /* arc fraction of a segment's smallest clearance */
+  double obs_level[TG_OBSTACLE_TABLE]; /* tg_clearance_level of each obstacle, this solve */
   double slot_margin[TG_OBSTACLE_TABLE];  /* scratch of the assignment */
   unsigned char slot_class[TG_OBSTACLE_TABLE];
   /* The interior-point budget (settings.qp_iteration_budget, 0: none). */
@@ -165,6 +166,7 @@ static void spec_params(tg_params *p) {
   p->robustness = TG_ROBUSTNESS;
   p->eps_s = TG_EPS_S;
   p->eps_c = TG_EPS_C;
+  p->standoff = TG_STANDOFF;
   /* Always: "feasible" means clear along the segments too, also when the
    * QP has no rows for them (segment_slots 0, the paper's problem). */
   p->segment_clearance = 1;
@@ -274,10 +276,10 @@ static int clearance_finite(double h, const double gh[3], double dh_dt, double t
  * every obstacle at every point, so correctness never rests on this choice,
  * only the speed of getting there. */
 static void assign_slots(tg_scp_workspace *ws, const tg_scenario *sc, int *slot, int n_slots,
-                         double radius, double eps) {
+                         double radius, double margin) {
   int j, k;
   for (j = 0; j < sc->n_obstacles; ++j) {
-    const double *gh = &ws->obs_gh[3 * j];
+    const double *gh = &ws->obs_gh[3 * j], eps = ws->obs_level[j] + margin;
     if (ws->slot_class[j] == TG_SLOT_SKIP) continue; /* the caller screened it out */
     double h = ws->obs_h[j], m = h - eps - radius * (fabs(gh[0]) + fabs(gh[1]) + fabs(gh[2]));
     int held = 0;
@@ -323,7 +325,7 @@ static void clear_slots(tg_scp_workspace *ws) {
  * up with the QP it corrects). Shares the segment's slack. */
 static void segment_clearance_rows(tg_scp_workspace *ws, tg_qp_data *d, const double *pts,
                                    const double *vv, int i, int reassign, const tg_scenario *sc,
-                                   double radius, double eps) {
+                                   double radius, double margin) {
   int *slot = &ws->segment_slot_obstacle[(i - 1) * (TG_SEGMENT_SLOTS > 0 ? TG_SEGMENT_SLOTS : 1)];
   const double *pa = &pts[3 * (i - 1)], *pb = &pts[3 * i];
   const double ta = ws->t[i - 1], tb = ws->t[i];
@@ -333,23 +335,26 @@ static void segment_clearance_rows(tg_scp_workspace *ws, tg_qp_data *d, const do
     int held = 0;
     for (k = 0; k < TG_SEGMENT_SLOTS; ++k) held |= slot[k] == j;
     ws->slot_class[j] = TG_SLOT_SKIP;
-    if (!held && !(reassign && tg_segment_near(o, pa, pb, ta, tb, eps + TG_SLOT_RELEASE, 0.0))) continue;
+    if (!held && !(reassign && tg_segment_near(o, pa, pb, ta, tb, ws->obs_level[j] + margin + TG_SLOT_RELEASE,
+                                                0.0)))
+      continue;
     ws->slot_class[j] = 0;
     ws->obs_h[j] = tg_segment_min_clearance(o, pa, pb, ta, tb, vv[i - 1], vv[i], &ws->obs_tau[j],
                                             &ws->obs_gh[3 * j]);
   }
-  if (reassign) assign_slots(ws, sc, slot, TG_SEGMENT_SLOTS, radius, eps);
+  if (reassign) assign_slots(ws, sc, slot, TG_SEGMENT_SLOTS, radius, margin);
   for (k = 0; k < TG_SEGMENT_SLOTS; ++k) {
     const int row = TG_ROW_SEGMENT_CLEARANCE + (i - 1) * TG_SEGMENT_SLOTS + k;
     const int *pos = &tg_layout_segment_clearance_pos[((i - 1) * TG_SEGMENT_SLOTS + k) *
                                                       TG_SEGMENT_CLEARANCE_LOCALS];
-    double h0, tau, f, dh_dt, rhs;
+    double h0, tau, f, dh_dt, rhs, eps;
     const double *gh;
     j = slot[k];
     if (j < 0 || j >= sc->n_obstacles) { /* idle slot: 0 <= 1 */
       d->h[row] = 1.0;
       continue;
     }
+    eps = ws->obs_level[j] + margin;
     h0 = ws->obs_h[j];
     tau = ws->obs_tau[j];
     gh = &ws->obs_gh[3 * j];
@@ -393,7 +398,6 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
                      double radius, double mu, double rho, double margin, double cs) {
   /* The QP asks for a little more clearance than the check: the time lag of
    * moving obstacles (t frozen in the model) then errs on the safe side. */
-  const double eps = prm->eps_s + margin;
   int i, j, c, r, l, k;
   memset(d, 0, sizeof *d);
   if (refresh_times) tg_point_times(pts, vv, TG_NT, ws->t);
@@ -461,18 +465,19 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
     }
     if (reassign) {
       memset(ws->slot_class, 0, sizeof ws->slot_class); /* every obstacle may take a slot */
-      assign_slots(ws, sc, &ws->slot_obstacle[(i - 1) * TG_SLOTS], TG_SLOTS, radius, eps);
+      assign_slots(ws, sc, &ws->slot_obstacle[(i - 1) * TG_SLOTS], TG_SLOTS, radius, margin);
     }
     for (k = 0; k < TG_SLOTS; ++k) {
       const int row = TG_ROW_CLEARANCE + (i - 1) * TG_SLOTS + k;
       const int *pos = &tg_layout_clearance_pos[((i - 1) * TG_SLOTS + k) * TG_CLEARANCE_LOCALS];
-      double gh[3], h0, rhs, dh_dt;
+      double gh[3], h0, rhs, dh_dt, eps;
       int a;
       j = ws->slot_obstacle[(i - 1) * TG_SLOTS + k];
       if (j < 0 || j >= sc->n_obstacles) { /* idle slot: 0 <= 1 */
         d->h[row] = 1.0;
         continue;
       }
+      eps = ws->obs_level[j] + margin;
       /* the clearance computed above; gh is a copy: exit_halfspace rewrites it */
       h0 = ws->obs_h[j];
       for (a = 0; a < 3; ++a) gh[a] = ws->obs_gh[3 * j + a];
@@ -504,7 +509,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
 
   /* Segments: clearance between the points, path angle and Table 4 rows. */
   for (i = 1; i <= TG_N + 1 && TG_SEGMENT_SLOTS > 0; ++i)
-    segment_clearance_rows(ws, d, pts, vv, i, reassign, sc, radius, eps);
+    segment_clearance_rows(ws, d, pts, vv, i, reassign, sc, radius, margin);
   for (i = 1; i <= TG_N + 1; ++i) {
     double g[TG_SEG_ROWS], jac[TG_SEG_ROWS][TG_SEG_LOCALS], local[TG_SEG_LOCALS];
     for (c = 0; c < 3; ++c) {
@@ -670,8 +675,12 @@ static int bad_obstacle(const tg_obstacle *o) {
  * (stationary obstacles; a moving one's arrival time is unknown). */
 static int endpoint_blocked(const tg_obstacle *o, const tg_scenario *sc) {
   const int moving = o->velocity[0] != 0.0 || o->velocity[1] != 0.0 || o->velocity[2] != 0.0;
-  if (!(tg_obstacle_clearance(o, sc->start, 0.0, NULL) >= TG_EPS_S)) return 1;
-  return !moving && !(tg_obstacle_clearance(o, sc->goal, 0.0, NULL) >= TG_EPS_S);
+  tg_params prm;
+  double level;
+  spec_params(&prm);
+  level = tg_clearance_level(&prm, o);
+  if (!(tg_obstacle_clearance(o, sc->start, 0.0, NULL) >= level)) return 1;
+  return !moving && !(tg_obstacle_clearance(o, sc->goal, 0.0, NULL) >= level);
 }
 
 static int bad_scenario(const tg_scenario *sc) {
@@ -1246,6 +1255,10 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
   ws->qp_budget = L->set.qp_iteration_budget;
   ws->budget_spent = 0;
 
+  {
+    int j;
+    for (j = 0; j < sc->n_obstacles; ++j) ws->obs_level[j] = tg_clearance_level(&L->prm, &sc->obstacles[j]);
+  }
   rank_start_shapes(ws, &L->prm, sc, L->set.penalty);
   start_attempt(L);
   memcpy(ws->bpts, ws->pts, sizeof ws->pts);

@@ -131,13 +131,13 @@ TEST_CASE("random_scenario_valid: always valid, equal to the plain draw when tha
     INFO("seed " << seed);
     REQUIRE_NOTHROW(trajgen::validate_scenario(s, &spec));
     const trajgen::Scenario plain = trajgen::random_scenario(seed);
-    if (trajgen::first_obstacle_blocking_endpoints(plain, spec.clearance) < 0)
+    if (trajgen::first_obstacle_blocking_endpoints(plain, spec.clearance, spec.standoff) < 0)
       CHECK(trajgen::scenario_to_json(s) == trajgen::scenario_to_json(plain));
   }
   // Seed 48301 is one of the rare draws (2 in 200000) whose goal lies within a
   // stationary obstacle's clearance: the valid draw is the next one of its stream.
   const trajgen::Scenario blocked = trajgen::random_scenario(48301);
-  CHECK(trajgen::first_obstacle_blocking_endpoints(blocked, spec.clearance) >= 0);
+  CHECK(trajgen::first_obstacle_blocking_endpoints(blocked, spec.clearance, spec.standoff) >= 0);
   CHECK(!spec_test::error_of([&] { trajgen::validate_scenario(blocked, &spec); }).empty());
   const trajgen::Scenario redrawn = trajgen::random_scenario_valid(48301, spec);
   CHECK_NOTHROW(trajgen::validate_scenario(redrawn, &spec));

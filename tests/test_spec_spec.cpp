@@ -182,6 +182,9 @@ TEST_CASE("out-of-range values are refused, naming the field", "[spec]") {
   CHECK(with("/segment_slots", -1) == "segment_slots: must be an integer from 0 to 20 (got -1)");
   CHECK(with("/segment_slots", 21) == "segment_slots: must be an integer from 0 to 20 (got 21)");
   CHECK(with("/segment_slots", 0) == "");
+  CHECK(with("/standoff", -0.1) == "standoff: must be within [0, 100] (got -0.1)");
+  CHECK(with("/standoff", 101) == "standoff: must be within [0, 100] (got 101)");
+  CHECK(with("/standoff", 2.5) == "");
   for (const char* field : {"mass", "air_density", "wing_area", "gravity", "wingspan", "oswald_efficiency", "cl_alpha"}) {
     CHECK(with(std::string("/vehicle/") + field, 0) == std::string("vehicle.") + field + ": must be > 0 (got 0)");
     CHECK(starts_with(with(std::string("/vehicle/") + field, -1.5), std::string("vehicle.") + field + ": must be > 0"));

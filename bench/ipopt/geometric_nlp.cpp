@@ -64,7 +64,9 @@ void GeometricNlp::build_structure() {
   }
   for (int i = 1; i <= n; ++i)
     for (int j = 0; j < obstacles(); ++j) {
-      row_lower_.push_back(spec_.clearance);
+      // the same level trajgen's check applies (standoff 0: eps_s, the paper)
+      row_lower_.push_back(clearance_level(scenario_.obstacles[static_cast<size_t>(j)], spec_.clearance,
+                                           spec_.standoff));
       row_upper_.push_back(kInf);
     }
 

@@ -13,7 +13,7 @@
 /* Bytes of the runtime's whole caller-owned workspace (tg_solve_with; the
  * runtime checks at compile time that it needs no more): a flight caller can
  * size a static buffer of doubles by it. */
-#define TG_RUNTIME_WORKSPACE_BYTES 115432
+#define TG_RUNTIME_WORKSPACE_BYTES 115592
 #define TG_NW 80
 #define TG_N_SLACKS 61
 #define TG_NVAR 161
@@ -68,6 +68,7 @@
 #define TG_ETA 0.1
 #define TG_ROBUSTNESS 0.1
 #define TG_EPS_S 0.7
+#define TG_STANDOFF 0.0
 #define TG_EPS_C 0.4
 /* SCP defaults */
 #define TG_SCP_MAX_ITERATIONS 60

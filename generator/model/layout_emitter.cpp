@@ -110,6 +110,7 @@ void emit_layout(const Spec& spec, const ScpStructure& st, long long runtime_wor
   defd("TG_ETA", spec.weights.eta);
   defd("TG_ROBUSTNESS", spec.weights.robustness);
   defd("TG_EPS_S", spec.clearance);
+  defd("TG_STANDOFF", spec.standoff);
   defd("TG_EPS_C", spec.turn_margin);
   h << "/* SCP defaults */\n";
   defi("TG_SCP_MAX_ITERATIONS", spec.scp.max_iterations);

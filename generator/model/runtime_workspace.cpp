@@ -56,6 +56,7 @@ long long runtime_workspace_bytes(const ScpStructure& st, long long qp_workspace
   s.doubles(at_least_one(st.capacity));    // obs_h
   s.doubles(3 * at_least_one(st.capacity));  // obs_gh
   s.doubles(at_least_one(st.capacity));    // obs_tau
+  s.doubles(at_least_one(st.capacity));    // obs_level
   s.doubles(at_least_one(st.capacity));    // slot_margin
   s.add(at_least_one(st.capacity), 1);     // slot_class
   s.ints(3);                     // qp_budget, qp_max_per_solve, budget_spent

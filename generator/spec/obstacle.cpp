@@ -1,4 +1,5 @@
 // Geometry of one superellipsoid obstacle (problem.md Eq. 2).
+#include <algorithm>
 #include <cmath>
 #include "spec/scenario.hpp"
 
@@ -26,10 +27,24 @@ double obstacle_clearance(const Obstacle& o, const std::array<double, 3>& point,
   return std::log(superellipsoid_level(o, point, t));  // -inf at the centre: inside
 }
 
-int first_obstacle_blocking_endpoints(const Scenario& s, double clearance) {
+double clearance_level(const Obstacle& o, double clearance, double standoff) {
+  if (!(standoff > 0.0)) return clearance;
+  double a_min = o.semi_axes[0], p_max = o.exponents[0];
+  for (std::size_t k = 1; k < 3; ++k) {
+    a_min = std::min(a_min, o.semi_axes[k]);
+    p_max = std::max(p_max, o.exponents[k]);
+  }
+  double m = p_max * std::log(1.0 + standoff / a_min);
+  // unequal exponents: S <= 2 (1 + d/a_min)^p_max within d of the body
+  if (!(o.exponents[0] == o.exponents[1] && o.exponents[1] == o.exponents[2])) m += std::log(2.0);
+  return m > clearance ? m : clearance;
+}
+
+int first_obstacle_blocking_endpoints(const Scenario& s, double clearance_eps, double standoff) {
   const std::array<double, 3> start{s.x0, s.y0, s.z0}, goal{s.xg, s.yg, s.zg};
   for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
     const Obstacle& o = s.obstacles[k];
+    const double clearance = clearance_level(o, clearance_eps, standoff);
     // "not >=" so that a NaN level counts as blocked.
     if (!(obstacle_clearance(o, start, 0.0) >= clearance)) return static_cast<int>(k);
     if (!o.moving && !(obstacle_clearance(o, goal, 0.0) >= clearance)) return static_cast<int>(k);

@@ -60,7 +60,7 @@ Scenario random_scenario_valid(unsigned long long seed, const Spec& spec) {
   for (int draw = 0; draw < kMaxDraws; ++draw) {
     Scenario s = draw_scenario(rng);
     if (s.obstacles.size() > static_cast<std::size_t>(spec.obstacle_capacity)) continue;
-    if (first_obstacle_blocking_endpoints(s, spec.clearance) >= 0) continue;
+    if (first_obstacle_blocking_endpoints(s, spec.clearance, spec.standoff) >= 0) continue;
     return s;
   }
   throw InputError(fmt::format("clearance: no random scenario with a clear start and goal in {} draws from seed {}",

@@ -45,11 +45,19 @@ void validate_scenario(const Scenario& s, const Spec* spec = nullptr);
 double superellipsoid_level(const Obstacle& o, const std::array<double, 3>& point, double t);
 double obstacle_clearance(const Obstacle& o, const std::array<double, 3>& point, double t);
 
-// Index of the first obstacle whose clearance region (h < clearance)
+// The clearance level obstacle o asks for: max(clearance, m) where m turns
+// the metric standoff (metres from the body) into h, so h >= the level keeps
+// every point at least `standoff` from the body: p ln(1 + d / a_min) for
+// equal exponents, ln 2 + p_max ln(1 + d / a_min) otherwise; `clearance`
+// itself when standoff is 0 (docs/scp_subproblem.md, "Standoff"). The C
+// runtime computes the same (tg_clearance_level).
+double clearance_level(const Obstacle& o, double clearance, double standoff);
+
+// Index of the first obstacle whose clearance region (h < its level)
 // holds the start at t = 0, or, for stationary obstacles only, the goal;
 // -1 if none. Moving obstacles are not checked at the goal: the arrival
 // time is only known after the solve (and Eq. 21 does not apply to P_{N+1}).
-int first_obstacle_blocking_endpoints(const Scenario& s, double clearance);
+int first_obstacle_blocking_endpoints(const Scenario& s, double clearance, double standoff);
 
 // Limits of the scenario validator (docs/spec.md).
 // The C runtime refuses the same (runtime/tg_scp.c, TG_MIN_SEMI_AXIS ...).

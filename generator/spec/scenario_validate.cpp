@@ -49,16 +49,17 @@ void validate_against_spec(const Scenario& s, const Spec& spec) {
   require_in_bounds(s.xg, b.x, "goal.x", "x");
   require_in_bounds(s.yg, b.y, "goal.y", "y");
   require_in_bounds(s.zg, b.z, "goal.z", "z");
-  const int k = first_obstacle_blocking_endpoints(s, spec.clearance);
+  const int k = first_obstacle_blocking_endpoints(s, spec.clearance, spec.standoff);
   if (k < 0) return;
   const Obstacle& o = s.obstacles[static_cast<std::size_t>(k)];
+  const double level = clearance_level(o, spec.clearance, spec.standoff);
   const double h_start = obstacle_clearance(o, {s.x0, s.y0, s.z0}, 0.0);
-  const bool start_blocked = !(h_start >= spec.clearance);
+  const bool start_blocked = !(h_start >= level);
   const double h = start_blocked ? h_start : obstacle_clearance(o, {s.xg, s.yg, s.zg}, 0.0);
   throw InputError(fmt::format("obstacles[{}]: the {} ({}, {}, {}) lies within this obstacle's clearance "
                                "(h = {:.6g} < clearance {}{})",
                                k, start_blocked ? "start" : "goal", start_blocked ? s.x0 : s.xg,
-                               start_blocked ? s.y0 : s.yg, start_blocked ? s.z0 : s.zg, h, spec.clearance,
+                               start_blocked ? s.y0 : s.yg, start_blocked ? s.z0 : s.zg, h, level,
                                start_blocked ? " at t = 0" : ""));
 }
 

@@ -76,6 +76,7 @@ struct Spec {
   ControlBounds control_bounds;
   Weights weights;
   double clearance = 0.7;      // epsilon_s of Eq. 21
+  double standoff = 0.0;       // metres from every body h >= the clearance level must also keep (0: the paper)
   double turn_margin = 0.4;    // epsilon_c of Table 4
   QpSettings qp;
   ScpSettings scp;
@@ -91,6 +92,7 @@ struct InputError : std::runtime_error {
 constexpr int kMaxPoints = 200;
 constexpr int kMaxObstacleCapacity = 1000;  // the scenario limit
 constexpr int kMaxObstacleSlots = 32;
+constexpr double kMaxStandoff = 100.0;  // metres
 constexpr int kMaxSolverIterations = 1000;  // for qp.max_iterations and scp.max_iterations
 
 // Parse and validate; throws InputError naming the first bad field.

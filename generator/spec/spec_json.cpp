@@ -88,7 +88,7 @@ nlohmann::json interval_json(const Interval& i) { return {{"lo", i.lo}, {"hi", i
 Spec parse_spec(const nlohmann::json& j) {
   JsonObjectReader r(j, "",
                      {"name", "points", "obstacle_capacity", "obstacle_slots", "segment_slots", "vehicle", "state_bounds", "control_bounds", "weights",
-                      "clearance", "turn_margin", "qp", "scp"});
+                      "clearance", "standoff", "turn_margin", "qp", "scp"});
   Spec s;
   s.name = r.string("name");
   s.points = r.integer("points");
@@ -100,6 +100,7 @@ Spec parse_spec(const nlohmann::json& j) {
   s.control_bounds = read_control_bounds(r.object("control_bounds"), "control_bounds");
   s.weights = read_weights(r.object("weights"), "weights");
   s.clearance = r.number("clearance");
+  s.standoff = r.number("standoff");
   s.turn_margin = r.number("turn_margin");
   s.qp = read_qp(r.object("qp"), "qp");
   s.scp = read_scp(r.object("scp"), "scp");
@@ -143,6 +144,7 @@ nlohmann::json spec_to_json(const Spec& s) {
         {"eta", s.weights.eta},
         {"robustness", s.weights.robustness}}},
       {"clearance", s.clearance},
+      {"standoff", s.standoff},
       {"turn_margin", s.turn_margin},
       {"qp", {{"max_iterations", s.qp.max_iterations}, {"tolerance", s.qp.tolerance}}},
       {"scp",

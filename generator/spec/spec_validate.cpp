@@ -121,6 +121,7 @@ void validate_spec(const Spec& s) {
   require_at_least(s.weights.eta, 0.0, "weights.eta");
   require_at_least(s.weights.robustness, 0.0, "weights.robustness");
   require_positive(s.clearance, "clearance");
+  require_within(s.standoff, 0.0, kMaxStandoff, "standoff");
   require_positive(s.turn_margin, "turn_margin");
   require_below(s.turn_margin, turn_margin_gravity_limit(s), "turn_margin",
                 "= min g cos(gamma) / v over the state bounds (Table 4)");

@@ -112,7 +112,7 @@ void check_clearance(const Spec& spec, const Scenario& sc, const Trajectory& tr,
     for (size_t j = 0; j < sc.obstacles.size(); ++j) {
       const Obstacle& o = sc.obstacles[j];
       const double h = obstacle_log_distance(o, obstacle_center(o, k.t[i]), position(tr.points[i]));
-      const double margin = h - spec.clearance;
+      const double margin = h - clearance_level(o, spec.clearance, spec.standoff);
       if (margin < report.min_clearance_margin) {
         report.min_clearance_margin = margin;
         report.min_clearance_point = i;
@@ -144,13 +144,14 @@ void check_segment_clearance(const Spec& spec, const Scenario& sc, const Traject
       const Obstacle& o = sc.obstacles[j];
       const int jj = static_cast<int>(j);
       ++report.segment_pairs;
-      if (screen_far(o, box, s.t0, s.t0 + s.dt, spec.clearance + kSegmentScreenMargin)) {
+      const double level = clearance_level(o, spec.clearance, spec.standoff);
+      if (screen_far(o, box, s.t0, s.t0 + s.dt, level + kSegmentScreenMargin)) {
         ++report.segment_pairs_screened;
         ledger.record("segment_clearance", -kSegmentScreenMargin, kTol, i, jj, "");
         continue;
       }
       const SegmentMinimum m = segment_minimum(s, o);
-      const double margin = m.h - spec.clearance;
+      const double margin = m.h - level;
       if (!std::isnan(computed_min) && !(margin >= computed_min)) {  // a NaN wins and stays: it must show
         computed_min = margin;
         report.min_segment_segment = i;
@@ -464,11 +465,12 @@ VerifyReport verify_trajectory(const Spec& spec, const Scenario& sc, const Traje
   for (size_t j = 0; j < sc.obstacles.size(); ++j) {
     const Obstacle& o = sc.obstacles[j];
     const double h = obstacle_log_distance(o, obstacle_center(o, k.t.back()), position(pg));
-    if (h - spec.clearance < -kTol)
+    const double level = clearance_level(o, spec.clearance, spec.standoff);
+    if (h - level < -kTol)
       report.notes.push_back(fmt::format("at the goal (t = {:.6g} s) obstacle {} is within the clearance: "
                                          "h - eps_s = {:.4g} (Eq. 21 covers P_1 ... P_N only; the goal is "
                                          "the end of segment {}, judged by segment_clearance)",
-                                         k.t.back(), j, h - spec.clearance, n_total - 1));
+                                         k.t.back(), j, h - level, n_total - 1));
   }
 
   // Integrating over absurd times would only burn the step budget.
