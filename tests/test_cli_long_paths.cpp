@@ -10,6 +10,7 @@
 #include "cli/runtime_library.hpp"
 #include "cli/solve_scenario.hpp"
 #include "spec/scenario.hpp"
+#include "spec/scenario_warnings.hpp"
 #include "spec/spec.hpp"
 #include "verify/verifier.hpp"
 
@@ -60,4 +61,16 @@ TEST_CASE("300 m and 1 km paths come out clear along the segments and when flown
     CHECK_FALSE(report.flown.enters);
     CHECK(report.flyability.max_deviation < 3.0);
   }
+}
+
+TEST_CASE("a warning when the segments outgrow the obstacles", "[long]") {
+  Spec spec = load_spec(std::string(TRAJGEN_SOURCE_DIR) + "/problems/ascent_n30.json");
+  spec.state_bounds.x.hi = 1010;
+  // 1 km at N = 30: 32 m segments against a 4 m semi-axis
+  const std::vector<std::string> w = scenario_warnings(stretched(1000), spec);
+  REQUIRE(w.size() == 1);
+  CHECK(w[0].find("obstacle 2") != std::string::npos);
+  CHECK(w[0].find("124 points") != std::string::npos);  // 1000 m / 8 m segments
+  // the paper's 100 m at N = 30: 3.2 m segments, nothing to say
+  CHECK(scenario_warnings(stretched(100), spec).empty());
 }

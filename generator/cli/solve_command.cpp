@@ -12,6 +12,7 @@
 #include "cli/solve_scenario.hpp"
 #include "spec/output_file.hpp"
 #include "spec/scenario.hpp"
+#include "spec/scenario_warnings.hpp"
 #include "spec/spec.hpp"
 #include "spec/trajectory.hpp"
 #include "verify/svg_plot.hpp"
@@ -68,6 +69,7 @@ int run_solve_command(const Args& args, std::ostream& out, std::ostream& err) {
   if (a.has("--dump-qp"))
     dumper = std::make_unique<QpDumper>(spec, outputs.stage_directory(a.value("--dump-qp"), is_qp_dump_file));
 
+  for (const std::string& w : scenario_warnings(scenario, spec)) err << "trajgen solve: warning: " << w << "\n";
   const RuntimeLibrary runtime(spec);
   const Trajectory traj = solve_scenario(runtime, scenario, settings_from_args(runtime, a), dumper.get());
 
