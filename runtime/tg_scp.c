@@ -326,7 +326,7 @@ static void clear_slots(tg_scp_workspace *ws) {
 static void segment_clearance_rows(tg_scp_workspace *ws, tg_qp_data *d, const double *pts,
                                    const double *vv, int i, int reassign, const tg_scenario *sc,
                                    double radius, double margin) {
-  int *slot = &ws->segment_slot_obstacle[(i - 1) * (TG_SEGMENT_SLOTS > 0 ? TG_SEGMENT_SLOTS : 1)];
+  int *slot = &ws->segment_slot_obstacle[(i - 1) * TG_SEGMENT_SLOTS];
   const double *pa = &pts[3 * (i - 1)], *pb = &pts[3 * i];
   const double ta = ws->t[i - 1], tb = ws->t[i];
   int j, k, a;
@@ -673,19 +673,18 @@ static int bad_obstacle(const tg_obstacle *o) {
 
 /* Clearance of the start at t = 0 (every obstacle) and of the goal
  * (stationary obstacles; a moving one's arrival time is unknown). */
-static int endpoint_blocked(const tg_obstacle *o, const tg_scenario *sc) {
+static int endpoint_blocked(const tg_params *prm, const tg_obstacle *o, const tg_scenario *sc) {
   const int moving = o->velocity[0] != 0.0 || o->velocity[1] != 0.0 || o->velocity[2] != 0.0;
-  tg_params prm;
-  double level;
-  spec_params(&prm);
-  level = tg_clearance_level(&prm, o);
+  const double level = tg_clearance_level(prm, o);
   if (!(tg_obstacle_clearance(o, sc->start, 0.0, NULL) >= level)) return 1;
   return !moving && !(tg_obstacle_clearance(o, sc->goal, 0.0, NULL) >= level);
 }
 
 static int bad_scenario(const tg_scenario *sc) {
   const double half_pi = 1.5707963267948966, pi = 3.141592653589793;
+  tg_params prm; /* the clearance levels of the end-point rule */
   int j;
+  spec_params(&prm);
   if (!sc || sc->n_obstacles < 0 || sc->n_obstacles > TG_CAPACITY) return 1;
   if (sc->n_obstacles > 0 && !sc->obstacles) return 1;
   if (!within(sc->start[0], TG_X_LO, TG_X_HI) || !within(sc->start[1], TG_Y_LO, TG_Y_HI) ||
@@ -704,7 +703,7 @@ static int bad_scenario(const tg_scenario *sc) {
       !within(sc->reference[1], -TG_MAX_REFERENCE, TG_MAX_REFERENCE))
     return 1;
   for (j = 0; j < sc->n_obstacles; ++j)
-    if (bad_obstacle(&sc->obstacles[j]) || endpoint_blocked(&sc->obstacles[j], sc)) return 1;
+    if (bad_obstacle(&sc->obstacles[j]) || endpoint_blocked(&prm, &sc->obstacles[j], sc)) return 1;
   return 0;
 }
 

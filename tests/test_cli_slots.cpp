@@ -46,30 +46,7 @@ struct Outcome {
   int iterations = 0;
 };
 
-// Smallest h - eps_s along the straight segments at their own times
-// (constant acceleration), by dense sampling: independent of the runtime.
-double segment_margin(const Spec& spec, const Scenario& sc, const Trajectory& traj) {
-  double worst = HUGE_VAL;
-  const auto& p = traj.points;
-  for (size_t i = 1; i < p.size(); ++i) {
-    const double va = p[i - 1].v, vb = i + 1 == p.size() ? p[i - 1].v : p[i].v;
-    for (int s = 0; s <= 400; ++s) {
-      const double tau = s / 400.0, v = std::sqrt(va * va + tau * (vb * vb - va * va));
-      const double t = p[i - 1].t + (p[i].t - p[i - 1].t) * tau * (va + vb) / (va + v);
-      const double x[3] = {p[i - 1].x + tau * (p[i].x - p[i - 1].x), p[i - 1].y + tau * (p[i].y - p[i - 1].y),
-                           p[i - 1].z + tau * (p[i].z - p[i - 1].z)};
-      for (const Obstacle& o : sc.obstacles) {
-        const auto c = o.center_at(t);
-        double S = 0;
-        for (int k = 0; k < 3; ++k) S += std::pow(std::fabs((x[k] - c[k]) / o.semi_axes[k]), o.exponents[k]);
-        worst = std::min(worst, std::log(S) - spec.clearance);
-      }
-    }
-  }
-  return worst;
-}
-
-Outcome solve_and_check(const Spec& spec, const Scenario& scenario, double* seg_margin = nullptr) {
+Outcome solve_and_check(const Spec& spec, const Scenario& scenario) {
   validate_scenario(scenario, &spec);
   const RuntimeLibrary runtime(spec);
   const Trajectory traj = solve_scenario(runtime, scenario, nullptr);
@@ -77,7 +54,6 @@ Outcome solve_and_check(const Spec& spec, const Scenario& scenario, double* seg_
   INFO(spec.name << ": " << traj.status << " after " << traj.iterations << " QP solves");
   // Never a claim the independent check refutes (points and segments), whatever the slots did.
   if (traj.status == "feasible") CHECK(report.feasible);
-  if (seg_margin) *seg_margin = segment_margin(spec, scenario, traj);
   return {traj.status, report.feasible, traj.iterations};
 }
 
@@ -155,16 +131,14 @@ TEST_CASE("a thin wall between two clear points is never flown through", "[slots
     p.t = p.x / 8.0;
     straight.points.push_back(p);
   }
-  for (const auto& p : straight.points) {
-    const double r = std::fabs(p.x - 50) / 0.3;
-    CHECK(10 * std::log(r) >= with_rows.clearance);  // every point of the line is clear
-  }
-  CHECK(segment_margin(with_rows, s, straight) < -1.0);  // a segment crosses the wall's body
+  // the independent check: every point of the line is clear, a segment crosses the wall's body
+  const VerifyReport line = verify_trajectory(with_rows, s, straight);
+  CHECK(line.summary_of("clearance").violated == 0);
+  CHECK(line.min_segment_margin < -1.0);
   for (const Spec* spec : {&without_rows, &with_rows}) {
-    double margin = 0;
-    const Outcome o = solve_and_check(*spec, s, &margin);
-    INFO(spec->name << " " << o.status << " margin " << margin);
-    if (o.status == "feasible") CHECK(margin >= -1e-6);
+    // solve_and_check: any claim passes the whole check, segments included
+    const Outcome o = solve_and_check(*spec, s);
+    INFO(spec->name << " " << o.status);
     if (spec == &with_rows) CHECK(o.status == "feasible");
   }
 }

@@ -38,7 +38,6 @@ tg_obstacle to_c(const Obstacle& o) {
 TEST_CASE("h >= the standoff level keeps the standoff from the body", "[runtime][standoff]") {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(-1, 1), frac(0, 1), dist(0.05, 5);
-  int checked = 0;
   for (int trial = 0; trial < 4000; ++trial) {
     const Obstacle o = random_obstacle(rng, trial % 2 == 0);
     const double d = dist(rng), level = clearance_level(o, 1e-9, d);
@@ -60,9 +59,14 @@ TEST_CASE("h >= the standoff level keeps the standoff from the body", "[runtime]
     for (int k = 0; k < 3; ++k) x[k] = y[k] + r * w[k] / wn;
     INFO("trial " << trial << " d " << d << " level " << level);
     CHECK(obstacle_clearance(o, x, 0) <= level + 1e-12);
-    ++checked;
   }
-  CHECK(checked == 4000);
+  // and the level is not loose where it need not be: equal exponents, the
+  // point d beyond the body along its smallest semi-axis sits exactly on it
+  Obstacle o;
+  o.semi_axes = {3, 7, 5};
+  o.exponents = {4, 4, 4};
+  const double d = 1.5;
+  CHECK(obstacle_clearance(o, {3 + d, 0, 0}, 0) == Approx(clearance_level(o, 1e-9, d)).epsilon(1e-12));
 }
 
 TEST_CASE("the runtime and the host give the same level", "[runtime][standoff]") {
