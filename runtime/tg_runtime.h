@@ -37,8 +37,9 @@ typedef struct {
   double clearance_margin;      /* the QP asks for h >= eps_s + margin */
   int second_order_correction;  /* 1: re-solve a rejected step with corrected rows */
   int qp_max_iterations;        /* per QP, clipped by the solver */
-  int cost_passes;              /* extra cost-improving passes after the first verified
-                                   point (0: return it; each pass costs ~2 QPs) */
+  int cost_passes;              /* most cost-improving passes after the first verified
+                                   point, 0..8 (default 8; they stop when a pass's QP
+                                   predicts < 0.1 % gain; 0: return the first, fastest) */
   int qp_iteration_budget;      /* interior-point iterations for the whole solve, 0 = no
                                    budget: the solve stops when it is spent and returns
                                    the best verified point found, else a non-feasible

@@ -38,9 +38,19 @@
  * through the exit half-spaces and its spacing errors, which the l1 merit
  * would reject, are what the next steps remove. */
 /* Cost passes after the first verified point (each: one plain step and
- * its projections) and the trust radius of their plain step, m. */
+ * its projections; at most TG_MAX_COST_PASSES, ending early by the rule
+ * below) and the trust radius of their plain step, m. 0 returns the first
+ * verified point (fastest: median 5 QP solves against 12, J_G p90 +29 %). */
 #ifndef TG_COST_PASSES
-#define TG_COST_PASSES 0
+#define TG_COST_PASSES 8
+#endif
+/* A cost pass stops, before its projections, when its QP predicts less
+ * than this share of 1 + J_G: the verified point is then within ~0.1 % of
+ * the local optimum (seeds 101..300: every one of 180 within 0.1 % of 8
+ * full passes, at a median of 12 QP solves instead of 24; 3e-3: 11 QPs,
+ * worst +8.3 %; stopping also when a pass gained < 1e-3: worst +24 %). */
+#ifndef TG_COST_PASS_STOP
+#define TG_COST_PASS_STOP 1e-3
 #endif
 #ifndef TG_COST_RADIUS
 #define TG_COST_RADIUS 2.0
@@ -950,6 +960,8 @@ static void accept_trial(tg_scp_workspace *ws) {
 /* Cost pass: one plain step for the cost from the verified point (short
  * radius, no ratio test), then projections back onto the constraints; the
  * cheapest verified point is what gets returned. */
+static double objective_at_iterate(tg_scp_workspace *ws);
+
 static int cost_pass_step(tg_loop *L) {
   tg_scp_workspace *ws = L->ws;
   L->cost_step = 0;
@@ -959,6 +971,11 @@ static int cost_pass_step(tg_loop *L) {
   if (!L->ok) return TG_PASS_END;
   keep_spacing_multipliers(ws);
   take_trial(ws);
+  /* The model promises too little: the verified point is (near) a local
+   * optimum, and the pass would cost its projections for nothing. */
+  if (objective_at_iterate(ws) - qp_objective(&ws->data, ws->qp.x) <
+      TG_COST_PASS_STOP * (1.0 + fabs(L->feasible_cost)))
+    return TG_PASS_END;
   accept_trial(ws);
   tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->truth);
   L->polish = 1;

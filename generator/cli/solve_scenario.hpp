@@ -19,8 +19,9 @@ Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenari
 // --max-iterations K applied (shared by solve and bench).
 tg_scp_settings settings_from_args(const RuntimeLibrary& runtime, const ParsedArgs& args);
 inline const char* kSettingsHelp =
-    "  --cost-passes K     after the first verified point, K passes that lower the cost\n"
-    "                      (default 0: return it; each pass costs about two QP solves)\n"
+    "  --cost-passes K     after the first verified point, at most K passes that lower the\n"
+    "                      cost, ending when a pass's QP predicts < 0.1 % gain (default 8;\n"
+    "                      0: return the first verified point, fastest)\n"
     "  --max-iterations K  QP solves allowed in all (default: the spec's scp.max_iterations)\n"
     "  --qp-budget K       interior-point iterations allowed in all (default 0: no budget);\n"
     "                      when spent, the best verified point so far, else a non-feasible status\n";
