@@ -35,6 +35,7 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
     tg_default_settings(&set);
     // The spec's budget, not the compiled layout's: generated/ may lag the spec.
     set.max_iterations = spec.scp.max_iterations;
+    set.cost_passes = 0;  // the first verified point: the speed floor below (cost passes: next test)
     if (const char* e = std::getenv("TG_MAX_IT")) set.max_iterations = std::atoi(e);
     if (const char* e = std::getenv("TG_PENALTY")) set.penalty = std::atof(e);
     if (const char* e = std::getenv("TG_RADIUS")) set.trust_radius = std::atof(e);
@@ -107,4 +108,40 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
   CHECK(feasible >= 91);
   CHECK(iters[iters.size() / 2] <= 6);
   CHECK(verified == feasible);
+}
+
+TEST_CASE("default cost passes: never costlier than the first verified point, bounded work", "[runtime]") {
+  const Spec spec = rt_test::default_spec();
+  static std::vector<double> ws(tg_workspace_size() / sizeof(double) + 1);
+  std::vector<double> iters;
+  int both = 0, lower = 0;
+  for (int seed = 1; seed <= 30; ++seed) {
+    const Scenario s = random_scenario_valid(static_cast<unsigned long long>(seed), spec);
+    rt_test::CScenario c = rt_test::to_c(s);
+    tg_scp_settings first, fine;
+    tg_default_settings(&first);
+    tg_default_settings(&fine);
+    first.cost_passes = 0;
+    std::vector<tg_point> a(static_cast<size_t>(tg_points() + 2)), b(a.size());
+    tg_solve_info ia{}, ib{};
+    const int sa = tg_solve_with(ws.data(), ws.size() * sizeof(double), &first, &c.sc, a.data(), &ia, nullptr, nullptr);
+    const int sb = tg_solve_with(ws.data(), ws.size() * sizeof(double), &fine, &c.sc, b.data(), &ib, nullptr, nullptr);
+    INFO("seed " << seed);
+    // The passes start from the first verified point and return the cheapest
+    // verified one: the same verdict, never a higher cost.
+    CHECK(sb == sa);
+    iters.push_back(ib.iterations);
+    if (sa != TG_STATUS_FEASIBLE || sb != TG_STATUS_FEASIBLE) continue;
+    ++both;
+    CHECK(ib.cost <= ia.cost);
+    lower += ib.cost < ia.cost * (1 - 1e-3);
+    CHECK(verify_trajectory(spec, s, rt_test::to_trajectory(b, ib)).feasible);
+  }
+  std::sort(iters.begin(), iters.end());
+  std::printf("cost passes on seeds 1..30: %d lower by > 0.1 %% of %d, median SCP iterations %.0f\n", lower, both,
+              iters[iters.size() / 2]);
+  // Measured: 12 of the 29 both solve get cheaper by more than 0.1 %, at a
+  // median of 10 QP solves (5 without the passes).
+  CHECK(lower >= both / 4);
+  CHECK(iters[iters.size() / 2] <= 15);
 }
