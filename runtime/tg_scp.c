@@ -101,24 +101,40 @@
 #define TG_SLOT_RELEASE 0.5
 #endif
 
+/* Scratch of the loop that holds nothing while a QP is solved, nor from one
+ * QP to the next (each use fills it first): it lives over the private part
+ * of the QP workspace, which holds nothing between solves either (tg_qp.h,
+ * TG_QP_SCRATCH_OFFSET). */
+typedef struct {
+  double row_lin[TG_QP_M], row_true[TG_QP_M]; /* row values of the second-order correction */
+  double scratch_x[TG_QP_N];
+  double t_keep[TG_NT];
+  tg_point check_points[TG_NT];      /* scratch of the final check */
+} tg_scp_scratch;
+
+/* The QP workspace; between solves, its results and the loop's scratch. */
+typedef union {
+  tg_qp_workspace qp;
+  struct {
+    char results[TG_QP_SCRATCH_OFFSET]; /* x y z s of the last solve, read after it */
+    tg_scp_scratch s;
+  } between_solves;
+} tg_qp_region;
+
 /* The runtime's whole state: caller-owned through tg_solve_with. */
 typedef struct {
-  tg_qp_workspace qp;
+  tg_qp_region u;
   tg_qp_data data;
   tg_qp_settings qp_settings;
   double pts[3 * TG_NT], v[TG_NT];   /* current iterate, start and goal included */
   double tpts[3 * TG_NT], tv[TG_NT]; /* trial point */
   double bpts[3 * TG_NT], bv[TG_NT]; /* least violating point of all attempts */
   double fpts[3 * TG_NT], fv[TG_NT]; /* cheapest point that passed the final check */
-  tg_point check_points[TG_NT];      /* scratch of that check */
   double t[TG_NT];                   /* times of the current iterate (frozen in the QP) */
-  double t_keep[TG_NT];
   double scratch_t[TG_NT];
-  double scratch_x[TG_QP_N];
   int shape_order[TG_START_SHAPES];
   double lambda[TG_N]; /* multipliers of the spacing equations, last QP */
   double lambda_prev[TG_N]; /* the multipliers the last QP was built with */
-  double row_lin[TG_QP_M], row_true[TG_QP_M];
   /* Obstacle slots (docs/scp_subproblem.md, "Obstacle slots"): the obstacle
    * held by slot k of point i (-1: idle), kept from one QP to the next. */
   int slot_obstacle[TG_SLOT_TABLE];
@@ -642,10 +658,10 @@ static double take_trial(tg_scp_workspace *ws) {
   memcpy(ws->tv, ws->v, sizeof ws->v);
   for (i = 1; i <= TG_N; ++i) {
     for (c = 0; c < 3; ++c) {
-      ws->tpts[3 * i + c] = ws->qp.x[var_index(i, c)];
+      ws->tpts[3 * i + c] = ws->u.qp.x[var_index(i, c)];
       step = max2(step, fabs(ws->tpts[3 * i + c] - ws->pts[3 * i + c]));
     }
-    ws->tv[i] = ws->qp.x[var_index(i, 3)];
+    ws->tv[i] = ws->u.qp.x[var_index(i, 3)];
     step = max2(step, fabs(ws->tv[i] - ws->v[i]));
   }
   ws->tv[TG_N + 1] = ws->tv[TG_N];
@@ -838,19 +854,20 @@ static int claim_holds(const tg_evaluation *e, const tg_point *pts, int recovere
 static int passes_final_check(tg_scp_workspace *ws, const tg_scenario *sc, const double *pts,
                               const double *vv, const tg_evaluation *e) {
   tg_vehicle veh;
+  tg_scp_scratch *scr = &ws->u.between_solves.s;
   int i;
   if (!(e->worst <= 1e-6)) return 0;
-  memset(ws->check_points, 0, sizeof ws->check_points);
+  memset(scr->check_points, 0, sizeof scr->check_points);
   for (i = 0; i < TG_NT; ++i) {
-    ws->check_points[i].x = pts[3 * i];
-    ws->check_points[i].y = pts[3 * i + 1];
-    ws->check_points[i].z = pts[3 * i + 2];
-    ws->check_points[i].v = vv[i];
+    scr->check_points[i].x = pts[3 * i];
+    scr->check_points[i].y = pts[3 * i + 1];
+    scr->check_points[i].z = pts[3 * i + 2];
+    scr->check_points[i].v = vv[i];
   }
   tg_spec_vehicle(&veh);
-  if (tg_recover(ws->check_points, TG_NT, &veh, sc->start[4], sc->start[5]) != TG_RECOVER_OK)
+  if (tg_recover(scr->check_points, TG_NT, &veh, sc->start[4], sc->start[5]) != TG_RECOVER_OK)
     return 0;
-  return controls_within_bounds(ws->check_points);
+  return controls_within_bounds(scr->check_points);
 }
 
 /* One QP solve of the loop, counted and shown to the observer. Returns the
@@ -871,14 +888,14 @@ static int solve_counted(tg_scp_workspace *ws, const tg_qp_data *data, tg_qp_inf
     }
     ws->qp_settings.max_iterations = left < ws->qp_max_per_solve ? left : ws->qp_max_per_solve;
   }
-  qs = tg_qp_solve(&ws->qp, data, &ws->qp_settings, qinfo);
+  qs = tg_qp_solve(&ws->u.qp, data, &ws->qp_settings, qinfo);
   ++*iterations;
   ++*attempt_iterations;
   *qp_iterations += qinfo->iterations;
-  if (observer) observer(ctx, data->P, data->q, data->A, data->b, data->G, data->h, ws->qp.x, qs);
+  if (observer) observer(ctx, data->P, data->q, data->A, data->b, data->G, data->h, ws->u.qp.x, qs);
   *usable = qs == TG_QP_SOLVED || qs == TG_QP_MAX_ITERATIONS;
   for (i = 0; i < TG_QP_N && *usable; ++i)
-    if (!tg_is_finite(ws->qp.x[i])) *usable = 0;
+    if (!tg_is_finite(ws->u.qp.x[i])) *usable = 0;
   return qs;
 }
 
@@ -930,7 +947,7 @@ static void keep_spacing_multipliers(tg_scp_workspace *ws) {
   int i;
   memcpy(ws->lambda_prev, ws->lambda, sizeof ws->lambda);
   for (i = 0; i < TG_N; ++i)
-    ws->lambda[i] = ws->qp.z[TG_ROW_SPACING + 2 * i] - ws->qp.z[TG_ROW_SPACING + 2 * i + 1];
+    ws->lambda[i] = ws->u.qp.z[TG_ROW_SPACING + 2 * i] - ws->u.qp.z[TG_ROW_SPACING + 2 * i + 1];
 }
 
 static void swap_multipliers(tg_scp_workspace *ws) {
@@ -1007,9 +1024,10 @@ static void projection_step(tg_loop *L) {
 
 /* The QP objective at the iterate with zero slacks (and the iterate's times). */
 static double objective_at_iterate(tg_scp_workspace *ws) {
-  double *at_w = ws->scratch_x;
+  tg_scp_scratch *scr = &ws->u.between_solves.s;
+  double *at_w = scr->scratch_x;
   int i, c;
-  memcpy(at_w, ws->qp.x, sizeof ws->scratch_x);
+  memcpy(at_w, ws->u.qp.x, sizeof scr->scratch_x);
   for (i = 1; i <= TG_N; ++i) {
     for (c = 0; c < 3; ++c) at_w[var_index(i, c)] = ws->pts[3 * i + c];
     at_w[var_index(i, 3)] = ws->v[i];
@@ -1025,29 +1043,30 @@ static double objective_at_iterate(tg_scp_workspace *ws) {
  * point, ared and step when its QP is usable; returns the new ratio. */
 static double second_order_correction(tg_loop *L, double ratio) {
   tg_scp_workspace *ws = L->ws;
+  tg_scp_scratch *scr = &ws->u.between_solves.s;
   int usable2, i;
   L->soc_used = 1;
   /* linearised rows at the QP's answer (its own linearised times) */
-  memcpy(ws->scratch_x, ws->qp.x, sizeof ws->scratch_x);
-  for (i = TG_NW; i < TG_NW + TG_N_SLACKS; ++i) ws->scratch_x[i] = 0.0;
-  row_values(&ws->data, ws->scratch_x, ws->row_lin);
+  memcpy(scr->scratch_x, ws->u.qp.x, sizeof scr->scratch_x);
+  for (i = TG_NW; i < TG_NW + TG_N_SLACKS; ++i) scr->scratch_x[i] = 0.0;
+  row_values(&ws->data, scr->scratch_x, scr->row_lin);
   /* true rows at the trial point and its true times: its QP, assembled in
    * place of this one (no second QP's worth of RAM) with the same slots, so
    * the rows line up */
-  memcpy(ws->t_keep, ws->t, sizeof ws->t);
+  memcpy(scr->t_keep, ws->t, sizeof ws->t);
   assemble(ws, &ws->data, ws->tpts, ws->tv, 1, 0, &L->prm, L->sc, L->radius, L->set.proximal,
            L->set.penalty, L->set.clearance_margin, 1.0);
-  point_to_x(ws->tpts, ws->tv, ws->scratch_x);
-  for (i = 1; i <= TG_N; ++i) ws->scratch_x[TG_VAR_TIME + i - 1] = ws->t[i];
-  row_values(&ws->data, ws->scratch_x, ws->row_true);
+  point_to_x(ws->tpts, ws->tv, scr->scratch_x);
+  for (i = 1; i <= TG_N; ++i) scr->scratch_x[TG_VAR_TIME + i - 1] = ws->t[i];
+  row_values(&ws->data, scr->scratch_x, scr->row_true);
   /* this step's QP again, bit for bit: the same point, slots, radius and
    * the multipliers it was built with (the solve has replaced them) */
   swap_multipliers(ws);
   assemble(ws, &ws->data, ws->pts, ws->v, 1, 0, &L->prm, L->sc, L->radius, L->set.proximal,
            L->set.penalty, L->set.clearance_margin, 1.0);
   swap_multipliers(ws);
-  memcpy(ws->t, ws->t_keep, sizeof ws->t);
-  for (i = 0; i < TG_ROW_SLACK; ++i) ws->data.h[i] -= ws->row_true[i] - ws->row_lin[i];
+  memcpy(ws->t, scr->t_keep, sizeof ws->t);
+  for (i = 0; i < TG_ROW_SLACK; ++i) ws->data.h[i] -= scr->row_true[i] - scr->row_lin[i];
   solve_in_loop(L, &ws->data, &usable2);
   if (usable2) { /* solved or at its limit, and finite */
     const double step2 = take_trial(ws);
@@ -1079,7 +1098,7 @@ static void trust_region_step(tg_loop *L) {
   keep_spacing_multipliers(ws);
   /* Trial point and the model's predicted decrease of the merit. */
   L->step = take_trial(ws);
-  obj_x = qp_objective(&ws->data, ws->qp.x);
+  obj_x = qp_objective(&ws->data, ws->u.qp.x);
   obj_w = objective_at_iterate(ws);
   L->pred = set->penalty * L->cur.l1 - (obj_x - obj_w);
   tg_evaluate(&L->prm, L->sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &L->trial);

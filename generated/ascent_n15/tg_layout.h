@@ -13,7 +13,7 @@
 /* Bytes of the runtime's whole caller-owned workspace (tg_solve_with; the
  * runtime checks at compile time that it needs no more): a flight caller can
  * size a static buffer of doubles by it. */
-#define TG_RUNTIME_WORKSPACE_BYTES 87256
+#define TG_RUNTIME_WORKSPACE_BYTES 77728
 #define TG_NW 60
 #define TG_N_SLACKS 46
 #define TG_NVAR 121

@@ -19,6 +19,7 @@
 #ifndef TG_QP_H
 #define TG_QP_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #define TG_QP_N 241
@@ -116,6 +117,11 @@ typedef struct {
   /* Ruiz scales 2^e, e in [-20, 20] (x columns, rows of A, rows of G). */
   signed char scale_exp[1092];
 } tg_qp_workspace;
+/* Between solves only the results x, y, z, s hold anything: the bytes of a
+ * workspace from this offset on are scratch of one solve (tg_qp_solve needs
+ * no initialised workspace), free for the caller's own use until it calls
+ * tg_qp_solve again. */
+#define TG_QP_SCRATCH_OFFSET offsetof(tg_qp_workspace, data)
 
 void tg_qp_default_settings(tg_qp_settings *settings);
 /* Solves the QP; returns info->status. work need not be initialised. */

@@ -35,22 +35,29 @@ long long runtime_workspace_bytes(const ScpStructure& st, long long qp_workspace
   constexpr long long kQpSettings = 64;  // int, 6 doubles, 2 ints
   constexpr long long kPoint = 13 * 8;   // tg_point: 13 doubles
   constexpr long long kStartShapes = 21; // TG_START_SHAPES of tg_scp.c
+  // The union of tg_qp_workspace and, over its private part (from
+  // TG_QP_SCRATCH_OFFSET: after x y z s, doubles), the loop's scratch
+  // between solves (tg_scp_scratch).
+  StructLayout scratch;
+  scratch.doubles(2 * at_least_one(qp.m));  // row_lin, row_true
+  scratch.doubles(at_least_one(qp.n));      // scratch_x
+  scratch.doubles(nt);                      // t_keep
+  scratch.add(kPoint * nt, 8);              // check_points
+  const long long results = 8 * (at_least_one(qp.n) + at_least_one(qp.p) + 2 * at_least_one(qp.m));
+  StructLayout region;
+  region.add(std::max(qp_workspace_bytes, results + scratch.size()), 8);
   StructLayout s;
-  s.add(qp_workspace_bytes, 8);  // qp
+  s.add(region.size(), 8);       // u: qp, between_solves
   s.add(data, 8);                // data
   s.add(kQpSettings, 8);         // qp_settings
   for (int k = 0; k < 4; ++k) {  // pts/v, tpts/tv, bpts/bv, fpts/fv
     s.doubles(3 * nt);
     s.doubles(nt);
   }
-  s.add(kPoint * nt, 8);         // check_points
-  for (int k = 0; k < 3; ++k) s.doubles(nt);  // t, t_keep, scratch_t
-  s.doubles(qp.n);               // scratch_x
+  for (int k = 0; k < 2; ++k) s.doubles(nt);  // t, scratch_t
   s.ints(kStartShapes);          // shape_order
   s.doubles(N);                  // lambda
   s.doubles(N);                  // lambda_prev
-  s.doubles(qp.m);               // row_lin
-  s.doubles(qp.m);               // row_true
   s.ints(N * at_least_one(st.slots));      // slot_obstacle
   s.ints((N + 1) * at_least_one(st.segment_slots));  // segment_slot_obstacle
   s.doubles(at_least_one(st.capacity));    // obs_h
