@@ -4,7 +4,19 @@
  *
  * C99, no dynamic memory, no recursion; worst-case work is bounded by
  * max_iterations SCP steps, each one QP solve of at most
- * TG_QP_MAX_ITERATIONS_BOUND interior-point iterations. */
+ * TG_QP_MAX_ITERATIONS_BOUND interior-point iterations.
+ *
+ * Worst-case instructions of one tg_solve_with, with Q = max_iterations QP
+ * solves and B interior-point iterations in all (qp_iteration_budget, else
+ * Q times the per-QP limit), the QP at its default refinement and scaling:
+ *     TG_RUNTIME_WCET_START_INSTR_HOST + TG_RUNTIME_WCET_FINISH_INSTR_HOST
+ *   + (Q - 1) TG_RUNTIME_WCET_PER_QP_INSTR_HOST          (the runtime's own work)
+ *   + Q TG_QP_WCET_OVERHEAD_INSTR_HOST + B TG_QP_WCET_ITERATION_INSTR_HOST  (the QPs)
+ * (macros of the spec's tg_layout.h and tg_qp.h; host x86-64 gcc 12.2 -O2,
+ * callgrind). The QP terms exist for the Cortex-M7 too (_M7, exact under
+ * QEMU); the runtime's own work has not been measured there (it calls libm).
+ * Both are calibrated measurements, not proofs: docs/benchmarks.md,
+ * "Worst-case instruction counts". */
 #ifndef TG_RUNTIME_H
 #define TG_RUNTIME_H
 

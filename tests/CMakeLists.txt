@@ -56,3 +56,10 @@ endforeach()
 add_test(NAME fuzz_smoke COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run_smoke.sh ${CMAKE_BINARY_DIR}/fuzz
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# Worst-case instruction counts (issue 12): the host numbers of
+# generated/ascent_n5/tg_qp.h against a live callgrind measurement
+# (tests/qp_wcet_callgrind.sh). Skipped (77) without valgrind.
+add_test(NAME qp_wcet_callgrind COMMAND ${PROJECT_SOURCE_DIR}/tests/qp_wcet_callgrind.sh ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(qp_wcet_callgrind PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

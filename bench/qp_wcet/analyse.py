@@ -212,6 +212,9 @@ def table(default, stress, plain, bound, refine_default, refine_bound, title, mh
     # p passes (the last one stops after its norms), (ruiz - p + 1) more passes.
     Q = d.get("ruiz_pass_cost") or s.get("ruiz_pass_cost")
     solves_all = default["solves"] + stress["solves"]
+    if not Q:  # every solve took the same number of passes: no slope to fit; charge all
+        # of the measured scaling (data check and cost scale too) to its passes, an upper estimate
+        Q = max(x["scaling"] / max(x["ruiz_passes"], 1) for x in solves_all)
     scaling_worst = max(x["scaling"] + (ruiz - x["ruiz_passes"] + 1) * Q for x in solves_all) if Q else None
     F, L, K = s["factor_max"], s["fit_L"], s["fit_K"]
 
@@ -278,7 +281,13 @@ def table(default, stress, plain, bound, refine_default, refine_bound, title, mh
         diffs = [a - b for a, b in zip(plain["summary"]["totals"], d["totals"])]
         row("plain tg_qp.c minus instrumented copy, per solve", f"{min(diffs):+,} .. {max(diffs):+,}")
     return {"scaling_worst": scaling_worst, "pass_worst_default": pw_d, "overhead_worst_default": ow_d, "pass_worst_bound": pw_b,
-            "overhead_worst_bound": ow_b, "pass_max_measured": d["pass_max"], "overhead_max_measured": om}
+            "overhead_worst_bound": ow_b, "pass_max_measured": d["pass_max"], "overhead_max_measured": om,
+            # the parts the worst cases are built from (bench/qp_wcet/fit_model.py fits the emitted model to them)
+            "refine_default": refine_default, "refine_bound": refine_bound, "ruiz": ruiz, "slack": slack,
+            "factor": F, "solve": L, "residual": K, "base": base, "initial_base": init_base,
+            "final_max": max(d["final_max"], s["final_max"]), "ruiz_pass": Q,
+            "solve_max_measured": d["total_max"],
+            "solves_measured": [[x["total"], x["iterations"]] for x in default["solves"]]}
 
 
 def main():

@@ -25,19 +25,28 @@ static void read_exact(FILE *f, void *p, size_t bytes) {
   if (fread(p, 1, bytes, f) != bytes) fail("short instance file");
 }
 
-/* Reads one CSC matrix and checks its pattern against the solver's. */
-static void read_csc(FILE *f, const int *colptr, const int *rowind, int ncol, int nnz, double *values) {
+/* Reads one CSC matrix; returns its pattern (colptr then rowind, as int),
+ * which CHECK_CSC compares with the solver's tables (of any integer type). */
+static int *read_csc(FILE *f, int ncol, int nnz, double *values) {
   int header[2], *buf;
   read_exact(f, header, sizeof header);
   if (header[0] != ncol + 1 || header[1] != nnz) fail("instance pattern size differs from the compiled solver's");
   buf = malloc(sizeof(int) * (size_t)(ncol + 1 + nnz + 1));
-  read_exact(f, buf, sizeof(int) * (size_t)(ncol + 1));
-  if (memcmp(buf, colptr, sizeof(int) * (size_t)(ncol + 1)) != 0) fail("instance colptr differs from the solver's");
-  read_exact(f, buf, sizeof(int) * (size_t)nnz);
-  if (nnz > 0 && memcmp(buf, rowind, sizeof(int) * (size_t)nnz) != 0) fail("instance rowind differs from the solver's");
-  free(buf);
+  if (!buf) fail("out of memory");
+  read_exact(f, buf, sizeof(int) * (size_t)(ncol + 1 + nnz));
   read_exact(f, values, sizeof(double) * (size_t)nnz);
+  return buf;
 }
+
+#define CHECK_CSC(buf, colptr, rowind, ncol, nnz)                                                    \
+  do {                                                                                               \
+    int i_;                                                                                          \
+    for (i_ = 0; i_ <= (ncol); ++i_)                                                                 \
+      if ((buf)[i_] != (int)(colptr)[i_]) fail("instance colptr differs from the solver's");         \
+    for (i_ = 0; i_ < (nnz); ++i_)                                                                   \
+      if ((buf)[(ncol) + 1 + i_] != (int)(rowind)[i_]) fail("instance rowind differs from the solver's"); \
+    free(buf);                                                                                       \
+  } while (0)
 
 int main(int argc, char **argv) {
   FILE *f;
@@ -58,12 +67,15 @@ int main(int argc, char **argv) {
   }
   printf("workspace_bytes %lu\n", (unsigned long)sizeof(tg_qp_workspace));
   for (k = 0; k < count; ++k) {
-    int dims[3];
+    int dims[3], *pattern;
     read_exact(f, dims, sizeof dims);
     if (dims[0] != TG_QP_N || dims[1] != TG_QP_P || dims[2] != TG_QP_M) fail("instance dimensions differ");
-    read_csc(f, tg_qp_P_colptr, tg_qp_P_rowind, TG_QP_N, TG_QP_P_NNZ, data.P);
-    read_csc(f, tg_qp_A_colptr, tg_qp_A_rowind, TG_QP_N, TG_QP_A_NNZ, data.A);
-    read_csc(f, tg_qp_G_colptr, tg_qp_G_rowind, TG_QP_N, TG_QP_G_NNZ, data.G);
+    pattern = read_csc(f, TG_QP_N, TG_QP_P_NNZ, data.P);
+    CHECK_CSC(pattern, tg_qp_P_colptr, tg_qp_P_rowind, TG_QP_N, TG_QP_P_NNZ);
+    pattern = read_csc(f, TG_QP_N, TG_QP_A_NNZ, data.A);
+    CHECK_CSC(pattern, tg_qp_A_colptr, tg_qp_A_rowind, TG_QP_N, TG_QP_A_NNZ);
+    pattern = read_csc(f, TG_QP_N, TG_QP_G_NNZ, data.G);
+    CHECK_CSC(pattern, tg_qp_G_colptr, tg_qp_G_rowind, TG_QP_N, TG_QP_G_NNZ);
     read_exact(f, data.q, sizeof data.q);
     read_exact(f, data.b, sizeof data.b);
     read_exact(f, data.h, sizeof data.h);

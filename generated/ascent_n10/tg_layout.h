@@ -14,6 +14,16 @@
  * runtime checks at compile time that it needs no more): a flight caller can
  * size a static buffer of doubles by it. */
 #define TG_RUNTIME_WORKSPACE_BYTES 52424
+/* Worst-case instructions of the runtime's own work, outside tg_qp_solve
+ * (runtime/tg_runtime.h composes the bound of a solve): up to the first QP,
+ * before each further QP, after the last. Host x86-64, gcc 12.2 -O2,
+ * callgrind (bench/callgrind_runtime.sh), up to TG_CAPACITY obstacles: a line
+ * a + b (N+1)(C+1) above the maxima measured on the five specs of problems/
+ * (at C = 20), times 1.25 (generator/model/runtime_wcet.cpp; measured, not a
+ * proof; at another capacity an extrapolation). */
+#define TG_RUNTIME_WCET_START_INSTR_HOST 13505461
+#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 10847413
+#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 4982225
 #define TG_NW 40
 #define TG_N_SLACKS 31
 #define TG_NVAR 81

@@ -40,6 +40,36 @@
 /* Hard upper bound on iterative-refinement steps per linear solve. */
 #define TG_QP_REFINE_BOUND 5
 
+/* Worst-case instruction counts: one call of tg_qp_solve with
+ * max_iterations = k executes at most
+ *     TG_QP_WCET_OVERHEAD_INSTR_<T> + k * TG_QP_WCET_ITERATION_INSTR_<T>
+ * instructions with refine_steps <= 3 and scaling_iterations <= 10 (the
+ * defaults); per refinement step above 3 add TG_QP_WCET_REFINE_STEP_INSTR_<T>
+ * to both terms, per scaling pass above 10 TG_QP_WCET_RUIZ_PASS_INSTR_<T> to
+ * the overhead; for data of sensible magnitude (docs/benchmarks.md,
+ * "Worst-case instruction counts": a norm of 1e+-100 lengthens the scaling).
+ * <T> = M7: arm-none-eabi-gcc 12.2.1 -mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16
+ * -mfloat-abi=hard -O2, instructions counted exactly under QEMU 7.2
+ * (mps2-an500); HOST: gcc 12.2 -O2, x86-64, callgrind. Instructions, not
+ * cycles (FP divides, wait states and caches are not in them).
+ * The numbers are the generator's model (generator/qp/wcet_model.cpp): each
+ * part of the measured worst case (a factorisation, a solve, a refinement
+ * residual, the rest of an iteration; scaling, initial point, final pass)
+ * priced at the largest instructions per flop or per nonzero measured on the
+ * five specs of problems/ (bench/cortex_m7/run.sh, bench/callgrind_qp.sh,
+ * fitted by bench/qp_wcet/fit_model.py: bench/results/wcet_model.txt), times
+ * 1.05; on those five they bound the measured worst case and every measured
+ * solve. On another pattern they are the model's extrapolation, not a
+ * measurement: the two scripts measure it (SPEC=..., GEN=...). */
+#define TG_QP_WCET_ITERATION_INSTR_M7 3091418
+#define TG_QP_WCET_OVERHEAD_INSTR_M7 4365438
+#define TG_QP_WCET_REFINE_STEP_INSTR_M7 501764
+#define TG_QP_WCET_RUIZ_PASS_INSTR_M7 149372
+#define TG_QP_WCET_ITERATION_INSTR_HOST 3078053
+#define TG_QP_WCET_OVERHEAD_INSTR_HOST 4012490
+#define TG_QP_WCET_REFINE_STEP_INSTR_HOST 473469
+#define TG_QP_WCET_RUIZ_PASS_INSTR_HOST 124409
+
 enum {
   TG_QP_SOLVED = 0,             /* residuals and gap within tolerance */
   TG_QP_MAX_ITERATIONS = 1,     /* iteration limit; x, y, z, s hold the last iterate */

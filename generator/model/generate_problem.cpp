@@ -57,6 +57,12 @@ GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& d
   j["solve_flops"] = r.factor.solve_flops;
   j["workspace_bytes"] = r.factor.workspace_bytes;                  // the QP solver's
   j["runtime_workspace_bytes"] = r.runtime_workspace_bytes;          // all a flight caller provides
+  // worst-case instructions of one IPM iteration / the fixed overhead of a QP
+  // call, default settings (TG_QP_WCET_* of tg_qp.h)
+  j["wcet_iteration_instr_m7"] = r.factor.wcet_iteration_m7;
+  j["wcet_overhead_instr_m7"] = r.factor.wcet_overhead_m7;
+  j["wcet_iteration_instr_host"] = r.factor.wcet_iteration_host;
+  j["wcet_overhead_instr_host"] = r.factor.wcet_overhead_host;
   j["ordering"] = r.factor.ordering;
   std::ofstream out(dir / "report.json", std::ios::binary);
   out << j.dump(2) << "\n";

@@ -1,5 +1,6 @@
 // Emission of the layout files read by runtime/ (docs/scp_subproblem.md).
 #include "model/layout_emitter.hpp"
+#include "model/runtime_wcet.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -63,6 +64,19 @@ void emit_layout(const Spec& spec, const ScpStructure& st, long long runtime_wor
        " * runtime checks at compile time that it needs no more): a flight caller can\n"
        " * size a static buffer of doubles by it. */\n";
   defi("TG_RUNTIME_WORKSPACE_BYTES", runtime_workspace_bytes);
+  {
+    const RuntimeWcet w = runtime_wcet_host(st.points, st.capacity);
+    h << "/* Worst-case instructions of the runtime's own work, outside tg_qp_solve\n"
+         " * (runtime/tg_runtime.h composes the bound of a solve): up to the first QP,\n"
+         " * before each further QP, after the last. Host x86-64, gcc 12.2 -O2,\n"
+         " * callgrind (bench/callgrind_runtime.sh), up to TG_CAPACITY obstacles: a line\n"
+         " * a + b (N+1)(C+1) above the maxima measured on the five specs of problems/\n"
+         " * (at C = 20), times 1.25 (generator/model/runtime_wcet.cpp; measured, not a\n"
+         " * proof; at another capacity an extrapolation). */\n";
+    defi("TG_RUNTIME_WCET_START_INSTR_HOST", w.start);
+    defi("TG_RUNTIME_WCET_PER_QP_INSTR_HOST", w.per_qp);
+    defi("TG_RUNTIME_WCET_FINISH_INSTR_HOST", w.finish);
+  }
   defi("TG_NW", 4 * st.points);
   defi("TG_N_SLACKS", st.n_slacks());
   defi("TG_NVAR", st.pattern.n);

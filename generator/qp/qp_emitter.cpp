@@ -8,6 +8,7 @@
 #include "qp/condensed_structure.hpp"
 #include "qp/kkt_structure.hpp"
 #include "qp/template_fill.hpp"
+#include "qp/wcet_model.hpp"
 #include "spec/spec.hpp"
 
 namespace trajgen {
@@ -256,6 +257,25 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   v["L_NNZ_ALLOC"] = alloc(sym.l_nnz());
   v["FACTOR_FLOPS"] = std::to_string(report.factor_flops);
   v["SOLVE_FLOPS"] = std::to_string(report.solve_flops);
+  {
+    const WcetSizes ws = wcet_sizes(pattern, report.factor_flops, report.solve_flops);
+    const WcetBound m7 = wcet_bound_m7(ws), host = wcet_bound_host(ws);
+    report.wcet_iteration_m7 = m7.iteration;
+    report.wcet_overhead_m7 = m7.overhead;
+    report.wcet_iteration_host = host.iteration;
+    report.wcet_overhead_host = host.overhead;
+    v["WCET_ITERATION_M7"] = std::to_string(m7.iteration);
+    v["WCET_OVERHEAD_M7"] = std::to_string(m7.overhead);
+    v["WCET_REFINE_STEP_M7"] = std::to_string(m7.refine_step);
+    v["WCET_RUIZ_PASS_M7"] = std::to_string(m7.ruiz_pass);
+    v["WCET_ITERATION_HOST"] = std::to_string(host.iteration);
+    v["WCET_OVERHEAD_HOST"] = std::to_string(host.overhead);
+    v["WCET_REFINE_STEP_HOST"] = std::to_string(host.refine_step);
+    v["WCET_RUIZ_PASS_HOST"] = std::to_string(host.ruiz_pass);
+    v["WCET_SCOPE"] =
+        condensed ? "On another pattern they are the model's extrapolation, not a\n * measurement: the two scripts measure it (SPEC=..., GEN=...)."
+                  : "This pattern is factored in the full form, on which the model\n * was not calibrated: an estimate only (the two scripts measure it).";
+  }
   v["MAX_ITERATIONS_BOUND"] = std::to_string(kMaxIterationsBound);
   v["DEFAULT_MAX_ITERATIONS"] = std::to_string(options.max_iterations);
   v["DEFAULT_TOL_ABS"] = c_double(options.tolerance);

@@ -46,6 +46,9 @@ struct FactorReport {
   // the smaller footprint (tie_break_footprint in qp_emitter.cpp).
   long long full_iteration_flops = 0, condensed_iteration_flops = 0;
   long long full_iteration_instructions = 0, condensed_iteration_instructions = 0;
+  // Worst-case instructions per IPM iteration and fixed overhead per call,
+  // default settings (TG_QP_WCET_* of tg_qp.h; qp/wcet_model.hpp).
+  long long wcet_iteration_m7 = 0, wcet_overhead_m7 = 0, wcet_iteration_host = 0, wcet_overhead_host = 0;
 };
 
 // Builds KKT structure, ordering and symbolic factor for the pattern and

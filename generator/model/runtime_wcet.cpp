@@ -1,0 +1,39 @@
+#include "model/runtime_wcet.hpp"
+
+#include <cmath>
+
+namespace trajgen {
+namespace {
+
+// Instructions a + b (N + 1)(C + 1) (N points, C obstacles: the assembly and
+// every evaluation visit each point or segment with each obstacle): b the
+// least-squares slope over the five specs of problems/ measured (scenarios
+// with C = 20 obstacles, their capacity, among others), a the smallest
+// intercept above every measured maximum, as printed by
+// bench/qp_wcet/fit_runtime.py (bench/results/wcet_runtime.txt).
+struct Affine {
+  double a, b;
+};
+// Fitted 2026-12-16 on 11 scenarios per spec (problems/scenarios, 4 random
+// with 1-6 obstacles, 4 with 20).
+constexpr Affine kStart = {5276192, 23931.5}, kPerQp = {3910460, 20638.4}, kFinish = {1845934, 9263.4};
+// Measured maxima are not a proof (segment minimisation, recovery and the
+// exit search run data-dependent, bounded loops): a margin on top.
+constexpr double kSafety = 1.25;
+
+long long bound(const Affine& c, double size) {
+  return static_cast<long long>(std::ceil(kSafety * (c.a + c.b * size)));
+}
+
+}  // namespace
+
+RuntimeWcet runtime_wcet_host(int points, int capacity) {
+  const double size = (points + 1.0) * (capacity + 1.0);
+  RuntimeWcet w;
+  w.start = bound(kStart, size);
+  w.per_qp = bound(kPerQp, size);
+  w.finish = bound(kFinish, size);
+  return w;
+}
+
+}  // namespace trajgen

@@ -1,0 +1,18 @@
+// Worst-case instructions of the runtime's own work (outside tg_qp_solve),
+// as tg_layout.h states them (TG_RUNTIME_WCET_*): measured on the host with
+// callgrind (bench/callgrind_runtime.sh) at the spec's whole obstacle
+// capacity, a line in (N+1)(C+1) above the measured maxima (bench/qp_wcet/fit_runtime.py;
+// bench/results/wcet_runtime.txt).
+#pragma once
+
+namespace trajgen {
+
+struct RuntimeWcet {
+  long long start = 0;   // tg_solve_with up to its first QP: input checks, start shapes, first QP assembled
+  long long per_qp = 0;  // between two QP solves: one pass's evaluations, checks, restart, next QP assembled
+  long long finish = 0;  // after the last QP: best point, recovery, final evaluation
+};
+
+RuntimeWcet runtime_wcet_host(int points, int capacity);
+
+}  // namespace trajgen

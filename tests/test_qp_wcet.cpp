@@ -1,0 +1,98 @@
+// The worst-case instruction counts that tg_qp.h states (TG_QP_WCET_*) bound
+// what was measured: bench/results/wcet_model.json holds, for each spec of
+// problems/, the measured worst case per IPM iteration and per call (built
+// from measured parts: bench/cortex_m7/run.sh on QEMU, bench/callgrind_qp.sh
+// on the host) and the measured solves, as bench/qp_wcet/fit_model.py wrote
+// them; the committed headers must carry exactly the values it computed and
+// bound every one of them. (The live host measurement is the ctest
+// qp_wcet_callgrind, which needs valgrind.)
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace {
+
+std::map<std::string, long long> wcet_macros(const std::string& header_path) {
+  std::ifstream in(header_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  std::map<std::string, long long> out;
+  const std::regex def(R"(#define TG_QP_WCET_([A-Z_]+)_INSTR_(M7|HOST) ([0-9]+))");
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), def); it != std::sregex_iterator(); ++it)
+    out[(*it)[1].str() + "_" + (*it)[2].str()] = std::stoll((*it)[3].str());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the emitted worst-case instruction counts bound the measured ones", "[qp][wcet]") {
+  std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/bench/results/wcet_model.json");
+  REQUIRE(in);
+  const nlohmann::json model = nlohmann::json::parse(in);
+  REQUIRE(model.at("specs").size() == 5);
+  for (const auto& spec : model.at("specs")) {
+    const std::string name = spec.at("name").get<std::string>();
+    const auto macros = wcet_macros(std::string(TRAJGEN_SOURCE_DIR) + "/generated/" + name + "/tg_qp.h");
+    REQUIRE(macros.size() == 8);
+    for (const char* target : {"m7", "host"}) {
+      INFO(name << " " << target);
+      const std::string t = std::string(target) == "m7" ? "M7" : "HOST";
+      const auto& e = spec.at(target).at("emitted");
+      const auto& m = spec.at(target).at("measured");
+      // the header says what the fit computed
+      CHECK(macros.at("ITERATION_" + t) == e.at("iteration").get<long long>());
+      CHECK(macros.at("OVERHEAD_" + t) == e.at("overhead").get<long long>());
+      CHECK(macros.at("REFINE_STEP_" + t) == e.at("refine_step").get<long long>());
+      CHECK(macros.at("RUIZ_PASS_" + t) == e.at("ruiz_pass").get<long long>());
+      // and bounds the measurement: the worst cases built from measured
+      // parts, the measured maxima, and every measured solve
+      const double iteration = static_cast<double>(macros.at("ITERATION_" + t));
+      const double overhead = static_cast<double>(macros.at("OVERHEAD_" + t));
+      const double step = static_cast<double>(macros.at("REFINE_STEP_" + t));
+      CHECK(iteration >= m.at("iteration_worst").get<double>());
+      CHECK(overhead >= m.at("overhead_worst").get<double>());
+      CHECK(iteration >= m.at("iteration_max").get<double>());
+      CHECK(overhead >= m.at("overhead_max").get<double>());
+      CHECK(iteration + 2 * step >= m.at("iteration_worst_refine_bound").get<double>());
+      CHECK(overhead + 2 * step >= m.at("overhead_worst_refine_bound").get<double>());
+      CHECK(step >= m.at("refine_step").get<double>());
+      CHECK(spec.at(target).at("worst_solve_over_bound").get<double>() <= 1.0);
+      CHECK(spec.at(target).at("solves").get<int>() > 50);
+    }
+  }
+}
+
+TEST_CASE("the runtime's worst-case instruction counts bound the measured ones", "[qp][wcet]") {
+  std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/bench/results/wcet_runtime.json");
+  REQUIRE(in);
+  const nlohmann::json model = nlohmann::json::parse(in);
+  REQUIRE(model.at("specs").size() == 5);
+  for (const auto& spec : model.at("specs")) {
+    const std::string name = spec.at("name").get<std::string>();
+    INFO(name);
+    std::ifstream h(std::string(TRAJGEN_SOURCE_DIR) + "/generated/" + name + "/tg_layout.h");
+    std::stringstream text;
+    text << h.rdbuf();
+    const std::string s = text.str();
+    std::map<std::string, long long> macros;
+    const std::regex def(R"(#define TG_RUNTIME_WCET_([A-Z_]+)_INSTR_HOST ([0-9]+))");
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), def); it != std::sregex_iterator(); ++it)
+      macros[(*it)[1].str()] = std::stoll((*it)[2].str());
+    REQUIRE(macros.size() == 3);
+    const auto& e = spec.at("emitted");
+    const auto& m = spec.at("measured");
+    CHECK(macros.at("START") == e.at("start").get<long long>());
+    CHECK(macros.at("PER_QP") == e.at("per_qp").get<long long>());
+    CHECK(macros.at("FINISH") == e.at("finish").get<long long>());
+    CHECK(macros.at("START") >= m.at("start_max").get<long long>());
+    CHECK(macros.at("PER_QP") >= m.at("between_max").get<long long>());
+    CHECK(macros.at("FINISH") >= m.at("finish_max").get<long long>());
+    CHECK(spec.at("worst_solve_over_bound").get<double>() <= 1.0);
+  }
+}
