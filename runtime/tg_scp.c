@@ -990,7 +990,7 @@ static int cost_pass_step(tg_loop *L) {
   take_trial(ws);
   /* The model promises too little: the verified point is (near) a local
    * optimum, and the pass would cost its projections for nothing. */
-  if (objective_at_iterate(ws) - qp_objective(&ws->data, ws->qp.x) <
+  if (objective_at_iterate(ws) - qp_objective(&ws->data, ws->u.qp.x) <
       TG_COST_PASS_STOP * (1.0 + fabs(L->feasible_cost)))
     return TG_PASS_END;
   accept_trial(ws);
