@@ -34,6 +34,19 @@ function(trajgen_component name)
 endfunction()
 
 trajgen_component(qp)
+# The templates and runtime sources, embedded in the tool (cmake/embed_files.cmake,
+# generator/qp/embedded_files.hpp): an installed trajgen needs no source tree.
+file(GLOB trajgen_embedded CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.in
+     ${PROJECT_SOURCE_DIR}/runtime/*.c ${PROJECT_SOURCE_DIR}/runtime/*.h)
+list(SORT trajgen_embedded)
+list(JOIN trajgen_embedded "\n" trajgen_embedded_lines)
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/embedded_files.txt CONTENT "${trajgen_embedded_lines}\n")
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/embedded_files.cpp
+  COMMAND ${CMAKE_COMMAND} -DLIST=${PROJECT_BINARY_DIR}/embedded_files.txt -DBASE=${PROJECT_SOURCE_DIR}
+          -DOUT=${PROJECT_BINARY_DIR}/embedded_files.cpp -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${trajgen_embedded} ${PROJECT_BINARY_DIR}/embedded_files.txt ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding templates/ and runtime/ in trajgen" VERBATIM)
+target_sources(trajgen_qp PRIVATE ${PROJECT_BINARY_DIR}/embedded_files.cpp)
 trajgen_component(spec)
 trajgen_component(model trajgen_spec trajgen_qp)
 trajgen_component(verify trajgen_spec)
@@ -50,9 +63,17 @@ add_executable(trajgen ${PROJECT_SOURCE_DIR}/generator/cli/main.cpp)
 target_link_libraries(trajgen PRIVATE trajgen_cli)
 target_compile_options(trajgen PRIVATE -Wall -Wextra)
 
+# trajgen_add_solver() (cmake/TrajgenSolver.cmake) for this build and for a
+# project that adds these sources with add_subdirectory(): the runtime of this
+# tree, this build's trajgen.
+set_property(GLOBAL PROPERTY TRAJGEN_RUNTIME_SOURCE_DIR ${PROJECT_SOURCE_DIR}/runtime)
+set_property(GLOBAL PROPERTY TRAJGEN_RUNTIME_INCLUDE_DIR ${PROJECT_SOURCE_DIR}/runtime)
+set_property(GLOBAL PROPERTY TRAJGEN_GENERATOR trajgen)
+include(${PROJECT_SOURCE_DIR}/cmake/TrajgenSolver.cmake)
+
 add_subdirectory(runtime)
 
-option(TRAJGEN_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(TRAJGEN_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 if(TRAJGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -62,3 +83,25 @@ option(TRAJGEN_BUILD_BENCH "Build the benchmarks" OFF)
 if(TRAJGEN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Installation (issue 10): the tool (templates and runtime embedded), the
+# runtime's headers and sources, and the CMake package trajgenConfig.cmake
+# with trajgen_add_solver(). Relocatable.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(TRAJGEN_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/trajgen)
+set(TRAJGEN_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/trajgen)
+set(TRAJGEN_INSTALL_RUNTIME_DIR ${CMAKE_INSTALL_DATADIR}/trajgen/runtime)
+install(TARGETS trajgen EXPORT trajgenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+file(GLOB trajgen_runtime_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.h)
+file(GLOB trajgen_runtime_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
+install(FILES ${trajgen_runtime_headers} DESTINATION ${TRAJGEN_INSTALL_INCLUDE_DIR})
+install(FILES ${trajgen_runtime_sources} DESTINATION ${TRAJGEN_INSTALL_RUNTIME_DIR})
+install(EXPORT trajgenTargets NAMESPACE trajgen:: DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/trajgenConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/trajgenConfig.cmake INSTALL_DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR}
+  PATH_VARS TRAJGEN_INSTALL_INCLUDE_DIR TRAJGEN_INSTALL_RUNTIME_DIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/trajgenConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/trajgenConfig.cmake ${PROJECT_BINARY_DIR}/trajgenConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/TrajgenSolver.cmake DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR})

@@ -17,6 +17,7 @@
 #endif
 
 extern "C" {
+#include "tg_names.h"  // the spec's C names: tg_solve_with is <spec>_solve_with
 #include "tg_qp.h"
 #include "tg_runtime.h"
 }
@@ -24,6 +25,15 @@ extern "C" {
 namespace {
 
 using namespace trajgen;
+
+// Default settings, one static workspace (what tg_solve() of the flight
+// library was before issue 10).
+int tg_solve(const tg_scenario* scenario, tg_point* points, tg_solve_info* info, tg_qp_observer observer,
+             void* ctx) {
+  static std::vector<double> workspace(tg_workspace_size() / sizeof(double) + 1);
+  return tg_solve_with(workspace.data(), workspace.size() * sizeof(double), nullptr, scenario, points, info,
+                       observer, ctx);
+}
 
 const unsigned long long kSeed = 2;  // the scenario every benchmark uses (Ipopt fails at seed 1's start)
 

@@ -1,42 +1,26 @@
-# Owned by the runtime work: defines tg_runtime_test (runtime + one spec's
-# generated files, for tests) and the per-spec shared objects for `trajgen solve`.
-#
-# trajgen_add_runtime(<name> <generated dir>) builds, from the runtime sources
-# and the C files of one generated/<name>/ folder:
-#   tg_runtime_<name>         static library (flight code)
-#   tg_runtime_<name>_shared  shared object, -fPIC (what `trajgen solve` loads)
-# Flight-code users can call it from their own CMake for any target.
-set(TG_RUNTIME_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-file(GLOB TG_RUNTIME_SOURCES CONFIGURE_DEPENDS ${TG_RUNTIME_DIR}/*.c)
+# Owned by the runtime work: the in-tree solver libraries of the committed
+# generated/<name>/ folders, for tests and benchmarks:
+#   tg_runtime_<name>   static library of one spec (trajgen_add_solver,
+#                       cmake/TrajgenSolver.cmake), linking trajgen_runtime
+#                       (the spec-independent runtime, built once)
+#   tg_runtime_test     what tests/test_runtime_*.cpp link: ascent_n30
+# Here, unlike for users of the package, the runtime's own sources build
+# with -Wall -Wextra -Wpedantic -Werror, and the generated folder is on the
+# include path of the tests (tg_layout.h, tg_qp.h, tg_names.h).
 set(TG_RUNTIME_WARNINGS -Wall -Wextra -Wpedantic -Werror)
-
-function(trajgen_add_runtime name gen_dir)
-  file(GLOB gen_sources CONFIGURE_DEPENDS ${gen_dir}/*.c)
-  foreach(kind static shared)
-    if(kind STREQUAL "static")
-      set(target tg_runtime_${name})
-      add_library(${target} STATIC ${TG_RUNTIME_SOURCES} ${gen_sources})
-    else()
-      set(target tg_runtime_${name}_shared)
-      add_library(${target} SHARED ${TG_RUNTIME_SOURCES} ${gen_sources})
-      set_target_properties(${target} PROPERTIES OUTPUT_NAME tg_runtime_${name})
-    endif()
-    set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
-                          C_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
-    target_include_directories(${target} PUBLIC ${TG_RUNTIME_DIR} ${gen_dir})
-    target_compile_options(${target} PRIVATE ${TG_RUNTIME_WARNINGS})
-    target_link_libraries(${target} PUBLIC m)
-  endforeach()
-endfunction()
 
 set(TG_GENERATED_ROOT ${PROJECT_SOURCE_DIR}/generated)
 foreach(spec ascent_n5 ascent_n10 ascent_n15 ascent_n20 ascent_n30)
-  if(EXISTS ${TG_GENERATED_ROOT}/${spec}/tg_layout.c AND EXISTS ${TG_GENERATED_ROOT}/${spec}/tg_qp.c)
-    trajgen_add_runtime(${spec} ${TG_GENERATED_ROOT}/${spec})
+  if(EXISTS ${TG_GENERATED_ROOT}/${spec}/trajgen_solver.h)
+    trajgen_add_solver(tg_runtime_${spec} GENERATED ${TG_GENERATED_ROOT}/${spec} STATIC)
+    target_compile_options(tg_runtime_${spec} PRIVATE ${TG_RUNTIME_WARNINGS})
+    target_include_directories(tg_runtime_${spec} PUBLIC ${TG_GENERATED_ROOT}/${spec})
   endif()
 endforeach()
+if(TARGET trajgen_runtime)
+  target_compile_options(trajgen_runtime PRIVATE ${TG_RUNTIME_WARNINGS})
+endif()
 
-# What tests/test_runtime_*.cpp link: the default spec, N = 30.
 if(TARGET tg_runtime_ascent_n30)
   add_library(tg_runtime_test ALIAS tg_runtime_ascent_n30)
 endif()

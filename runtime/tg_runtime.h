@@ -1,6 +1,13 @@
 /* Entry point of the feasible-trajectory runtime (docs/architecture.md,
- * Contract 3). Compiled once per spec together with generated/<name>/; the
- * ABI below does not depend on the spec's sizes.
+ * Contract 3). tg_scp.c is compiled once per spec together with
+ * generated/<name>/; the ABI below does not depend on the spec's sizes.
+ *
+ * Names (docs/architecture.md, "Names"): the status codes, tg_scp_settings
+ * and tg_status_name are spec-independent (one copy per program). The
+ * per-spec entry points below are declared here as tg_points ... tg_solve_with
+ * only inside a spec's own build, where generated/<name>/tg_names.h (included
+ * first) renames them to <name>_points ... <name>_solve_with; a program calls
+ * those through the spec's public header, generated/<name>/trajgen_solver.h.
  *
  * C99, no dynamic memory, no recursion; worst-case work is bounded by
  * max_iterations SCP steps, each one QP solve of at most
@@ -45,6 +52,16 @@ typedef struct {
                                    status (anytime); 0 ... TG_QP_BUDGET_MAX */
 } tg_scp_settings;
 
+/* Spec-independent helpers (runtime/tg_common.c): */
+/* "feasible", "infeasible", "iteration_limit", "qp_failure", "bad_input". */
+const char *tg_status_name(int status);
+/* The velocity vector of tg_obstacle from a scenario file's "velocity"
+ * (docs/spec.md, formats.md): speed in m/s, heading psi and path angle gamma
+ * in rad, v = speed (cos gamma cos psi, cos gamma sin psi, sin gamma); the
+ * host's conversion bit for bit. A stationary obstacle has velocity 0. */
+void tg_obstacle_velocity(double speed, double heading, double path_angle, double velocity[3]);
+
+#ifdef TG_NAMES_H /* a spec's build: tg_x below is <name>_x (tg_names.h) */
 int tg_points(void);            /* N */
 int tg_obstacle_capacity(void); /* most obstacles a scenario may hold (rows: TG_SLOTS per point) */
 void tg_default_settings(tg_scp_settings *settings);
@@ -67,13 +84,7 @@ int tg_check_input(const tg_scenario *scenario, const tg_scp_settings *settings)
 int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings *settings,
                   const tg_scenario *scenario, tg_point *points, tg_solve_info *info,
                   tg_qp_observer observer, void *ctx);
-
-/* Same with default settings and one static workspace: NOT reentrant. */
-int tg_solve(const tg_scenario *scenario, tg_point *points, tg_solve_info *info,
-             tg_qp_observer observer, void *ctx);
-
-/* "feasible", "infeasible", "iteration_limit", "qp_failure", "bad_input". */
-const char *tg_status_name(int status);
+#endif /* TG_NAMES_H */
 
 #ifdef __cplusplus
 }

@@ -1,6 +1,8 @@
 /* The SCP loop (docs/scp_subproblem.md): exact-penalty (l1) sequential
  * convex programming with a box trust region around the emitted QP solver.
  * Spec-specific: compiled with generated/<name>/tg_layout.h and tg_qp.h. */
+#include "tg_names.h" /* first: this spec's C names (generated/<name>/) */
+
 #include <math.h>
 #include <string.h>
 
@@ -1293,27 +1295,4 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
     restart_if_stalled(L);
   }
   return finish(L, points, info);
-}
-
-/* One static workspace for the plain entry point; union for alignment. */
-static union {
-  tg_scp_workspace ws;
-  double align;
-} tg_static_workspace;
-
-int tg_solve(const tg_scenario *scenario, tg_point *points, tg_solve_info *info,
-             tg_qp_observer observer, void *ctx) {
-  return tg_solve_with(&tg_static_workspace.ws, sizeof tg_static_workspace.ws, NULL, scenario,
-                       points, info, observer, ctx);
-}
-
-const char *tg_status_name(int status) {
-  switch (status) {
-    case TG_STATUS_FEASIBLE: return "feasible";
-    case TG_STATUS_INFEASIBLE: return "infeasible";
-    case TG_STATUS_ITERATION_LIMIT: return "iteration_limit";
-    case TG_STATUS_QP_FAILURE: return "qp_failure";
-    case TG_STATUS_BAD_INPUT: return "bad_input";
-    default: return "unknown";
-  }
 }

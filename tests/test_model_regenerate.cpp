@@ -58,7 +58,7 @@ TEST_CASE("generated folders are what generate_problem writes", "[model]") {
     CHECK(r.p == spec.points);
     if (rewrite) continue;
     INFO(spec.name);
-    for (const char* f : {"tg_layout.h", "tg_layout.c", "tg_qp.h", "tg_qp.c", "report.json"}) {
+    for (const char* f : {"tg_layout.h", "tg_layout.c", "tg_qp.h", "tg_qp.c", "tg_names.h", "trajgen_solver.h", "report.json"}) {
       INFO(f);
       REQUIRE(fs::exists(committed / f));
       CHECK(slurp(committed / f) == slurp(out / f));
@@ -75,7 +75,7 @@ TEST_CASE("generate_problem is deterministic", "[model]") {
   const fs::path tmp = fs::temp_directory_path() / ("trajgen_det_" + std::to_string(::getpid()));
   generate_problem(spec, tmp / "a");
   generate_problem(spec, tmp / "b");
-  for (const char* f : {"tg_layout.h", "tg_layout.c", "tg_qp.h", "tg_qp.c", "report.json"})
+  for (const char* f : {"tg_layout.h", "tg_layout.c", "tg_qp.h", "tg_qp.c", "tg_names.h", "trajgen_solver.h", "report.json"})
     CHECK(slurp(tmp / "a" / f) == slurp(tmp / "b" / f));
   fs::remove_all(tmp);
 }

@@ -1,6 +1,11 @@
 // Shared by tests/test_runtime_*.cpp: host scenario -> C scenario, C points
 // -> Trajectory, and one solve + independent verification.
 #pragma once
+// First: the C names of the spec these tests link (tg_runtime_test,
+// generated/ascent_n30/tg_names.h), so that tg_solve_with below is
+// ascent_n30_solve_with.
+#include "tg_names.h"
+
 #include <vector>
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
@@ -10,6 +15,15 @@
 extern "C" {
 #include "tg_model.h"
 #include "tg_runtime.h"
+}
+
+// The defaults and one static workspace, NOT reentrant: the convenience form
+// that was tg_solve() of the flight library (issue 10: a test helper now).
+inline int tg_solve(const tg_scenario* scenario, tg_point* points, tg_solve_info* info, tg_qp_observer observer,
+                    void* ctx) {
+  static std::vector<double> workspace(tg_workspace_size() / sizeof(double) + 1);
+  return tg_solve_with(workspace.data(), workspace.size() * sizeof(double), nullptr, scenario, points, info,
+                       observer, ctx);
 }
 
 namespace rt_test {

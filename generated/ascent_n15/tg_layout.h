@@ -5,6 +5,8 @@
 #ifndef TG_LAYOUT_H
 #define TG_LAYOUT_H
 
+#include "tg_names.h" /* the spec's C names */
+
 /* Sizes */
 #define TG_N 15
 #define TG_CAPACITY 20

@@ -19,6 +19,7 @@
 #ifndef TG_QP_H
 #define TG_QP_H
 
+#include "tg_names.h" /* the spec's C names */
 #include <stdint.h>
 
 #define TG_QP_N 161

@@ -20,6 +20,8 @@ const char* kGenerateHelp =
     "DIR must be new, empty or hold only these files, and not be a link):\n"
     "  tg_qp.h, tg_qp.c          the fixed-size interior-point QP solver (C99, + - * / only)\n"
     "  tg_layout.h, tg_layout.c  where every Jacobian and Hessian entry goes, and the spec's constants\n"
+    "  tg_names.h                the spec's C names: tg_x of the sources is <name>_x in the objects\n"
+    "  trajgen_solver.h          the public header: <NAME>_N, <NAME>_WORKSPACE_BYTES, <name>_solve_with, ...\n"
     "  report.json               sizes, nnz of the KKT factor, flops per factorisation\n";
 }  // namespace
 
@@ -43,7 +45,7 @@ int run_generate_command(const Args& args, std::ostream& out, std::ostream& err)
   // DIR is replaced as a whole, so it may only hold what generate writes:
   // a mistaken -o (a source or home folder) is refused, not deleted.
   const auto own_entry = [](const std::string& name) {
-    for (const char* ours : {"tg_qp.h", "tg_qp.c", "tg_layout.h", "tg_layout.c", "report.json"})
+    for (const char* ours : {"tg_qp.h", "tg_qp.c", "tg_layout.h", "tg_layout.c", "tg_names.h", "trajgen_solver.h", "report.json"})
       if (name == ours) return true;
     return false;
   };

@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 
 #include "cli/runtime_cache.hpp"
+#include "qp/embedded_files.hpp"
 #include "model/generate_problem.hpp"
 
 extern char** environ;
@@ -171,7 +172,6 @@ F symbol(void* handle, const char* name, const fs::path& path) {
 }  // namespace
 
 RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
-  const fs::path runtime_dir = fs::path(TRAJGEN_SOURCE_DIR) / "runtime";
   const fs::path cache = runtime_cache_dir();
   secure_cache_dir(cache);
 
@@ -184,6 +184,15 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
   const fs::path generated_dir = generation.path / "generated";
   fs::create_directories(generated_dir);
   generate_problem(spec, generated_dir);
+  // The runtime sources this tool was built with (embedded: no source tree
+  // is needed at run time).
+  const fs::path runtime_dir = generation.path / "runtime";
+  fs::create_directories(runtime_dir);
+  for (const EmbeddedFile* f : embedded_folder("runtime")) {
+    std::ofstream out(generation.path / f->path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(f->data), static_cast<std::streamsize>(f->size));
+    if (!out.flush()) throw std::runtime_error(fmt::format("{}: cannot write", (generation.path / f->path).string()));
+  }
 
   unsigned long long h = 14695981039346656037ULL;
   hash_bytes(h, compiler() + " " + optimisation_flags());
@@ -206,14 +215,15 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
     // Compile the copy that is kept in the entry, so the object's recorded
     // sources are beside it.
     fs::copy(generated_dir, staging.path / "generated", fs::copy_options::recursive);
+    fs::copy(runtime_dir, staging.path / "runtime", fs::copy_options::recursive);
     std::vector<std::string> argv = words(compiler());
     argv.push_back("-std=c99");
     const auto flags = words(optimisation_flags());
     argv.insert(argv.end(), flags.begin(), flags.end());
-    argv.insert(argv.end(), {"-fPIC", "-shared", "-I" + (staging.path / "generated").string(), "-I" + runtime_dir.string()});
+    argv.insert(argv.end(), {"-fPIC", "-shared", "-I" + (staging.path / "generated").string(),
+                             "-I" + (staging.path / "runtime").string()});
     for (const auto& f : sorted_files(staging.path / "generated", {".c"})) argv.push_back(f.string());
-    for (const auto& f : runtime)
-      if (f.extension() == ".c") argv.push_back(f.string());
+    for (const auto& f : sorted_files(staging.path / "runtime", {".c"})) argv.push_back(f.string());
     const fs::path built = staging.path / kRuntimeObject;
     argv.insert(argv.end(), {"-o", built.string(), "-lm"});
     const fs::path kept_log = cache / (entry.filename().string() + ".compile.log");
@@ -232,11 +242,14 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
   const bool have_proc = ::access(by_fd.c_str(), F_OK) == 0;
   handle_ = dlopen(have_proc ? by_fd.c_str() : path_.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle_) throw std::runtime_error(fmt::format("cannot load {}: {}", path_.string(), dlerror()));
-  points_ = symbol<int (*)(void)>(handle_, "tg_points", path_);
-  capacity_ = symbol<int (*)(void)>(handle_, "tg_obstacle_capacity", path_);
-  default_settings_ = symbol<decltype(default_settings_)>(handle_, "tg_default_settings", path_);
-  workspace_size_ = symbol<decltype(workspace_size_)>(handle_, "tg_workspace_size", path_);
-  solve_with_ = symbol<decltype(solve_with_)>(handle_, "tg_solve_with", path_);
+  // The spec's entry points carry its name (generated/<name>/tg_names.h);
+  // tg_status_name is spec-independent (runtime/tg_common.c).
+  const auto spec_symbol = [&spec](const char* rest) { return spec.name + "_" + rest; };
+  points_ = symbol<int (*)(void)>(handle_, spec_symbol("points").c_str(), path_);
+  capacity_ = symbol<int (*)(void)>(handle_, spec_symbol("obstacle_capacity").c_str(), path_);
+  default_settings_ = symbol<decltype(default_settings_)>(handle_, spec_symbol("default_settings").c_str(), path_);
+  workspace_size_ = symbol<decltype(workspace_size_)>(handle_, spec_symbol("workspace_size").c_str(), path_);
+  solve_with_ = symbol<decltype(solve_with_)>(handle_, spec_symbol("solve_with").c_str(), path_);
   workspace_.assign(workspace_size_() / sizeof(double) + 1, 0.0);
   status_name_ = symbol<const char* (*)(int)>(handle_, "tg_status_name", path_);
   if (points_() != spec.points || capacity_() != spec.obstacle_capacity)

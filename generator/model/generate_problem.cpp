@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <nlohmann/json.hpp>
 #include "model/layout_emitter.hpp"
+#include "model/names_emitter.hpp"
 #include "model/runtime_workspace.hpp"
 #include "model/scp_structure.hpp"
 
@@ -18,11 +19,13 @@ GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& d
   EmitOptions options;
   options.max_iterations = spec.qp.max_iterations;
   options.tolerance = spec.qp.tolerance;
+  options.names_header = "tg_names.h";  // the spec's C names (names_emitter.hpp)
   options.origin = "SCP subproblem of spec \"" + spec.name + "\" (docs/scp_subproblem.md)";
   GenerateReport r;
   r.factor = emit_qp_solver(st.pattern, options, dir);
   r.runtime_workspace_bytes = runtime_workspace_bytes(st, r.factor.workspace_bytes);
   emit_layout(spec, st, r.runtime_workspace_bytes, dir);
+  emit_names(spec, r.runtime_workspace_bytes, dir);
   r.name = spec.name;
   r.points = spec.points;
   r.obstacle_capacity = spec.obstacle_capacity;

@@ -16,7 +16,8 @@ struct GenerateReport {
   FactorReport factor;
 };
 
-// Writes <dir>/tg_layout.{h,c}, <dir>/tg_qp.{h,c} and <dir>/report.json.
+// Writes <dir>/tg_layout.{h,c}, <dir>/tg_qp.{h,c}, <dir>/tg_names.h,
+// <dir>/trajgen_solver.h and <dir>/report.json.
 // Deterministic: same spec, same bytes.
 GenerateReport generate_problem(const Spec& spec, const std::filesystem::path& dir);
 

@@ -21,6 +21,7 @@ struct EmitOptions {
   int max_iterations = 100;        // default of the settings struct (specs set their own)
   double tolerance = 1e-9;         // default relative tolerance
   std::string origin;              // one line naming what the code was made from
+  std::string names_header;        // non-empty: tg_qp.h includes it first (a spec's tg_names.h)
   KktForm kkt_form = KktForm::automatic;
   int condense_max_row_nnz = 1 << 30;  // condensed only: rows with more entries stay in the KKT
 };

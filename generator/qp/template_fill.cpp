@@ -1,5 +1,7 @@
 #include "qp/template_fill.hpp"
 
+#include "qp/embedded_files.hpp"
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -33,8 +35,12 @@ std::string fill_template(const std::string& text, const TemplateValues& values,
 
 std::string read_template(const std::string& name) {
   const char* env = std::getenv("TRAJGEN_TEMPLATE_DIR");
-  std::filesystem::path dir = env && *env ? std::filesystem::path(env)
-                                          : std::filesystem::path(TRAJGEN_SOURCE_DIR) / "templates";
+  if (!(env && *env)) {  // the templates the tool was built with
+    const EmbeddedFile* f = find_embedded("templates/" + name);
+    if (!f) throw std::runtime_error(fmt::format("template {}: not embedded in this trajgen", name));
+    return embedded_text(*f);
+  }
+  const std::filesystem::path dir(env);
   std::ifstream in(dir / name, std::ios::binary);
   if (!in) throw std::runtime_error(fmt::format("template {}: cannot read it", (dir / name).string()));
   std::ostringstream ss;

@@ -12,7 +12,8 @@ using TemplateValues = std::map<std::string, std::string>;
 
 std::string fill_template(const std::string& text, const TemplateValues& values,
                           const std::string& template_name);
-// Reads templates/<name> (the source tree's, or $TRAJGEN_TEMPLATE_DIR).
+// templates/<name> as embedded in the tool (qp/embedded_files.hpp), or read
+// from $TRAJGEN_TEMPLATE_DIR when that is set.
 std::string read_template(const std::string& name);
 
 // C initialiser "{ 1, 2, ... }" wrapped at about 100 columns; "{ 0 }" when empty.

@@ -1,11 +1,12 @@
-/* A flight-code style caller of the runtime: everything static, the example
+/* A flight-code style caller of the runtime: everything static (the
+ * workspace sized at compile time by the spec's public header), the example
  * scenario of problems/scenarios/example.json written out. Built by
  * test_cli_flightcode.cpp with the sanitizers; prints the status word and exits
  * 0 only when the solve says feasible. */
 #include <stdio.h>
 #include <string.h>
 
-#include "tg_runtime.h"
+#include "trajgen_solver.h" /* generated/ascent_n30/: ascent_n30_... */
 
 #define HALF_PI 1.5707963267948966
 
@@ -18,7 +19,8 @@ static const tg_obstacle obstacles[4] = {
     {{88, 16, 14}, {5, 5, 5}, {2, 2, 2}, {0, -1.4925062479170388, -0.14975012497024223}},
 };
 
-static tg_point points[64];
+static tg_point points[ASCENT_N30_TRAJECTORY_POINTS];
+static double workspace[ASCENT_N30_WORKSPACE_DOUBLES];
 
 int main(void) {
   tg_scenario sc;
@@ -30,8 +32,8 @@ int main(void) {
   sc.reference[0] = 0; sc.reference[1] = 10;
   sc.n_obstacles = 4;
   sc.obstacles = obstacles;
-  if (tg_points() + 2 > 64) return 3;
-  status = tg_solve(&sc, points, &info, NULL, NULL);
+  if (ascent_n30_points() != ASCENT_N30_N || ascent_n30_workspace_size() > sizeof workspace) return 3;
+  status = ascent_n30_solve_with(workspace, sizeof workspace, NULL, &sc, points, &info, NULL, NULL);
   printf("%s %d %.17g\n", tg_status_name(status), info.iterations, info.cost);
   return strcmp(tg_status_name(status), "feasible") == 0 ? 0 : 1;
 }

@@ -36,6 +36,7 @@
 #include "spec/trajectory.hpp"
 #include "verify/verifier.hpp"
 extern "C" {
+#include "tg_names.h" /* the spec's C names: tg_solve_with is <spec>_solve_with */
 #include "tg_runtime.h"
 }
 
