@@ -56,3 +56,41 @@ endforeach()
 add_test(NAME fuzz_smoke COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run_smoke.sh ${CMAKE_BINARY_DIR}/fuzz
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# Two specs in one program (issue 10): tests/link/two_specs.c built with the
+# ascent_n10 solver, the ascent_n30 solver and both; tests/link/compare.cmake
+# compares their answers and the libraries' symbols.
+if(TARGET tg_runtime_ascent_n10 AND TARGET tg_runtime_ascent_n30)
+  foreach(variant n10 n30 both)
+    add_executable(tg_link_${variant} ${CMAKE_CURRENT_SOURCE_DIR}/link/two_specs.c)
+    set_target_properties(tg_link_${variant} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    target_compile_options(tg_link_${variant} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  endforeach()
+  target_compile_definitions(tg_link_n10 PRIVATE TG_WITH_N10)
+  target_link_libraries(tg_link_n10 PRIVATE tg_runtime_ascent_n10)
+  target_compile_definitions(tg_link_n30 PRIVATE TG_WITH_N30)
+  target_link_libraries(tg_link_n30 PRIVATE tg_runtime_ascent_n30)
+  target_compile_definitions(tg_link_both PRIVATE TG_WITH_N10 TG_WITH_N30)
+  target_link_libraries(tg_link_both PRIVATE tg_runtime_ascent_n10 tg_runtime_ascent_n30)
+  # trajgen_add_solver(SPEC) in this build, OBJECT kind (tests/link/spec_rule.c).
+  trajgen_add_solver(tg_solver_spec_n5 SPEC ${PROJECT_SOURCE_DIR}/problems/ascent_n5.json OBJECT)
+  add_executable(tg_link_spec_rule ${CMAKE_CURRENT_SOURCE_DIR}/link/spec_rule.c)
+  set_target_properties(tg_link_spec_rule PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(tg_link_spec_rule PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(tg_link_spec_rule PRIVATE tg_solver_spec_n5)
+  add_test(NAME test_link_spec_rule COMMAND tg_link_spec_rule)
+  add_test(NAME test_link_two_specs
+           COMMAND ${CMAKE_COMMAND} -DN10=$<TARGET_FILE:tg_link_n10> -DN30=$<TARGET_FILE:tg_link_n30>
+                   -DBOTH=$<TARGET_FILE:tg_link_both> -DNM=${CMAKE_NM}
+                   -DLIB_N10=$<TARGET_FILE:tg_runtime_ascent_n10> -DLIB_N30=$<TARGET_FILE:tg_runtime_ascent_n30>
+                   -DCOMMON_LIB=$<TARGET_FILE:trajgen_runtime>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/link/compare.cmake)
+endif()
+
+# The CMake package (issue 10): install, relocate, build examples/flight_app
+# against it from a clean folder, run it (tests/package/flight_app.cmake).
+add_test(NAME test_package_flight_app
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_BINARY_DIR}/package_test "-DGENERATOR=${CMAKE_GENERATOR}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/flight_app.cmake)
+set_tests_properties(test_package_flight_app PROPERTIES TIMEOUT 300)
