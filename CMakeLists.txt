@@ -87,21 +87,24 @@ endif()
 # Installation (issue 10): the tool (templates and runtime embedded), the
 # runtime's headers and sources, and the CMake package trajgenConfig.cmake
 # with trajgen_add_solver(). Relocatable.
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
-set(TRAJGEN_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/trajgen)
-set(TRAJGEN_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/trajgen)
-set(TRAJGEN_INSTALL_RUNTIME_DIR ${CMAKE_INSTALL_DATADIR}/trajgen/runtime)
-install(TARGETS trajgen EXPORT trajgenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-file(GLOB trajgen_runtime_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.h)
-file(GLOB trajgen_runtime_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
-install(FILES ${trajgen_runtime_headers} DESTINATION ${TRAJGEN_INSTALL_INCLUDE_DIR})
-install(FILES ${trajgen_runtime_sources} DESTINATION ${TRAJGEN_INSTALL_RUNTIME_DIR})
-install(EXPORT trajgenTargets NAMESPACE trajgen:: DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR})
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/trajgenConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/trajgenConfig.cmake INSTALL_DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR}
-  PATH_VARS TRAJGEN_INSTALL_INCLUDE_DIR TRAJGEN_INSTALL_RUNTIME_DIR)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/trajgenConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/trajgenConfig.cmake ${PROJECT_BINARY_DIR}/trajgenConfigVersion.cmake
-  ${PROJECT_SOURCE_DIR}/cmake/TrajgenSolver.cmake DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR})
+option(TRAJGEN_INSTALL "Install rules for trajgen (off when added with add_subdirectory)" ${PROJECT_IS_TOP_LEVEL})
+if(TRAJGEN_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  set(TRAJGEN_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/trajgen)
+  set(TRAJGEN_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/trajgen)
+  set(TRAJGEN_INSTALL_RUNTIME_DIR ${CMAKE_INSTALL_DATADIR}/trajgen/runtime)
+  install(TARGETS trajgen EXPORT trajgenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  file(GLOB trajgen_runtime_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.h)
+  file(GLOB trajgen_runtime_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
+  install(FILES ${trajgen_runtime_headers} DESTINATION ${TRAJGEN_INSTALL_INCLUDE_DIR})
+  install(FILES ${trajgen_runtime_sources} DESTINATION ${TRAJGEN_INSTALL_RUNTIME_DIR})
+  install(EXPORT trajgenTargets NAMESPACE trajgen:: DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR})
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/trajgenConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/trajgenConfig.cmake INSTALL_DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR}
+    PATH_VARS TRAJGEN_INSTALL_INCLUDE_DIR TRAJGEN_INSTALL_RUNTIME_DIR)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/trajgenConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/trajgenConfig.cmake ${PROJECT_BINARY_DIR}/trajgenConfigVersion.cmake
+    ${PROJECT_SOURCE_DIR}/cmake/TrajgenSolver.cmake DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR})
+endif()

@@ -7,6 +7,11 @@
 # Here, unlike for users of the package, the runtime's own sources build
 # with -Wall -Wextra -Wpedantic -Werror, and the generated folder is on the
 # include path of the tests (tg_layout.h, tg_qp.h, tg_names.h).
+# A project that add_subdirectory()s trajgen gets none of this: its
+# trajgen_add_solver() calls make trajgen_runtime with its own flags.
+if(NOT PROJECT_IS_TOP_LEVEL AND NOT TRAJGEN_BUILD_TESTS AND NOT TRAJGEN_BUILD_BENCH)
+  return()
+endif()
 set(TG_RUNTIME_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 
 set(TG_GENERATED_ROOT ${PROJECT_SOURCE_DIR}/generated)
