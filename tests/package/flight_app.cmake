@@ -69,7 +69,7 @@ run("flight_app after the change" ${WORK}/app/flight_app)
 # The installed tool on its own: solve compiles its embedded runtime.
 file(MAKE_DIRECTORY ${WORK}/cache)
 set(ENV{TRAJGEN_CACHE_DIR} ${WORK}/cache)
-run("installed trajgen solve" ${prefix}/bin/trajgen solve ${WORK}/specs/ascent_n30.json
+run("installed trajgen solve" ${prefix}/bin/trajgen solve ${SOURCE_DIR}/problems/ascent_n10.json
     ${SOURCE_DIR}/problems/scenarios/example.json -o ${WORK}/trajectory.json)
 file(READ ${WORK}/trajectory.json trajectory)
 string(JSON status GET "${trajectory}" status)
