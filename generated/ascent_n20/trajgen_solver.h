@@ -4,7 +4,7 @@
  * and the entry points, all named after the spec, so that several specs link
  * into one program and one translation unit may include several of these
  * headers. The plain data (tg_scenario, tg_obstacle, tg_point, tg_solve_info,
- * tg_scp_settings, TG_STATUS_*, tg_status_name, tg_obstacle_motion) are
+ * tg_scp_settings, TG_STATUS_*, tg_status_name, tg_obstacle_velocity) are
  * spec-independent and declared once, in tg_runtime.h and tg_types.h.
  *
  * C99, no dynamic memory: the caller owns the workspace, e.g.

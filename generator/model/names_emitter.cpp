@@ -89,7 +89,7 @@ void emit_names(const Spec& spec, long long runtime_workspace_bytes, const std::
        " * and the entry points, all named after the spec, so that several specs link\n"
        " * into one program and one translation unit may include several of these\n"
        " * headers. The plain data (tg_scenario, tg_obstacle, tg_point, tg_solve_info,\n"
-       " * tg_scp_settings, TG_STATUS_*, tg_status_name, tg_obstacle_motion) are\n"
+       " * tg_scp_settings, TG_STATUS_*, tg_status_name, tg_obstacle_velocity) are\n"
        " * spec-independent and declared once, in tg_runtime.h and tg_types.h.\n"
        " *\n"
        " * C99, no dynamic memory: the caller owns the workspace, e.g.\n"
