@@ -19,8 +19,9 @@
 #ifndef TG_QP_H
 #define TG_QP_H
 
-#include "tg_names.h" /* the spec's C names */
 #include <stdint.h>
+
+#include "tg_names.h" /* the spec's C names */
 
 #define TG_QP_N 81
 #define TG_QP_P 10

@@ -233,7 +233,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   v["GUARD"] = pu + "_H";
   v["NAMES_INCLUDE"] = options.names_header.empty()
                            ? std::string()
-                           : "#include \"" + options.names_header + "\" /* the spec's C names */\n";
+                           : "#include \"" + options.names_header + "\" /* the spec's C names */\n\n";
   v["N"] = std::to_string(pattern.n);
   v["P"] = std::to_string(pattern.p);
   v["M"] = std::to_string(pattern.m);
