@@ -50,13 +50,6 @@ foreach(src ${test_srcs})
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 
-# Fuzz smoke (issue 7): tests/fuzz/run_smoke.sh builds the libFuzzer targets
-# with clang in <build>/fuzz, replays tests/fuzz/findings/ and runs each
-# target briefly with a fixed seed. Skipped (77) only without libFuzzer.
-add_test(NAME fuzz_smoke COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run_smoke.sh ${CMAKE_BINARY_DIR}/fuzz
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
-
 # Two specs in one program (issue 10): tests/link/two_specs.c built with the
 # ascent_n10 solver, the ascent_n30 solver and both; tests/link/compare.cmake
 # compares their answers and the libraries' symbols.
@@ -94,3 +87,11 @@ add_test(NAME test_package_flight_app
                  -DWORK=${CMAKE_BINARY_DIR}/package_test "-DGENERATOR=${CMAKE_GENERATOR}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/flight_app.cmake)
 set_tests_properties(test_package_flight_app PROPERTIES TIMEOUT 300)
+
+# Fuzz smoke (issue 7): tests/fuzz/run_smoke.sh builds the libFuzzer targets
+# with clang in <build>/fuzz, replays tests/fuzz/findings/ and runs each
+# target briefly with a fixed seed. Skipped (77) only without libFuzzer.
+add_test(NAME fuzz_smoke COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run_smoke.sh ${CMAKE_BINARY_DIR}/fuzz
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
