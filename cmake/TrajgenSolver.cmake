@@ -17,7 +17,10 @@
 # ${CMAKE_CURRENT_BINARY_DIR}/<target>_trajgen/<name>/. GENERATED: an existing
 # folder written by `trajgen generate` (the committed generated/<name>/ of the
 # trajgen sources). STATIC is the default. No warning or optimisation flags
-# are set: the targets build with the project's own flags (C99 is required).
+# are set: the targets build with the project's own flags (C99 is required;
+# CMAKE_POSITION_INDEPENDENT_CODE to put them in a shared library). The target
+# properties TRAJGEN_SPEC_NAME and TRAJGEN_GENERATED_DIR give the spec's name
+# and the folder of its generated files.
 #
 # Found by find_package(trajgen CONFIG) (trajgenConfig.cmake) or by
 # add_subdirectory(<trajgen sources>) (the top-level CMakeLists.txt); both
