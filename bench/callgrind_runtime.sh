@@ -10,9 +10,9 @@
 # capacity, default 4), RANDOM (1-6 obstacles, default 4).
 # Each scenario (problems/scenarios/*.json, RANDOM of make_scenarios.py, FULL
 # with obstacle_capacity obstacles) is solved once by `trajgen solve` under
-# callgrind, collecting inside tg_solve_with only, with a dump on entry to
-# from every tg_qp_solve (callgrind honours one --dump-* option); each part
-# minus its tg_qp_solve call's inclusive cost is the runtime's own work
+# callgrind, collecting inside <name>_solve_with only, with a dump after
+# every <name>_qp_solve (callgrind honours one --dump-* option); each part
+# minus its QP call's inclusive cost is the runtime's own work
 # before that QP: the start of a solve (input checks, start shapes ranked,
 # first QP assembled), then between two QP solves (a pass: trial point
 # evaluated, ratio test, final check, restart, next QP assembled; or the
@@ -28,6 +28,8 @@ work=${1:-$(mktemp -d /tmp/callgrind_runtime.XXXXXX)}
 command -v valgrind > /dev/null || { echo "callgrind_runtime.sh: valgrind is needed" >&2; exit 1; }
 [ -x "$build/trajgen" ] || { echo "callgrind_runtime.sh: build trajgen first ($build/trajgen)" >&2; exit 1; }
 mkdir -p "$work/scenarios" "$work/out"
+# the spec's C names (tg_names.h): <name>_solve_with, <name>_qp_solve
+name_prefix=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['name'])" "$spec")
 capacity=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['obstacle_capacity'])" "$spec")
 cp "$root"/problems/scenarios/*.json "$work/scenarios/"
 [ "$random" -gt 0 ] && python3 "$root/bench/qp_wcet/make_scenarios.py" "$work/scenarios" "$random" 12
@@ -36,8 +38,8 @@ cp "$root"/problems/scenarios/*.json "$work/scenarios/"
 for f in "$work"/scenarios/*.json; do
   name=$(basename "$f" .json)
   [ -s "$work/out/$name.callgrind" ] && continue  # measured already (same WORK_DIR)
-  valgrind --tool=callgrind --callgrind-out-file="$work/out/$name.callgrind" --toggle-collect='tg_solve_with' \
-    --dump-after='tg_qp_solve' --combine-dumps=yes --dump-line=no \
+  valgrind --tool=callgrind --callgrind-out-file="$work/out/$name.callgrind" --toggle-collect="${name_prefix}_solve_with" \
+    --dump-after="${name_prefix}_qp_solve" --combine-dumps=yes --dump-line=no \
     "$build/trajgen" solve "$spec" "$f" -o "$work/out/$name.traj.json" > /dev/null 2> "$work/out/$name.valgrind" || true
 done
 echo "host: $(${CC:-cc} --version | head -1), runtime at ${TRAJGEN_CFLAGS:--O2}; $(valgrind --version); $(basename "$spec" .json) ($work)"
@@ -62,7 +64,7 @@ for path in sorted(glob.glob(f"{work}/out/*.callgrind")):
             if line.startswith("cfn="):
                 callee = names.get(m.group(1), "?")
         elif line.startswith("calls="):
-            pending = callee == "tg_qp_solve"
+            pending = callee.endswith("_qp_solve")  # <spec>_qp_solve (tg_names.h)
         elif pending:
             parts[-1]["qp"] += int(line.split()[-1])
             pending = False

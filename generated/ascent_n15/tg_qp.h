@@ -22,6 +22,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "tg_names.h" /* the spec's C names */
+
 #define TG_QP_N 121
 #define TG_QP_P 15
 #define TG_QP_M 416

@@ -22,6 +22,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "tg_names.h" /* the spec's C names */
+
 #define TG_QP_N 161
 #define TG_QP_P 20
 #define TG_QP_M 551

@@ -22,6 +22,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "tg_names.h" /* the spec's C names */
+
 #define TG_QP_N 41
 #define TG_QP_P 5
 #define TG_QP_M 146
