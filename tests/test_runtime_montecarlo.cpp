@@ -66,7 +66,7 @@ TEST_CASE("100 seeded scenarios: feasible, verified, fast", "[runtime]") {
         CHECK(pts[i].alpha <= cb.alpha.hi + 1e-6);
         CHECK(std::fabs(pts[i].bank) <= cb.bank.hi + 1e-6);
       }
-      for (const char* check : {"thrust_bound", "alpha_bound", "bank_bound", "control_map"}) {
+      for (const char* check : {"thrust_bound", "alpha_bound", "bank_bound"}) {
         INFO(check);
         CHECK(rep.summary_of(check).violated == 0);
       }

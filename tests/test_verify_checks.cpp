@@ -127,20 +127,43 @@ TEST_CASE("a path angle outside its bounds is reported", "[verify][checks]") {
   CHECK(violations_of(r, "omega_gamma_bound") >= 1);  // the pull-up from gamma0 = 0
 }
 
-TEST_CASE("original controls outside their bounds or off Eq. 9 are reported", "[verify][checks]") {
+TEST_CASE("the file's own original controls do not decide the verdict", "[verify][checks]") {
+  // The checker judges the controls it recovers itself (Eq. 9 at the
+  // midpoint state, K from the spec): a file whose thrust, bank, alpha were
+  // written with another K, or are plain wrong, gets a note, not a refutation.
   const Spec spec;
   const Scenario sc;
   Trajectory tr = verify_test::straight_line(spec, sc, 8.0);
+  REQUIRE(verify_trajectory(spec, sc, tr).feasible);
   tr.points[4].thrust = 4.0;   // above T_max
   tr.points[7].alpha = -0.01;  // below 0
   tr.points[9].bank = 0.9;     // beyond 45 deg
   const VerifyReport r = verify_trajectory(spec, sc, tr);
+  CHECK(r.feasible);
+  CHECK(violations_of(r, "thrust_bound") == 0);
+  bool noted = false;
+  for (const auto& n : r.notes) noted = noted || n.find("do not fly its segments exactly") != std::string::npos;
+  CHECK(noted);
+}
+
+TEST_CASE("recovered controls beyond their bounds are reported though Table 4 holds", "[verify][checks]") {
+  // A steady straight climb at 12 m/s, just below Table 4's a_hi = 0: Table 4
+  // leaves out the induced drag and cos(alpha), so the thrust Eq. 9 needs
+  // exceeds T_max (docs/control_bounds.md, "Not guaranteed: T <= T_max").
+  const Spec spec;
+  Scenario sc;
+  const double gamma = 36.3 * 3.14159265358979323846 / 180.0;
+  sc.v0 = 12.0;
+  sc.gamma0 = gamma;
+  sc.xg = 50.0;
+  sc.zg = sc.z0 + 50.0 * std::tan(gamma);
+  const Trajectory tr = verify_test::straight_line(spec, sc, 12.0);
+  const VerifyReport r = verify_trajectory(spec, sc, tr);
+  CHECK(r.geometric_feasible);  // formats.md's constraints (Table 4) hold
   CHECK_FALSE(r.feasible);
-  CHECK(violations_of(r, "thrust_bound") == 1);
-  CHECK(violations_of(r, "alpha_bound") == 1);
-  CHECK(violations_of(r, "bank_bound") == 1);
-  CHECK(violations_of(r, "control_map") == 3);  // none of them flies the segment
-  CHECK(r.geometric_feasible);  // formats.md's constraints still hold
+  CHECK(violations_of(r, "thrust_bound") == spec.points + 2);
+  CHECK(violations_of(r, "alpha_bound") == 0);
+  CHECK(violations_of(r, "bank_bound") == 0);
 }
 
 TEST_CASE("a simplified control beyond Table 4 is reported", "[verify][checks]") {

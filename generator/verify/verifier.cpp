@@ -18,14 +18,14 @@ const std::vector<std::string>& VerifyReport::check_names() {
       "structure", "start", "goal", "clearance", "segment_clearance", "spacing",
       "x_bound", "y_bound", "z_bound", "v_bound", "gamma_bound",
       "a_bound", "omega_gamma_bound", "omega_psi_bound",
-      "alpha_bound", "bank_bound", "thrust_bound", "control_map",
+      "alpha_bound", "bank_bound", "thrust_bound",
       "file_t", "file_v", "file_gamma", "file_psi",
       "file_a", "file_omega_gamma", "file_omega_psi"};
   return names;
 }
 
 bool VerifyReport::is_original_control_check(const std::string& check) {
-  return check == "alpha_bound" || check == "bank_bound" || check == "thrust_bound" || check == "control_map";
+  return check == "alpha_bound" || check == "bank_bound" || check == "thrust_bound";
 }
 
 const CheckSummary& VerifyReport::summary_of(const std::string& check) const {
@@ -409,6 +409,7 @@ VerifyReport verify_trajectory(const Spec& spec, const Scenario& sc, const Traje
   }
   const FlightModel model(spec);
   std::vector<OriginalControls> recovered(n_total);  // [i] = segment i
+  std::vector<char> recovered_ok(n_total, 0);
   bool recovery_ok = true;
   for (int i = 1; i < n_total; ++i) {
     const SegmentKinematics& s = k.segment[i];
@@ -420,14 +421,48 @@ VerifyReport verify_trajectory(const Spec& spec, const Scenario& sc, const Traje
     ledger.bound("omega_gamma_bound", i, s.omega_gamma, b.omega_gamma, "omega_gamma");
     ledger.bound("omega_psi_bound", i, s.omega_psi, b.omega_psi, "omega_psi");
     // Eq. 9 at the segment's midpoint state (docs/control_bounds.md).
-    if (!model.invert(s.v_mid, s.gamma_mid, {s.a, s.omega_gamma, s.omega_psi}, recovered[i])) {
+    recovered_ok[i] = model.invert(s.v_mid, s.gamma_mid, {s.a, s.omega_gamma, s.omega_psi}, recovered[i]);
+    if (!recovered_ok[i]) {
       recovery_ok = false;
       report.notes.push_back(fmt::format("segment {}: Eq. 9 has no solution for its controls", i));
     }
   }
 
-  // What the file says must agree with the recomputation. Point i carries
-  // the controls of segment i+1; the last point repeats segment N+1's.
+  // Original controls: the ones the checker recovers itself (Eq. 9 at each
+  // segment's midpoint state, with K = 1/(pi A e) from the spec) are judged
+  // against the control bounds; point i carries segment i+1's, the last
+  // point repeats segment N+1's. The file's own thrust, bank and alpha do not
+  // decide the verdict: formats.md's "feasible" is about the points' x, y, z,
+  // v, and a file written with another K (the paper's rounded 0.045) or
+  // another inversion would be refuted by its rounding alone.
+  const auto& cb = spec.control_bounds;
+  double file_control_gap = 0;
+  int file_control_gap_point = -1;
+  for (int i = 0; i < n_total; ++i) {
+    const int seg = std::min(i + 1, n_total - 1);
+    const SegmentKinematics& s = k.segment[seg];
+    if (!s.defined) continue;  // a structure violation already
+    const OriginalControls& u = recovered[seg];
+    const bool ok = recovered_ok[seg];
+    ledger.bound("alpha_bound", i, ok ? u.alpha : NAN, cb.alpha, "recovered alpha");
+    ledger.bound("bank_bound", i, ok ? u.bank : NAN, cb.bank, "recovered bank");
+    ledger.bound("thrust_bound", i, ok ? u.thrust : NAN, cb.thrust, "recovered thrust");
+    // How far the file's controls are from flying the segment (a note only).
+    const auto& p = tr.points[i];
+    const SimplifiedControls m = model.simplified(s.v_mid, s.gamma_mid, {p.thrust, p.bank, p.alpha});
+    const double err = std::max({std::fabs(m.a - s.a), std::fabs(m.omega_gamma - s.omega_gamma),
+                                 std::fabs(m.omega_psi - s.omega_psi)});
+    if (!(err <= file_control_gap)) {
+      file_control_gap = std::isnan(err) ? INFINITY : err;
+      file_control_gap_point = i;
+    }
+  }
+  if (file_control_gap > kTol)
+    report.notes.push_back(fmt::format("the file's own thrust, bank, alpha do not fly its segments exactly: at P_{} "
+                                       "Eq. 9 gives (a, wg, wp) off by {:.3g} (the checker judges the controls it "
+                                       "recovers itself)", file_control_gap_point, file_control_gap));
+
+  // What the file says of the recomputed quantities (Eqs. 12-18) must agree.
   for (int i = 0; i < n_total; ++i) {
     const auto& p = tr.points[i];
     const int seg = std::min(i + 1, n_total - 1);
@@ -440,20 +475,6 @@ VerifyReport verify_trajectory(const Spec& spec, const Scenario& sc, const Traje
     ledger.agree("file_a", i, p.a, s.a, "a");
     ledger.agree("file_omega_gamma", i, p.omega_gamma, s.omega_gamma, "omega_gamma");
     ledger.agree("file_omega_psi", i, p.omega_psi, s.omega_psi, "omega_psi");
-    // Original controls: bounds, and Eq. 9 maps them onto the simplified ones.
-    const auto& cb = spec.control_bounds;
-    ledger.bound("alpha_bound", i, p.alpha, cb.alpha, "alpha");
-    ledger.bound("bank_bound", i, p.bank, cb.bank, "bank");
-    ledger.bound("thrust_bound", i, p.thrust, cb.thrust, "thrust");
-    if (s.defined) {
-      const SimplifiedControls m = model.simplified(s.v_mid, s.gamma_mid, {p.thrust, p.bank, p.alpha});
-      const double err = std::max({std::fabs(m.a - s.a), std::fabs(m.omega_gamma - s.omega_gamma),
-                                   std::fabs(m.omega_psi - s.omega_psi)});
-      ledger.record("control_map", std::isnan(err) ? NAN : err, kTol, i, -1,
-                    fmt::format("P_{}'s thrust, bank, alpha give (a, wg, wp) = ({}, {}, {}) by Eq. 9, "
-                                "segment {} needs ({}, {}, {})", i, m.a, m.omega_gamma, m.omega_psi, seg,
-                                s.a, s.omega_gamma, s.omega_psi));
-    }
   }
 
   report.recomputed_cost = recompute_cost(spec, sc, tr, k);

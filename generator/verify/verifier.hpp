@@ -77,7 +77,7 @@ struct VerifyReport {
   // (what the runtime's "feasible" claimed before the segments were judged).
   bool points_feasible = false;
   // formats.md's claim alone: every check except those on the original
-  // controls (alpha/bank/thrust bounds, control_map) and segment_clearance.
+  // controls (alpha/bank/thrust bounds of the recovered controls) and segment_clearance.
   // Table 4 does not guarantee the thrust bound (docs/verification.md), so
   // this and points_feasible can differ.
   bool geometric_feasible = false;
