@@ -20,9 +20,11 @@
 #include "cli/runtime_library.hpp"
 #include "cli/solve_scenario.hpp"
 #include "ipopt/solve_with_ipopt.hpp"
+#include "ipopt/start_points.hpp"
 #include "report/eq3_cost.hpp"
 #include "report/statistics.hpp"
 #include "report/svg_chart.hpp"
+#include "spec/hard_scenario.hpp"
 #include "spec/scenario.hpp"
 #include "spec/trajectory.hpp"
 #include "verify/verifier.hpp"
@@ -34,14 +36,25 @@ using trajgen::bench::percentile;
 namespace {
 
 const char* kHelp =
-    "usage: trajgen_compare SPEC [--count N] [--seed S] [--json FILE] [--svg-dir DIR] [--ipopt-only]\n"
+    "usage: trajgen_compare SPEC [--count N] [--seed S] [--hard] [--multistart] [--json FILE]\n"
+    "                       [--reference FILE] [--svg-dir DIR] [--ipopt-only]\n"
+    "                       [--ipopt-max-iter K] [--ipopt-max-time S] [--samples K]\n"
     "       trajgen_compare --table7 [PROBLEMS_DIR] [--count N] [--seed S] [--json FILE] [--ipopt-only]\n"
     "\n"
-    "Monte Carlo (default): N (100) seeded scenarios (random_scenario_valid, seeds S, S+1, ...),\n"
-    "each solved by trajgen (the generated runtime, as `trajgen solve`) and by Ipopt (exact\n"
-    "Hessian, MUMPS) from the paper's start; both answers verified. Reports verified counts,\n"
-    "solve-time percentiles, the per-scenario time ratio Ipopt/trajgen, iterations, J_G,\n"
-    "the Eq. 3 cost (Table 5 weights) and the flyability deviation Ad.\n"
+    "Monte Carlo (default): N (100) seeded scenarios (random_scenario_valid, seeds S, S+1, ...;\n"
+    "--hard: hard_scenario_valid), each solved by trajgen (the generated runtime, as `trajgen\n"
+    "solve`) and by Ipopt (exact Hessian, MUMPS) on the same constraint set (Table 4 at the end\n"
+    "state, the runtime's midpoint control rows, clearance at the points and at K samples per\n"
+    "segment, --samples, default 3) from the paper's start; --multistart also from every start\n"
+    "shape of the runtime (bench/ipopt/start_points.hpp). Every answer is judged by the same\n"
+    "checker (verify_trajectory, whole verdict). Reports success counts, solve times, the\n"
+    "per-scenario time ratio Ipopt/trajgen and J_G ratio trajgen/best Ipopt where both solve,\n"
+    "iterations, the Eq. 3 cost (Table 5 weights) and the flyability deviation Ad.\n"
+    "--ipopt-max-iter K (default 3000) and --ipopt-max-time S (Ipopt's max_cpu_time, default\n"
+    "none) cap each Ipopt solve; --max-starts K tries at most K starts (the line, then the\n"
+    "others in the runtime's merit order), --stop-after V stops after V verified answers.\n"
+    "--reference FILE writes per seed whether Ipopt found a\n"
+    "verified feasible point and its best J_G (bench/results/hard_reference.json).\n"
     "--table7: N = 5, 10, 15, 20, 30 (PROBLEMS_DIR/ascent_n*.json, default problems/) on N (20)\n"
     "scenarios with two stationary and two moving obstacles, beside the paper's Table 7.\n"
     "--ipopt-only skips trajgen (when its runtime is not available).\n"
@@ -55,14 +68,21 @@ const char* kHelp =
 bool g_in_process = false;
 std::string g_self;
 
+// How every Ipopt solve of this run is set up (rows, caps); the start is per solve.
+ipopt::IpoptSetup g_setup;
+
 // One Ipopt solve in a fresh process: this program with --ipopt-worker, the
-// scenario and the answer passed as JSON files (doubles round-trip exactly).
-Trajectory solve_ipopt(const std::string& spec_path, const Spec& spec, const Scenario& scenario) {
-  if (g_in_process) return ipopt::solve_with_ipopt(spec, scenario);
+// scenario, the setup and the answer passed as JSON files (doubles
+// round-trip exactly).
+Trajectory solve_ipopt(const std::string& spec_path, const Spec& spec, const Scenario& scenario,
+                       const std::vector<double>& start = {}) {
+  ipopt::IpoptSetup setup = g_setup;
+  setup.start = start;
+  if (g_in_process) return ipopt::trajectory_from_run(spec, scenario, ipopt::run_ipopt(spec, scenario, setup));
   const auto dir = std::filesystem::temp_directory_path() / fmt::format("trajgen_compare_{}", getpid());
   std::filesystem::create_directories(dir);
-  const std::string in = (dir / "scenario.json").string(), out = (dir / "run.json").string();
-  write_json_atomically(in, scenario_to_json(scenario));
+  const std::string in = (dir / "job.json").string(), out = (dir / "run.json").string();
+  write_json_atomically(in, {{"scenario", scenario_to_json(scenario)}, {"setup", ipopt::ipopt_setup_to_json(setup)}});
   std::filesystem::remove(out);
   const std::string cmd = fmt::format("'{}' --ipopt-worker '{}' '{}' '{}'", g_self, spec_path, in, out);
   ipopt::IpoptRun run;
@@ -77,17 +97,21 @@ Trajectory solve_ipopt(const std::string& spec_path, const Spec& spec, const Sce
 }
 
 int ipopt_worker(const ParsedArgs& a) {
-  if (a.positional.size() != 3) throw UsageError("--ipopt-worker SPEC SCENARIO OUT");
+  if (a.positional.size() != 3) throw UsageError("--ipopt-worker SPEC JOB OUT");
   const Spec spec = load_spec(a.positional[0]);
   std::ifstream f(a.positional[1]);
-  const Scenario scenario = parse_scenario(nlohmann::json::parse(f));
-  write_json_atomically(a.positional[2], ipopt::ipopt_run_to_json(ipopt::run_ipopt(spec, scenario)));
+  const nlohmann::json job = nlohmann::json::parse(f);
+  const Scenario scenario = parse_scenario(job.at("scenario"));
+  const ipopt::IpoptSetup setup = ipopt::ipopt_setup_from_json(job.at("setup"));
+  write_json_atomically(a.positional[2], ipopt::ipopt_run_to_json(ipopt::run_ipopt(spec, scenario, setup)));
   return 0;
 }
 
 struct Outcome {
   std::string status;
-  bool claimed = false, verified = false, geometric = false;
+  // verified: the checker's whole verdict (points, segments, recovered
+  // controls) holds; only_segments: all but segment_clearance holds.
+  bool claimed = false, verified = false, geometric = false, only_segments = false;
   double time_s = NAN, iterations = NAN, cost = NAN, eq3 = NAN, ad = NAN;
   std::vector<std::string> failed_checks;  // the verifier's, with their worst excess
 };
@@ -100,7 +124,10 @@ Outcome assess(const Spec& spec, const Scenario& scenario, const Trajectory& tra
   o.iterations = traj.iterations;
   if (traj.points.size() != static_cast<size_t>(spec.points + 2)) return o;
   const VerifyReport report = verify_trajectory(spec, scenario, traj);
-  o.verified = o.claimed && report.points_feasible;  // both solvers claim the points only
+  // Success is the checker's verdict on the returned points, for either
+  // solver (trajgen's claims are never refuted; Ipopt's status is no claim).
+  o.verified = report.feasible;
+  o.only_segments = report.points_feasible && !report.feasible;
   o.geometric = report.geometric_feasible;
   o.cost = report.recomputed_cost;
   for (const CheckSummary& c : report.summary)
@@ -113,6 +140,7 @@ Outcome assess(const Spec& spec, const Scenario& scenario, const Trajectory& tra
 nlohmann::json to_json(const Outcome& o) {
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"status", o.status}, {"verified", o.verified}, {"geometric_feasible", o.geometric},
+          {"fails_only_segments", o.only_segments},
           {"solve_time_s", num(o.time_s)}, {"iterations", num(o.iterations)},
           {"cost", num(o.cost)}, {"eq3_cost", num(o.eq3)}, {"ad_mean", num(o.ad)},
           {"failed_checks", o.failed_checks}};
@@ -142,8 +170,10 @@ void print_column(std::ostream& out, const std::string& name, const Column& c, i
   }
   const auto t = c.pick(&Outcome::time_s, false);
   out << fmt::format("{}\n", name);
-  out << fmt::format("  verified feasible  {} / {}   (claimed {}, geometric_feasible {})\n", c.verified(),
-                     count, claimed, geometric);
+  int only_segments = 0;
+  for (const auto& r : c.runs) only_segments += r.only_segments;
+  out << fmt::format("  verified feasible  {} / {}   (claimed {}, geometric_feasible {}, failing only "
+                     "segment_clearance {})\n", c.verified(), count, claimed, geometric, only_segments);
   out << fmt::format("  solve time [ms]    median {:.3f}  p90 {:.3f}  p99 {:.3f}  max {:.3f}\n",
                      1e3 * median(t), 1e3 * percentile(t, 90), 1e3 * percentile(t, 99), 1e3 * percentile(t, 100));
   const auto it = c.pick(&Outcome::iterations, false);
@@ -232,66 +262,194 @@ class TrajgenSide {
   tg_scp_settings settings_{};
 };
 
+// Ipopt from every start of start_points(): each solve in its own worker.
+// The multistart's answer is the cheapest verified one; its time is the sum
+// over all starts (what a user waits for the best), its iterations too.
+struct Multistart {
+  std::vector<Outcome> starts;  // in the order tried; [0] = the line, the paper's start
+  std::vector<std::string> names;
+  int best = -1;
+  Outcome combined() const {
+    Outcome o;
+    o.time_s = 0;
+    o.iterations = 0;
+    for (const Outcome& r : starts) {
+      o.time_s += r.time_s;
+      o.iterations += r.iterations;
+      o.only_segments = o.only_segments || r.only_segments;
+      o.geometric = o.geometric || r.geometric;
+    }
+    if (best < 0) {
+      o.status = "no_start_verified";
+      return o;
+    }
+    const Outcome& b = starts[static_cast<size_t>(best)];
+    o.status = "feasible";
+    o.claimed = o.verified = true;
+    o.cost = b.cost;
+    o.eq3 = b.eq3;
+    o.ad = b.ad;
+    return o;
+  }
+};
+
+// How many starts a multistart may try (the line included) and after how
+// many verified answers it stops (0: never); set by main.
+int g_max_starts = 0, g_stop_after = 0;
+
+// The paper's start (shape 0, already solved: from_line), then the other
+// shapes in the runtime's merit order (rank_starts), at most g_max_starts in
+// all, stopping after g_stop_after verified answers.
+Multistart solve_multistart(const std::string& spec_path, const Spec& spec, const Scenario& scenario,
+                            const Outcome& from_line) {
+  Multistart m;
+  const std::vector<ipopt::StartPoint> starts = ipopt::start_points(spec, scenario);
+  std::vector<int> order = {0};
+  for (int k : ipopt::rank_starts(spec, scenario, g_setup.nlp, starts))
+    if (k != 0) order.push_back(k);
+  if (g_max_starts > 0 && order.size() > static_cast<size_t>(g_max_starts)) order.resize(static_cast<size_t>(g_max_starts));
+  int verified = 0;
+  for (int k : order) {
+    m.names.push_back(starts[static_cast<size_t>(k)].name);
+    m.starts.push_back(k == 0 ? from_line
+                              : assess(spec, scenario, solve_ipopt(spec_path, spec, scenario, starts[static_cast<size_t>(k)].unknowns)));
+    const Outcome& r = m.starts.back();
+    const int at = static_cast<int>(m.starts.size()) - 1;
+    if (r.verified && (m.best < 0 || r.cost < m.starts[static_cast<size_t>(m.best)].cost)) m.best = at;
+    verified += r.verified;
+    if (g_stop_after > 0 && verified >= g_stop_after) break;
+  }
+  return m;
+}
+
+void print_pair(std::ostream& out, const std::string& what, const Column& tg, const Column& ip,
+                nlohmann::json& summary, const std::string& key) {
+  const auto tr = ratios(tg, ip, &Outcome::time_s), cr = ratios(ip, tg, &Outcome::cost);
+  out << fmt::format("trajgen and {} both solve {} scenarios:\n", what, tr.size());
+  out << fmt::format("  time ratio Ipopt/trajgen   median {:.1f}  min {:.1f}  max {:.1f}\n", median(tr),
+                     percentile(tr, 0), percentile(tr, 100));
+  out << fmt::format("  J_G ratio trajgen/Ipopt    median {:.3f}  p90 {:.3f}  min {:.3f}  max {:.3f}\n", median(cr),
+                     percentile(cr, 90), percentile(cr, 0), percentile(cr, 100));
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  summary[key] = {{"both_solve", tr.size()}, {"median_time_ratio_ipopt_over_trajgen", num(median(tr))},
+                  {"median_cost_ratio_trajgen_over_ipopt", num(median(cr))},
+                  {"p90_cost_ratio_trajgen_over_ipopt", num(percentile(cr, 90))}};
+  int only_a = 0, only_b = 0;
+  for (size_t k = 0; k < tg.runs.size() && k < ip.runs.size(); ++k) {
+    only_a += tg.runs[k].verified && !ip.runs[k].verified;
+    only_b += !tg.runs[k].verified && ip.runs[k].verified;
+  }
+  out << fmt::format("  solved by trajgen only {}, by {} only {}\n", only_a, what, only_b);
+  summary[key]["trajgen_only"] = only_a;
+  summary[key]["ipopt_only"] = only_b;
+}
+
 int monte_carlo(const ParsedArgs& a, std::ostream& out) {
   if (a.positional.size() != 1) throw UsageError("expected SPEC (try --help)");
   const int count = static_cast<int>(whole_number(a, "--count", 100, 1, 1000000));
   const auto seed0 = static_cast<unsigned long long>(whole_number(a, "--seed", 1, 0, 1LL << 62));
   const bool have_trajgen = !a.has("--ipopt-only");
+  const bool hard = a.has("--hard"), multistart = a.has("--multistart");
+  if (a.has("--reference") && !multistart) throw UsageError("--reference needs --multistart");
   const Spec spec = load_spec(a.positional[0]);
   const TrajgenSide trajgen_side(spec, a, have_trajgen);
 
-  Column tg, ip;
+  Column tg, ip, ms;
   std::vector<unsigned long long> seeds;
-  nlohmann::json rows = nlohmann::json::array();
+  nlohmann::json rows = nlohmann::json::array(), reference = nlohmann::json::array();
   for (int k = 0; k < count; ++k) {
     const unsigned long long seed = seed0 + static_cast<unsigned long long>(k);
-    const Scenario scenario = random_scenario_valid(seed, spec);
+    const Scenario scenario = hard ? hard_scenario_valid(seed, spec) : random_scenario_valid(seed, spec);
+    int moving = 0;
+    for (const Obstacle& o : scenario.obstacles) moving += o.moving;
     seeds.push_back(seed);
-    nlohmann::json row = {{"seed", seed}, {"obstacles", scenario.obstacles.size()}};
+    nlohmann::json row = {{"seed", seed}, {"obstacles", scenario.obstacles.size()}, {"moving", moving}};
     if (have_trajgen) {
       tg.runs.push_back(assess(spec, scenario, trajgen_side.solve(scenario)));
       row["trajgen"] = to_json(tg.runs.back());
     }
     ip.runs.push_back(assess(spec, scenario, solve_ipopt(a.positional[0], spec, scenario)));
     row["ipopt"] = to_json(ip.runs.back());
+    std::string line = fmt::format("seed {}: trajgen {}, Ipopt line {}", seed,
+                                   have_trajgen ? (tg.runs.back().verified ? "ok" : tg.runs.back().status) : "-",
+                                   ip.runs.back().verified ? "ok" : ip.runs.back().status);
+    if (multistart) {
+      const Multistart m = solve_multistart(a.positional[0], spec, scenario, ip.runs.back());
+      ms.runs.push_back(m.combined());
+      nlohmann::json starts = nlohmann::json::array();
+      int verified_starts = 0;
+      for (size_t s = 0; s < m.starts.size(); ++s) {
+        const Outcome& r = m.starts[s];
+        verified_starts += r.verified;
+        auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+        starts.push_back({{"start", m.names[s]}, {"status", r.status}, {"verified", r.verified},
+                          {"fails_only_segments", r.only_segments}, {"cost", num(r.cost)},
+                          {"iterations", num(r.iterations)}, {"solve_time_s", num(r.time_s)}});
+      }
+      row["ipopt_multistart"] = to_json(ms.runs.back());
+      row["ipopt_multistart"]["best_start"] = m.best < 0 ? nlohmann::json(nullptr) : nlohmann::json(m.names[static_cast<size_t>(m.best)]);
+      row["ipopt_multistart"]["starts"] = starts;
+      const Outcome c = ms.runs.back();
+      reference.push_back({{"seed", seed}, {"obstacles", scenario.obstacles.size()}, {"moving", moving},
+                           {"feasible_known", m.best >= 0},
+                           {"best_cost", m.best < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.cost)},
+                           {"best_start", row["ipopt_multistart"]["best_start"]},
+                           {"starts_verified", verified_starts}, {"starts_tried", m.starts.size()},
+                           {"trajgen_verified", have_trajgen ? nlohmann::json(tg.runs.back().verified) : nlohmann::json(nullptr)},
+                           {"trajgen_cost", have_trajgen && tg.runs.back().verified ? nlohmann::json(tg.runs.back().cost) : nlohmann::json(nullptr)}});
+      line += fmt::format(", multistart {} ({} of {} starts)", m.best >= 0 ? "ok" : "none", verified_starts,
+                          m.starts.size());
+    }
     rows.push_back(row);
-    if (isatty(2)) std::cerr << fmt::format("\r{} / {}", k + 1, count) << std::flush;
+    std::cerr << line << std::endl;
   }
-  if (isatty(2)) std::cerr << "\n";
 
-  out << fmt::format("spec {}  scenarios {} (seeds {}..{}), Ipopt 3.11 (MUMPS, exact Hessian, tol 1e-8)\n",
-                     spec.name, count, seed0, seed0 + count - 1);
+  out << fmt::format("spec {}  {} scenarios {} (seeds {}..{}), Ipopt 3.11 (MUMPS, exact Hessian, tol 1e-8, "
+                     "max_iter {}, max_cpu_time {}), {} segment samples per segment\n",
+                     spec.name, hard ? "hard" : "Monte Carlo", count, seed0, seed0 + count - 1,
+                     a.value("--ipopt-max-iter", "3000"), a.value("--ipopt-max-time", "none"),
+                     g_setup.nlp.sample_fractions.size());
+  out << "success = the checker's whole verdict (points, segments, recovered controls) on the returned points\n";
   if (have_trajgen) print_column(out, "trajgen (generated SCP + QP)", tg, count);
-  print_column(out, "Ipopt (same NLP, same start)", ip, count);
-  nlohmann::json summary = {{"spec", spec.name}, {"count", count}, {"seed", seed0},
+  print_column(out, "Ipopt (same constraint set, the paper's start)", ip, count);
+  if (multistart) print_column(out, "Ipopt multistart (best verified of every start; time and iterations summed)", ms, count);
+  nlohmann::json summary = {{"spec", spec.name}, {"count", count}, {"seed", seed0}, {"hard", hard},
+                            {"ipopt_max_iter", a.value("--ipopt-max-iter", "3000")},
+                            {"ipopt_max_cpu_time", a.value("--ipopt-max-time", "none")},
+                            {"segment_samples", g_setup.nlp.sample_fractions},
+                            {"max_starts", g_max_starts}, {"stop_after", g_stop_after},
                             {"ipopt_verified", ip.verified()}};
+  if (multistart) summary["ipopt_multistart_verified"] = ms.verified();
   if (have_trajgen) {
-    const auto tr = ratios(tg, ip, &Outcome::time_s), cr = ratios(tg, ip, &Outcome::cost),
-               er = ratios(tg, ip, &Outcome::eq3);
-    out << fmt::format("both verified on {} scenarios:\n", tr.size());
-    out << fmt::format("  time ratio Ipopt/trajgen  median {:.1f}  min {:.1f}  max {:.1f}\n", median(tr),
-                       percentile(tr, 0), percentile(tr, 100));
-    out << fmt::format("  J_G ratio Ipopt/trajgen   median {:.3f}  min {:.3f}  max {:.3f}\n", median(cr),
-                       percentile(cr, 0), percentile(cr, 100));
-    out << fmt::format("  Eq.3 ratio Ipopt/trajgen  median {:.3f}  min {:.3f}  max {:.3f}\n", median(er),
-                       percentile(er, 0), percentile(er, 100));
-    const auto tg_geo = ratios(tg, ip, &Outcome::time_s, true), cg_geo = ratios(tg, ip, &Outcome::cost, true);
-    out << fmt::format("both geometric_feasible on {} scenarios (thrust bound not required):\n", tg_geo.size());
-    out << fmt::format("  time ratio Ipopt/trajgen  median {:.1f}  min {:.1f}  max {:.1f}\n", median(tg_geo),
-                       percentile(tg_geo, 0), percentile(tg_geo, 100));
-    out << fmt::format("  J_G ratio Ipopt/trajgen   median {:.3f}  min {:.3f}  max {:.3f}\n", median(cg_geo),
-                       percentile(cg_geo, 0), percentile(cg_geo, 100));
-    summary["both_geometric"] = tg_geo.size();
-    summary["median_time_ratio_geometric"] = tg_geo.empty() ? nlohmann::json(nullptr) : nlohmann::json(median(tg_geo));
     summary["trajgen_verified"] = tg.verified();
-    summary["both_verified"] = tr.size();
-    summary["median_time_ratio"] = tr.empty() ? nlohmann::json(nullptr) : nlohmann::json(median(tr));
-    summary["median_cost_ratio"] = cr.empty() ? nlohmann::json(nullptr) : nlohmann::json(median(cr));
+    print_pair(out, "Ipopt (paper's start)", tg, ip, summary, "trajgen_vs_ipopt_line");
+    if (multistart) print_pair(out, "Ipopt multistart", tg, ms, summary, "trajgen_vs_ipopt_multistart");
   }
   if (a.has("--svg-dir")) write_pictures(a.value("--svg-dir"), spec.name, seeds, tg, ip, have_trajgen);
   if (a.has("--json")) {
     summary["scenarios"] = rows;
     write_json_atomically(a.value("--json"), summary);
+  }
+  if (a.has("--reference")) {
+    int known = 0;
+    for (const auto& r : reference) known += r.at("feasible_known").get<bool>();
+    write_json_atomically(
+        a.value("--reference"),
+        {{"what", "Per seed: whether Ipopt multistart (every start of bench/ipopt/start_points.hpp) found a point "
+                  "the checker (verify_trajectory, whole verdict) accepts, and the best J_G among those. "
+                  "feasible_known false means none found with these caps, not that none exists."},
+         {"spec", spec.name}, {"generator", hard ? "hard_scenario_valid" : "random_scenario_valid"},
+         {"seeds", {seed0, seed0 + count - 1}}, {"feasible_known_count", known},
+         {"ipopt_max_iter", a.value("--ipopt-max-iter", "3000")},
+         {"ipopt_max_cpu_time", a.value("--ipopt-max-time", "none")},
+         {"segment_samples", g_setup.nlp.sample_fractions},
+         {"max_starts", g_max_starts}, {"stop_after", g_stop_after},
+         {"command", fmt::format("trajgen_compare {} --count {} --seed {}{} --multistart --ipopt-max-iter {} "
+                                 "--ipopt-max-time {} --max-starts {} --stop-after {} --reference FILE",
+                                 a.positional[0], count, seed0, hard ? " --hard" : "",
+                                 a.value("--ipopt-max-iter", "3000"), a.value("--ipopt-max-time", "none"),
+                                 g_max_starts, g_stop_after)},
+         {"scenarios", reference}});
   }
   return 0;
 }
@@ -408,13 +566,26 @@ int table7(const ParsedArgs& a, std::ostream& out) {
 int main(int argc, char** argv) {
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);
-    const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--svg-dir", "--cost-passes", "--max-iterations"},
-                                    {"--table7", "--ipopt-only", "--in-process", "--ipopt-worker", "--help", "-h"});
+    const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--svg-dir", "--cost-passes", "--max-iterations",
+                                           "--reference", "--ipopt-max-iter", "--ipopt-max-time", "--samples",
+                                           "--max-starts", "--stop-after"},
+                                    {"--table7", "--ipopt-only", "--in-process", "--ipopt-worker", "--help", "-h",
+                                     "--hard", "--multistart"});
     if (a.has("--help") || a.has("-h")) {
       std::cout << kHelp << kSettingsHelp;
       return 0;
     }
     g_in_process = a.has("--in-process");
+    // Samples at k / (K + 1), k = 1..K: K = 3 gives 1/4, 1/2, 3/4.
+    const int samples = static_cast<int>(whole_number(a, "--samples", 3, 0, 64));
+    g_setup.nlp.sample_fractions.clear();
+    for (int k = 1; k <= samples; ++k) g_setup.nlp.sample_fractions.push_back(static_cast<double>(k) / (samples + 1));
+    g_max_starts = static_cast<int>(whole_number(a, "--max-starts", 0, 0, 1000));
+    g_stop_after = static_cast<int>(whole_number(a, "--stop-after", 0, 0, 1000));
+    if (a.has("--ipopt-max-iter"))
+      g_setup.overrides.push_back({"max_iter", std::to_string(whole_number(a, "--ipopt-max-iter", 3000, 0, 1000000))});
+    if (a.has("--ipopt-max-time"))
+      g_setup.overrides.push_back({"max_cpu_time", fmt::format("{:.9e}", number_between(a, "--ipopt-max-time", 0, 0, 1e9))});
     g_self = std::filesystem::read_symlink("/proc/self/exe").string();
     if (a.has("--ipopt-worker")) return ipopt_worker(a);
     return a.has("--table7") ? table7(a, std::cout) : monte_carlo(a, std::cout);

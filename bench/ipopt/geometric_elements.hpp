@@ -5,9 +5,13 @@
 //    previous angles; gives delta s_i^2, delta t_i, gamma_i, the Table-4
 //    control bounds of segment i at (v_i, gamma_i) with the bound functions
 //    moved to one side, and the spacing equality delta s_i^2 - delta s_{i-1}^2;
+//    and the same rows at the segment's midpoint state with the thrust
+//    bounds a_lo*, a_hi* (docs/control_bounds.md), as the runtime has them;
 //  - an obstacle element: one point and its time t against one obstacle;
 //    gives h = ln S and the robustness term exp(1/S) - 1 (no overflow guard:
-//    the honest function).
+//    the honest function);
+//  - a segment sample: the point at arc fraction tau of segment i and its
+//    time under the constant-acceleration law the verifier uses.
 #pragma once
 #include <cmath>
 #include <type_traits>
@@ -20,6 +24,7 @@ namespace trajgen::ipopt {
 struct SegmentConstants {
   double mass, air_density, wing_area, gravity, cd0, cl_alpha;
   double alpha_max, bank_max, thrust_max, turn_margin;
+  double k_induced;  // K = 1/(pi A e) from the spec (never the paper's rounded 0.045)
 };
 
 template <class T>
@@ -42,6 +47,14 @@ struct SegmentOutput {
   T pitch_high;       // omega_gamma_i - omega_gamma_hi(v_i, gamma_i) in (-inf, 0]
   T yaw_scaled;       // omega_psi_i cos(gamma_i)              in [-eps_c, eps_c]
   T spacing;          // delta s_i^2 - delta s_{i-1}^2 (only when has_before)
+  // The same rows at the midpoint state (vbar, gbar) = ((v_{i-1} + v_i)/2,
+  // (gamma_{i-1} + gamma_i)/2), where the controls are recovered; the
+  // acceleration rows use the thrust bounds instead of Table 4's:
+  T mid_accel_low;    // a_i - a_lo*(vbar, gbar, F)            in [0, inf)   (exactly T >= 0)
+  T mid_accel_high;   // a_i - a_hi*(vbar, gbar, F)            in (-inf, 0]  (sufficient for T <= T_max)
+  T mid_pitch_low;    // omega_gamma_i + g cos(gbar) / vbar     in [eps_c, inf)
+  T mid_pitch_high;   // omega_gamma_i - omega_gamma_hi(vbar, gbar) in (-inf, 0]
+  T mid_yaw_scaled;   // omega_psi_i cos(gbar)                  in [-eps_c, eps_c]
 };
 
 // psi_i - psi_{i-1} wrapped to (-pi, pi]: a shift by 2 pi changes the value only.
@@ -101,6 +114,47 @@ SegmentOutput<T> evaluate_segment(const SegmentInput<T>& in, const SegmentConsta
                            c.cl_alpha / (2.0 * c.mass);
   out.pitch_high = omega_gamma + gravity_turn - lift_rate * in.v_to;
   out.yaw_scaled = omega_psi * cos_gamma;
+
+  // Midpoint state: the runtime's tg_control_rows with exact_thrust.
+  const T v_mid = 0.5 * speed_sum;
+  const T gamma_mid = 0.5 * (out.gamma + gamma_before);
+  const T cos_mid = cos(gamma_mid), sin_mid = sin(gamma_mid);
+  const T q_mid = half_rho_s * v_mid * v_mid;  // Q = rho S v^2 / 2
+  const T f_vertical = v_mid * omega_gamma + c.gravity * cos_mid;
+  const T f_horizontal = v_mid * cos_mid * omega_psi;
+  const T f_squared = f_vertical * f_vertical + f_horizontal * f_horizontal;
+  // abar = M F / (Q CLa) > 0: F >= vbar eps_c > 0 wherever mid_pitch_low holds.
+  const T alpha_bar = c.mass * sqrt(f_squared) / (q_mid * c.cl_alpha);
+  const T drag_and_weight = (q_mid * c.cd0 + c.k_induced * c.mass * c.mass * f_squared / q_mid +
+                             c.mass * c.gravity * sin_mid) / c.mass;
+  out.mid_accel_low = accel + drag_and_weight;
+  out.mid_accel_high = accel + drag_and_weight - c.thrust_max / c.mass * cos(alpha_bar);
+  const T gravity_turn_mid = c.gravity * cos_mid / v_mid;
+  out.mid_pitch_low = omega_gamma + gravity_turn_mid;
+  out.mid_pitch_high = omega_gamma + gravity_turn_mid - lift_rate * v_mid;
+  out.mid_yaw_scaled = omega_psi * cos_mid;
+  return out;
+}
+
+// The point of segment i at arc fraction tau and its time: from + tau (to -
+// from), t_{i-1} + 2 tau ds / (v_{i-1} + sqrt(v_{i-1}^2 + tau (v_i^2 -
+// v_{i-1}^2))) (StraightSegment::time_at of the verifier, written out).
+template <class T>
+struct SampleOutput {
+  T position[3];
+  T time;
+};
+
+template <class T>
+SampleOutput<T> evaluate_sample(const T (&from)[3], const T (&to)[3], const T& v_from, const T& v_to,
+                                const T& t_from, double tau) {
+  using std::sqrt;
+  SampleOutput<T> out;
+  const T d[3] = {to[0] - from[0], to[1] - from[1], to[2] - from[2]};
+  for (int k = 0; k < 3; ++k) out.position[k] = from[k] + tau * d[k];
+  const T length = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const T speed_there = sqrt(v_from * v_from + tau * (v_to * v_to - v_from * v_from));
+  out.time = t_from + 2.0 * tau * length / (v_from + speed_there);
   return out;
 }
 

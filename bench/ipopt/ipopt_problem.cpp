@@ -30,7 +30,7 @@ bool IpoptProblem::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number
                                       Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
                                       Ipopt::Number*) {
   if (!init_x || init_z || init_lambda) return false;
-  const std::vector<double> w = nlp_.starting_point();
+  const std::vector<double>& w = nlp_.start();
   std::copy(w.begin(), w.begin() + n, x);
   return true;
 }
@@ -76,18 +76,13 @@ bool IpoptProblem::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, 
   return std::all_of(values, values + nele_jac, [](double v) { return std::isfinite(v); });
 }
 
-bool IpoptProblem::eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+bool IpoptProblem::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x,
                           Ipopt::Number obj_factor, Ipopt::Index, const Ipopt::Number* lambda,
                           bool, Ipopt::Index nele_hess, Ipopt::Index* iRow, Ipopt::Index* jCol,
                           Ipopt::Number* values) {
   if (values == nullptr) {
-    Ipopt::Index at = 0;
-    for (Ipopt::Index r = 0; r < n; ++r)
-      for (Ipopt::Index c = 0; c <= r; ++c) {
-        iRow[at] = r;
-        jCol[at] = c;
-        ++at;
-      }
+    std::copy(nlp_.hessian_rows().begin(), nlp_.hessian_rows().end(), iRow);
+    std::copy(nlp_.hessian_cols().begin(), nlp_.hessian_cols().end(), jCol);
     return true;
   }
   if (!update(x, new_x)) return false;

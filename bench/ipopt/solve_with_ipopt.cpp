@@ -4,6 +4,9 @@
 #include <cmath>
 #include <fstream>
 #include <regex>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -61,7 +64,21 @@ void set_option(Ipopt::IpoptApplication& app, const IpoptOption& o) {
 
 IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario,
                    const std::vector<IpoptOption>& overrides) {
-  GeometricNlp nlp(spec, scenario);
+  IpoptSetup setup;
+  setup.overrides = overrides;
+  return run_ipopt(spec, scenario, setup);
+}
+
+IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario, const IpoptSetup& setup) {
+  const std::vector<IpoptOption>& overrides = setup.overrides;
+  GeometricNlp nlp(spec, scenario, setup.nlp);
+  if (!setup.start.empty()) {
+    if (setup.start.size() != static_cast<size_t>(nlp.geometric_variables()) &&
+        setup.start.size() != static_cast<size_t>(nlp.variables()))
+      throw std::invalid_argument(fmt::format("IpoptSetup::start: {} unknowns, the NLP has {} (or {} with times)",
+                                              setup.start.size(), nlp.geometric_variables(), nlp.variables()));
+    nlp.set_start(setup.start);
+  }
   Ipopt::SmartPtr<IpoptProblem> problem = new IpoptProblem(nlp);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   const std::vector<IpoptOption> defaults = {
@@ -125,28 +142,30 @@ Trajectory trajectory_from_unknowns(const Spec& spec, const Scenario& scenario,
     traj.points.push_back(t);
   }
   traj.extra["recover_status"] = recovered;
-  GeometricNlp nlp(spec, scenario);
-  traj.cost = nlp.set_point(w.data()) ? nlp.objective() : std::numeric_limits<double>::infinity();
+  // J_G at the points, with their own times (Ipopt's time unknowns agree to its tolerance).
+  GeometricNlp nlp(spec, scenario, NlpOptions{false, {}});
+  const std::vector<double> full = nlp.with_times(std::vector<double>(w.begin(), w.begin() + 4 * n));
+  traj.cost = nlp.set_point(full.data()) ? nlp.objective() : std::numeric_limits<double>::infinity();
   return traj;
 }
 
 Trajectory trajectory_from_run(const Spec& spec, const Scenario& scenario, const IpoptRun& run) {
   Trajectory traj;
-  bool geometric = false, verified = false;
-  if (run.unknowns.size() == static_cast<size_t>(4 * spec.points)) {
+  bool geometric = false, points = false, verified = false;
+  if (run.unknowns.size() >= static_cast<size_t>(4 * spec.points)) {
     traj = trajectory_from_unknowns(spec, scenario, run.unknowns);
     traj.status = run.status_word;  // what verify_trajectory sees as the claim
     const VerifyReport report = verify_trajectory(spec, scenario, traj);
     geometric = report.geometric_feasible;
-    verified = report.points_feasible;  // the NLP's constraints are at the points (no segment_clearance)
+    points = report.points_feasible;
+    verified = report.feasible;  // the same whole verdict trajgen's claims must pass
   }
-  const bool success = run.return_code == Ipopt::Solve_Succeeded ||
-                       run.return_code == Ipopt::Solved_To_Acceptable_Level;
-  traj.status = success && verified ? "feasible" : run.status_word;
+  traj.status = verified ? "feasible" : run.status_word;
   traj.iterations = run.iterations;
   traj.solve_time_s = run.solve_time_s;
   traj.extra["ipopt_status"] = run.status_word;
   traj.extra["geometric_feasible"] = geometric;
+  traj.extra["points_feasible"] = points;
   traj.extra["evaluation_failures"] = run.evaluation_failures;
   return traj;
 }
@@ -173,10 +192,31 @@ IpoptRun ipopt_run_from_json(const nlohmann::json& j) {
   return r;
 }
 
+nlohmann::json ipopt_setup_to_json(const IpoptSetup& s) {
+  nlohmann::json options = nlohmann::json::array();
+  for (const IpoptOption& o : s.overrides) options.push_back({o.name, o.value});
+  return {{"midpoint_rows", s.nlp.midpoint_rows}, {"sample_fractions", s.nlp.sample_fractions},
+          {"start", s.start}, {"options", options}};
+}
+
+IpoptSetup ipopt_setup_from_json(const nlohmann::json& j) {
+  IpoptSetup s;
+  s.nlp.midpoint_rows = j.at("midpoint_rows").get<bool>();
+  s.nlp.sample_fractions = j.at("sample_fractions").get<std::vector<double>>();
+  s.start = j.at("start").get<std::vector<double>>();
+  for (const auto& o : j.at("options")) s.overrides.push_back({o.at(0).get<std::string>(), o.at(1).get<std::string>()});
+  return s;
+}
+
 DerivativeTestResult ipopt_derivative_test(const Spec& spec, const Scenario& scenario,
                                            const std::string& report_path) {
   run_ipopt(spec, scenario,
-            {{"derivative_test", "second-order"}, {"max_iter", "0"},
+            // Test points within 1 of the start (its default 10 puts points of
+            // seed 5 where exp(1/S) overflows); forward steps of 1e-6 (at its
+            // default 1e-8, rounding flags 1e-4 relative differences on the
+            // steep robustness term; central differences in the test above agree to 1e-6).
+            {{"derivative_test", "second-order"}, {"max_iter", "0"}, {"point_perturbation_radius", "1.0"},
+             {"derivative_test_perturbation", "1e-6"},
              {"output_file", report_path}, {"file_print_level", "5"},
              {"derivative_test_print_all", "no"}});
   DerivativeTestResult result;

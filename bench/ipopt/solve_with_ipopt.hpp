@@ -1,5 +1,7 @@
 // The peer solver: Ipopt (3.11, MUMPS, exact Hessian) on the same geometric
-// NLP that trajgen's SCP solves, from the same (the paper's) start.
+// NLP that trajgen's SCP solves (with the runtime's midpoint control rows and
+// sampled segment clearance, geometric_nlp.hpp), from the paper's start or
+// any other (start_points.hpp).
 #pragma once
 #include <string>
 #include <utility>
@@ -10,6 +12,7 @@
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
 #include "spec/trajectory.hpp"
+#include "ipopt/geometric_nlp.hpp"
 
 namespace trajgen::ipopt {
 
@@ -26,21 +29,31 @@ struct IpoptRun {
   double solve_time_s = 0;      // wall time of OptimizeTNLP alone
   double objective = 0;
   int evaluation_failures = 0;  // points where the functions were not finite
-  std::vector<double> unknowns; // final (x, y, z, v)_i, empty if Ipopt gave none
+  std::vector<double> unknowns; // final (x, y, z, v)_i then t_i, empty if Ipopt gave none
 };
 
+// One solve: which rows, where it starts, which options.
+struct IpoptSetup {
+  NlpOptions nlp;
+  std::vector<double> start;           // 4N unknowns (times added); empty: the paper's start
+  std::vector<IpoptOption> overrides;  // e.g. {"max_iter", "500"}, {"max_cpu_time", "10"}
+};
+
+IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario, const IpoptSetup& setup);
 IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario,
                    const std::vector<IpoptOption>& overrides = {});
 
-// P_0..P_{N+1} from the unknowns, everything else recovered by tg_recover.
+// P_0..P_{N+1} from the unknowns (the first 4N: x, y, z, v), everything else
+// recovered by tg_recover.
 Trajectory trajectory_from_unknowns(const Spec& spec, const Scenario& scenario,
                                     const std::vector<double>& unknowns);
 
-// The Trajectory of a run: status "feasible" only if Ipopt reports success (Solve_Succeeded or
-// Solved_To_Acceptable_Level) AND the points pass verify_trajectory (its
-// verdict at the points, points_feasible: the NLP has no segment
-// constraints); else the Ipopt status word. iterations = Ipopt iterations;
-// extra: ipopt_status, geometric_feasible, evaluation_failures.
+// The Trajectory of a run: status "feasible" exactly when its points pass
+// verify_trajectory's whole verdict (points, segments, recovered controls),
+// whatever Ipopt's own status (a verified point is a feasible point; Ipopt
+// does not see the exact segment minimum, only samples); else the Ipopt
+// status word. iterations = Ipopt iterations; extra: ipopt_status,
+// points_feasible, geometric_feasible, evaluation_failures.
 Trajectory trajectory_from_run(const Spec& spec, const Scenario& scenario, const IpoptRun& run);
 // run_ipopt + trajectory_from_run, in this process (see zeroed_stack.hpp on
 // why trajgen_compare runs each solve in a fresh process instead).
@@ -49,6 +62,8 @@ Trajectory solve_with_ipopt(const Spec& spec, const Scenario& scenario);
 // A run as JSON (doubles round-trip exactly), for a solve in another process.
 nlohmann::json ipopt_run_to_json(const IpoptRun& run);
 IpoptRun ipopt_run_from_json(const nlohmann::json& j);
+nlohmann::json ipopt_setup_to_json(const IpoptSetup& setup);
+IpoptSetup ipopt_setup_from_json(const nlohmann::json& j);
 
 // Ipopt's own derivative checker (second order) at the paper's start,
 // its report written to `report_path`.

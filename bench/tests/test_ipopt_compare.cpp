@@ -50,3 +50,27 @@ TEST_CASE("an Ipopt answer does not depend on the solves before it", "[compare]"
   REQUIRE(a.at("iterations") == b.at("iterations"));
   REQUIRE(a.at("cost") == b.at("cost"));  // bit for bit
 }
+
+TEST_CASE("multistart on a hard scenario: every start tried, the reference file says what was found", "[compare]") {
+  const std::string ref = "/tmp/trajgen_test_reference.json";
+  std::remove(ref.c_str());
+  const nlohmann::json j = run_compare("--count 1 --seed 3 --hard --multistart --ipopt-max-iter 60 --max-starts 4 --reference " + ref);
+  const auto& row = j.at("scenarios").at(0);
+  const auto& starts = row.at("ipopt_multistart").at("starts");
+  REQUIRE(starts.size() == 4);  // capped (all: the runtime's 7 x 3 shapes), the straight line first
+  REQUIRE(starts.at(0).at("start") == "line");
+  REQUIRE(starts.at(0).at("status") == row.at("ipopt").at("status"));  // the paper's start is shape 0
+  bool any = false;
+  for (const auto& s : starts) {
+    REQUIRE(s.at("status") != "worker_failed");
+    any = any || s.at("verified").get<bool>();
+  }
+  REQUIRE(row.at("ipopt_multistart").at("verified") == any);
+  std::ifstream f(ref);
+  const nlohmann::json r = nlohmann::json::parse(f);
+  REQUIRE(r.at("generator") == "hard_scenario_valid");
+  REQUIRE(r.at("scenarios").size() == 1);
+  REQUIRE(r.at("scenarios").at(0).at("feasible_known") == any);
+  REQUIRE(r.at("scenarios").at(0).at("starts_tried") == 4);
+  if (any) REQUIRE(r.at("scenarios").at(0).at("best_cost").get<double>() > 0);
+}

@@ -7,10 +7,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <vector>
 
 #include "ipopt/geometric_nlp.hpp"
 #include "ipopt/solve_with_ipopt.hpp"
+#include "ipopt/start_points.hpp"
+#include "verify/flight_model.hpp"
+#include "verify/kinematics.hpp"
+#include "verify/path_clearance.hpp"
 #include "verify/verifier.hpp"
 
 using namespace trajgen;
@@ -39,8 +44,11 @@ Fixture make_fixture(unsigned long long seed) {
     return static_cast<double>(state >> 11) / 9007199254740992.0 * 2.0 - 1.0;
   };
   for (int attempt = 0; attempt < 200; ++attempt) {
-    f.w = nlp.starting_point();
-    for (size_t k = 0; k < f.w.size(); ++k) f.w[k] += (k % 4 == 3 ? 0.5 + 0.5 * uniform() : 2.0 * uniform());
+    std::vector<double> w = nlp.starting_point();
+    w.resize(static_cast<size_t>(nlp.geometric_variables()));
+    for (size_t k = 0; k < w.size(); ++k) w[k] += (k % 4 == 3 ? 0.5 + 0.5 * uniform() : 2.0 * uniform());
+    f.w = nlp.with_times(w);  // consistent times, then off them a little (the rows must see it)
+    for (int i = 1; i <= nlp.points(); ++i) f.w[static_cast<size_t>(nlp.time_variable(i))] += 0.01 * uniform();
     if (nlp.set_point(f.w.data()) && nlp.objective() < 1e6) return f;
   }
   FAIL("no finite test point");
@@ -98,6 +106,8 @@ TEST_CASE("gradient, Jacobian and Hessian match central differences", "[ipopt][d
     const double sigma = 0.8;
     std::vector<double> hess(static_cast<size_t>(nlp.hessian_nonzeros()));
     nlp.hessian_values(sigma, lambda.data(), hess.data());
+    for (int e = 0; e < nlp.hessian_nonzeros(); ++e)
+      REQUIRE(nlp.hessian_rows()[static_cast<size_t>(e)] >= nlp.hessian_cols()[static_cast<size_t>(e)]);
 
     // Lagrangian gradient sigma grad f + J' lambda at a point.
     auto lagrangian_gradient = [&](const std::vector<double>& w) {
@@ -133,36 +143,41 @@ TEST_CASE("gradient, Jacobian and Hessian match central differences", "[ipopt][d
     }
     Dense exact_grad{1, n, grad};
     Dense exact_hess{n, n, std::vector<double>(static_cast<size_t>(n * n))};
-    for (int r = 0; r < n; ++r)
-      for (int c = 0; c <= r; ++c) {
-        const double v = hess[static_cast<size_t>(r * (r + 1) / 2 + c)];
-        exact_hess.at(r, c) = v;
-        exact_hess.at(c, r) = v;
-      }
+    for (int e = 0; e < nlp.hessian_nonzeros(); ++e) {
+      const int r = nlp.hessian_rows()[static_cast<size_t>(e)], c = nlp.hessian_cols()[static_cast<size_t>(e)];
+      exact_hess.at(r, c) += hess[static_cast<size_t>(e)];
+      if (r != c) exact_hess.at(c, r) += hess[static_cast<size_t>(e)];
+    }
     INFO("seed " << seed);
     require_close_rows(exact_grad, fd_grad, 1e-6);
     require_close_rows(J, fd_jac, 1e-6);
     require_close_rows(exact_hess, fd_hess, 1e-5);
 
-    // The chain rule through t_i is really there: some clearance row of a
-    // moving obstacle depends on a speed of an earlier point.
+    // The time coupling is really there: some clearance row of a moving
+    // obstacle depends on t_N, and t_N's equality row on v_N.
     bool coupled = false;
     for (int j = 0; j < nlp.obstacles(); ++j)
       if (f.scenario.obstacles[static_cast<size_t>(j)].moving)
-        coupled = coupled || std::fabs(J.a[static_cast<size_t>(nlp.clearance_row(nlp.points(), j) * n + 3)]) > 0;
+        coupled = coupled || std::fabs(J.a[static_cast<size_t>(nlp.clearance_row(nlp.points(), j) * n +
+                                                              nlp.time_variable(nlp.points()))]) > 0;
     REQUIRE(coupled);
+    REQUIRE(std::fabs(J.a[static_cast<size_t>(nlp.time_row(nlp.points()) * n + 4 * nlp.points() - 1)]) > 0);
   }
 }
 
 TEST_CASE("times and constraint values agree with the independent verifier", "[ipopt]") {
   Fixture f = make_fixture(7);
   GeometricNlp nlp(f.spec, f.scenario);
+  f.w = nlp.with_times(std::vector<double>(f.w.begin(), f.w.begin() + nlp.geometric_variables()));  // the verifier's times
   REQUIRE(nlp.set_point(f.w.data()));
   Trajectory traj = trajectory_from_unknowns(f.spec, f.scenario, f.w);
   traj.status = "test";
   const VerifyReport report = verify_trajectory(f.spec, f.scenario, traj);
   REQUIRE(report.t.size() == static_cast<size_t>(f.spec.points + 2));
   for (int i = 1; i <= f.spec.points; ++i) REQUIRE(nlp.times()[static_cast<size_t>(i)] == Approx(report.t[static_cast<size_t>(i)]).epsilon(1e-12));
+  std::vector<double> rows(static_cast<size_t>(nlp.constraints()));
+  nlp.constraint_values(rows.data());
+  for (int i = 1; i <= f.spec.points; ++i) REQUIRE(std::fabs(rows[static_cast<size_t>(nlp.time_row(i))]) < 1e-12);
   REQUIRE(nlp.objective() == Approx(report.recomputed_cost).epsilon(1e-10));
   // Clearance row values are h_j(P_i, t_i) as the verifier sees them.
   std::vector<double> g(static_cast<size_t>(nlp.constraints()));
@@ -192,4 +207,64 @@ TEST_CASE("Ipopt's second-order derivative checker finds no error", "[ipopt][der
     ++checked;
   }
   REQUIRE(checked == 3);
+}
+
+TEST_CASE("sample and midpoint rows are the verifier's segment clearance and thrust bounds", "[ipopt]") {
+  Fixture f = make_fixture(11);
+  REQUIRE(has_moving(f.scenario));
+  GeometricNlp nlp(f.spec, f.scenario);
+  f.w = nlp.with_times(std::vector<double>(f.w.begin(), f.w.begin() + nlp.geometric_variables()));  // the verifier's times
+  REQUIRE(nlp.set_point(f.w.data()));
+  Trajectory traj = trajectory_from_unknowns(f.spec, f.scenario, f.w);
+  const Kinematics k = recompute_kinematics(traj, f.scenario);
+  std::vector<double> g(static_cast<size_t>(nlp.constraints()));
+  nlp.constraint_values(g.data());
+  // Every sample row is h_j at the verifier's point and time of that arc fraction.
+  int goal_rows = 0;
+  REQUIRE(!nlp.samples().empty());
+  for (const auto& r : nlp.samples()) {
+    const int i = r.segment;
+    const auto& a = traj.points[static_cast<size_t>(i - 1)];
+    const auto& b = traj.points[static_cast<size_t>(i)];
+    const StraightSegment s{{a.x, a.y, a.z}, {b.x, b.y, b.z}, k.t[static_cast<size_t>(i - 1)],
+                            k.segment[static_cast<size_t>(i)].dt, k.v[static_cast<size_t>(i - 1)],
+                            k.v[static_cast<size_t>(i)]};
+    const Obstacle& o = f.scenario.obstacles[static_cast<size_t>(r.obstacle)];
+    const double h = obstacle_log_distance(o, obstacle_center(o, s.time_at(r.tau)), s.point_at(r.tau));
+    INFO("segment " << i << " tau " << r.tau << " obstacle " << r.obstacle);
+    REQUIRE(g[static_cast<size_t>(r.row)] == Approx(h).epsilon(1e-10).margin(1e-10));
+    goal_rows += r.tau == 1.0;
+  }
+  int moving = 0;
+  for (const auto& o : f.scenario.obstacles) moving += o.moving;
+  REQUIRE(goal_rows == moving);  // the goal at t_{N+1} against each moving obstacle
+  // Midpoint acceleration rows: a - a_lo* and a - a_hi* of the verifier's thrust_limited_a.
+  const FlightModel model(f.spec);
+  for (int i = 1; i <= f.spec.points + 1; ++i) {
+    const SegmentKinematics& s = k.segment[static_cast<size_t>(i)];
+    const Interval lim = model.thrust_limited_a(s.v_mid, s.gamma_mid, s.omega_gamma, s.omega_psi);
+    INFO("segment " << i);
+    REQUIRE(g[static_cast<size_t>(nlp.segment_row(i, 5))] == Approx(s.a - lim.lo).margin(1e-9));
+    REQUIRE(g[static_cast<size_t>(nlp.segment_row(i, 6))] == Approx(s.a - lim.hi).margin(1e-9));
+  }
+}
+
+TEST_CASE("Ipopt's starts are the runtime's 21 shapes, the straight line first", "[ipopt]") {
+  const Spec spec = small_spec();
+  const Scenario sc = random_scenario_valid(2, spec);
+  const std::vector<StartPoint> starts = start_points(spec, sc);
+  REQUIRE(starts.size() == lateral_bulges().size() * vertical_bulges().size());
+  REQUIRE(starts.size() == 21);
+  GeometricNlp nlp(spec, sc);
+  const std::vector<double> line = nlp.starting_point();
+  REQUIRE(starts[0].name == "line");
+  for (int k = 0; k < nlp.geometric_variables(); ++k) REQUIRE(starts[0].unknowns[static_cast<size_t>(k)] == line[static_cast<size_t>(k)]);
+  // Shape 8 = lateral index 1 (+10 m), vertical index 1 (+10 m): the middle point bulges by both.
+  const int mid = (spec.points + 1) / 2;
+  const double s = static_cast<double>(mid) / (spec.points + 1), b = std::sin(3.14159265358979323846 * s);
+  REQUIRE(starts[8].unknowns[static_cast<size_t>(4 * (mid - 1) + 1)] == Approx(sc.y0 + s * (sc.yg - sc.y0) + 10 * b * b));
+  REQUIRE(starts[8].unknowns[static_cast<size_t>(4 * (mid - 1) + 2)] == Approx(sc.z0 + s * (sc.zg - sc.z0) + 10 * b * b));
+  const std::vector<int> order = rank_starts(spec, sc, NlpOptions{}, starts);
+  REQUIRE(order.size() == starts.size());
+  REQUIRE(std::set<int>(order.begin(), order.end()).size() == starts.size());
 }

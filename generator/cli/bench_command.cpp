@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/runtime_library.hpp"
 #include "cli/solve_scenario.hpp"
+#include "spec/hard_scenario.hpp"
 #include "spec/output_file.hpp"
 #include "spec/scenario.hpp"
 #include "spec/trajectory.hpp"
@@ -24,7 +25,7 @@ namespace trajgen {
 namespace {
 
 const char* kBenchHelp =
-    "usage: trajgen bench SPEC [--count N] [--seed S] [--json FILE] [--adversarial]\n"
+    "usage: trajgen bench SPEC [--count N] [--seed S] [--json FILE] [--adversarial | --hard]\n"
     "\n"
     "Solves N (default 100) seeded Monte Carlo scenarios (problem.md Sec. 5; seeds\n"
     "S, S+1, ...; default S = 1), verifies every answer with the independent checker,\n"
@@ -37,6 +38,10 @@ const char* kBenchHelp =
     "--adversarial draws valid scenarios at the edges of the input rules instead\n"
     "(extreme magnitudes, covered corridors, walls, fast crossings, extreme ends,\n"
     "grazing obstacles; family = seed % 6): the count that matters is \"refuted\".\n"
+    "--hard draws hard scenarios (generator/spec/hard_scenario.hpp: 10-20 obstacles, semi-axes\n"
+    "up to 25 m, exponents up to 10, moving obstacles crossing the line, obstacles near the\n"
+    "ends); bench/results/hard_reference.json says per seed whether Ipopt multistart found\n"
+    "a feasible point.\n"
     "Settings:\n";
 
 // Nearest-rank percentile of an unsorted sample.
@@ -51,7 +56,7 @@ double percentile(std::vector<double> v, double p) {
 
 int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--cost-passes", "--max-iterations", "--qp-budget"},
-                                    {"--help", "-h", "--adversarial"});
+                                    {"--help", "-h", "--adversarial", "--hard"});
   if (a.has("--help") || a.has("-h")) {
     out << kBenchHelp << kSettingsHelp;
     return 0;
@@ -65,7 +70,11 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   // Refused before the Monte Carlo run, not after it.
   if (a.has("--json")) check_output_file(a.value("--json"));
   const Spec spec = load_spec(a.positional[0]);
-  const bool adversarial = a.has("--adversarial");
+  const bool adversarial = a.has("--adversarial"), hard = a.has("--hard");
+  if (adversarial && hard) {
+    err << "trajgen bench: --adversarial and --hard are two different scenario sets; give one\n";
+    return 2;
+  }
   const RuntimeLibrary runtime(spec);
   const tg_scp_settings settings = settings_from_args(runtime, a);
 
@@ -79,8 +88,9 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < count; ++i) {
     const unsigned long long seed = seed0 + static_cast<unsigned long long>(i);
-    const Scenario scenario =
-        adversarial ? adversarial_scenario_valid(seed, spec) : random_scenario_valid(seed, spec);
+    const Scenario scenario = adversarial ? adversarial_scenario_valid(seed, spec)
+                              : hard      ? hard_scenario_valid(seed, spec)
+                                          : random_scenario_valid(seed, spec);
     const Trajectory traj = solve_scenario(runtime, scenario, settings, nullptr);
     const VerifyReport report = verify_trajectory(spec, scenario, traj);
     const bool claims = traj.status == "feasible";
@@ -118,7 +128,7 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
       }
     }
     rows.push_back({{"seed", seed},
-                    {"family", adversarial ? adversarial_family(seed) : "monte_carlo"},
+                    {"family", adversarial ? adversarial_family(seed) : hard ? "hard" : "monte_carlo"},
                     {"obstacles", scenario.obstacles.size()},
                     {"status", traj.status},
                     {"verified", holds},
@@ -139,7 +149,7 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   }
 
   out << fmt::format("spec {}  {} scenarios {} (seeds {}..{})\n", spec.name,
-                     adversarial ? "adversarial" : "Monte Carlo", count, seed0, seed0 + count - 1);
+                     adversarial ? "adversarial" : hard ? "hard" : "Monte Carlo", count, seed0, seed0 + count - 1);
   out << fmt::format("verified feasible   {} / {}   (claimed {}, claims refuted by the checker {})\n",
                      verified, count, claimed, refuted);
   std::string status_line;
@@ -161,7 +171,7 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   out << fmt::format("Ad max > 3 m        {} / {} verified   (Ad mean median {:.3f} m)\n", ad_max_over_3,
                      static_cast<int>(ad_max.size()), percentile(ad_mean, 50));
   if (a.has("--json")) {
-    nlohmann::json j = {{"spec", spec.name}, {"count", count}, {"seed", seed0}, {"adversarial", adversarial},
+    nlohmann::json j = {{"spec", spec.name}, {"count", count}, {"seed", seed0}, {"adversarial", adversarial}, {"hard", hard},
                         {"verified_feasible", verified}, {"claimed_feasible", claimed},
                         {"refuted", refuted}, {"statuses", statuses},
                         {"segment_below_eps_s", segment_below}, {"flown_enters_body", flown_enters},
