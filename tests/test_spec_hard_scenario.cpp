@@ -39,12 +39,13 @@ TEST_CASE("hard scenarios are deterministic in the seed", "[spec][hard]") {
   // Pinned: a change of the draws changes bench/results/hard_reference.json.
   const Scenario s1 = hard_scenario_valid(1, spec);
   REQUIRE(s1.obstacles.size() == 20u);
-  CHECK(s1.obstacles[0].semi_axes[0] == 11.609229244921899);
-  CHECK(s1.obstacles.back().center[1] == 31.952531702665567);
+  CHECK(s1.obstacles[0].semi_axes[0] == 6.8780284903832625);
+  CHECK(s1.obstacles.back().center[1] == 9.2889260689119126);
 }
 
 TEST_CASE("hard scenarios are valid and have the stated properties", "[spec][hard]") {
   const Spec& spec = spec_n30();
+  double largest_axis = 0, largest_exponent = 0;
   for (unsigned long long seed = 1; seed <= 200; ++seed) {
     INFO("seed " << seed);
     const Scenario s = hard_scenario_valid(seed, spec);
@@ -60,6 +61,8 @@ TEST_CASE("hard scenarios are valid and have the stated properties", "[spec][har
         REQUIRE(o.semi_axes[a] <= L::kMaxSemiAxis);
         REQUIRE(o.exponents[a] >= L::kMinExponent);
         REQUIRE(o.exponents[a] <= L::kMaxExponent);
+        largest_axis = std::fmax(largest_axis, o.semi_axes[a]);
+        largest_exponent = std::fmax(largest_exponent, o.exponents[a]);
       }
       if (o.moving) {
         ++moving;
@@ -77,6 +80,9 @@ TEST_CASE("hard scenarios are valid and have the stated properties", "[spec][har
     REQUIRE(crossing == moving);  // every moving obstacle crosses the line in the flight window
     REQUIRE(near >= L::kMinNearEnds);
   }
+  // The ranges are used up to their ends, not only allowed.
+  CHECK(largest_axis > 24.0);
+  CHECK(largest_exponent > 9.9);
 }
 
 TEST_CASE("the line-crossing test is not vacuous", "[spec][hard]") {

@@ -14,10 +14,13 @@ namespace {
 constexpr double kPi = 3.141592653589793;
 using L = HardScenarioLimits;
 
-// An obstacle, its shape drawn from the hard ranges.
+// An obstacle, its shape drawn from the hard ranges: semi-axes log-uniform
+// (median 8.7 m: uniform ones filled the corridor so that no start found a
+// way through 20 of 20 scenarios), exponents uniform.
 Obstacle draw_shape(RandomStream& rng) {
   Obstacle o;
-  for (std::size_t a = 0; a < 3; ++a) o.semi_axes[a] = rng.uniform(L::kMinSemiAxis, L::kMaxSemiAxis);
+  for (std::size_t a = 0; a < 3; ++a)
+    o.semi_axes[a] = std::exp(rng.uniform(std::log(L::kMinSemiAxis), std::log(L::kMaxSemiAxis)));
   for (std::size_t a = 0; a < 3; ++a) o.exponents[a] = rng.uniform(L::kMinExponent, L::kMaxExponent);
   return o;
 }
