@@ -113,6 +113,7 @@ struct Outcome {
   // controls) holds; only_segments: all but segment_clearance holds.
   bool claimed = false, verified = false, geometric = false, only_segments = false;
   double time_s = NAN, iterations = NAN, cost = NAN, eq3 = NAN, ad = NAN;
+  double segment_margin = NAN;  // the checker's min along the segments of h - level
   std::vector<std::string> failed_checks;  // the verifier's, with their worst excess
 };
 
@@ -128,6 +129,7 @@ Outcome assess(const Spec& spec, const Scenario& scenario, const Trajectory& tra
   // solver (trajgen's claims are never refuted; Ipopt's status is no claim).
   o.verified = report.feasible;
   o.only_segments = report.points_feasible && !report.feasible;
+  o.segment_margin = report.min_segment_margin;
   o.geometric = report.geometric_feasible;
   o.cost = report.recomputed_cost;
   for (const CheckSummary& c : report.summary)
@@ -141,6 +143,7 @@ nlohmann::json to_json(const Outcome& o) {
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"status", o.status}, {"verified", o.verified}, {"geometric_feasible", o.geometric},
           {"fails_only_segments", o.only_segments},
+          {"segment_margin", std::isfinite(o.segment_margin) ? nlohmann::json(o.segment_margin) : nlohmann::json(nullptr)},
           {"solve_time_s", num(o.time_s)}, {"iterations", num(o.iterations)},
           {"cost", num(o.cost)}, {"eq3_cost", num(o.eq3)}, {"ad_mean", num(o.ad)},
           {"failed_checks", o.failed_checks}};
@@ -170,10 +173,14 @@ void print_column(std::ostream& out, const std::string& name, const Column& c, i
   }
   const auto t = c.pick(&Outcome::time_s, false);
   out << fmt::format("{}\n", name);
-  int only_segments = 0;
-  for (const auto& r : c.runs) only_segments += r.only_segments;
+  int only_segments = 0, near = 0;
+  for (const auto& r : c.runs) {
+    only_segments += r.only_segments;
+    near += r.only_segments && r.segment_margin >= -1e-3;
+  }
   out << fmt::format("  verified feasible  {} / {}   (claimed {}, geometric_feasible {}, failing only "
-                     "segment_clearance {})\n", c.verified(), count, claimed, geometric, only_segments);
+                     "segment_clearance {}, {} of them by less than 1e-3 in h)\n", c.verified(), count, claimed,
+                     geometric, only_segments, near);
   out << fmt::format("  solve time [ms]    median {:.3f}  p90 {:.3f}  p99 {:.3f}  max {:.3f}\n",
                      1e3 * median(t), 1e3 * percentile(t, 90), 1e3 * percentile(t, 99), 1e3 * percentile(t, 100));
   const auto it = c.pick(&Outcome::iterations, false);
@@ -383,7 +390,8 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
         verified_starts += r.verified;
         auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
         starts.push_back({{"start", m.names[s]}, {"status", r.status}, {"verified", r.verified},
-                          {"fails_only_segments", r.only_segments}, {"cost", num(r.cost)},
+                          {"fails_only_segments", r.only_segments}, {"segment_margin", num(r.segment_margin)},
+                          {"cost", num(r.cost)},
                           {"iterations", num(r.iterations)}, {"solve_time_s", num(r.time_s)}});
       }
       row["ipopt_multistart"] = to_json(ms.runs.back());
@@ -405,10 +413,15 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
   }
 
   out << fmt::format("spec {}  {} scenarios {} (seeds {}..{}), Ipopt 3.11 (MUMPS, exact Hessian, tol 1e-8, "
-                     "max_iter {}, max_cpu_time {}), {} segment samples per segment\n",
+                     "max_iter {}, max_cpu_time {} per solve), {} segment samples per segment at level + {:g}, at most {} "
+                     "exchange rounds\n",
                      spec.name, hard ? "hard" : "Monte Carlo", count, seed0, seed0 + count - 1,
                      a.value("--ipopt-max-iter", "3000"), a.value("--ipopt-max-time", "none"),
-                     g_setup.nlp.sample_fractions.size());
+                     g_setup.nlp.sample_fractions.size(), g_setup.nlp.sample_margin, g_setup.rounds);
+  if (multistart)
+    out << fmt::format("multistart: the line, then the runtime's start shapes by merit, at most {} starts{}\n",
+                       g_max_starts > 0 ? std::to_string(g_max_starts) : std::string("21"),
+                       g_stop_after > 0 ? fmt::format(", stopping after {} verified", g_stop_after) : "");
   out << "success = the checker's whole verdict (points, segments, recovered controls) on the returned points\n";
   if (have_trajgen) print_column(out, "trajgen (generated SCP + QP)", tg, count);
   print_column(out, "Ipopt (same constraint set, the paper's start)", ip, count);
@@ -417,8 +430,8 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
                             {"ipopt_max_iter", a.value("--ipopt-max-iter", "3000")},
                             {"ipopt_max_cpu_time", a.value("--ipopt-max-time", "none")},
                             {"segment_samples", g_setup.nlp.sample_fractions},
-                            {"max_starts", g_max_starts}, {"stop_after", g_stop_after},
-                            {"ipopt_verified", ip.verified()}};
+                            {"max_starts", g_max_starts}, {"stop_after", g_stop_after}, {"rounds", g_setup.rounds},
+                            {"sample_margin", g_setup.nlp.sample_margin}, {"ipopt_verified", ip.verified()}};
   if (multistart) summary["ipopt_multistart_verified"] = ms.verified();
   if (have_trajgen) {
     summary["trajgen_verified"] = tg.verified();
@@ -443,12 +456,14 @@ int monte_carlo(const ParsedArgs& a, std::ostream& out) {
          {"ipopt_max_iter", a.value("--ipopt-max-iter", "3000")},
          {"ipopt_max_cpu_time", a.value("--ipopt-max-time", "none")},
          {"segment_samples", g_setup.nlp.sample_fractions},
-         {"max_starts", g_max_starts}, {"stop_after", g_stop_after},
+         {"max_starts", g_max_starts}, {"stop_after", g_stop_after}, {"rounds", g_setup.rounds},
          {"command", fmt::format("trajgen_compare {} --count {} --seed {}{} --multistart --ipopt-max-iter {} "
-                                 "--ipopt-max-time {} --max-starts {} --stop-after {} --reference FILE",
+                                 "--ipopt-max-time {} --max-starts {} --stop-after {} --samples {} --rounds {} --sample-margin {} "
+                                 "--reference FILE",
                                  a.positional[0], count, seed0, hard ? " --hard" : "",
                                  a.value("--ipopt-max-iter", "3000"), a.value("--ipopt-max-time", "none"),
-                                 g_max_starts, g_stop_after)},
+                                 g_max_starts, g_stop_after, g_setup.nlp.sample_fractions.size(), g_setup.rounds,
+                                 g_setup.nlp.sample_margin)},
          {"scenarios", reference}});
   }
   return 0;
@@ -568,7 +583,7 @@ int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);
     const ParsedArgs a = parse_args(args, {"--count", "--seed", "--json", "--svg-dir", "--cost-passes", "--max-iterations",
                                            "--reference", "--ipopt-max-iter", "--ipopt-max-time", "--samples",
-                                           "--max-starts", "--stop-after"},
+                                           "--max-starts", "--stop-after", "--rounds", "--sample-margin"},
                                     {"--table7", "--ipopt-only", "--in-process", "--ipopt-worker", "--help", "-h",
                                      "--hard", "--multistart"});
     if (a.has("--help") || a.has("-h")) {
@@ -580,6 +595,8 @@ int main(int argc, char** argv) {
     const int samples = static_cast<int>(whole_number(a, "--samples", 3, 0, 64));
     g_setup.nlp.sample_fractions.clear();
     for (int k = 1; k <= samples; ++k) g_setup.nlp.sample_fractions.push_back(static_cast<double>(k) / (samples + 1));
+    g_setup.nlp.sample_margin = number_between(a, "--sample-margin", 1e-4, -1e-300, 1.0);
+    g_setup.rounds = static_cast<int>(whole_number(a, "--rounds", 3, 1, 100));
     g_max_starts = static_cast<int>(whole_number(a, "--max-starts", 0, 0, 1000));
     g_stop_after = static_cast<int>(whole_number(a, "--stop-after", 0, 0, 1000));
     if (a.has("--ipopt-max-iter"))

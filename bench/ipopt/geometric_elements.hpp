@@ -8,8 +8,8 @@
 //    and the same rows at the segment's midpoint state with the thrust
 //    bounds a_lo*, a_hi* (docs/control_bounds.md), as the runtime has them;
 //  - an obstacle element: one point and its time t against one obstacle;
-//    gives h = ln S and the robustness term exp(1/S) - 1 (no overflow guard:
-//    the honest function);
+//    gives h = ln S and the robustness term exp(1/S) - 1 outside the body
+//    (inside, the runtime's quadratic continuation, so nothing overflows);
 //  - a segment sample: the point at arc fraction tau of segment i and its
 //    time under the constant-acceleration law the verifier uses.
 #pragma once
@@ -179,7 +179,19 @@ ObstacleOutput<T> evaluate_obstacle(const T& x, const T& y, const T& z, const T&
     const T offset = (p[k] - o.center[k] - o.velocity[k] * t) / o.semi_axes[k];
     level = level + pow_abs(offset, o.exponents[k]);
   }
-  return {log(level), exp(1.0 / level) - 1.0};
+  // The robustness term as the runtime has it (tg_robustness): exp(1/S) - 1
+  // for S >= 1 (outside the body: every feasible point, so J_G is the
+  // paper's there), and inside the body its second-order expansion at S = 1,
+  // (e - 1) - e (S - 1) + 1.5 e (S - 1)^2 (value, slope and curvature match
+  // at S = 1). Without it a start deep in an obstacle overflows exp(1/S):
+  // Ipopt stopped at the start with Invalid_Number_Detected on 10 of 10 hard
+  // scenarios from the straight line.
+  double s_value;
+  if constexpr (std::is_same_v<T, double>) s_value = level; else s_value = level.v;
+  const double e = 2.71828182845904523536;
+  if (s_value >= 1.0) return {log(level), exp(1.0 / level) - 1.0};
+  const T d = level - 1.0;
+  return {log(level), (e - 1.0) - e * d + 1.5 * e * d * d};
 }
 
 }  // namespace trajgen::ipopt

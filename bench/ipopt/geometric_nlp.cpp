@@ -49,6 +49,10 @@ GeometricNlp::GeometricNlp(const Spec& spec, const Scenario& scenario, const Nlp
   for (double tau : options_.sample_fractions)
     if (!(tau > 0.0 && tau < 1.0))
       throw std::invalid_argument("NlpOptions::sample_fractions: each must be in (0, 1)");
+  for (const ExtraSample& e : options_.extra_samples)
+    if (!(e.tau > 0.0 && e.tau < 1.0) || e.segment < 1 || e.segment > n_points_ + 1 || e.obstacle < 0 ||
+        e.obstacle >= static_cast<int>(scenario.obstacles.size()))
+      throw std::invalid_argument("NlpOptions::extra_samples: segment, tau or obstacle out of range");
   const Vehicle& v = spec.vehicle;
   constants_ = {v.mass, v.air_density, v.wing_area, v.gravity, v.cd0, v.cl_alpha,
                 spec.control_bounds.alpha.hi, spec.control_bounds.bank.hi,
@@ -230,7 +234,7 @@ void GeometricNlp::build_structure() {
     auto add = [&](double tau, int j) {
       sample_rows_.push_back({i, tau, j, static_cast<int>(row_lower_.size())});
       row_lower_.push_back(clearance_level(scenario_.obstacles[static_cast<size_t>(j)], spec_.clearance,
-                                           spec_.standoff));
+                                           spec_.standoff) + options_.sample_margin);
       row_upper_.push_back(kInf);
     };
     for (double tau : options_.sample_fractions)
@@ -238,6 +242,8 @@ void GeometricNlp::build_structure() {
     if (i == n + 1 && !options_.sample_fractions.empty())
       for (int j = 0; j < obstacles(); ++j)
         if (moving_[static_cast<size_t>(j)]) add(1.0, j);
+    for (const ExtraSample& e : options_.extra_samples)
+      if (e.segment == i) add(e.tau, e.obstacle);
   }
   sample_begin_[static_cast<size_t>(n + 1)] = static_cast<int>(sample_rows_.size());
 

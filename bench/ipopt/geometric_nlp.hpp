@@ -27,7 +27,8 @@
 //                            every segment i = 1..N+1, every obstacle j, and for
 //                            moving obstacles also at the goal at t_{N+1}: a
 //                            SAMPLED version of the verifier's segment_clearance
-//                            (which takes the exact minimum along the segment)
+//                            (which takes the exact minimum along the segment);
+//                            then NlpOptions::extra_samples, segment by segment
 // level_j = clearance_level(o_j, eps_s, standoff), the verifier's level.
 #pragma once
 #include <vector>
@@ -40,9 +41,22 @@ namespace trajgen::ipopt {
 
 // Which rows beyond the paper's the NLP carries (default: the constraint set
 // trajgen's runtime enforces and the verifier judges).
+struct ExtraSample {
+  int segment;     // 1..N+1
+  double tau;      // in (0, 1)
+  int obstacle;    // j
+};
 struct NlpOptions {
   bool midpoint_rows = true;                                 // control rows at the midpoint state
-  std::vector<double> sample_fractions = {0.25, 0.5, 0.75};  // in (0, 1); empty: points only
+  std::vector<double> sample_fractions = {0.25, 0.5, 0.75};  // in (0, 1), every segment and obstacle
+  // One more sample row each (the exchange rounds of run_ipopt add the
+  // verifier's argmin of a segment that dips below the level).
+  std::vector<ExtraSample> extra_samples;
+  // Sample rows ask h >= level + this: between samples the exact minimum can
+  // only be lower, and without a margin the exchange rounds close the last
+  // dips only linearly (seed 1: -1.3e-3, -3.5e-4, ... -2e-5 after 6 solves).
+  // 1e-4 in h = ln S is about 1e-4 a / p metres on an axis of semi-axis a.
+  double sample_margin = 1e-4;
 };
 
 class GeometricNlp {

@@ -15,6 +15,8 @@
 #include "ipopt/zeroed_stack.hpp"
 #include "ipopt/geometric_nlp.hpp"
 #include "ipopt/ipopt_problem.hpp"
+#include "verify/kinematics.hpp"
+#include "verify/path_clearance.hpp"
 #include "verify/verifier.hpp"
 
 extern "C" {
@@ -69,7 +71,9 @@ IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario,
   return run_ipopt(spec, scenario, setup);
 }
 
-IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario, const IpoptSetup& setup) {
+namespace {
+
+IpoptRun run_ipopt_once(const Spec& spec, const Scenario& scenario, const IpoptSetup& setup) {
   const std::vector<IpoptOption>& overrides = setup.overrides;
   GeometricNlp nlp(spec, scenario, setup.nlp);
   if (!setup.start.empty()) {
@@ -108,6 +112,57 @@ IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario, const IpoptSetup&
   run.objective = problem->final_objective();
   run.evaluation_failures = problem->evaluation_failures();
   return run;
+}
+
+// The (segment, obstacle) pairs whose exact minimum along the segment (the
+// verifier's segment_minimum) is below the level at w, with the argmin.
+std::vector<ExtraSample> segment_dips(const Spec& spec, const Scenario& scenario, const std::vector<double>& w) {
+  std::vector<ExtraSample> dips;
+  const Trajectory traj = trajectory_from_unknowns(spec, scenario, w);
+  const VerifyReport report = verify_trajectory(spec, scenario, traj);
+  const Kinematics k = recompute_kinematics(traj, scenario);
+  for (const Violation& v : report.violations) {
+    if (v.check != "segment_clearance" || v.obstacle < 0 || v.point < 1) continue;
+    const int i = v.point;
+    const auto& a = traj.points[static_cast<size_t>(i - 1)];
+    const auto& b = traj.points[static_cast<size_t>(i)];
+    const StraightSegment s{{a.x, a.y, a.z}, {b.x, b.y, b.z}, k.t[static_cast<size_t>(i - 1)],
+                            k.segment[static_cast<size_t>(i)].dt, k.v[static_cast<size_t>(i - 1)],
+                            k.v[static_cast<size_t>(i)]};
+    const SegmentMinimum m = segment_minimum(s, scenario.obstacles[static_cast<size_t>(v.obstacle)]);
+    // The ends are the points' own rows (and the goal's for moving obstacles).
+    const double tau = std::min(std::max(m.tau, 1e-3), 1.0 - 1e-3);
+    if (std::isfinite(tau)) dips.push_back({i, tau, v.obstacle});
+  }
+  return dips;
+}
+
+}  // namespace
+
+IpoptRun run_ipopt(const Spec& spec, const Scenario& scenario, const IpoptSetup& setup) {
+  IpoptSetup round = setup;
+  IpoptRun total;
+  for (int r = 1; r <= std::max(1, setup.rounds); ++r) {
+    IpoptRun run = run_ipopt_once(spec, scenario, round);
+    run.rounds = r;
+    run.iterations += total.iterations;
+    run.solve_time_s += total.solve_time_s;
+    run.evaluation_failures += total.evaluation_failures;
+    run.extra_samples = static_cast<int>(round.nlp.extra_samples.size() - setup.nlp.extra_samples.size());
+    if (run.unknowns.size() != static_cast<size_t>(5 * spec.points)) {
+      if (total.unknowns.empty()) return run;
+      total.iterations = run.iterations;  // the last point Ipopt gave, with every round's effort
+      total.solve_time_s = run.solve_time_s;
+      return total;
+    }
+    total = run;
+    if (r == setup.rounds) break;
+    const std::vector<ExtraSample> dips = segment_dips(spec, scenario, run.unknowns);
+    if (dips.empty()) break;  // clear along every segment (or failing elsewhere only)
+    round.nlp.extra_samples.insert(round.nlp.extra_samples.end(), dips.begin(), dips.end());
+    round.start = run.unknowns;
+  }
+  return total;
 }
 
 Trajectory trajectory_from_unknowns(const Spec& spec, const Scenario& scenario,
@@ -166,6 +221,8 @@ Trajectory trajectory_from_run(const Spec& spec, const Scenario& scenario, const
   traj.extra["ipopt_status"] = run.status_word;
   traj.extra["geometric_feasible"] = geometric;
   traj.extra["points_feasible"] = points;
+  traj.extra["rounds"] = run.rounds;
+  traj.extra["extra_samples"] = run.extra_samples;
   traj.extra["evaluation_failures"] = run.evaluation_failures;
   return traj;
 }
@@ -176,6 +233,7 @@ Trajectory solve_with_ipopt(const Spec& spec, const Scenario& scenario) {
 
 nlohmann::json ipopt_run_to_json(const IpoptRun& r) {
   return {{"return_code", r.return_code}, {"status_word", r.status_word}, {"iterations", r.iterations},
+          {"rounds", r.rounds}, {"extra_samples", r.extra_samples},
           {"solve_time_s", r.solve_time_s}, {"objective", std::isfinite(r.objective) ? r.objective : 0.0},
           {"evaluation_failures", r.evaluation_failures}, {"unknowns", r.unknowns}};
 }
@@ -188,6 +246,8 @@ IpoptRun ipopt_run_from_json(const nlohmann::json& j) {
   r.solve_time_s = j.at("solve_time_s").get<double>();
   r.objective = j.at("objective").get<double>();
   r.evaluation_failures = j.at("evaluation_failures").get<int>();
+  r.rounds = j.at("rounds").get<int>();
+  r.extra_samples = j.at("extra_samples").get<int>();
   r.unknowns = j.at("unknowns").get<std::vector<double>>();
   return r;
 }
@@ -195,14 +255,21 @@ IpoptRun ipopt_run_from_json(const nlohmann::json& j) {
 nlohmann::json ipopt_setup_to_json(const IpoptSetup& s) {
   nlohmann::json options = nlohmann::json::array();
   for (const IpoptOption& o : s.overrides) options.push_back({o.name, o.value});
+  nlohmann::json extra = nlohmann::json::array();
+  for (const ExtraSample& e : s.nlp.extra_samples) extra.push_back({e.segment, e.tau, e.obstacle});
   return {{"midpoint_rows", s.nlp.midpoint_rows}, {"sample_fractions", s.nlp.sample_fractions},
-          {"start", s.start}, {"options", options}};
+          {"sample_margin", s.nlp.sample_margin},
+          {"extra_samples", extra}, {"rounds", s.rounds}, {"start", s.start}, {"options", options}};
 }
 
 IpoptSetup ipopt_setup_from_json(const nlohmann::json& j) {
   IpoptSetup s;
   s.nlp.midpoint_rows = j.at("midpoint_rows").get<bool>();
   s.nlp.sample_fractions = j.at("sample_fractions").get<std::vector<double>>();
+  s.nlp.sample_margin = j.at("sample_margin").get<double>();
+  for (const auto& e : j.at("extra_samples"))
+    s.nlp.extra_samples.push_back({e.at(0).get<int>(), e.at(1).get<double>(), e.at(2).get<int>()});
+  s.rounds = j.at("rounds").get<int>();
   s.start = j.at("start").get<std::vector<double>>();
   for (const auto& o : j.at("options")) s.overrides.push_back({o.at(0).get<std::string>(), o.at(1).get<std::string>()});
   return s;
@@ -210,7 +277,9 @@ IpoptSetup ipopt_setup_from_json(const nlohmann::json& j) {
 
 DerivativeTestResult ipopt_derivative_test(const Spec& spec, const Scenario& scenario,
                                            const std::string& report_path) {
-  run_ipopt(spec, scenario,
+  IpoptSetup setup;
+  setup.rounds = 1;  // the test at the start only
+  setup.overrides =
             // Test points within 1 of the start (its default 10 puts points of
             // seed 5 where exp(1/S) overflows); forward steps of 1e-6 (at its
             // default 1e-8, rounding flags 1e-4 relative differences on the
@@ -218,7 +287,8 @@ DerivativeTestResult ipopt_derivative_test(const Spec& spec, const Scenario& sce
             {{"derivative_test", "second-order"}, {"max_iter", "0"}, {"point_perturbation_radius", "1.0"},
              {"derivative_test_perturbation", "1e-6"},
              {"output_file", report_path}, {"file_print_level", "5"},
-             {"derivative_test_print_all", "no"}});
+             {"derivative_test_print_all", "no"}};
+  run_ipopt(spec, scenario, setup);
   DerivativeTestResult result;
   std::ifstream in(report_path);
   std::string line;

@@ -30,11 +30,18 @@ struct IpoptRun {
   double objective = 0;
   int evaluation_failures = 0;  // points where the functions were not finite
   std::vector<double> unknowns; // final (x, y, z, v)_i then t_i, empty if Ipopt gave none
+  int rounds = 1;               // solves made (exchange rounds); time and iterations are their sums
+  int extra_samples = 0;        // sample rows the rounds added
 };
 
 // One solve: which rows, where it starts, which options.
 struct IpoptSetup {
   NlpOptions nlp;
+  // Exchange rounds: after a solve whose point the verifier finds below the
+  // level along some segment, that (segment, obstacle)'s argmin becomes one
+  // more sample row and Ipopt solves again from its last point; at most this
+  // many solves in all (1: the fixed samples only).
+  int rounds = 3;
   std::vector<double> start;           // 4N unknowns (times added); empty: the paper's start
   std::vector<IpoptOption> overrides;  // e.g. {"max_iter", "500"}, {"max_cpu_time", "10"}
 };
