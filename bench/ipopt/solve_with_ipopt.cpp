@@ -198,7 +198,10 @@ Trajectory trajectory_from_unknowns(const Spec& spec, const Scenario& scenario,
   }
   traj.extra["recover_status"] = recovered;
   // J_G at the points, with their own times (Ipopt's time unknowns agree to its tolerance).
-  GeometricNlp nlp(spec, scenario, NlpOptions{false, {}});
+  NlpOptions points_only;  // J_G needs no sample or midpoint rows
+  points_only.midpoint_rows = false;
+  points_only.sample_fractions.clear();
+  GeometricNlp nlp(spec, scenario, points_only);
   const std::vector<double> full = nlp.with_times(std::vector<double>(w.begin(), w.begin() + 4 * n));
   traj.cost = nlp.set_point(full.data()) ? nlp.objective() : std::numeric_limits<double>::infinity();
   return traj;

@@ -1,5 +1,6 @@
 // Emission of the layout files read by runtime/ (docs/scp_subproblem.md).
 #include "model/layout_emitter.hpp"
+#include "qp/emitted_file.hpp"
 #include "model/runtime_wcet.hpp"
 
 #include <cmath>
@@ -18,13 +19,6 @@ std::string layout_c_double(double value) {
 }
 
 namespace {
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  out << text;
-  if (!out.flush()) throw std::runtime_error("cannot write " + path.string());
-}
 
 std::string int_table(const char* name, const std::vector<int>& values) {
   std::string s = fmt::format("const int {}[{}] = {{", name, values.empty() ? 1 : values.size());
@@ -162,8 +156,8 @@ void emit_layout(const Spec& spec, const ScpStructure& st, long long runtime_wor
   c += int_table("tg_layout_p_chain_pos", st.p_chain_pos);
   c += int_table("tg_layout_p_block_pos", st.p_block_pos);
 
-  write_file(dir / "tg_layout.h", h.str());
-  write_file(dir / "tg_layout.c", c);
+  write_emitted_file(dir / "tg_layout.h", h.str());
+  write_emitted_file(dir / "tg_layout.c", c);
 }
 
 }  // namespace trajgen

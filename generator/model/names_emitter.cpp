@@ -1,6 +1,7 @@
 // Emission of tg_names.h and trajgen_solver.h (names_emitter.hpp).
 #include "model/names_emitter.hpp"
 
+#include "qp/emitted_file.hpp"
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -8,13 +9,6 @@
 
 namespace trajgen {
 namespace {
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  out << text;
-  if (!out.flush()) throw std::runtime_error("cannot write " + path.string());
-}
 
 std::string upper(std::string s) {
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -79,7 +73,7 @@ void emit_names(const Spec& spec, long long runtime_workspace_bytes, const std::
   block("QP solver (tg_qp.h)", kQpNames);
   block("Layout tables (tg_layout.h)", kLayoutNames);
   h << "#endif\n";
-  write_file(dir / "tg_names.h", h.str());
+  write_emitted_file(dir / "tg_names.h", h.str());
 
   const long long doubles = (runtime_workspace_bytes + 7) / 8;
   std::ostringstream p;
@@ -121,7 +115,7 @@ void emit_names(const Spec& spec, long long runtime_workspace_bytes, const std::
        "    tg_qp_observer observer, void *ctx);\n\n"
        "#ifdef __cplusplus\n}\n#endif\n\n"
        "#endif\n";
-  write_file(dir / "trajgen_solver.h", p.str());
+  write_emitted_file(dir / "trajgen_solver.h", p.str());
 }
 
 }  // namespace trajgen

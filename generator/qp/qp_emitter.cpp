@@ -1,5 +1,6 @@
 #include "qp/qp_emitter.hpp"
 
+#include "qp/emitted_file.hpp"
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -15,13 +16,6 @@ namespace trajgen {
 namespace {
 
 constexpr int kMaxIterationsBound = 100;
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
-  out << text;
-  if (!out) throw std::runtime_error(fmt::format("{}: write failed", path.string()));
-}
 
 bool is_c_identifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -377,7 +371,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   table("ROW_POS", sym.row_pos);
 
   std::filesystem::create_directories(dir);
-  write_file(dir / (pl + ".h"), fill_template(read_template("tg_qp.h.in"), v, "tg_qp.h.in"));
+  write_emitted_file(dir / (pl + ".h"), fill_template(read_template("tg_qp.h.in"), v, "tg_qp.h.in"));
   // The form's tables and KKT functions are filled first, then placed in the main template.
   const std::string form = condensed ? "condensed" : "full";
   for (const char* part : {"tables", "kkt"}) {
@@ -385,7 +379,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
     v[std::string("FORM_") + (part == std::string("tables") ? "TABLES" : "FUNCTIONS")] =
         fill_template(read_template(name), v, name);
   }
-  write_file(dir / (pl + ".c"), fill_template(read_template("tg_qp.c.in"), v, "tg_qp.c.in"));
+  write_emitted_file(dir / (pl + ".c"), fill_template(read_template("tg_qp.c.in"), v, "tg_qp.c.in"));
   return report;
 }
 
