@@ -101,3 +101,12 @@ set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 add_test(NAME qp_wcet_callgrind COMMAND ${PROJECT_SOURCE_DIR}/tests/qp_wcet_callgrind.sh ${CMAKE_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(qp_wcet_callgrind PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# One trajectory solve on Cortex-M7 (issue 10, item 3): tests/m7/m7_solve.sh
+# cross-compiles tests/m7/solve_driver.c with the runtime and the ascent_n10 and
+# ascent_n30 solvers (-Os, -O2), runs it under qemu-system-arm (mps2-an500,
+# semihosting) and compares with the host build. Skipped (77) without
+# arm-none-eabi-gcc, newlib or qemu-system-arm.
+add_test(NAME m7_solve COMMAND ${PROJECT_SOURCE_DIR}/tests/m7/m7_solve.sh ${CMAKE_BINARY_DIR}/m7_solve
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(m7_solve PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

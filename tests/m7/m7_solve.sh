@@ -1,0 +1,89 @@
+#!/bin/sh
+# One trajectory solve on Cortex-M7 against the host (issue 10, item 3):
+# tests/m7/solve_driver.c with the runtime and the emitted solver of each spec
+# in SPECS, built for the host (cc -O2) and for bare metal (arm-none-eabi-gcc
+# -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard, newlib-nano, at -Os and -O2,
+# bench/cortex_m7/startup.c and m7.ld), run under qemu-system-arm -M mps2-an500
+# with semihosting; tests/m7/compare.c: same status, every number within 1e-3
+# relative (1e-3 absolute floor; M7_RTOL, M7_ATOL), and how many are within
+# 1e-9 (not all are: glibc and newlib round sin/cos/exp/log differently). Exit 77 (skip) without the tools.
+#
+#   tests/m7/m7_solve.sh [WORK_DIR]
+# Environment: SPECS (default "ascent_n10 ascent_n30"), CC (host, default cc),
+# M7_OPTS (default "-Os -O2"), M7_CORRUPT=1 flips one bit of the M7 text (the
+# test must then fail; for checking the test itself).
+set -eu
+root=$(cd "$(dirname "$0")/../.." && pwd)
+work=${1:-$(mktemp -d /tmp/m7_solve.XXXXXX)}
+specs=${SPECS:-ascent_n10 ascent_n30}
+cc=${CC:-cc}
+mkdir -p "$work"
+
+missing=""
+command -v arm-none-eabi-gcc > /dev/null 2>&1 || missing="$missing arm-none-eabi-gcc (gcc-arm-none-eabi)"
+[ -e /usr/lib/arm-none-eabi/newlib/libc.a ] || missing="$missing newlib (libnewlib-arm-none-eabi)"
+command -v qemu-system-arm > /dev/null 2>&1 || missing="$missing qemu-system-arm"
+command -v "$cc" > /dev/null 2>&1 || missing="$missing $cc"
+if [ -n "$missing" ]; then
+  echo "m7_solve: skipped, missing:$missing" >&2
+  exit 77
+fi
+
+warn="-std=c99 -Wall -Wextra -Wpedantic -Werror"
+runtime="tg_scp tg_common tg_model tg_recover tg_segment_clearance"
+arch="-mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard"
+m=$root/bench/cortex_m7
+# 1e-3: a 1-ulp change of every libm result moves the host's own ascent_n30
+# answer by 7e-5 (tests/m7/compare.c); the M7 answers are 1.0e-6 (n10) and
+# 7.4e-5 (n30) from the host's. A wrong build is off by far more.
+rtol=${M7_RTOL:-1e-3} atol=${M7_ATOL:-1e-3}
+$cc -O2 $warn -o "$work/compare" "$root/tests/m7/compare.c" -lm
+
+# build TOOLCHAIN_CC FLAGS OUT_DIR SPEC: compiles driver, runtime and solver objects
+build() {
+  tcc=$1 flags=$2 out=$3 spec=$4
+  gen=$root/generated/$spec
+  upper=$(echo "$spec" | tr a-z A-Z)
+  mkdir -p "$out"
+  inc="-I$gen -I$root/runtime -I$root/generated"
+  for f in $runtime; do $tcc $flags $warn $inc -c -o "$out/$f.o" "$root/runtime/$f.c"; done
+  for f in tg_qp tg_layout; do $tcc $flags $warn $inc -c -o "$out/$f.o" "$gen/$f.c"; done
+  $tcc $flags $warn $inc "-DTG_SPEC_HEADER=\"$spec/trajgen_solver.h\"" -DTG_SPEC="$spec" \
+    -DTG_SPEC_UPPER="$upper" -c -o "$out/solve_driver.o" "$root/tests/m7/solve_driver.c"
+}
+
+status=0
+for spec in $specs; do
+  [ -e "$root/generated/$spec/trajgen_solver.h" ] || { echo "m7_solve: no generated/$spec" >&2; exit 1; }
+  h=$work/$spec/host
+  build "$cc" -O2 "$h" "$spec"
+  $cc -o "$h/solve" "$h"/*.o -lm
+  set +e; "$h/solve" > "$h/out.txt"; rc=$?; set -e
+  [ "$rc" -le 1 ] || { echo "m7_solve: $spec host run failed ($rc)" >&2; exit 1; }
+  for opt in ${M7_OPTS:--Os -O2}; do
+    d=$work/$spec/m7$opt
+    build arm-none-eabi-gcc "$arch $opt ${M7_EXTRA:-} -ffunction-sections -fdata-sections" "$d" "$spec"
+    # the vector table stores function addresses as data: not ISO C, so no -Wpedantic
+    arm-none-eabi-gcc $arch -Os -std=gnu99 -Wall -Wextra -Werror -c -o "$d/startup.o" "$m/startup.c"
+    arm-none-eabi-gcc $arch -nostartfiles --specs=nano.specs --specs=nosys.specs -T "$m/m7.ld" \
+      -Wl,--gc-sections -Wl,-Map="$d/solve.map" -o "$d/solve.elf" "$d"/*.o -lm
+    # -serial none -monitor none: semihosting output (QEMU writes it to stderr) is the only text
+    set +e
+    timeout 120 qemu-system-arm -M mps2-an500 -cpu cortex-m7 -nographic -monitor none -serial none \
+      -semihosting-config enable=on,target=native -kernel "$d/solve.elf" > "$d/qemu.out" 2> "$d/out.txt"
+    rc=$?
+    set -e
+    [ "$rc" -eq 0 ] || { echo "m7_solve: $spec $opt: QEMU exit $rc (timeout 124; see $d/out.txt)" >&2; exit 1; }
+    if [ "${M7_CORRUPT:-0}" = 1 ]; then # P_1's x off by ~2^-8 relative: a mantissa digit changed
+      awk '$1 == "point" && $2 == "1" && !done { d = substr($4, 5, 1); $4 = substr($4, 1, 4) (d == "0" ? "8" : "0") substr($4, 6); done = 1 } 1' \
+        "$d/out.txt" > "$d/out.tmp" && mv "$d/out.tmp" "$d/out.txt"
+    fi
+    if "$work/compare" "$h/out.txt" "$d/out.txt" "$rtol" "$atol" > "$d/compare.txt"; then
+      echo "m7_solve: $spec $opt: $(head -1 "$h/out.txt"), $(cat "$d/compare.txt")"
+    else
+      echo "m7_solve: $spec $opt: the M7 answer differs from the host's ($h/out.txt, $d/out.txt)" >&2
+      status=1
+    fi
+  done
+done
+exit $status

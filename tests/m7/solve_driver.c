@@ -1,0 +1,133 @@
+/* One trajectory solve on a flight target (issue 10, item 3): the example
+ * scenario (problems/scenarios/example.json, written out as C data; the moving
+ * obstacles through tg_obstacle_velocity) solved through the public API of one
+ * spec (-DTG_SPEC_HEADER="ascent_n10/trajgen_solver.h" -DTG_SPEC=ascent_n10
+ * -DTG_SPEC_UPPER=ASCENT_N10), with a static workspace. Prints the status and
+ * every number of the answer as the hex bit pattern of the double, so that the
+ * text needs no printf (newlib-nano has no %g) and loses nothing:
+ *   status NAME CODE
+ *   iterations SCP_ITERATIONS
+ *   qp_iterations QP_ITERATIONS
+ *   cost BITS
+ *   point I t x y z v gamma psi a omega_gamma omega_psi thrust bank alpha (BITS each)
+ * Built for the host (prints to stdout) and for Cortex-M7 bare metal under QEMU
+ * (bench/cortex_m7/startup.c and m7.ld; prints over semihosting); tests/m7/
+ * m7_solve.sh compares the two texts. m7_mark_begin / m7_mark_end bracket the
+ * solve for the instruction-counting plugin (scripts/m7_footprint.sh). */
+#include <stdint.h>
+#include <string.h>
+
+#include TG_SPEC_HEADER
+
+#define CAT2(a, b) a##b
+#define CAT(a, b) CAT2(a, b)
+#define SOLVE_WITH CAT(TG_SPEC, _solve_with)
+#define WORKSPACE_DOUBLES CAT(TG_SPEC_UPPER, _WORKSPACE_DOUBLES)
+#define POINTS CAT(TG_SPEC_UPPER, _TRAJECTORY_POINTS)
+
+#ifdef __arm__
+void semihost_puts(const char *s);
+#define PUT(s) semihost_puts(s)
+#else
+#include <stdio.h>
+#define PUT(s) fputs(s, stdout)
+#endif
+
+#define HALF_PI 1.5707963267948966
+
+/* Real functions (not inlined), so that their entries can be marked. */
+__attribute__((noinline)) void m7_mark_begin(void) { __asm__ volatile(""); }
+__attribute__((noinline)) void m7_mark_end(void) { __asm__ volatile(""); }
+
+static double workspace[WORKSPACE_DOUBLES]; /* .bss: no heap on the target */
+static tg_point points[POINTS];
+static tg_obstacle obstacles[4];
+
+static void example_scenario(tg_scenario *sc) {
+  static const double centers[4][3] = {{25, 3, 10}, {72, -6, 10}, {50, -24, 10}, {80, 15, 10}};
+  static const double axes[4][3] = {{6, 6, 8}, {6, 8, 10}, {5, 5, 5}, {5, 5, 5}};
+  static const double exps[4][3] = {{2, 2, 2}, {4, 4, 2}, {2, 2, 2}, {2, 2, 2}};
+  int i, k;
+  memset(sc, 0, sizeof *sc);
+  memset(obstacles, 0, sizeof obstacles);
+  for (i = 0; i < 4; ++i)
+    for (k = 0; k < 3; ++k) {
+      obstacles[i].center[k] = centers[i][k];
+      obstacles[i].semi_axes[k] = axes[i][k];
+      obstacles[i].exponents[k] = exps[i][k];
+    }
+  tg_obstacle_velocity(4.0, HALF_PI, 0.0, obstacles[2].velocity);
+  tg_obstacle_velocity(2.0, -HALF_PI, 0.0, obstacles[3].velocity);
+  sc->start[2] = 10;
+  sc->start[3] = 8;
+  sc->goal[0] = 100;
+  sc->goal[2] = 10;
+  sc->reference[1] = 10;
+  sc->n_obstacles = 4;
+  sc->obstacles = obstacles;
+}
+
+static char *put_str(char *p, const char *s) {
+  while (*s) *p++ = *s++;
+  return p;
+}
+
+static char *put_int(char *p, int v) {
+  char digits[12];
+  int n = 0;
+  unsigned u = v < 0 ? 0u - (unsigned)v : (unsigned)v;
+  if (v < 0) *p++ = '-';
+  do {
+    digits[n++] = (char)('0' + u % 10u);
+    u /= 10u;
+  } while (u);
+  while (n) *p++ = digits[--n];
+  return p;
+}
+
+static char *put_bits(char *p, double x) {
+  uint64_t b;
+  int k;
+  memcpy(&b, &x, sizeof b);
+  *p++ = ' ';
+  for (k = 60; k >= 0; k -= 4) *p++ = "0123456789abcdef"[(b >> k) & 0xFu];
+  return p;
+}
+
+int main(void) {
+  char line[400], *p;
+  tg_scenario sc;
+  tg_solve_info info;
+  int status, i;
+  example_scenario(&sc);
+  memset(&info, 0, sizeof info);
+  m7_mark_begin();
+  status = SOLVE_WITH(workspace, sizeof workspace, NULL, &sc, points, &info, NULL, NULL);
+  m7_mark_end();
+  p = put_str(line, "status ");
+  p = put_str(p, tg_status_name(status));
+  *p++ = ' ';
+  p = put_int(p, status);
+  p = put_str(p, "\niterations ");
+  p = put_int(p, info.iterations);
+  p = put_str(p, "\nqp_iterations ");
+  p = put_int(p, info.qp_iterations);
+  p = put_str(p, "\ncost");
+  p = put_bits(p, info.cost);
+  p = put_str(p, "\n");
+  *p = '\0';
+  PUT(line);
+  for (i = 0; i < POINTS; ++i) {
+    const tg_point *q = &points[i];
+    const double v[13] = {q->t, q->x, q->y, q->z, q->v, q->gamma, q->psi, q->a, q->omega_gamma, q->omega_psi,
+                          q->thrust, q->bank, q->alpha};
+    int k;
+    p = put_str(line, "point ");
+    p = put_int(p, i);
+    for (k = 0; k < 13; ++k) p = put_bits(p, v[k]);
+    p = put_str(p, "\n");
+    *p = '\0';
+    PUT(line);
+  }
+  return status == TG_STATUS_FEASIBLE ? 0 : 1;
+}
