@@ -13,7 +13,9 @@
  * Built for the host (prints to stdout) and for Cortex-M7 bare metal under QEMU
  * (bench/cortex_m7/startup.c and m7.ld; prints over semihosting); tests/m7/
  * m7_solve.sh compares the two texts. m7_mark_begin / m7_mark_end bracket the
- * solve for the instruction-counting plugin (scripts/m7_footprint.sh). */
+ * solve for the instruction-counting plugin (scripts/m7_footprint.sh), which
+ * builds with -DM7_MEASURE_STACK: a last line "stack_used BYTES", the stack
+ * below main's frame that the solve wrote (painted before it). */
 #include <stdint.h>
 #include <string.h>
 
@@ -94,6 +96,23 @@ static char *put_bits(char *p, double x) {
   return p;
 }
 
+#if defined(__arm__) && defined(M7_MEASURE_STACK)
+extern uint32_t __stack_bottom;
+static uint32_t *stack_base; /* sp in main, before the solve */
+
+static void paint_stack(void) {
+  uint32_t *p = &__stack_bottom;
+  __asm__ volatile("mov %0, sp" : "=r"(stack_base));
+  while (p < stack_base - 64) *p++ = 0xDEADBEEFu; /* 256 bytes spare for this frame */
+}
+
+static unsigned long stack_used(void) {
+  uint32_t *p = &__stack_bottom;
+  while (p < stack_base && *p == 0xDEADBEEFu) ++p;
+  return (unsigned long)((char *)stack_base - (char *)p);
+}
+#endif
+
 int main(void) {
   char line[400], *p;
   tg_scenario sc;
@@ -101,6 +120,9 @@ int main(void) {
   int status, i;
   example_scenario(&sc);
   memset(&info, 0, sizeof info);
+#if defined(__arm__) && defined(M7_MEASURE_STACK)
+  paint_stack();
+#endif
   m7_mark_begin();
   status = SOLVE_WITH(workspace, sizeof workspace, NULL, &sc, points, &info, NULL, NULL);
   m7_mark_end();
@@ -129,5 +151,21 @@ int main(void) {
     *p = '\0';
     PUT(line);
   }
+#if defined(__arm__) && defined(M7_MEASURE_STACK)
+  {
+    unsigned long used = stack_used();
+    char digits[12];
+    int n = 0;
+    do {
+      digits[n++] = (char)('0' + used % 10u);
+      used /= 10u;
+    } while (used);
+    p = put_str(line, "stack_used ");
+    while (n) *p++ = digits[--n];
+    *p++ = '\n';
+    *p = '\0';
+    PUT(line);
+  }
+#endif
   return status == TG_STATUS_FEASIBLE ? 0 : 1;
 }
