@@ -10,8 +10,9 @@
 #
 #   tests/m7/m7_solve.sh [WORK_DIR]
 # Environment: SPECS (default "ascent_n10 ascent_n30"), CC (host, default cc),
-# M7_OPTS (default "-Os -O2"), M7_CORRUPT=1 flips one bit of the M7 text (the
-# test must then fail; for checking the test itself).
+# M7_OPTS (default "-Os -O2"), M7_EXTRA (more M7 flags), M7_RTOL / M7_ATOL,
+# M7_CORRUPT=1 changes one number of the M7 text by ~2 % (the test must then
+# fail; for checking the test itself).
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 work=${1:-$(mktemp -d /tmp/m7_solve.XXXXXX)}
