@@ -21,8 +21,10 @@ if [ -n "$missing$m7_missing" ]; then
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
   $SUDO apt-get update -qq
   [ -z "$missing" ] || DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $missing >/dev/null
+  # Optional: where they cannot be installed the M7 test skips (exit 77).
   [ -z "$m7_missing" ] ||
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends $m7_missing >/dev/null
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends $m7_missing >/dev/null ||
+    echo "setup: the Cortex-M7 tools could not be installed; tests/m7 will be skipped"
 fi
 build_dir=${TRAJGEN_BUILD_DIR:-build}
 # Benchmarks (Ipopt peer, Google Benchmark) are built too, so that their
