@@ -15,29 +15,8 @@
 #include "ascent_n30/trajgen_solver.h"
 #endif
 
-#define HALF_PI 1.5707963267948966
+#include "../example_scenario.h"
 
-static void example_scenario(tg_scenario *sc, tg_obstacle obstacles[4]) {
-  static const double centers[4][3] = {{25, 3, 10}, {72, -6, 10}, {50, -24, 10}, {80, 15, 10}};
-  static const double axes[4][3] = {{6, 6, 8}, {6, 8, 10}, {5, 5, 5}, {5, 5, 5}};
-  static const double exps[4][3] = {{2, 2, 2}, {4, 4, 2}, {2, 2, 2}, {2, 2, 2}};
-  int i, k;
-  memset(sc, 0, sizeof *sc);
-  memset(obstacles, 0, 4 * sizeof obstacles[0]);
-  for (i = 0; i < 4; ++i)
-    for (k = 0; k < 3; ++k) {
-      obstacles[i].center[k] = centers[i][k];
-      obstacles[i].semi_axes[k] = axes[i][k];
-      obstacles[i].exponents[k] = exps[i][k];
-    }
-  tg_obstacle_velocity(4.0, HALF_PI, 0.0, obstacles[2].velocity);
-  tg_obstacle_velocity(2.0, -HALF_PI, 0.0, obstacles[3].velocity);
-  sc->start[0] = 0; sc->start[1] = 0; sc->start[2] = 10; sc->start[3] = 8;
-  sc->goal[0] = 100; sc->goal[1] = 0; sc->goal[2] = 10;
-  sc->reference[0] = 0; sc->reference[1] = 10;
-  sc->n_obstacles = 4;
-  sc->obstacles = obstacles;
-}
 
 /* Every number of the answer, exactly; returns 1 when feasible. */
 static int report(const char *spec, int status, const tg_solve_info *info, const tg_point *p, int count) {
@@ -65,7 +44,7 @@ static tg_point pts30[ASCENT_N30_TRAJECTORY_POINTS];
 int main(void) {
   int feasible = 1;
   tg_solve_info info;
-  example_scenario(&scenario, obstacles);
+  tg_example_scenario(&scenario, obstacles);
 #ifdef TG_WITH_N10
   if (ascent_n10_points() != ASCENT_N10_N || ascent_n10_workspace_size() > sizeof ws10) return 3;
   feasible &= report("ascent_n10",

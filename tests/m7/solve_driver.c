@@ -35,7 +35,7 @@ void semihost_puts(const char *s);
 #define PUT(s) fputs(s, stdout)
 #endif
 
-#define HALF_PI 1.5707963267948966
+#include "../example_scenario.h"
 
 /* Real functions (not inlined), so that their entries can be marked. */
 __attribute__((noinline)) void m7_mark_begin(void) { __asm__ volatile(""); }
@@ -45,29 +45,6 @@ static double workspace[WORKSPACE_DOUBLES]; /* .bss: no heap on the target */
 static tg_point points[POINTS];
 static tg_obstacle obstacles[4];
 
-static void example_scenario(tg_scenario *sc) {
-  static const double centers[4][3] = {{25, 3, 10}, {72, -6, 10}, {50, -24, 10}, {80, 15, 10}};
-  static const double axes[4][3] = {{6, 6, 8}, {6, 8, 10}, {5, 5, 5}, {5, 5, 5}};
-  static const double exps[4][3] = {{2, 2, 2}, {4, 4, 2}, {2, 2, 2}, {2, 2, 2}};
-  int i, k;
-  memset(sc, 0, sizeof *sc);
-  memset(obstacles, 0, sizeof obstacles);
-  for (i = 0; i < 4; ++i)
-    for (k = 0; k < 3; ++k) {
-      obstacles[i].center[k] = centers[i][k];
-      obstacles[i].semi_axes[k] = axes[i][k];
-      obstacles[i].exponents[k] = exps[i][k];
-    }
-  tg_obstacle_velocity(4.0, HALF_PI, 0.0, obstacles[2].velocity);
-  tg_obstacle_velocity(2.0, -HALF_PI, 0.0, obstacles[3].velocity);
-  sc->start[2] = 10;
-  sc->start[3] = 8;
-  sc->goal[0] = 100;
-  sc->goal[2] = 10;
-  sc->reference[1] = 10;
-  sc->n_obstacles = 4;
-  sc->obstacles = obstacles;
-}
 
 static char *put_str(char *p, const char *s) {
   while (*s) *p++ = *s++;
@@ -118,7 +95,7 @@ int main(void) {
   tg_scenario sc;
   tg_solve_info info;
   int status, i;
-  example_scenario(&sc);
+  tg_example_scenario(&sc, obstacles);
   memset(&info, 0, sizeof info);
 #if defined(__arm__) && defined(M7_MEASURE_STACK)
   paint_stack();
