@@ -46,14 +46,7 @@ run default "$work/driver_instr" "$work/all.bin"
 run stress "$work/driver_instr" "$work/stress.bin" 1e-2
 cmp -s "$work/plain.results" "$work/default.results" ||
   { echo "callgrind_qp.sh: the instrumented copy gave different results" >&2; exit 1; }
-bound=$(sed -n 's/^#define TG_QP_MAX_ITERATIONS_BOUND \([0-9]*\).*/\1/p' "$gen/tg_qp.h")
-refine_bound=$(sed -n 's/^#define TG_QP_REFINE_BOUND \([0-9]*\).*/\1/p' "$gen/tg_qp.h")
-refine=$(sed -n 's/^ *settings->refine_steps = \([0-9]*\);/\1/p' "$gen/tg_qp.c")
-ruiz=$(sed -n 's/^ *settings->scaling_iterations = \([0-9]*\);/\1/p' "$gen/tg_qp.c")
-ruiz_bound=$(sed -n 's/^#define SCALING_BOUND \([0-9]*\).*/\1/p' "$gen/tg_qp.c")
-[ "$ruiz" -le "$ruiz_bound" ] || ruiz=$ruiz_bound
-# every step-to-boundary test taking its division: 4 tests per row of G, ~4 instructions each
-slack=$((16 * $(sed -n 's/^#define TG_QP_M \([0-9]*\).*/\1/p' "$gen/tg_qp.h")))
+. "$q/solver_bounds.sh"
 echo "host: $($cc --version | head -1), -O2; $(valgrind --version); $(basename "$gen") ($work)"
 cat "$work/default.summary" "$work/stress.summary"
 python3 "$q/analyse.py" table "$work/default.json" "$work/stress.json" "$work/plain.json" --bound "$bound" \

@@ -100,14 +100,7 @@ done
 python3 "$q/analyse.py" qemu "$work/m7_plain.trace" bench_mark_begin,bench_mark_end "$work/m7_plain.results" \
   --json "$work/m7_plain.json" > /dev/null
 
-bound=$(sed -n 's/^#define TG_QP_MAX_ITERATIONS_BOUND \([0-9]*\).*/\1/p' "$gen/tg_qp.h")
-refine_bound=$(sed -n 's/^#define TG_QP_REFINE_BOUND \([0-9]*\).*/\1/p' "$gen/tg_qp.h")
-refine=$(sed -n 's/^ *settings->refine_steps = \([0-9]*\);/\1/p' "$gen/tg_qp.c")
-ruiz=$(sed -n 's/^ *settings->scaling_iterations = \([0-9]*\);/\1/p' "$gen/tg_qp.c")
-ruiz_bound=$(sed -n 's/^#define SCALING_BOUND \([0-9]*\).*/\1/p' "$gen/tg_qp.c")
-[ "$ruiz" -le "$ruiz_bound" ] || ruiz=$ruiz_bound
-# every step-to-boundary test taking its division: 4 tests per row of G, ~4 instructions each
-slack=$((16 * $(sed -n 's/^#define TG_QP_M \([0-9]*\).*/\1/p' "$gen/tg_qp.h")))
+. "$q/solver_bounds.sh"
 echo "Cortex-M7: $(arm-none-eabi-gcc --version | head -1), $arch -O2; $(qemu-system-arm --version | head -1), mps2-an500; $(basename "$gen") ($work)"
 cat "$work/m7_default.summary" "$work/m7_stress.summary"
 python3 "$q/analyse.py" table "$work/m7_default.json" "$work/m7_stress.json" "$work/m7_plain.json" --bound "$bound" \
