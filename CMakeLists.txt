@@ -48,6 +48,11 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/embedded_files.cpp
   COMMENT "Embedding templates/ and runtime/ in trajgen" VERBATIM)
 target_sources(trajgen_qp PRIVATE ${PROJECT_BINARY_DIR}/embedded_files.cpp)
 trajgen_component(spec)
+# The runtime's elementary functions (runtime/tg_math.c), so that the host's
+# speed/heading -> velocity and standoff -> level conversions are the
+# runtime's to the bit, on every platform.
+target_sources(trajgen_spec PRIVATE ${PROJECT_SOURCE_DIR}/runtime/tg_math.c)
+target_include_directories(trajgen_spec PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 trajgen_component(model trajgen_spec trajgen_qp)
 trajgen_component(verify trajgen_spec)
 

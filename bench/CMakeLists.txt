@@ -3,7 +3,7 @@
 # Benchmark micro benchmarks only when find_package(benchmark) succeeds.
 
 # Control recovery (runtime C) for the Ipopt side's trajectories.
-add_library(trajgen_bench_recover STATIC ${PROJECT_SOURCE_DIR}/runtime/tg_recover.c)
+add_library(trajgen_bench_recover STATIC ${PROJECT_SOURCE_DIR}/runtime/tg_recover.c ${PROJECT_SOURCE_DIR}/runtime/tg_math.c)
 target_include_directories(trajgen_bench_recover PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 set_target_properties(trajgen_bench_recover PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(trajgen_bench_recover PUBLIC m)

@@ -52,6 +52,14 @@ function(_trajgen_runtime_sources spec_out common_out)
   set(${common_out} ${common} PARENT_SCOPE)
 endfunction()
 
+# Not a warning flag but part of the results: a multiply-add fused into one
+# instruction rounds once instead of twice, so with contraction (GCC's default
+# outside ISO mode, Clang's within expressions) the flight build and the host
+# would give different bits (runtime/tg_math.h).
+function(_trajgen_same_bits target)
+  target_compile_options(${target} PRIVATE $<$<C_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+endfunction()
+
 # trajgen_runtime: the spec-independent part, once per project.
 function(_trajgen_common_runtime)
   if(TARGET trajgen_runtime)
@@ -63,6 +71,7 @@ function(_trajgen_common_runtime)
   add_library(trajgen::runtime ALIAS trajgen_runtime)
   set_target_properties(trajgen_runtime PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_include_directories(trajgen_runtime PUBLIC ${include_dir})
+  _trajgen_same_bits(trajgen_runtime)
   # libm where the platform has a separate one (glibc, musl, newlib, BSDs);
   # none on Windows, where the C library has the maths.
   find_library(TRAJGEN_LIBM m)
@@ -139,4 +148,5 @@ function(trajgen_add_solver target)
   # only for the library's own sources.
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}> PRIVATE ${gen})
   target_link_libraries(${target} PUBLIC trajgen_runtime)
+  _trajgen_same_bits(${target})
 endfunction()

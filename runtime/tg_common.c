@@ -2,6 +2,7 @@
  * words and the obstacle motion helper. Compiled once per program (the
  * common runtime library, trajgen_runtime), whatever the number of specs. */
 #include "tg_finite.h" /* refuses -ffast-math, like every runtime source */
+#include "tg_math.h"
 #include "tg_runtime.h"
 
 #include <math.h>
@@ -20,9 +21,9 @@ const char *tg_status_name(int status) {
 void tg_obstacle_velocity(double speed, double heading, double path_angle, double velocity[3]) {
   /* The host's Obstacle::velocity() (generator/spec/obstacle.cpp), operation
    * for operation, so both give the same bits. */
-  const double horizontal = speed * cos(path_angle);
+  const double horizontal = speed * tg_cos(path_angle);
   if (!velocity) return;
-  velocity[0] = horizontal * cos(heading);
-  velocity[1] = horizontal * sin(heading);
-  velocity[2] = speed * sin(path_angle);
+  velocity[0] = horizontal * tg_cos(heading);
+  velocity[1] = horizontal * tg_sin(heading);
+  velocity[2] = speed * tg_sin(path_angle);
 }

@@ -2,23 +2,16 @@
 #include "tg_model.h"
 
 #include "tg_finite.h"
+#include "tg_math.h"
 #include "tg_segment_clearance.h"
 
 #include <math.h>
 #include <string.h>
 
-#define TG_PI 3.14159265358979323846
 /* A segment shorter than this (m), or this close to vertical, is degenerate:
  * guards keep every value finite; such points are never feasible. */
 #define TG_MIN_LENGTH 1e-9
 #define TG_MIN_RATIO 1e-9
-
-double tg_wrap_angle(double angle) {
-  /* atan2 differences lie in (-2pi, 2pi): one shift suffices. */
-  if (angle > TG_PI) angle -= 2.0 * TG_PI;
-  if (angle <= -TG_PI) angle += 2.0 * TG_PI;
-  return angle;
-}
 
 void tg_segment_geometry(const double a[3], const double b[3], tg_segment_geom *out) {
   const double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
@@ -29,8 +22,8 @@ void tg_segment_geometry(const double a[3], const double b[3], tg_segment_geom *
   ds = sqrt(ds2);
   if (ds < TG_MIN_LENGTH) ds = TG_MIN_LENGTH;
   out->ds = ds;
-  out->gamma = atan2(dz, hz);
-  out->psi = atan2(dy, dx);
+  out->gamma = tg_atan2(dz, hz);
+  out->psi = tg_atan2(dy, dx);
   out->d_ds[0] = dx / ds;
   out->d_ds[1] = dy / ds;
   out->d_ds[2] = dz / ds;
@@ -65,10 +58,10 @@ void tg_control_rows(const tg_params *prm, double v, double gamma, double acc, d
   const double M = prm->mass, grav = prm->gravity, ec = prm->eps_c;
   const double rs = prm->air_density * prm->wing_area;
   const double c1 = 0.5 * rs * prm->cd0 / M;
-  const double c2 = prm->alpha_max * cos(prm->bank_max) * rs * prm->cl_alpha / (2.0 * M);
+  const double c2 = prm->alpha_max * tg_cos(prm->bank_max) * rs * prm->cl_alpha / (2.0 * M);
   /* bounds divide by v; v >= v_min > 0 when feasible */
   const double vs = v > 1e-6 ? v : 1e-6, dvs = v > 1e-6 ? 1.0 : 0.0;
-  const double sg = sin(gamma), cg = cos(gamma);
+  const double sg = tg_sin(gamma), cg = tg_cos(gamma);
   double a_lo = -(c1 * vs * vs + grav * sg);
   double alo_v = -2.0 * c1 * vs * dvs, alo_g = -grav * cg, alo_wg = 0.0, alo_wp = 0.0;
   double a_hi, ahi_v, ahi_g, ahi_wg = 0.0, ahi_wp = 0.0;
@@ -89,7 +82,7 @@ void tg_control_rows(const tg_params *prm, double v, double gamma, double acc, d
     const double F2 = A * A + B * B, F = sqrt(F2);
     const double abar = M * F / (Q * prm->cl_alpha);
     /* sin(abar) / F, finite as F -> 0 */
-    const double sin_over_f = F > 1e-150 ? sin(abar) / F : M / (Q * prm->cl_alpha);
+    const double sin_over_f = F > 1e-150 ? tg_sin(abar) / F : M / (Q * prm->cl_alpha);
     const double kk = prm->k_induced * M; /* K (M F)^2 / (Q M) = kk F^2 / Q */
     /* d F^2 / d(v, gamma, wg, wp) */
     const double dF2_v = 2.0 * (A * wg + B * cg * wp) * dvs;
@@ -99,7 +92,7 @@ void tg_control_rows(const tg_params *prm, double v, double gamma, double acc, d
      * dF = dF2 / (2F): so -sin(abar)/F * M/(CLa Q) (dF2/2 - F2 dQ/Q) */
     const double w = -sin_over_f * M / (prm->cl_alpha * Q);
     const double tm = prm->thrust_max / M;
-    a_hi = tm * cos(abar) - c1 * vs * vs - kk * F2 / Q - grav * sg;
+    a_hi = tm * tg_cos(abar) - c1 * vs * vs - kk * F2 / Q - grav * sg;
     ahi_v = tm * w * (0.5 * dF2_v - F2 * dQ_v / Q) - 2.0 * c1 * vs * dvs -
             kk * (dF2_v / Q - F2 * dQ_v / (Q * Q));
     ahi_g = tm * w * 0.5 * dF2_g - kk * dF2_g / Q - grav * cg;
@@ -284,8 +277,8 @@ double tg_clearance_level(const tg_params *prm, const tg_obstacle *obs) {
     if (a[k] < a_min) a_min = a[k];
     if (p[k] > p_max) p_max = p[k];
   }
-  m = p_max * log(1.0 + prm->standoff / a_min);
-  if (!(p[0] == p[1] && p[1] == p[2])) m += log(2.0);
+  m = p_max * tg_log(1.0 + prm->standoff / a_min);
+  if (!(p[0] == p[1] && p[1] == p[2])) m += tg_log(2.0);
   return m > prm->eps_s ? m : prm->eps_s;
 }
 
@@ -303,17 +296,17 @@ double tg_obstacle_clearance(const tg_obstacle *obs, const double p[3], double t
     double ar = fabs(r);
     if (ar < 1e-9) ar = 1e-9;
     sign[k] = r < 0.0 ? -1.0 : 1.0;
-    lr[k] = log(ar);
+    lr[k] = tg_log(ar);
     tk[k] = obs->exponents[k] * lr[k];
   }
   top = tk[0];
   if (tk[1] > top) top = tk[1];
   if (tk[2] > top) top = tk[2];
-  for (k = 0; k < 3; ++k) sum += exp(tk[k] - top);
-  h = top + log(sum);
+  for (k = 0; k < 3; ++k) sum += tg_exp(tk[k] - top);
+  h = top + tg_log(sum);
   if (grad)
     for (k = 0; k < 3; ++k) /* p |r|^(p-1) sign / (a S), as exp of logs */
-      grad[k] = obs->exponents[k] * sign[k] * exp(tk[k] - lr[k] - h) / obs->semi_axes[k];
+      grad[k] = obs->exponents[k] * sign[k] * tg_exp(tk[k] - lr[k] - h) / obs->semi_axes[k];
   return h;
 }
 
@@ -354,12 +347,12 @@ double tg_robustness(double weight, double h, const double grad_h[3], double gra
   if (h >= 700.0) { /* 1/S below 1e-304: the term is zero to double precision */
     value = slope_s = curv_s2 = 0.0;
   } else if (h >= 0.0) {
-    const double u = exp(-h), E = exp(u);
-    value = weight * expm1(u);
+    const double u = tg_exp(-h), E = tg_exp(u);
+    value = weight * tg_expm1(u);
     slope_s = -weight * E * u;           /* phi'(S) S = -E u^2 S = -E u */
     curv_s2 = weight * E * (u * u + 2.0 * u); /* phi''(S) S^2 */
   } else {
-    const double S = exp(h), d = S - 1.0;
+    const double S = tg_exp(h), d = S - 1.0;
     value = weight * ((e - 1.0) - e * d + 1.5 * e * d * d);
     slope_s = weight * (-e + 3.0 * e * d) * S;
     curv_s2 = weight * 3.0 * e * S * S;

@@ -38,9 +38,6 @@ typedef struct {
 } tg_segment_geom;
 void tg_segment_geometry(const double a[3], const double b[3], tg_segment_geom *out);
 
-/* psi difference wrapped to (-pi, pi]. */
-double tg_wrap_angle(double angle);
-
 /* Rows 2..7 of the segment constraints (below) at one state (v, gamma), for
  * the segment's simplified controls (acc, wg, wp), as g <= 0: a_lo - acc,
  * acc - a_hi, wg_lo - wg, wg - wg_hi, -wp_hi - wp, wp - wp_hi, with Table 4's

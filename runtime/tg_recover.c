@@ -2,18 +2,13 @@
 #include "tg_recover.h"
 
 #include "tg_finite.h" /* refuses -ffast-math, like the rest of the runtime */
+#include "tg_math.h"
 
 #include <math.h>
 
-#define TG_PI 3.14159265358979323846
 
 /* Smallest |cos gamma| for which omega_psi (divided by cos gamma) is defined. */
 #define TG_MIN_COS_GAMMA 1e-9
-
-/* Heading difference wrapped to (-pi, pi], so a turn through +-pi is short. */
-static double wrap_angle(double d) {
-  return d - 2.0 * TG_PI * ceil((d - TG_PI) / (2.0 * TG_PI));
-}
 
 void tg_recover_simplified_controls(const tg_vehicle *veh, double v,
                                     double gamma, double thrust, double bank,
@@ -22,11 +17,11 @@ void tg_recover_simplified_controls(const tg_vehicle *veh, double v,
   const double q = 0.5 * veh->air_density * v * v * veh->wing_area;
   const double cl = veh->cl_alpha * alpha;
   /* Lift plus the thrust component normal to the velocity. */
-  const double lift_total = q * cl + thrust * sin(alpha);
+  const double lift_total = q * cl + thrust * tg_sin(alpha);
   const double drag = q * (veh->cd0 + veh->k_induced * cl * cl);
-  out[0] = (-drag + thrust * cos(alpha) - m * veh->gravity * sin(gamma)) / m;
-  out[1] = (lift_total * cos(bank) - m * veh->gravity * cos(gamma)) / (m * v);
-  out[2] = lift_total * sin(bank) / (m * v * cos(gamma));
+  out[0] = (-drag + thrust * tg_cos(alpha) - m * veh->gravity * tg_sin(gamma)) / m;
+  out[1] = (lift_total * tg_cos(bank) - m * veh->gravity * tg_cos(gamma)) / (m * v);
+  out[2] = lift_total * tg_sin(bank) / (m * v * tg_cos(gamma));
 }
 
 /* Jacobian of Eq. 9 with respect to u = (thrust, bank, alpha). */
@@ -35,12 +30,12 @@ static void eq9_jacobian(const tg_vehicle *veh, double v, double gamma,
   const double m = veh->mass;
   const double q = 0.5 * veh->air_density * v * v * veh->wing_area;
   const double thrust = u[0], bank = u[1], alpha = u[2];
-  const double sa = sin(alpha), ca = cos(alpha);
-  const double sb = sin(bank), cb = cos(bank);
+  const double sa = tg_sin(alpha), ca = tg_cos(alpha);
+  const double sb = tg_sin(bank), cb = tg_cos(bank);
   const double lift_total = q * veh->cl_alpha * alpha + thrust * sa;
   const double dlift_dalpha = q * veh->cl_alpha + thrust * ca;
   const double mv = m * v;
-  const double mvc = mv * cos(gamma);
+  const double mvc = mv * tg_cos(gamma);
   jac[0][0] = ca / m;
   jac[0][1] = 0.0;
   jac[0][2] = (-2.0 * q * veh->k_induced * veh->cl_alpha * veh->cl_alpha * alpha
@@ -106,14 +101,14 @@ static int invert_eq9(const tg_vehicle *veh, double v, double gamma,
                       const double target[3], double u[3]) {
   const double g = veh->gravity, m = veh->mass;
   const double q = 0.5 * veh->air_density * v * v * veh->wing_area;
-  const double cg = cos(gamma);
+  const double cg = tg_cos(gamma);
   double res[3], best[3], best_norm, norm;
   int iter, k;
   /* Eq. 10 (small alpha); atan2 equals Eq. 10's atan whenever the required
    * normal force is positive, and keeps the right quadrant otherwise. */
-  u[0] = m * target[0] + q * veh->cd0 + m * g * sin(gamma);
-  u[1] = atan2(v * cg * target[2], v * target[1] + g * cg);
-  u[2] = (m * v * target[1] + m * g * cg) / (cos(u[1]) * (q * veh->cl_alpha + u[0]));
+  u[0] = m * target[0] + q * veh->cd0 + m * g * tg_sin(gamma);
+  u[1] = tg_atan2(v * cg * target[2], v * target[1] + g * cg);
+  u[2] = (m * v * target[1] + m * g * cg) / (tg_cos(u[1]) * (q * veh->cl_alpha + u[0]));
   norm = eq9_residual(veh, v, gamma, u, target, res);
   best_norm = norm;
   for (k = 0; k < 3; ++k) best[k] = u[k];
@@ -179,19 +174,19 @@ int tg_recover(tg_point *points, int n_total, const tg_vehicle *veh,
       const double dt = 2.0 * ds / speed_sum;
       t += dt;
       to->t = t;
-      to->gamma = atan2(dz, horizontal);                       /* Eq. 15 */
+      to->gamma = tg_atan2(dz, horizontal);                       /* Eq. 15 */
       /* A vertical segment has no heading: keep the previous one. */
-      to->psi = horizontal > 0.0 ? atan2(dy, dx) : from->psi;  /* Eq. 14 */
+      to->psi = horizontal > 0.0 ? tg_atan2(dy, dx) : from->psi;  /* Eq. 14 */
       target[0] = (to->v * to->v - from->v * from->v) / (2.0 * ds);   /* 16 */
       target[1] = (to->gamma - from->gamma) / dt;                     /* 17 */
-      target[2] = wrap_angle(to->psi - from->psi) / dt;               /* 18 */
+      target[2] = tg_wrap_angle(to->psi - from->psi) / dt;               /* 18 */
       from->a = target[0];
       from->omega_gamma = target[1];
       from->omega_psi = target[2];
       /* Midpoint state (tg_recover.h). */
       v_mid = 0.5 * (from->v + to->v);
       gamma_mid = 0.5 * (from->gamma + to->gamma);
-      if (cos(to->gamma) < TG_MIN_COS_GAMMA || cos(gamma_mid) < TG_MIN_COS_GAMMA) {
+      if (tg_cos(to->gamma) < TG_MIN_COS_GAMMA || tg_cos(gamma_mid) < TG_MIN_COS_GAMMA) {
         from->thrust = from->bank = from->alpha = 0.0;
         failed = 1;
       } else {

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "tg_finite.h"
+#include "tg_math.h"
 #include "tg_layout.h"
 #include "tg_model.h"
 #include "tg_qp.h"
@@ -394,7 +395,7 @@ static void segment_clearance_rows(tg_scp_workspace *ws, tg_qp_data *d, const do
       continue;
     }
     /* as the point rows: S linearised outside the clearance, h inside */
-    rhs = h0 >= eps ? 1.0 - exp(eps - h0) : h0 - eps;
+    rhs = h0 >= eps ? 1.0 - tg_exp(eps - h0) : h0 - eps;
     for (a = 0; a < 3; ++a) {
       const double wa = (1.0 - tau) * gh[a], wb = tau * gh[a];
       if (pos[a] >= 0) {
@@ -525,7 +526,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
       if (h0 < eps && exit_halfspace(&sc->obstacles[j], pts, i, ws->t[i], eps, h0, gh, &dh_dt, &rhs)) {
         /* inside: the tangent half-space at the exit point (see exit_halfspace) */
       } else {
-        rhs = h0 >= eps ? 1.0 - exp(eps - h0) : h0 - eps;
+        rhs = h0 >= eps ? 1.0 - tg_exp(eps - h0) : h0 - eps;
         for (a = 0; a < 3; ++a) rhs -= gh[a] * p[a];
       }
       for (a = 0; a < 3; ++a) d->G[pos[a]] = -gh[a];
@@ -770,7 +771,7 @@ static void initial_point(tg_scp_workspace *ws, const tg_scenario *sc, int shape
   const double lo[3] = {TG_X_LO, TG_Y_LO, TG_Z_LO}, hi[3] = {TG_X_HI, TG_Y_HI, TG_Z_HI};
   int i, c;
   for (i = 0; i < TG_NT; ++i) {
-    const double s = (double)i / (double)(TG_N + 1), b = sin(3.14159265358979323846 * s);
+    const double s = (double)i / (double)(TG_N + 1), b = tg_sin(3.14159265358979323846 * s);
     for (c = 0; c < 3; ++c) {
       double x = sc->start[c] + s * (sc->goal[c] - sc->start[c]);
       if (c == 1) x += ay * b * b;

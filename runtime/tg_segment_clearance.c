@@ -2,6 +2,7 @@
 #include "tg_segment_clearance.h"
 
 #include "tg_finite.h"
+#include "tg_math.h"
 #include "tg_model.h"
 
 #include <math.h>
@@ -18,7 +19,7 @@ int tg_segment_near(const tg_obstacle *obs, const double a[3], const double b[3]
   for (k = 0; k < 3; ++k) /* the min/max below would drop a NaN */
     if (!tg_is_finite(a[k]) || !tg_is_finite(b[k]) || !tg_is_finite(ta) || !tg_is_finite(tb)) return 1;
   for (k = 0; k < 3; ++k) {
-    const double w = obs->semi_axes[k] * exp(level / obs->exponents[k]);
+    const double w = obs->semi_axes[k] * tg_exp(level / obs->exponents[k]);
     const double ca = obs->center[k] + obs->velocity[k] * ta;
     const double cb = obs->center[k] + obs->velocity[k] * tb;
     const double seg_lo = (a[k] < b[k] ? a[k] : b[k]) - grow;

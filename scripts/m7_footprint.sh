@@ -28,7 +28,7 @@ flags="$arch $opt -std=c99 -ffunction-sections -fdata-sections -fstack-usage -I$
 upper=$(echo "$spec" | tr a-z A-Z)
 objs=""
 for f in $root/runtime/tg_scp.c $gen/tg_qp.c $gen/tg_layout.c $root/runtime/tg_model.c $root/runtime/tg_recover.c \
-  $root/runtime/tg_segment_clearance.c $root/runtime/tg_common.c; do
+  $root/runtime/tg_segment_clearance.c $root/runtime/tg_common.c $root/runtime/tg_math.c; do
   o=$work/$(basename "${f%.c}").o
   arm-none-eabi-gcc $flags -c -o "$o" "$f"
   objs="$objs $o"

@@ -5,7 +5,7 @@ add_library(trajgen_catch_main OBJECT catch_main.cpp)
 # Control recovery (runtime C) on its own, for the verifier's tests of it;
 # the verifier library itself never links runtime code.
 if(EXISTS ${PROJECT_SOURCE_DIR}/runtime/tg_recover.c)
-  add_library(tg_recover_lib STATIC ${PROJECT_SOURCE_DIR}/runtime/tg_recover.c)
+  add_library(tg_recover_lib STATIC ${PROJECT_SOURCE_DIR}/runtime/tg_recover.c ${PROJECT_SOURCE_DIR}/runtime/tg_math.c)
   target_include_directories(tg_recover_lib PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
   target_compile_options(tg_recover_lib PRIVATE -Wall -Wextra -Wpedantic -Werror)
   target_link_libraries(tg_recover_lib PUBLIC m)

@@ -13,6 +13,7 @@
 #include "verify/verifier.hpp"
 #include "cli/runtime_abi.hpp"
 extern "C" {
+#include "tg_math.h"
 #include "tg_model.h"
 #include "tg_runtime.h"
 }

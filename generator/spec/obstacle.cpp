@@ -2,13 +2,17 @@
 #include <algorithm>
 #include <cmath>
 #include "spec/scenario.hpp"
+extern "C" {
+#include "tg_math.h"
+}
 
 namespace trajgen {
 
+// With the runtime's sin and cos: the same bits as tg_obstacle_velocity.
 std::array<double, 3> Obstacle::velocity() const {
   if (!moving) return {0.0, 0.0, 0.0};
-  const double horizontal = speed * std::cos(path_angle);
-  return {horizontal * std::cos(heading), horizontal * std::sin(heading), speed * std::sin(path_angle)};
+  const double horizontal = speed * tg_cos(path_angle);
+  return {horizontal * tg_cos(heading), horizontal * tg_sin(heading), speed * tg_sin(path_angle)};
 }
 
 std::array<double, 3> Obstacle::center_at(double t) const {
@@ -27,6 +31,7 @@ double obstacle_clearance(const Obstacle& o, const std::array<double, 3>& point,
   return std::log(superellipsoid_level(o, point, t));  // -inf at the centre: inside
 }
 
+// With the runtime's log: the same level as tg_clearance_level.
 double clearance_level(const Obstacle& o, double clearance, double standoff) {
   if (!(standoff > 0.0)) return clearance;
   double a_min = o.semi_axes[0], p_max = o.exponents[0];
@@ -34,9 +39,9 @@ double clearance_level(const Obstacle& o, double clearance, double standoff) {
     a_min = std::min(a_min, o.semi_axes[k]);
     p_max = std::max(p_max, o.exponents[k]);
   }
-  double m = p_max * std::log(1.0 + standoff / a_min);
+  double m = p_max * tg_log(1.0 + standoff / a_min);
   // unequal exponents: S <= 2 (1 + d/a_min)^p_max within d of the body
-  if (!(o.exponents[0] == o.exponents[1] && o.exponents[1] == o.exponents[2])) m += std::log(2.0);
+  if (!(o.exponents[0] == o.exponents[1] && o.exponents[1] == o.exponents[2])) m += tg_log(2.0);
   return m > clearance ? m : clearance;
 }
 

@@ -42,7 +42,10 @@ set(qp_srcs ${TG_ROOT}/generator/qp/qp_json.cpp ${TG_ROOT}/generator/qp/qps_read
 add_library(fuzz_host STATIC ${spec_srcs} ${verify_srcs} ${qp_srcs})
 target_include_directories(fuzz_host PUBLIC ${TG_ROOT}/generator ${TG_ROOT}/runtime)
 target_compile_definitions(fuzz_host PUBLIC TRAJGEN_SOURCE_DIR="${TG_ROOT}")
-target_link_libraries(fuzz_host PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+# spec/obstacle.cpp converts with the runtime's sin, cos and log (runtime/tg_math.h);
+# a library of its own, out of reach of the C++ precompiled header
+add_library(fuzz_host_math STATIC ${TG_ROOT}/runtime/tg_math.c)
+target_link_libraries(fuzz_host PUBLIC fuzz_host_math Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
 # nlohmann/json and fmt dominate the build: one precompiled header for the
 # host sources (a unity build would break on the sources'
 # file-local constants of the same name).

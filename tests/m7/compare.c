@@ -1,16 +1,11 @@
 /* Compares the texts of tests/m7/solve_driver.c from two builds (host, M7):
- * same lines and words, except that the iterations and qp_iterations lines
- * are only reported: a 1-ulp change of the libm's sin/cos/exp/log/atan2 (glibc
- * and newlib round differently) moves ascent_n30's answer by up to 7e-5 and
- * its iteration counts by one (measured on the host with --wrap'd nextafter
- * libm calls), so neither can be equal bit for bit across libms. A word of 16 hex digits is a double's bit pattern:
- * the two must agree within RTOL relative with an absolute floor ATOL, that
- * is |a - b| <= max(RTOL max(|a|, |b|), ATOL); every other word (status, SCP
- * iterations) must be equal. Prints the largest differences and how many
- * numbers are within 1e-9 relative (1e-12 absolute); exit 0 when the
- * texts agree, 1 when they do not.
- *   compare HOST_TEXT M7_TEXT RTOL ATOL */
-#include <math.h>
+ * they must be the same, line for line and word for word - status, SCP and
+ * QP iteration counts, and every double's bit pattern (a word of 16 hex
+ * digits). The runtime's elementary functions are its own (runtime/tg_math.h)
+ * and the solver uses + - * / only, so nothing may differ between targets.
+ * On a difference prints the line and the two values; exit 0 when the texts
+ * are the same, 1 when not.
+ *   compare HOST_TEXT M7_TEXT */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,11 +32,8 @@ static double to_double(const char *w) {
 int main(int argc, char **argv) {
   FILE *fa, *fb;
   char la[512], lb[512];
-  long line = 0, numbers = 0, equal = 0, close = 0;
-  double rtol, atol, worst_rel = 0, worst_abs = 0;
-  if (argc != 5) return 2;
-  rtol = atof(argv[3]);
-  atol = atof(argv[4]);
+  long line = 0, numbers = 0;
+  if (argc != 3) return 2;
   fa = fopen(argv[1], "r");
   fb = fopen(argv[2], "r");
   if (!fa || !fb) {
@@ -57,12 +49,6 @@ int main(int argc, char **argv) {
       fprintf(stderr, "compare: one text ends at line %ld\n", line);
       return 1;
     }
-    if ((strncmp(la, "iterations ", 11) == 0 && strncmp(lb, "iterations ", 11) == 0) ||
-        (strncmp(la, "qp_iterations ", 14) == 0 && strncmp(lb, "qp_iterations ", 14) == 0)) {
-      la[strcspn(la, "\n")] = lb[strcspn(lb, "\n")] = '\0';
-      printf("%s vs %s, ", la, lb + strcspn(lb, " ") + 1);
-      continue;
-    }
     sa = la;
     sb = lb;
     for (wa = next_word(&sa), wb = next_word(&sb); wa || wb; wa = next_word(&sa), wb = next_word(&sb)) {
@@ -70,25 +56,17 @@ int main(int argc, char **argv) {
         fprintf(stderr, "compare: line %ld has a different number of words\n", line);
         return 1;
       }
+      numbers += is_bits(wa);
+      if (strcmp(wa, wb) == 0) continue;
       if (is_bits(wa) && is_bits(wb)) {
-        double x = to_double(wa), y = to_double(wb), d = fabs(x - y), scale = fmax(fabs(x), fabs(y));
-        ++numbers;
-        equal += strcmp(wa, wb) == 0;
-        close += d <= fmax(1e-9 * scale, 1e-12);
-        if (!(d <= fmax(rtol * scale, atol))) { /* NaN fails too */
-          fprintf(stderr, "compare: line %ld: %.17g vs %.17g (difference %.3g, relative %.3g)\n", line, x, y, d,
-                  d / scale);
-          return 1;
-        }
-        if (d > worst_abs) worst_abs = d;
-        if (scale > 0 && d / scale > worst_rel) worst_rel = d / scale;
-      } else if (strcmp(wa, wb) != 0) {
+        const double x = to_double(wa), y = to_double(wb);
+        fprintf(stderr, "compare: line %ld: %.17g vs %.17g (bits %s vs %s)\n", line, x, y, wa, wb);
+      } else {
         fprintf(stderr, "compare: line %ld: '%s' vs '%s'\n", line, wa, wb);
-        return 1;
       }
+      return 1;
     }
   }
-  printf("%ld numbers agree (%ld bit for bit, %ld within 1e-9 relative), largest difference %.3g, largest relative %.3g\n",
-         numbers, equal, close, worst_abs, worst_rel);
+  printf("%ld numbers, every one the same bits\n", numbers);
   return 0;
 }

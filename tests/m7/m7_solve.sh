@@ -4,13 +4,14 @@
 # in SPECS, built for the host (cc -O2) and for bare metal (arm-none-eabi-gcc
 # -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard, newlib-nano, at -Os and -O2,
 # bench/cortex_m7/startup.c and m7.ld), run under qemu-system-arm -M mps2-an500
-# with semihosting; tests/m7/compare.c: same status, every number within 1e-3
-# relative (1e-3 absolute floor; M7_RTOL, M7_ATOL), and how many are within
-# 1e-9 (not all are: glibc and newlib round sin/cos/exp/log differently). Exit 77 (skip) without the tools.
+# with semihosting; tests/m7/compare.c: the same text, so the same status,
+# iteration counts and bits of every number (the runtime's elementary
+# functions are its own, runtime/tg_math.h; glibc's and newlib's differ).
+# Exit 77 (skip) without the tools.
 #
 #   tests/m7/m7_solve.sh [WORK_DIR]
 # Environment: SPECS (default "ascent_n10 ascent_n30"), CC (host, default cc),
-# M7_OPTS (default "-Os -O2"), M7_EXTRA (more M7 flags), M7_RTOL / M7_ATOL,
+# M7_OPTS (default "-Os -O2"), M7_EXTRA (more M7 flags),
 # M7_CORRUPT=1 changes one number of the M7 text by ~2 % (the test must then
 # fail; for checking the test itself).
 set -eu
@@ -30,14 +31,11 @@ if [ -n "$missing" ]; then
   exit 77
 fi
 
-warn="-std=c99 -Wall -Wextra -Wpedantic -Werror"
-runtime="tg_scp tg_common tg_model tg_recover tg_segment_clearance"
+# -ffp-contract=off: what -std=c99 implies for GCC, stated (runtime/tg_math.h)
+warn="-std=c99 -ffp-contract=off -Wall -Wextra -Wpedantic -Werror"
+runtime="tg_scp tg_common tg_math tg_model tg_recover tg_segment_clearance"
 arch="-mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard"
 m=$root/bench/cortex_m7
-# 1e-3: a 1-ulp change of every libm result moves the host's own ascent_n30
-# answer by 7e-5 (tests/m7/compare.c); the M7 answers are 1.0e-6 (n10) and
-# 7.4e-5 (n30) from the host's. A wrong build is off by far more.
-rtol=${M7_RTOL:-1e-3} atol=${M7_ATOL:-1e-3}
 $cc -O2 $warn -o "$work/compare" "$root/tests/m7/compare.c" -lm
 
 # build TOOLCHAIN_CC FLAGS OUT_DIR SPEC: compiles driver, runtime and solver objects
@@ -79,7 +77,7 @@ for spec in $specs; do
       awk '$1 == "point" && $2 == "1" && !done { d = substr($4, 5, 1); $4 = substr($4, 1, 4) (d == "0" ? "8" : "0") substr($4, 6); done = 1 } 1' \
         "$d/out.txt" > "$d/out.tmp" && mv "$d/out.tmp" "$d/out.txt"
     fi
-    if "$work/compare" "$h/out.txt" "$d/out.txt" "$rtol" "$atol" > "$d/compare.txt"; then
+    if "$work/compare" "$h/out.txt" "$d/out.txt" > "$d/compare.txt"; then
       echo "m7_solve: $spec $opt: $(head -1 "$h/out.txt"), $(cat "$d/compare.txt")"
     else
       echo "m7_solve: $spec $opt: the M7 answer differs from the host's ($h/out.txt, $d/out.txt)" >&2
