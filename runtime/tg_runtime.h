@@ -74,6 +74,20 @@ const char *tg_status_name(int status);
  * host's conversion bit for bit. A stationary obstacle has velocity 0. */
 void tg_obstacle_velocity(double speed, double heading, double path_angle, double velocity[3]);
 
+/* The layout of the public structs (runtime/tg_abi.c), for bindings from
+ * other languages that must declare them by hand (python/trajgen.py checks
+ * its ctypes declarations against it): one row per struct (field NULL,
+ * size = sizeof the struct) followed by one per field (offsetof, sizeof), in
+ * declaration order; tg_abi_field itself is listed too. *count, if count is
+ * not NULL, receives the number of rows. */
+typedef struct {
+  const char *type;  /* "tg_point", ... */
+  const char *field; /* "alpha", ...; NULL in the row of the whole struct */
+  size_t offset;     /* offsetof(type, field); 0 in the row of the whole struct */
+  size_t size;       /* sizeof the field; sizeof(type) in the row of the whole struct */
+} tg_abi_field;
+const tg_abi_field *tg_abi_layout(int *count);
+
 #ifdef TG_NAMES_H /* a spec's build: tg_x below is <name>_x (tg_names.h) */
 int tg_points(void);            /* N */
 int tg_obstacle_capacity(void); /* most obstacles a scenario may hold (rows: TG_SLOTS per point) */

@@ -18,6 +18,8 @@ const char* kUsage =
     "                                  statuses solved ... non_convex (see trajgen qp --help)\n"
     "  solve SPEC SCENARIO [-o TRAJ]   compute a feasible trajectory (Trajectory JSON)\n"
     "  check SPEC SCENARIO TRAJ        verify a trajectory from its points alone\n"
+    "  library SPEC [-o FILE]          build the spec's runtime as a shared library, print its path\n"
+    "                                  (what python/trajgen.py loads)\n"
     "  bench SPEC [--count N]          Monte Carlo experiment of the paper, every answer verified\n"
     "  bench-qp SPEC...                generator benchmark: code size, compile and QP solve times\n"
     "\n"
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
     if (command == "bench-qp") return trajgen::run_bench_qp_command(args, std::cout, std::cerr);
     if (command == "bench") return trajgen::run_bench_command(args, std::cout, std::cerr);
     if (command == "check") return trajgen::run_check_command(args, std::cout, std::cerr);
+    if (command == "library") return trajgen::run_library_command(args, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "trajgen " << command << ": " << e.what() << "\n";
     return 2;

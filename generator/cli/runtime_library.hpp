@@ -39,6 +39,8 @@ class RuntimeLibrary {
                        points, info, observer, ctx);
   }
   std::string status_name(int status) const { return status_name_(status); }
+  // Bytes of the caller-owned workspace <name>_solve_with needs.
+  size_t workspace_bytes() const { return workspace_size_(); }
   const std::filesystem::path& library_path() const { return path_; }
 
  private:
