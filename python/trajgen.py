@@ -487,8 +487,8 @@ class Solver:
             raise SettingsError("settings", f"refused by {self.name}_check_input")
         for k in range(len(c.obstacle_list)):
             if self._check_input(ctypes.byref(c.only(k).c), None) != 0:
-                raise ScenarioError(f"obstacles[{k}]", "the start, or the goal of a stationary obstacle, lies "
-                                    f"within this obstacle's clearance (refused by {self.name}_check_input)")
+                raise ScenarioError(f"obstacles[{k}]", "the start (at t = 0) or the goal lies within this "
+                                    f"obstacle's clearance (refused by {self.name}_check_input)")
         raise ScenarioError("(scenario)", f"refused by {self.name}_check_input")
 
     def check(self, scenario, *, cost_passes=None, max_iterations=None, qp_budget=None):

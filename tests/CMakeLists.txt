@@ -110,3 +110,14 @@ set_tests_properties(qp_wcet_callgrind PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90
 add_test(NAME m7_solve COMMAND ${PROJECT_SOURCE_DIR}/tests/m7/m7_solve.sh ${CMAKE_BINARY_DIR}/m7_solve
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(m7_solve PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Python without building by hand (issue 10, item 5): python/trajgen.py loads
+# the runtime `trajgen library` builds and solves the example scenario; the
+# answer is compared with `trajgen solve` and checked by `trajgen check`
+# (tests/test_python_wrapper.py, standard library only). Skipped (77) when
+# there is no python3 on PATH.
+add_test(NAME test_python_wrapper
+         COMMAND sh -c "command -v python3 >/dev/null 2>&1 || { echo 'python3 not found: skipped'; exit 77; }; exec python3 \"$0\" \"$@\""
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_python_wrapper.py $<TARGET_FILE:trajgen> ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_python_wrapper PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
