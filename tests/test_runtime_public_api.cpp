@@ -3,6 +3,7 @@
 // scenario's speed / heading / path angle into the host's velocity vector.
 #include <catch2/catch.hpp>
 
+#include <cstddef>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -55,4 +56,43 @@ TEST_CASE("a solve through the public names is the one through tg_solve_with", "
   CHECK(std::string(tg_status_name(sa)) == "feasible");
   CHECK(sa == sb);
   CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(tg_point)) == 0);
+}
+
+TEST_CASE("tg_abi_layout lists every public struct with its C sizes and offsets", "[runtime]") {
+  int count = 0;
+  const tg_abi_field* rows = tg_abi_layout(&count);
+  REQUIRE(rows != nullptr);
+  REQUIRE(count > 0);
+  CHECK(tg_abi_layout(nullptr) == rows);
+  const auto size_of = [&](const char* type) -> size_t {
+    for (int i = 0; i < count; ++i)
+      if (std::strcmp(rows[i].type, type) == 0 && rows[i].field == nullptr) return rows[i].size;
+    return 0;
+  };
+  const auto field = [&](const char* type, const char* name) -> const tg_abi_field* {
+    for (int i = 0; i < count; ++i)
+      if (std::strcmp(rows[i].type, type) == 0 && rows[i].field && std::strcmp(rows[i].field, name) == 0)
+        return &rows[i];
+    return nullptr;
+  };
+  CHECK(size_of("tg_obstacle") == sizeof(tg_obstacle));
+  CHECK(size_of("tg_scenario") == sizeof(tg_scenario));
+  CHECK(size_of("tg_point") == sizeof(tg_point));
+  CHECK(size_of("tg_solve_info") == sizeof(tg_solve_info));
+  CHECK(size_of("tg_scp_settings") == sizeof(tg_scp_settings));
+  CHECK(size_of("tg_abi_field") == sizeof(tg_abi_field));
+  REQUIRE(field("tg_point", "alpha") != nullptr);
+  CHECK(field("tg_point", "alpha")->offset == offsetof(tg_point, alpha));
+  REQUIRE(field("tg_scenario", "obstacles") != nullptr);
+  CHECK(field("tg_scenario", "obstacles")->offset == offsetof(tg_scenario, obstacles));
+  CHECK(field("tg_scenario", "obstacles")->size == sizeof(void*));
+  REQUIRE(field("tg_scp_settings", "qp_iteration_budget") != nullptr);
+  CHECK(field("tg_scp_settings", "qp_iteration_budget")->offset == offsetof(tg_scp_settings, qp_iteration_budget));
+  // Every field row lies inside its struct, in declaration order.
+  for (int i = 1; i < count; ++i)
+    if (rows[i].field) {
+      CHECK(rows[i].offset + rows[i].size <= size_of(rows[i].type));
+      if (rows[i - 1].field && std::strcmp(rows[i - 1].type, rows[i].type) == 0)
+        CHECK(rows[i - 1].offset + rows[i - 1].size <= rows[i].offset);
+    }
 }
