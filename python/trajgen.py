@@ -46,7 +46,7 @@ import threading
 import time
 
 __all__ = [
-    "TrajgenError", "ScenarioError", "SettingsError", "LibraryError",
+    "TrajgenError", "ScenarioError", "SettingsError", "SpecError", "LibraryError",
     "Solver", "solve", "find_trajgen", "write_trajectory",
 ]
 
@@ -72,6 +72,17 @@ class SettingsError(TrajgenError, ValueError):
 
     def __init__(self, field, reason):
         super().__init__(f"{field}: {reason}")
+        self.field = field
+        self.reason = reason
+
+
+class SpecError(TrajgenError, ValueError):
+    """A spec trajgen refuses; .field ("vehicle.mass") and .reason are those
+    of trajgen's message, .path the spec file."""
+
+    def __init__(self, path, field, reason):
+        super().__init__(f"{path}: {field}: {reason}")
+        self.path = path
         self.field = field
         self.reason = reason
 
@@ -186,6 +197,12 @@ def library_info(spec, trajgen=None):
         raise LibraryError(f"{exe}: cannot be run: {e}") from e
     if done.returncode != 0:
         why = done.stderr.strip() or f"exited with status {done.returncode}"
+        # "trajgen library: <spec>: <field>: <reason>" is a refused spec (docs/spec.md, "Errors").
+        prefix = f"trajgen library: {os.fspath(spec)}: "
+        last = why.splitlines()[-1]
+        if last.startswith(prefix) and ": " in last[len(prefix):]:
+            field, reason = last[len(prefix):].split(": ", 1)
+            raise SpecError(os.fspath(spec), field, reason)
         raise LibraryError(why)
     try:
         info = json.loads(done.stdout)
@@ -573,7 +590,7 @@ def main(argv=None):
         trajectory = solve(a.spec, scenario, trajgen=a.trajgen, cost_passes=a.cost_passes,
                            max_iterations=a.max_iterations, qp_budget=a.qp_budget)
     except (OSError, ValueError, TrajgenError) as e:
-        print(f"trajgen.py: {a.scenario if isinstance(e, ScenarioError) else 'error'}: {e}", file=sys.stderr)
+        print(f"trajgen.py: {a.scenario + ': ' if isinstance(e, ScenarioError) else ''}{e}", file=sys.stderr)
         return 2
     if a.output:
         write_trajectory(trajectory, a.output)

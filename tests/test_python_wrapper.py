@@ -98,6 +98,21 @@ def main():
         check(r.returncode == 0 and r.stdout.strip() == copy and a.read() == b.read(),
               "trajgen library -o FILE copies the cached library and prints FILE")
 
+    r = run("library")
+    check(r.returncode == 2 and "expected SPEC" in r.stderr, f"trajgen library without SPEC: exit 2 ({r.stderr.strip()})")
+    bad_spec = os.path.join(WORK, "bad_spec.json")
+    with open(SPEC, encoding="utf-8") as f:
+        spec = json.load(f)
+    spec["vehicle"]["mass"] = -1
+    with open(bad_spec, "w", encoding="utf-8") as f:
+        json.dump(spec, f)
+    try:
+        trajgen.Solver(bad_spec, trajgen=TRAJGEN)
+        check(False, "a bad spec is refused")
+    except trajgen.SpecError as e:
+        check(e.field == "vehicle.mass" and e.reason.startswith("must be > 0"),
+              f"a bad spec is refused naming the field: SpecError: {e}")
+
     solver = trajgen.Solver(SPEC, trajgen=TRAJGEN)
     check(solver.library_path == info["library"] and solver.workspace_bytes == info["workspace_bytes"],
           f"Solver loads {solver.library_path}, workspace {solver.workspace_bytes} B")
