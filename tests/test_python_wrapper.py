@@ -20,6 +20,7 @@ import sys
 import tempfile
 
 TRAJGEN, SOURCE = sys.argv[1], sys.argv[2]
+sys.dont_write_bytecode = True  # nothing written into the source tree
 sys.path.insert(0, os.path.join(SOURCE, "python"))
 import trajgen  # noqa: E402
 
