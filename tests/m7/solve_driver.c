@@ -4,7 +4,7 @@
  * spec (-DTG_SPEC_HEADER="ascent_n10/trajgen_solver.h" -DTG_SPEC=ascent_n10
  * -DTG_SPEC_UPPER=ASCENT_N10), with a static workspace. Prints the status and
  * every number of the answer as the hex bit pattern of the double, so that the
- * text needs no printf (newlib-nano has no %g) and loses nothing:
+ * text needs no printf (newlib-nano has no %g) and loses nothing, per scenario:
  *   status NAME CODE
  *   iterations SCP_ITERATIONS
  *   qp_iterations QP_ITERATIONS
@@ -15,7 +15,10 @@
  * m7_solve.sh compares the two texts. m7_mark_begin / m7_mark_end bracket the
  * solve for the instruction-counting plugin (scripts/m7_footprint.sh), which
  * builds with -DM7_MEASURE_STACK: a last line "stack_used BYTES", the stack
- * below main's frame that the solve wrote (painted before it). */
+ * below main's frame that the solves wrote (painted before them).
+ * -DTG_SCENARIOS_HEADER="file.h" (bench/cortex_m7/scenarios_to_c.py) solves
+ * that header's scenarios instead, one after the other, each bracketed by the
+ * marks (bench/cortex_m7/solves.sh); the text is then one block per scenario. */
 #include <stdint.h>
 #include <string.h>
 
@@ -35,7 +38,17 @@ void semihost_puts(const char *s);
 #define PUT(s) fputs(s, stdout)
 #endif
 
+#ifdef TG_SCENARIOS_HEADER
+#include TG_SCENARIOS_HEADER
+#else
 #include "../example_scenario.h"
+#define TG_SCENARIO_COUNT 1
+#define TG_SCENARIO_MAX_OBSTACLES TG_EXAMPLE_OBSTACLES
+static void tg_bench_scenario(int k, tg_scenario *sc, tg_obstacle *obstacles) {
+  (void)k;
+  tg_example_scenario(sc, obstacles);
+}
+#endif
 
 /* Real functions (not inlined), so that their entries can be marked. */
 __attribute__((noinline)) void m7_mark_begin(void) { __asm__ volatile(""); }
@@ -43,7 +56,7 @@ __attribute__((noinline)) void m7_mark_end(void) { __asm__ volatile(""); }
 
 static double workspace[WORKSPACE_DOUBLES]; /* .bss: no heap on the target */
 static tg_point points[POINTS];
-static tg_obstacle obstacles[4];
+static tg_obstacle obstacles[TG_SCENARIO_MAX_OBSTACLES];
 
 
 static char *put_str(char *p, const char *s) {
@@ -90,16 +103,15 @@ static unsigned long stack_used(void) {
 }
 #endif
 
-int main(void) {
-  char line[400], *p;
+/* Solves scenario k and prints its block; returns the status. */
+static int solve_and_print(int k) {
+  static char line[400]; /* static: the frame under the solve stays small */
+  char *p;
   tg_scenario sc;
   tg_solve_info info;
   int status, i;
-  tg_example_scenario(&sc, obstacles);
+  tg_bench_scenario(k, &sc, obstacles);
   memset(&info, 0, sizeof info);
-#if defined(__arm__) && defined(M7_MEASURE_STACK)
-  paint_stack();
-#endif
   m7_mark_begin();
   status = SOLVE_WITH(workspace, sizeof workspace, NULL, &sc, points, &info, NULL, NULL);
   m7_mark_end();
@@ -120,14 +132,25 @@ int main(void) {
     const tg_point *q = &points[i];
     const double v[13] = {q->t, q->x, q->y, q->z, q->v, q->gamma, q->psi, q->a, q->omega_gamma, q->omega_psi,
                           q->thrust, q->bank, q->alpha};
-    int k;
+    int c;
     p = put_str(line, "point ");
     p = put_int(p, i);
-    for (k = 0; k < 13; ++k) p = put_bits(p, v[k]);
+    for (c = 0; c < 13; ++c) p = put_bits(p, v[c]);
     p = put_str(p, "\n");
     *p = '\0';
     PUT(line);
   }
+  return status;
+}
+
+int main(void) {
+  int k, all_feasible = 1;
+#if defined(__arm__) && defined(M7_MEASURE_STACK)
+  char line[40], *p;
+  paint_stack();
+#endif
+  for (k = 0; k < TG_SCENARIO_COUNT; ++k)
+    if (solve_and_print(k) != TG_STATUS_FEASIBLE) all_feasible = 0;
 #if defined(__arm__) && defined(M7_MEASURE_STACK)
   {
     unsigned long used = stack_used();
@@ -144,5 +167,5 @@ int main(void) {
     PUT(line);
   }
 #endif
-  return status == TG_STATUS_FEASIBLE ? 0 : 1;
+  return all_feasible ? 0 : 1;
 }
