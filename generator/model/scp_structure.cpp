@@ -71,10 +71,44 @@ ScpStructure build_scp_structure(const Spec& spec) {
   };
 
   auto tvar = [&](int k) { return k >= 1 && k <= N ? s.time + (k - 1) : -1; };
-  // Local variable lists of each row kind, as global indices (-1: fixed).
-  std::vector<int> seg_vars(static_cast<size_t>(N + 1) * kSegmentLocals);
+
+  // Each family of G rows described once: instance i (1-based) has `rows`
+  // consecutive rows from first + (i - 1) rows, every one over the same local
+  // variables (global indices, -1: fixed data); the pattern gets their
+  // entries, the family's position table their places, [instance][row][local].
+  struct RowFamily {
+    int first, instances, rows;
+    std::vector<int> locals;  // [instance][locals per row]
+    std::vector<int>* positions;
+    int width() const { return static_cast<int>(locals.size()) / instances; }
+    int* at(int i) { return &locals[static_cast<size_t>(i - 1) * width()]; }
+    const int* of(int i) const { return &locals[static_cast<size_t>(i - 1) * width()]; }
+  };
+  auto family = [](int first, int instances, int rows, int width, std::vector<int>* positions) {
+    return RowFamily{first, instances, rows, std::vector<int>(static_cast<size_t>(instances) * width), positions};
+  };
+  RowFamily clearance = family(s.row_clearance, N, cap, kClearanceLocals, &s.clearance_pos);
+  for (int i = 1; i <= N; ++i) {
+    int* v = clearance.at(i);
+    for (int c = 0; c < 3; ++c) v[c] = var(i, c);
+    v[3] = s.slack_clearance + (i - 1);
+    v[4] = tvar(i);
+  }
+  RowFamily segment_clearance =
+      family(s.row_segment_clearance, N + 1, seg_slots, kSegmentClearanceLocals, &s.segment_clearance_pos);
   for (int i = 1; i <= N + 1; ++i) {
-    int* v = &seg_vars[static_cast<size_t>(i - 1) * kSegmentLocals];
+    int* v = segment_clearance.at(i);
+    for (int c = 0; c < 3; ++c) {
+      v[c] = var(i - 1, c);
+      v[3 + c] = var(i, c);
+    }
+    v[6] = tvar(i - 1);
+    v[7] = tvar(i);
+    v[8] = s.slack_segment + (i - 1);
+  }
+  RowFamily segment = family(s.row_segment, N + 1, kSegmentRows, kSegmentLocals, &s.segment_pos);
+  for (int i = 1; i <= N + 1; ++i) {
+    int* v = segment.at(i);
     for (int c = 0; c < 3; ++c) {
       v[c] = var(i - 2, c);
       v[3 + c] = var(i - 1, c);
@@ -84,20 +118,9 @@ ScpStructure build_scp_structure(const Spec& spec) {
     v[10] = var(i, 3);
     v[11] = s.slack_segment + (i - 1);
   }
-  std::vector<int> segc_vars(static_cast<size_t>(N + 1) * kSegmentClearanceLocals);
-  for (int i = 1; i <= N + 1; ++i) {
-    int* v = &segc_vars[static_cast<size_t>(i - 1) * kSegmentClearanceLocals];
-    for (int c = 0; c < 3; ++c) {
-      v[c] = var(i - 1, c);
-      v[3 + c] = var(i, c);
-    }
-    v[6] = tvar(i - 1);
-    v[7] = tvar(i);
-    v[8] = s.slack_segment + (i - 1);
-  }
-  std::vector<int> spc_vars(static_cast<size_t>(N) * kSpacingLocals);
+  RowFamily spacing = family(s.row_spacing, N, 2, kSpacingLocals, &s.spacing_pos);
   for (int i = 1; i <= N; ++i) {
-    int* v = &spc_vars[static_cast<size_t>(i - 1) * kSpacingLocals];
+    int* v = spacing.at(i);
     for (int c = 0; c < 3; ++c) {
       v[c] = var(i - 1, c);
       v[3 + c] = var(i, c);
@@ -105,38 +128,20 @@ ScpStructure build_scp_structure(const Spec& spec) {
     }
     v[9] = s.slack_spacing + (i - 1);
   }
+  // One local each: the slacks' "-s <= 0" and the bounds of x y z v.
+  RowFamily slack = family(s.row_slack, s.n_slacks(), 1, 1, &s.slack_pos);
+  for (int k = 0; k < s.n_slacks(); ++k) slack.locals[static_cast<size_t>(k)] = nw + k;
+  RowFamily lower = family(s.row_lower, nw, 1, 1, &s.lower_pos);
+  RowFamily upper = family(s.row_upper, nw, 1, 1, &s.upper_pos);
+  for (int k = 0; k < nw; ++k) lower.locals[static_cast<size_t>(k)] = upper.locals[static_cast<size_t>(k)] = k;
+  const RowFamily* families[] = {&clearance, &segment_clearance, &segment, &spacing, &slack, &lower, &upper};
 
   PatternBuilder g(m, n);
-  for (int i = 1; i <= N; ++i)
-    for (int j = 0; j < cap; ++j) {
-      const int row = s.row_clearance + (i - 1) * cap + j;
-      for (int c = 0; c < 3; ++c) g.add(row, var(i, c));
-      g.add(row, s.slack_clearance + (i - 1));
-      g.add(row, tvar(i));
-    }
-  for (int i = 1; i <= N + 1; ++i)
-    for (int k = 0; k < seg_slots; ++k)
-      for (int l = 0; l < kSegmentClearanceLocals; ++l) {
-        const int col = segc_vars[static_cast<size_t>(i - 1) * kSegmentClearanceLocals + l];
-        if (col >= 0) g.add(s.row_segment_clearance + (i - 1) * seg_slots + k, col);
-      }
-  for (int i = 1; i <= N + 1; ++i)
-    for (int r = 0; r < kSegmentRows; ++r)
-      for (int l = 0; l < kSegmentLocals; ++l) {
-        const int col = seg_vars[static_cast<size_t>(i - 1) * kSegmentLocals + l];
-        if (col >= 0) g.add(s.row_segment + (i - 1) * kSegmentRows + r, col);
-      }
-  for (int i = 1; i <= N; ++i)
-    for (int r = 0; r < 2; ++r)
-      for (int l = 0; l < kSpacingLocals; ++l) {
-        const int col = spc_vars[static_cast<size_t>(i - 1) * kSpacingLocals + l];
-        if (col >= 0) g.add(s.row_spacing + 2 * (i - 1) + r, col);
-      }
-  for (int k = 0; k < s.n_slacks(); ++k) g.add(s.row_slack + k, nw + k);
-  for (int k = 0; k < nw; ++k) {
-    g.add(s.row_lower + k, k);
-    g.add(s.row_upper + k, k);
-  }
+  for (const RowFamily* f : families)
+    for (int i = 1; i <= f->instances; ++i)
+      for (int r = 0; r < f->rows; ++r)
+        for (int l = 0; l < f->width(); ++l)
+          if (f->of(i)[l] >= 0) g.add(f->first + (i - 1) * f->rows + r, f->of(i)[l]);
 
   // P: diagonal of everything (slacks too, so regularisation has a slot),
   // the spacing chain between neighbouring points, the robustness block.
@@ -177,35 +182,13 @@ ScpStructure build_scp_structure(const Spec& spec) {
       s.time_pos.push_back(col < 0 ? -1 : a.position(i - 1, col));
     }
 
-  auto gpos = [&](int row, int col) { return col < 0 ? -1 : g.position(row, col); };
-  for (int i = 1; i <= N; ++i)
-    for (int j = 0; j < cap; ++j) {
-      const int row = s.row_clearance + (i - 1) * cap + j;
-      for (int c = 0; c < 3; ++c) s.clearance_pos.push_back(gpos(row, var(i, c)));
-      s.clearance_pos.push_back(gpos(row, s.slack_clearance + (i - 1)));
-      s.clearance_pos.push_back(gpos(row, tvar(i)));
-    }
-  for (int i = 1; i <= N + 1; ++i)
-    for (int k = 0; k < seg_slots; ++k)
-      for (int l = 0; l < kSegmentClearanceLocals; ++l)
-        s.segment_clearance_pos.push_back(
-            gpos(s.row_segment_clearance + (i - 1) * seg_slots + k,
-                 segc_vars[static_cast<size_t>(i - 1) * kSegmentClearanceLocals + l]));
-  for (int i = 1; i <= N + 1; ++i)
-    for (int r = 0; r < kSegmentRows; ++r)
-      for (int l = 0; l < kSegmentLocals; ++l)
-        s.segment_pos.push_back(gpos(s.row_segment + (i - 1) * kSegmentRows + r,
-                                     seg_vars[static_cast<size_t>(i - 1) * kSegmentLocals + l]));
-  for (int i = 1; i <= N; ++i)
-    for (int r = 0; r < 2; ++r)
-      for (int l = 0; l < kSpacingLocals; ++l)
-        s.spacing_pos.push_back(gpos(s.row_spacing + 2 * (i - 1) + r,
-                                     spc_vars[static_cast<size_t>(i - 1) * kSpacingLocals + l]));
-  for (int k = 0; k < s.n_slacks(); ++k) s.slack_pos.push_back(gpos(s.row_slack + k, nw + k));
-  for (int k = 0; k < nw; ++k) {
-    s.lower_pos.push_back(gpos(s.row_lower + k, k));
-    s.upper_pos.push_back(gpos(s.row_upper + k, k));
-  }
+  for (const RowFamily* f : families)
+    for (int i = 1; i <= f->instances; ++i)
+      for (int r = 0; r < f->rows; ++r)
+        for (int l = 0; l < f->width(); ++l) {
+          const int col = f->of(i)[l];
+          f->positions->push_back(col < 0 ? -1 : g.position(f->first + (i - 1) * f->rows + r, col));
+        }
   for (int k = 0; k < n; ++k) s.p_diag_pos.push_back(p.position(k, k));
   for (int i = 1; i < N; ++i)
     for (int c = 0; c < 3; ++c) s.p_chain_pos.push_back(p.position(var(i, c), var(i + 1, c)));
