@@ -152,7 +152,14 @@ TEST_CASE("random_scenario_valid refuses a spec that cannot hold the draw", "[ra
   spec = spec_test::paper_spec();
   spec.obstacle_capacity = 8;  // only draws of exactly 4 + 4 fit: redrawn until one comes
   CHECK(trajgen::random_scenario_valid(1, spec).obstacles.size() == 8);
-  spec = spec_test::paper_spec();
-  spec.state_bounds.z = {20, 50};  // the fixed start z = 10 is out
-  CHECK(spec_test::starts_with(spec_test::error_of([&] { trajgen::random_scenario_valid(1, spec); }), "start.z: 10 is outside"));
+}
+
+TEST_CASE("random_scenario_valid places the draw in the spec's bounds", "[random]") {
+  trajgen::Spec spec = spec_test::paper_spec();
+  spec.state_bounds.z = {20, 50};  // the paper's start z = 10 is out: once refused, now placed in the bounds
+  const trajgen::Scenario s = trajgen::random_scenario_valid(1, spec);
+  CHECK_NOTHROW(trajgen::validate_scenario(s, &spec));
+  CHECK(s.z0 == Approx(20 + 10 * 30.0 / 50));  // the paper's z = 10 of [0, 50], mapped to [20, 50]
+  CHECK(s.x0 == 0);                           // x and y bounds are the paper's: unchanged
+  CHECK(s.xg == 100);
 }

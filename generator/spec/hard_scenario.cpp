@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "spec/random_stream.hpp"
+#include "spec/scenario_frame.hpp"
 
 namespace trajgen {
 namespace {
@@ -15,12 +16,13 @@ constexpr double kPi = 3.141592653589793;
 using L = HardScenarioLimits;
 
 // An obstacle, its shape drawn from the hard ranges: semi-axes log-uniform
-// (median 8.7 m: uniform ones filled the corridor so that no start found a
-// way through 20 of 20 scenarios), exponents uniform.
-Obstacle draw_shape(RandomStream& rng) {
+// (median 8.7 m in the paper's frame: uniform ones filled the corridor so
+// that no start found a way through 20 of 20 scenarios), exponents uniform.
+Obstacle draw_shape(RandomStream& rng, const ScenarioFrame& f) {
   Obstacle o;
-  for (std::size_t a = 0; a < 3; ++a)
-    o.semi_axes[a] = std::exp(rng.uniform(std::log(L::kMinSemiAxis), std::log(L::kMaxSemiAxis)));
+  for (int a = 0; a < 3; ++a)
+    o.semi_axes[a] =
+        std::exp(rng.uniform(std::log(f.length(a, L::kMinSemiAxis)), std::log(f.length(a, L::kMaxSemiAxis))));
   for (std::size_t a = 0; a < 3; ++a) o.exponents[a] = rng.uniform(L::kMinExponent, L::kMaxExponent);
   return o;
 }
@@ -37,24 +39,26 @@ bool ends_clear(const Scenario& s, const Obstacle& o, const Spec& spec) {
 }
 
 // A stationary obstacle in the corridor around the line.
-Obstacle stationary(const Scenario& s, RandomStream& rng) {
-  Obstacle o = draw_shape(rng);
+Obstacle stationary(const Scenario& s, RandomStream& rng, const ScenarioFrame& f) {
+  Obstacle o = draw_shape(rng, f);
   const auto c = on_line(s, rng.uniform(0.1, 0.9));
-  o.center = {c[0], c[1] + rng.uniform(-35, 35), c[2] + rng.uniform(-15, 25)};
+  o.center = {c[0], c[1] + rng.uniform(f.length(1, -35), f.length(1, 35)),
+              c[2] + rng.uniform(f.length(2, -15), f.length(2, 25))};
   return o;
 }
 
 // A moving obstacle whose centre is on the line at fraction f at time t_c,
-// t_c near when a vehicle at 8 to 12 m/s gets there.
-Obstacle crossing(const Scenario& s, RandomStream& rng) {
-  Obstacle o = draw_shape(rng);
+// t_c near when a vehicle within the spec's speed bounds gets there.
+Obstacle crossing(const Scenario& s, RandomStream& rng, const ScenarioFrame& fr) {
+  Obstacle o = draw_shape(rng, fr);
   const double f = rng.uniform(L::kMinCrossFraction, L::kMaxCrossFraction);
   const double length = std::sqrt((s.xg - s.x0) * (s.xg - s.x0) + (s.yg - s.y0) * (s.yg - s.y0) +
                                   (s.zg - s.z0) * (s.zg - s.z0));
-  const double arrival = f * length / rng.uniform(8.0, 12.0);
-  const double tc = std::fmin(std::fmax(arrival + rng.uniform(-1.0, 1.0), L::kMinCrossTime), L::kMaxCrossTime);
+  const double arrival = f * length / rng.uniform(fr.v_lo(), fr.v_hi());
+  const double tc = std::fmin(std::fmax(arrival + rng.uniform(fr.time(-1.0), fr.time(1.0)), fr.time(L::kMinCrossTime)),
+                              fr.time(L::kMaxCrossTime));
   o.moving = true;
-  o.speed = rng.uniform(1.0, 5.0);
+  o.speed = rng.uniform(fr.speed(1.0), fr.speed(5.0));
   // Mostly across the line (heading within 60 deg of +-y), gently up or down.
   o.heading = (rng.unit() < 0.5 ? 0.5 : -0.5) * kPi + rng.uniform(-kPi / 3, kPi / 3);
   o.path_angle = rng.uniform(-0.3, 0.3);
@@ -66,21 +70,22 @@ Obstacle crossing(const Scenario& s, RandomStream& rng) {
 
 // A stationary obstacle whose centre is within kNearDistance of the start
 // or the goal; pushed away along its direction from that end until clear.
-Obstacle near_end(const Scenario& s, RandomStream& rng, const Spec& spec) {
-  Obstacle o = draw_shape(rng);
+Obstacle near_end(const Scenario& s, RandomStream& rng, const Spec& spec, const ScenarioFrame& f) {
+  Obstacle o = draw_shape(rng, f);
   const bool at_start = rng.unit() < 0.5;
   const std::array<double, 3> end = at_start ? std::array<double, 3>{s.x0, s.y0, s.z0}
                                              : std::array<double, 3>{s.xg, s.yg, s.zg};
   const double heading = rng.uniform(-kPi, kPi), elevation = rng.uniform(-0.6, 0.6);
   const std::array<double, 3> dir = {std::cos(heading) * std::cos(elevation),
                                      std::sin(heading) * std::cos(elevation), std::sin(elevation)};
-  // Shrink the body until some distance below kNearDistance keeps the end clear.
+  // Shrink the body until some distance below kNearDistance keeps the end
+  // clear (distances in the paper's frame, stretched per axis).
   for (int shrink = 0; shrink < 40; ++shrink) {
     for (double d = 2.0; d <= L::kNearDistance - 1.0; d += 0.5) {
-      for (std::size_t a = 0; a < 3; ++a) o.center[a] = end[a] + d * dir[a];
+      for (int a = 0; a < 3; ++a) o.center[a] = end[a] + f.length(a, d * dir[a]);
       if (ends_clear(s, o, spec)) return o;
     }
-    for (double& r : o.semi_axes) r = std::fmax(L::kMinSemiAxis, 0.85 * r);
+    for (int a = 0; a < 3; ++a) o.semi_axes[a] = std::fmax(f.length(a, L::kMinSemiAxis), 0.85 * o.semi_axes[a]);
   }
   return o;  // not clear: the caller redraws
 }
@@ -112,8 +117,9 @@ bool line_crossing(const Scenario& s, const Obstacle& o, double& time, double& f
 }
 
 Scenario hard_scenario_valid(unsigned long long seed, const Spec& spec) {
-  const Scenario ends = paper_endpoints();
-  validate_scenario(ends, &spec);  // a spec that refuses the fixed parts never will accept
+  const ScenarioFrame frame(spec.state_bounds);
+  const Scenario ends = frame.endpoints();
+  validate_scenario(ends, &spec);  // within the bounds by construction; checked all the same
   if (spec.obstacle_capacity < L::kMaxObstacles)
     throw InputError(fmt::format("obstacle_capacity: hard scenarios have up to {} obstacles; spec \"{}\" has room "
                                  "for {}", L::kMaxObstacles, spec.name, spec.obstacle_capacity));
@@ -134,9 +140,9 @@ Scenario hard_scenario_valid(unsigned long long seed, const Spec& spec) {
     throw InputError(fmt::format("clearance: no hard obstacle clear of the start and goal in {} draws (seed {})",
                                  kMaxDraws, seed));
   };
-  for (int k = 0; k < near; ++k) add([&] { return near_end(s, rng, spec); });
-  for (int k = 0; k < moving; ++k) add([&] { return crossing(s, rng); });
-  for (int k = near + moving; k < total; ++k) add([&] { return stationary(s, rng); });
+  for (int k = 0; k < near; ++k) add([&] { return near_end(s, rng, spec, frame); });
+  for (int k = 0; k < moving; ++k) add([&] { return crossing(s, rng, frame); });
+  for (int k = near + moving; k < total; ++k) add([&] { return stationary(s, rng, frame); });
   validate_scenario(s, &spec);
   return s;
 }

@@ -1,7 +1,10 @@
 // Hard scenarios (issue 9, item 4): the paper's start and goal among 10 to 20
 // obstacles with semi-axes up to 25 m and exponents up to 10, several moving
 // obstacles timed to cross the start-goal line about when the vehicle gets
-// there, and some obstacles just clear of the start or the goal.
+// there, and some obstacles just clear of the start or the goal. Lengths,
+// speeds and times are stated in the paper's frame and placed in the spec's
+// state bounds (spec/scenario_frame.hpp): the limits below hold as written
+// for the paper's bounds, scaled by the frame for others.
 // Deterministic from the seed on every platform (RandomStream); every draw
 // passes validate_scenario against the spec. Whether a feasible point exists
 // is NOT guaranteed: bench/results/hard_reference.json says, per seed,
@@ -28,8 +31,8 @@ struct HardScenarioLimits {
   static constexpr double kNearDistance = 30.0;
 };
 
-// Needs obstacle_capacity >= 20 and the paper's start and goal inside the
-// spec's bounds; throws InputError (naming the field) otherwise.
+// Needs obstacle_capacity >= 20; throws InputError (naming the field)
+// otherwise.
 Scenario hard_scenario_valid(unsigned long long seed, const Spec& spec);
 
 // Where and when moving obstacle o's centre crosses the start-goal line of

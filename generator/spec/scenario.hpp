@@ -70,23 +70,28 @@ constexpr double kMaxReference = 1e6;         // m, y_d and z_d
 constexpr std::size_t kMaxScenarioObstacles = 1000;  // without a spec
 
 // The paper's Monte Carlo draw (problem.md Sec. 5), deterministic in seed
-// on every platform (own generator, no std:: distributions). The draw may
-// put the start or goal inside an obstacle; see random_scenario_valid.
+// on every platform (own generator, no std:: distributions), in the paper's
+// own state bounds. The draw may put the start or goal inside an obstacle;
+// see random_scenario_valid.
 Scenario random_scenario(unsigned long long seed);
 
 // The first draw of seed's stream that is a valid scenario for spec (start
-// and goal clear, obstacle count within capacity): random_scenario(seed) is
+// and goal clear, obstacle count within capacity, every value within the
+// input rules), the paper's geometry placed in the spec's state bounds
+// (spec/scenario_frame.hpp): for the paper's bounds random_scenario(seed) is
 // the first draw of that stream, so the two agree whenever that one is
-// valid. Throws InputError if the spec cannot accept the fixed start/goal or
-// no valid draw comes within 10000 tries.
+// valid. Throws InputError if the spec has room for fewer than 8 obstacles
+// or no valid draw comes within 10000 tries.
 Scenario random_scenario_valid(unsigned long long seed, const Spec& spec);
 
 // The paper's fixed parts (problem.md Sec. 5), no obstacles: start
-// (0, 0, 10) at 8 m/s level along +x, goal (100, 0, 10), reference y = 0, z = 10.
+// (0, 0, 10) at 8 m/s level along +x, goal (100, 0, 10), reference y = 0,
+// z = 10 (ScenarioFrame().endpoints(); a spec's own: ScenarioFrame(bounds)).
 Scenario paper_endpoints();
 
 // Adversarial draws (generator/spec/adversarial_scenario.cpp): valid for
-// the spec but at the edges of every rule; the family is seed % 6.
+// the spec but at the edges of every rule, placed in the spec's state bounds
+// like random_scenario_valid; the family is seed % 6.
 constexpr int kAdversarialFamilies = 6;
 Scenario adversarial_scenario_valid(unsigned long long seed, const Spec& spec);
 const char* adversarial_family(unsigned long long seed);
