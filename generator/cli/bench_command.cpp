@@ -1,6 +1,7 @@
 // trajgen bench SPEC [--count N] [--seed S] [--json FILE]
 // The paper's Monte Carlo experiment (problem.md Sec. 5) with the generated
-// solver: every answer is re-verified by the independent checker.
+// solver, for any spec (the scenarios are placed in its state bounds,
+// spec/scenario_frame.hpp): every answer is re-verified by the independent checker.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -28,7 +29,8 @@ const char* kBenchHelp =
     "usage: trajgen bench SPEC [--count N] [--seed S] [--json FILE] [--adversarial | --hard]\n"
     "\n"
     "Solves N (default 100) seeded Monte Carlo scenarios (problem.md Sec. 5; seeds\n"
-    "S, S+1, ...; default S = 1), verifies every answer with the independent checker,\n"
+    "S, S+1, ...; default S = 1), the paper's geometry placed in SPEC's state bounds\n"
+    "(docs/spec.md, \"Any spec's bounds\"), verifies every answer with the independent checker,\n"
     "and reports verified-feasible count, SCP iterations, solve-time percentiles,\n"
     "J_G and the flyability deviation Ad. \"verified\" is the checker's verdict at the\n"
     "points (formats.md's claim); over those answers it then counts segments that\n"
