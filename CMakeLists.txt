@@ -33,7 +33,9 @@ function(trajgen_component name)
     Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
 endfunction()
 
-trajgen_component(qp)
+# common/: what every part shares (InputError), headers only.
+trajgen_component(common)
+trajgen_component(qp trajgen_common)
 # The templates and runtime sources, embedded in the tool (cmake/embed_files.cmake,
 # generator/qp/embedded_files.hpp): an installed trajgen needs no source tree.
 file(GLOB trajgen_embedded CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.in
@@ -47,7 +49,7 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/embedded_files.cpp
   DEPENDS ${trajgen_embedded} ${PROJECT_BINARY_DIR}/embedded_files.txt ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding templates/ and runtime/ in trajgen" VERBATIM)
 target_sources(trajgen_qp PRIVATE ${PROJECT_BINARY_DIR}/embedded_files.cpp)
-trajgen_component(spec)
+trajgen_component(spec trajgen_common)
 trajgen_component(model trajgen_spec trajgen_qp)
 trajgen_component(verify trajgen_spec)
 

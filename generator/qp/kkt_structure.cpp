@@ -5,7 +5,7 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 #include <fmt/format.h>
-#include "spec/spec.hpp"
+#include "common/input_error.hpp"
 
 namespace trajgen {
 namespace {

@@ -11,7 +11,7 @@
 #include "qp/qp_harness.hpp"
 #include "qp/qp_json.hpp"
 #include "qp/qps_reader.hpp"
-#include "spec/spec.hpp"
+#include "common/input_error.hpp"
 
 namespace trajgen {
 namespace {

@@ -10,7 +10,7 @@
 #include "qp/kkt_structure.hpp"
 #include "qp/template_fill.hpp"
 #include "qp/wcet_model.hpp"
-#include "spec/spec.hpp"
+#include "common/input_error.hpp"
 
 namespace trajgen {
 namespace {

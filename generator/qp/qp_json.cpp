@@ -4,7 +4,7 @@
 #include <fstream>
 #include <fmt/format.h>
 #include "qp/kkt_structure.hpp"
-#include "spec/spec.hpp"
+#include "common/input_error.hpp"
 
 namespace trajgen {
 namespace {

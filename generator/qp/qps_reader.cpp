@@ -11,7 +11,7 @@
 #include <vector>
 #include <fmt/format.h>
 #include "qp/csc_builder.hpp"
-#include "spec/spec.hpp"
+#include "common/input_error.hpp"
 
 namespace trajgen {
 namespace {

@@ -3,8 +3,9 @@
 // reads only this struct, never the JSON.
 #pragma once
 #include <string>
-#include <stdexcept>
 #include <nlohmann/json.hpp>
+
+#include "common/input_error.hpp"  // what a bad spec throws
 
 namespace trajgen {
 
@@ -80,12 +81,6 @@ struct Spec {
   double turn_margin = 0.4;    // epsilon_c of Table 4
   QpSettings qp;
   ScpSettings scp;
-};
-
-// A bad spec or scenario: what() is one line "<field>: <reason>", the field
-// written as a JSON path such as "vehicle.mass" or "obstacles[2].semi_axes[1]".
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
 };
 
 // Sane limits of the validator (docs/spec.md).
