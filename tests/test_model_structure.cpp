@@ -2,9 +2,12 @@
 // entry points at the CSC slot of the (row, column) it claims.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <set>
+#include <vector>
 #include "model/scp_structure.hpp"
 #include "model/layout_emitter.hpp"
+#include "qp/c_literals.hpp"
 
 using namespace trajgen;
 
@@ -100,9 +103,18 @@ TEST_CASE("layout tables point at their (row, column)", "[model]") {
 
 TEST_CASE("C literals read back to the same double", "[model]") {
   for (double v : {0.1, 8.0, -1.0, 1e-30, 3.7975, 0.7853981633974483, 1e300}) {
-    const std::string s = layout_c_double(v);
+    const std::string s = c_double(v);
     CHECK(std::stod(s) == v);
     CHECK(s.find_first_of(".eE") != std::string::npos);
   }
-  CHECK_THROWS(layout_c_double(1.0 / 0.0));
+  CHECK_THROWS(c_double(1.0 / 0.0));
+  CHECK_THROWS(c_double(std::nan("")));
+}
+
+TEST_CASE("C initialisers: the two layouts of the emitters", "[model]") {
+  CHECK(c_int_array({}) == "{ 0 }");  // C has no zero-length arrays
+  CHECK(c_int_array({1, -2, 3}) == "{ 1, -2, 3 }");
+  CHECK(c_int_array(std::vector<int>(40, 1000)).find("\n ") != std::string::npos);  // wrapped
+  CHECK(c_int_array({1, 2, 3}, 2, true) == "{\n  1, 2,\n  3,\n}");
+  CHECK(c_initializer({"0.5", "1.0", "2.0"}, 2) == "{\n  0.5, 1.0,\n  2.0\n}");
 }

@@ -2,6 +2,7 @@
 #include "model/layout_emitter.hpp"
 #include "qp/emitted_file.hpp"
 #include "model/runtime_wcet.hpp"
+#include "qp/c_literals.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -11,24 +12,12 @@
 
 namespace trajgen {
 
-std::string layout_c_double(double value) {
-  if (!std::isfinite(value)) throw std::runtime_error("layout: non-finite constant");
-  std::string s = fmt::format("{}", value);
-  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
-  return s;
-}
-
 namespace {
 
+// "const int name[n] = {...};": 16 a row, each followed by ','.
 std::string int_table(const char* name, const std::vector<int>& values) {
-  std::string s = fmt::format("const int {}[{}] = {{", name, values.empty() ? 1 : values.size());
-  if (values.empty()) s += "0";
-  for (size_t k = 0; k < values.size(); ++k) {
-    if (k % 16 == 0) s += "\n ";
-    s += fmt::format(" {},", values[k]);
-  }
-  s += "\n};\n\n";
-  return s;
+  return fmt::format("const int {}[{}] = {};\n\n", name, values.empty() ? 1 : values.size(),
+                     c_int_array(values, 16, true));
 }
 
 }  // namespace
@@ -48,7 +37,7 @@ void emit_layout(const Spec& spec, const ScpStructure& st, long long runtime_wor
     h << "#define " << name << " " << value << "\n";
   };
   auto defi = [&](const char* name, long long v) { def(name, v < 0 ? fmt::format("({})", v) : fmt::format("{}", v)); };
-  auto defd = [&](const char* name, double v) { def(name, v < 0 ? "(" + layout_c_double(v) + ")" : layout_c_double(v)); };
+  auto defd = [&](const char* name, double v) { def(name, v < 0 ? "(" + c_double(v) + ")" : c_double(v)); };
   h << "/* Sizes */\n";
   defi("TG_N", st.points);
   defi("TG_CAPACITY", st.capacity);

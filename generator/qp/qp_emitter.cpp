@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include "qp/condensed_structure.hpp"
 #include "qp/kkt_structure.hpp"
+#include "qp/c_literals.hpp"
 #include "qp/template_fill.hpp"
 #include "qp/wcet_model.hpp"
 #include "common/input_error.hpp"
@@ -287,9 +288,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   {
     std::vector<std::string> pow2;
     for (int e = -20; e <= 20; ++e) pow2.push_back(c_double(std::ldexp(1.0, e)));
-    std::string t = "{";
-    for (size_t i = 0; i < pow2.size(); ++i) t += (i % 6 == 0 ? "\n  " : " ") + pow2[i] + (i + 1 < pow2.size() ? "," : "");
-    v["POW2_TABLE"] = t + "\n}";
+    v["POW2_TABLE"] = c_initializer(pow2, 6);
   }
   table("P_COLPTR", pattern.P.colptr);
   table("P_ROWIND", pattern.P.rowind);

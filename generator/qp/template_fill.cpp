@@ -48,27 +48,4 @@ std::string read_template(const std::string& name) {
   return ss.str();
 }
 
-std::string c_int_array(const std::vector<int>& values) {
-  if (values.empty()) return "{ 0 }";
-  std::string out = "{";
-  size_t line = 1;
-  for (size_t i = 0; i < values.size(); ++i) {
-    std::string item = fmt::format("{}{}", values[i], i + 1 < values.size() ? "," : "");
-    if (line + item.size() + 1 > 100) {
-      out += "\n ";
-      line = 1;
-    }
-    out += " " + item;
-    line += item.size() + 1;
-  }
-  out += " }";
-  return out;
-}
-
-std::string c_double(double value) {
-  std::string s = fmt::format("{}", value);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a double literal
-  return s;
-}
-
 }  // namespace trajgen
