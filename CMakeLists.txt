@@ -36,6 +36,11 @@ endfunction()
 # common/: what every part shares (InputError), headers only.
 trajgen_component(common)
 trajgen_component(qp trajgen_common)
+# The flags the tool compiles emitted C with unless $TRAJGEN_CFLAGS says
+# otherwise (generator/qp/c_compiler.hpp: `solve`, `bench`, `qp`, `bench-qp`).
+set(TRAJGEN_DEFAULT_CFLAGS "-O2" CACHE STRING "C flags trajgen compiles emitted code with by default")
+set_property(SOURCE ${PROJECT_SOURCE_DIR}/generator/qp/c_compiler.cpp APPEND PROPERTY
+             COMPILE_DEFINITIONS "TRAJGEN_DEFAULT_CFLAGS=\"${TRAJGEN_DEFAULT_CFLAGS}\"")
 # The templates and runtime sources, embedded in the tool (cmake/embed_files.cmake,
 # generator/qp/embedded_files.hpp): an installed trajgen needs no source tree.
 file(GLOB trajgen_embedded CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.in

@@ -20,6 +20,7 @@
 #include "cli/runtime_library.hpp"
 #include "cli/solve_scenario.hpp"
 #include "model/generate_problem.hpp"
+#include "qp/c_compiler.hpp"
 #include "qp/qp_harness.hpp"
 #include "spec/scenario.hpp"
 
@@ -32,7 +33,8 @@ namespace {
 const char* kBenchQpHelp =
     "usage: trajgen bench-qp SPEC... [--scenarios K] [--repeats R]\n"
     "\n"
-    "Per spec: generation time, compile time of tg_qp.c at -O2, .text size, workspace\n"
+    "Per spec: generation time, compile time of tg_qp.c at the C flags ($TRAJGEN_CFLAGS,\n"
+    "default -O2; column cc_O2_s), .text size, workspace\n"
     "bytes, nnz(L), flops per factorisation, and IPM iterations and solve time per QP\n"
     "on the SCP subproblems of K (default 10) seeded Monte Carlo solves, each solved R\n"
     "(default 5) times. Times are medians.\n";
@@ -93,7 +95,7 @@ int run_bench_qp_command(const Args& args, std::ostream& out, std::ostream& err)
     for (int r = 0; r < 3; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
       std::string first_error;
-      if (run_logged(fmt::format("{} -std=c99 -O2 -c {} -o {}", c_compiler(), (dir / "tg_qp.c").string(),
+      if (run_logged(fmt::format("{} -std=c99 {} -c {} -o {}", c_compiler(), c_flags(), (dir / "tg_qp.c").string(),
                                  (dir / "tg_qp.o").string()),
                      dir / "cc.log", &first_error) != 0)
         throw std::runtime_error("compiling tg_qp.c failed: " + first_error);

@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 
 #include "cli/runtime_cache.hpp"
+#include "qp/c_compiler.hpp"
 #include "qp/embedded_files.hpp"
 #include "model/generate_problem.hpp"
 
@@ -56,18 +57,6 @@ std::vector<fs::path> sorted_files(const fs::path& dir, const std::vector<std::s
   }
   std::sort(files.begin(), files.end());
   return files;
-}
-
-std::string compiler() {
-  const char* cc = std::getenv("CC");
-  return (cc && *cc) ? cc : "cc";
-}
-
-// Optimisation flags for the runtime's shared object: $TRAJGEN_CFLAGS, else
-// -O2 (what the benchmarks quote).
-std::string optimisation_flags() {
-  const char* f = std::getenv("TRAJGEN_CFLAGS");
-  return (f && *f) ? f : "-O2";
 }
 
 std::vector<std::string> words(const std::string& s) {
@@ -111,7 +100,7 @@ std::string first_error(const fs::path& log) {
 // The log of a failure is moved to kept_log.
 void run_compiler(const std::vector<std::string>& argv, const fs::path& object, const fs::path& log,
                   const fs::path& kept_log) {
-  const std::string cc = compiler();
+  const std::string cc = c_compiler();
   std::string why;
   const std::string program = find_program(argv.at(0), why);
   if (program.empty())
@@ -195,7 +184,7 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
   }
 
   unsigned long long h = 14695981039346656037ULL;
-  hash_bytes(h, compiler() + " " + optimisation_flags());
+  hash_bytes(h, c_compiler() + " " + c_flags());
   for (const auto& f : sorted_files(generated_dir, {".c", ".h"})) hash_bytes(h, f.filename().string() + read_file(f));
   const auto runtime = sorted_files(runtime_dir, {".c", ".h"});
   for (const auto& f : runtime) hash_bytes(h, f.filename().string() + read_file(f));
@@ -216,9 +205,9 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
     // sources are beside it.
     fs::copy(generated_dir, staging.path / "generated", fs::copy_options::recursive);
     fs::copy(runtime_dir, staging.path / "runtime", fs::copy_options::recursive);
-    std::vector<std::string> argv = words(compiler());
+    std::vector<std::string> argv = words(c_compiler());
     argv.push_back("-std=c99");
-    const auto flags = words(optimisation_flags());
+    const auto flags = words(c_flags());
     argv.insert(argv.end(), flags.begin(), flags.end());
     argv.insert(argv.end(), {"-fPIC", "-shared", "-I" + (staging.path / "generated").string(),
                              "-I" + (staging.path / "runtime").string()});

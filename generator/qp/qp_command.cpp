@@ -19,7 +19,7 @@ namespace {
 const char* kUsage =
     "usage: trajgen qp INSTANCE [--emit DIR] [--tolerance T] [--max-iterations K]\n"
     "  Solves a QP (QP JSON, or QPS/SIF) with a solver emitted for its sparsity,\n"
-    "  compiled by $CC (default cc) -O2, and prints one JSON line:\n"
+    "  compiled by $CC (default cc) with $TRAJGEN_CFLAGS (default -O2), and prints one JSON line:\n"
     "  {\"status\":...,\"objective\":...,\"iterations\":...,\"solve_time_s\":...}\n"
     "  status: solved, max_iterations, primal_infeasible, dual_infeasible (unbounded),\n"
     "  numerical_error, or non_convex (P is not positive semidefinite: checked before\n"

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <fmt/format.h>
+#include "qp/c_compiler.hpp"
 #include "qp/template_fill.hpp"
 
 namespace trajgen {
@@ -52,11 +53,6 @@ std::string qp_status_name(int status) {
   }
 }
 
-std::string c_compiler() {
-  const char* cc = std::getenv("CC");
-  return cc && *cc ? std::string(cc) : std::string("cc");
-}
-
 int run_logged(const std::string& command, const std::filesystem::path& log, std::string* first_error) {
   int rc = std::system((command + " > " + quoted(log) + " 2>&1").c_str());
   if (rc != 0 && first_error) {
@@ -93,7 +89,7 @@ CompiledQpSolver::CompiledQpSolver(const QpPattern& pattern, const std::filesyst
     std::ofstream out(dir / "driver.c", std::ios::binary);
     out << fill_template(read_template("qp_driver.c.in"), v, "qp_driver.c.in");
   }
-  std::string cmd = fmt::format("{} -O2 {} -o {} {} {}", c_compiler(), extra_flags, quoted(dir / "driver"),
+  std::string cmd = fmt::format("{} {} {} -o {} {} {}", c_compiler(), c_flags(), extra_flags, quoted(dir / "driver"),
                                 quoted(dir / "driver.c"), quoted(dir / (options.prefix + ".c")));
   std::string err;
   auto t0 = std::chrono::steady_clock::now();

@@ -24,9 +24,6 @@ struct QpRunResult {
 // "solved", "max_iterations", "primal_infeasible", "dual_infeasible", "numerical_error".
 std::string qp_status_name(int status);
 
-// The system C compiler: $CC, else "cc".
-std::string c_compiler();
-
 // Runs `command` through the shell with output to `log`; returns the exit
 // code and, on failure, the log's first line in `first_error`.
 int run_logged(const std::string& command, const std::filesystem::path& log, std::string* first_error);
@@ -34,7 +31,7 @@ int run_logged(const std::string& command, const std::filesystem::path& log, std
 class CompiledQpSolver {
  public:
   // Emits the solver for `pattern` into dir, writes the driver and compiles
-  // it with c_compiler() -O2 (plus extra_flags). Throws std::runtime_error
+  // it with c_compiler() c_flags() (qp/c_compiler.hpp; plus extra_flags). Throws std::runtime_error
   // with the compiler's first error line on failure.
   CompiledQpSolver(const QpPattern& pattern, const std::filesystem::path& dir,
                    const EmitOptions& options = {}, const std::string& extra_flags = "");
