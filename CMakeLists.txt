@@ -15,7 +15,8 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The host tool is split into one static library per folder of generator/,
 # so that data flows one way: spec -> model -> qp (structure, emission) and
-# scenario -> verify. cli/ holds the command-line front end only.
+# scenario -> verify; host/ runs the compiled runtime; cli/ holds the
+# commands, on top of all of them.
 function(trajgen_component name)
   file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generator/${name}/*.cpp)
   if(srcs)
@@ -58,13 +59,19 @@ trajgen_component(spec trajgen_common)
 trajgen_component(model trajgen_spec trajgen_qp)
 trajgen_component(verify trajgen_spec)
 
-# The command line: everything but main() is a library, so that benchmarks
-# can drive the same solve path as `trajgen solve`.
+# host/: the compiled runtime in the host (RuntimeLibrary: generate, compile,
+# cache, load; the C ABI conversion; solve_scenario; QP dumps), for the
+# commands, the benchmarks and the tests.
+trajgen_component(host trajgen_model ${CMAKE_DL_LIBS})
+target_include_directories(trajgen_host PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+
+# The command line: every command (cli/*_command.cpp) and its options;
+# everything but main() is a library, so that benchmarks can drive the same
+# solve path as `trajgen solve`.
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generator/cli/*.cpp)
 list(REMOVE_ITEM cli_srcs ${PROJECT_SOURCE_DIR}/generator/cli/main.cpp)
 add_library(trajgen_cli STATIC ${cli_srcs})
-target_link_libraries(trajgen_cli PUBLIC trajgen_model trajgen_verify ${CMAKE_DL_LIBS})
-target_include_directories(trajgen_cli PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(trajgen_cli PUBLIC trajgen_host trajgen_verify)
 target_compile_options(trajgen_cli PRIVATE -Wall -Wextra)
 add_executable(trajgen ${PROJECT_SOURCE_DIR}/generator/cli/main.cpp)
 target_link_libraries(trajgen PRIVATE trajgen_cli)

@@ -17,8 +17,9 @@
 #include <fmt/format.h>
 
 #include "cli/arguments.hpp"
-#include "cli/runtime_library.hpp"
-#include "cli/solve_scenario.hpp"
+#include "host/runtime_library.hpp"
+#include "cli/solve_settings.hpp"
+#include "host/solve_scenario.hpp"
 #include "ipopt/solve_with_ipopt.hpp"
 #include "ipopt/start_points.hpp"
 #include "report/eq3_cost.hpp"

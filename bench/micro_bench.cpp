@@ -9,7 +9,7 @@
 #include <cstring>
 #include <vector>
 
-#include "cli/runtime_abi.hpp"
+#include "host/runtime_abi.hpp"
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
 #ifdef TRAJGEN_HAVE_IPOPT

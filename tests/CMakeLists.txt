@@ -40,6 +40,9 @@ foreach(src ${test_srcs})
     endif()
   else()
     target_link_libraries(${name} PRIVATE trajgen_cli)
+    if(TARGET tg_recover_lib)  # test_cli_check_command builds trajectories with the verifier's helpers
+      target_link_libraries(${name} PRIVATE tg_recover_lib)
+    endif()
   endif()
   target_compile_definitions(${name} PRIVATE
     TRAJGEN_BINARY="$<TARGET_FILE:trajgen>"

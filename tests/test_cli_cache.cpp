@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli/sha256.hpp"
+#include "host/sha256.hpp"
 #include "test_cli_support.hpp"
 
 namespace fs = std::filesystem;

@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "cli/runtime_library.hpp"
-#include "cli/solve_scenario.hpp"
+#include "host/runtime_library.hpp"
+#include "host/solve_scenario.hpp"
 #include "spec/scenario.hpp"
 #include "spec/scenario_warnings.hpp"
 #include "spec/spec.hpp"

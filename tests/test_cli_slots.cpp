@@ -9,8 +9,8 @@
 #include <cmath>
 #include <string>
 
-#include "cli/runtime_library.hpp"
-#include "cli/solve_scenario.hpp"
+#include "host/runtime_library.hpp"
+#include "host/solve_scenario.hpp"
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
 #include "verify/verifier.hpp"

@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <string>
-#include "cli/runtime_library.hpp"
-#include "cli/solve_scenario.hpp"
+#include "host/runtime_library.hpp"
+#include "host/solve_scenario.hpp"
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
 #include "verify/verifier.hpp"

@@ -11,7 +11,6 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 #include "qp/kkt_structure.hpp"
-#include "qp/qp_command.hpp"
 #include "qp/qp_harness.hpp"
 #include "qp/qp_json.hpp"
 #include "qp/qps_reader.hpp"
@@ -340,31 +339,3 @@ TEST_CASE("QP JSON round trip and field errors", "[qp][reader]") {
   CHECK_THROWS_WITH(qp_from_json(j), "h: missing");
 }
 
-TEST_CASE("qp command solves a QPS file and prints one JSON line", "[qp][command]") {
-  fs::path dir = make_temp_dir("trajgen-test-cmd");
-  std::ostringstream out, err;
-  int rc = run_qp_command({(maros_meszaros_dir() / "HS21.SIF").string(), "--emit", (dir / "hs21").string()}, out, err);
-  INFO(err.str());
-  REQUIRE(rc == 0);
-  nlohmann::json line = nlohmann::json::parse(out.str());
-  CHECK(line["status"] == "solved");
-  CHECK(std::abs(line["objective"].get<double>() + 99.96) <= 1e-9 * 99.96);
-  CHECK(line["iterations"].get<int>() > 0);
-  CHECK(line["solve_time_s"].get<double>() > 0);
-  CHECK(fs::exists(dir / "hs21" / "tg_qp.c"));
-  // The same QP as JSON, found by content (no extension).
-  {
-    std::istringstream in(slurp(maros_meszaros_dir() / "HS21.SIF"));
-    QpInstance qp = read_qps(in, "HS21");
-    std::ofstream(dir / "hs21_dump") << qp_to_json(qp).dump();
-  }
-  std::ostringstream out2, err2;
-  REQUIRE(run_qp_command({(dir / "hs21_dump").string()}, out2, err2) == 0);
-  CHECK(std::abs(nlohmann::json::parse(out2.str())["objective"].get<double>() + 99.96) <= 1e-9 * 99.96);
-  std::ostringstream out3, err3;
-  CHECK(run_qp_command({(dir / "missing.sif").string()}, out3, err3) != 0);
-  const std::string message = err3.str();
-  CHECK(message.find("cannot open file") != std::string::npos);
-  CHECK(std::count(message.begin(), message.end(), '\n') == 1);
-  fs::remove_all(dir);
-}

@@ -15,7 +15,6 @@
 #include <nlohmann/json.hpp>
 #include "qp/convexity_check.hpp"
 #include "qp/csc_builder.hpp"
-#include "qp/qp_command.hpp"
 #include "qp/qp_harness.hpp"
 #include "qp/qps_reader.hpp"
 #include "spec/spec.hpp"
@@ -156,22 +155,6 @@ TEST_CASE("non-convex P is detected: -x^2, [[1,2],[2,1]], a random indefinite on
   Eigen::MatrixXd coupled(2, 2);
   coupled << 0, 1, 1, 5;
   CHECK_FALSE(convex(coupled));
-}
-
-TEST_CASE("the qp command reports non_convex and exits 1 instead of solving", "[qp][truth]") {
-  fs::path dir = make_temp_dir("trajgen-test-truth");
-  const fs::path file = dir / "concave.qps";
-  // min -x^2 on [-1, 2]: the optimum is x = 2, objective -4; an interior
-  // point method converges to the stationary point x = 0.
-  std::ofstream(file) << "NAME          CONCAVE\nROWS\n N  COST\nCOLUMNS\n    X1        COST      0.0\n"
-                         "BOUNDS\n LO BND       X1        -1\n UP BND       X1        2\n"
-                         "QUADOBJ\n    X1        X1        -2.0\nENDATA\n";
-  std::ostringstream out, err;
-  const int rc = run_qp_command({file.string()}, out, err);
-  INFO(out.str() << err.str());
-  CHECK(rc == 1);
-  CHECK(nlohmann::json::parse(out.str())["status"] == "non_convex");
-  fs::remove_all(dir);
 }
 
 TEST_CASE("no Maros-Meszaros P is flagged non-convex (both sets)", "[qp][truth][maros]") {

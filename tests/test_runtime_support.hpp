@@ -11,7 +11,7 @@
 #include "spec/spec.hpp"
 #include "spec/trajectory.hpp"
 #include "verify/verifier.hpp"
-#include "cli/runtime_abi.hpp"
+#include "host/runtime_abi.hpp"
 extern "C" {
 #include "tg_model.h"
 #include "tg_runtime.h"

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "test_verify_helpers.hpp"
-#include "verify/check_command.hpp"
 #include "verify/kinematics.hpp"
 #include "verify/path_clearance.hpp"
 #include "verify/report_format.hpp"

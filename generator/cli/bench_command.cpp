@@ -13,8 +13,9 @@
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
-#include "cli/runtime_library.hpp"
-#include "cli/solve_scenario.hpp"
+#include "host/runtime_library.hpp"
+#include "cli/solve_settings.hpp"
+#include "host/solve_scenario.hpp"
 #include "spec/hard_scenario.hpp"
 #include "spec/output_file.hpp"
 #include "spec/scenario.hpp"

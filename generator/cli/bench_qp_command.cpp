@@ -16,9 +16,9 @@
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
-#include "cli/qp_dump.hpp"
-#include "cli/runtime_library.hpp"
-#include "cli/solve_scenario.hpp"
+#include "host/qp_dump.hpp"
+#include "host/runtime_library.hpp"
+#include "host/solve_scenario.hpp"
 #include "model/generate_problem.hpp"
 #include "qp/c_compiler.hpp"
 #include "qp/qp_harness.hpp"

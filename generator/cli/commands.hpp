@@ -13,7 +13,6 @@ int run_generate_command(const Args& args, std::ostream& out, std::ostream& err)
 int run_solve_command(const Args& args, std::ostream& out, std::ostream& err);
 int run_bench_command(const Args& args, std::ostream& out, std::ostream& err);
 int run_bench_qp_command(const Args& args, std::ostream& out, std::ostream& err);
-// Implemented by their own components (qp/, verify/).
 int run_qp_command(const Args& args, std::ostream& out, std::ostream& err);
 int run_check_command(const Args& args, std::ostream& out, std::ostream& err);
 

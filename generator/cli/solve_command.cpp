@@ -7,9 +7,10 @@
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
-#include "cli/qp_dump.hpp"
-#include "cli/runtime_library.hpp"
-#include "cli/solve_scenario.hpp"
+#include "host/qp_dump.hpp"
+#include "host/runtime_library.hpp"
+#include "cli/solve_settings.hpp"
+#include "host/solve_scenario.hpp"
 #include "spec/output_file.hpp"
 #include "spec/scenario.hpp"
 #include "spec/scenario_warnings.hpp"

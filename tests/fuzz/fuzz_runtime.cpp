@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 #include <fmt/format.h>
-#include "cli/runtime_abi.hpp"
+#include "host/runtime_abi.hpp"
 #include "fuzz_common.hpp"
 #include "spec/json_file.hpp"
 #include "spec/scenario.hpp"

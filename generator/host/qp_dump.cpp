@@ -1,4 +1,4 @@
-#include "cli/qp_dump.hpp"
+#include "host/qp_dump.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,6 @@
-#include "qp/qp_command.hpp"
+// `trajgen qp INSTANCE ...` (usage below): emit a solver for the instance's
+// sparsity, compile it, solve, print one JSON line.
+#include "cli/commands.hpp"
 
 #include <cctype>
 #include <cstdlib>
@@ -9,8 +11,7 @@
 #include "cli/arguments.hpp"
 #include "qp/convexity_check.hpp"
 #include "qp/qp_harness.hpp"
-#include "qp/qp_json.hpp"
-#include "qp/qps_reader.hpp"
+#include "qp/qp_instance_file.hpp"
 #include "common/input_error.hpp"
 
 namespace trajgen {
@@ -30,26 +31,7 @@ const char* kUsage =
     "  --max-iterations K  interior-point iterations, 1 to 100 (default 40, the emitted default)\n"
     "  exit status: 0 solved; 1 any other status; 2 bad input or usage error.\n";
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 }  // namespace
-
-QpInstance read_qp_instance(const std::string& path) {
-  std::string ext = lower_extension(path);
-  bool json = ext == ".json";
-  if (ext != ".json" && ext != ".sif" && ext != ".qps" && ext != ".mps") {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot open file", path));
-    char c = 0;
-    while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {}
-    json = c == '{';
-  }
-  return json ? read_qp_json_file(path) : read_qps_file(path);
-}
 
 int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   ParsedArgs a;

@@ -1,4 +1,7 @@
-#include "verify/check_command.hpp"
+// `trajgen check SPEC SCENARIO TRAJECTORY [--plot FILE.svg] [--json]`: prints the
+// report (text, or one JSON object with --json); 0 when the trajectory is verified
+// feasible, 1 when it is not, 2 on bad input or usage.
+#include "cli/commands.hpp"
 
 #include <exception>
 

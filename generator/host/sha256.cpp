@@ -1,4 +1,4 @@
-#include "cli/sha256.hpp"
+#include "host/sha256.hpp"
 
 #include <algorithm>
 #include <cstring>

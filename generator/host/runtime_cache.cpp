@@ -1,4 +1,4 @@
-#include "cli/runtime_cache.hpp"
+#include "host/runtime_cache.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -12,7 +12,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/sha256.hpp"
+#include "host/sha256.hpp"
 
 namespace trajgen {
 

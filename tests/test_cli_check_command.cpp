@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "test_verify_helpers.hpp"
-#include "verify/check_command.hpp"
+#include "cli/commands.hpp"
 
 using namespace trajgen;
 

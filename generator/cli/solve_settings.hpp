@@ -1,19 +1,9 @@
-// One solve through the loaded runtime: Scenario in, Trajectory out.
+// The SCP settings options of `trajgen solve` and `trajgen bench` (and bench/compare_ipopt).
 #pragma once
 #include "cli/arguments.hpp"
-#include "cli/qp_dump.hpp"
-#include "cli/runtime_library.hpp"
-#include "spec/scenario.hpp"
-#include "spec/trajectory.hpp"
+#include "host/runtime_library.hpp"
 
 namespace trajgen {
-
-// dumper may be null. solve_time_s is the wall time of the runtime's solve
-// alone. Without settings, the spec's defaults.
-Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenario,
-                          QpDumper* dumper);
-Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenario,
-                          const tg_scp_settings& settings, QpDumper* dumper);
 
 // The spec's default settings with the options --cost-passes K and
 // --max-iterations K applied (shared by solve and bench).

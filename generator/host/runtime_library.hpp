@@ -1,6 +1,6 @@
 // The compiled runtime of one spec, loaded into the host: `trajgen solve`
 // generates the spec's C files, compiles them with the runtime sources into a
-// shared object (cached by content hash, cli/runtime_cache.hpp), and calls it
+// shared object (cached by content hash, host/runtime_cache.hpp), and calls it
 // through its C ABI (docs/architecture.md, Contract 3).
 #pragma once
 #include <filesystem>

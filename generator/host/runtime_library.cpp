@@ -1,4 +1,4 @@
-#include "cli/runtime_library.hpp"
+#include "host/runtime_library.hpp"
 
 #include <dlfcn.h>
 #include <fcntl.h>
@@ -19,7 +19,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/runtime_cache.hpp"
+#include "host/runtime_cache.hpp"
 #include "qp/c_compiler.hpp"
 #include "qp/embedded_files.hpp"
 #include "model/generate_problem.hpp"
