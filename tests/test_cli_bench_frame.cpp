@@ -20,23 +20,9 @@ using cli_test::Run;
 
 namespace {
 
-const std::string kPaperSpec = std::string(TRAJGEN_SOURCE_DIR) + "/problems/ascent_n10.json";
-
-// ascent_n10 with other state bounds: x [-20, 600], y [100, 500], z [20, 170],
-// v [15, 25]; turn_margin below g cos(gamma_max) / v_hi = 0.277.
-fs::path write_fast_spec(const fs::path& dir) {
-  std::ifstream in(kPaperSpec);
-  nlohmann::json j = nlohmann::json::parse(in);
-  j["name"] = "fast_box_n10";
-  j["state_bounds"]["x"] = {{"lo", -20}, {"hi", 600}};
-  j["state_bounds"]["y"] = {{"lo", 100}, {"hi", 500}};
-  j["state_bounds"]["z"] = {{"lo", 20}, {"hi", 170}};
-  j["state_bounds"]["v"] = {{"lo", 15}, {"hi", 25}};
-  j["turn_margin"] = 0.25;
-  const fs::path path = dir / "fast_box_n10.json";
-  cli_test::spit(path, j.dump(2));
-  return path;
-}
+// ascent_n10 with x [-20, 600], y [100, 500], z [20, 170], v [15, 25] and
+// turn_margin 0.25 (below g cos(gamma_max) / v_hi = 0.277).
+const fs::path kFastSpec = fs::path(TRAJGEN_SOURCE_DIR) / "tests/specs/fast_box_n10.json";
 
 nlohmann::json bench(const fs::path& dir, const fs::path& spec, const std::string& options, const std::string& tag) {
   const fs::path out = dir / (tag + ".json");
@@ -53,7 +39,7 @@ nlohmann::json bench(const fs::path& dir, const fs::path& spec, const std::strin
 
 TEST_CASE("bench runs a spec with other bounds; its scenarios are valid for it", "[cli][bench]") {
   const fs::path dir = cli_test::scratch_dir("cli_bench_frame", "fast");
-  const fs::path spec = write_fast_spec(dir);
+  const fs::path spec = kFastSpec;
   const nlohmann::json mc = bench(dir, spec, "--count 4 --cost-passes 0", "monte_carlo");
   CHECK(mc.at("count") == 4);
   CHECK(mc.at("refuted") == 0);

@@ -16,18 +16,10 @@ using namespace trajgen;
 
 namespace {
 
-// x [-20, 600] (5.59x the paper's 111 m), y [100, 500] (4x, shifted),
-// z [20, 170] (3x), v [15, 25]; turn_margin below g cos(gamma_max) / v_hi.
-nlohmann::json fast_spec_json() {
-  nlohmann::json j = spec_test::paper_spec_json();
-  j["name"] = "fast_box";
-  j["state_bounds"]["x"] = {{"lo", -20}, {"hi", 600}};
-  j["state_bounds"]["y"] = {{"lo", 100}, {"hi", 500}};
-  j["state_bounds"]["z"] = {{"lo", 20}, {"hi", 170}};
-  j["state_bounds"]["v"] = {{"lo", 15}, {"hi", 25}};
-  j["turn_margin"] = 0.25;
-  return j;
-}
+// tests/specs/fast_box_n10.json: ascent_n10 with x [-20, 600] (5.59x the
+// paper's 111 m), y [100, 500] (4x, shifted), z [20, 170] (3x), v [15, 25] and
+// turn_margin 0.25 (below g cos(gamma_max) / v_hi = 0.277).
+Spec fast_spec() { return load_spec(spec_test::source_path("tests/specs/fast_box_n10.json")); }
 
 // Valid as the reader sees it: through JSON, against the spec.
 void require_valid(const Scenario& s, const Spec& spec) {
@@ -60,7 +52,7 @@ TEST_CASE("the paper's frame is the identity", "[spec][frame]") {
 }
 
 TEST_CASE("a spec with other bounds: the frame maps the paper's geometry into them", "[spec][frame]") {
-  const Spec spec = parse_spec(fast_spec_json());
+  const Spec spec = fast_spec();
   // What the generators did before: the paper's fixed start is refused.
   CHECK(spec_test::error_of([&] { validate_scenario(paper_endpoints(), &spec); }).find("start.") == 0);
   const ScenarioFrame f(spec.state_bounds);
@@ -82,7 +74,7 @@ TEST_CASE("a spec with other bounds: the frame maps the paper's geometry into th
 }
 
 TEST_CASE("a spec with other bounds: Monte Carlo draws are valid and scaled", "[spec][frame]") {
-  const Spec spec = parse_spec(fast_spec_json());
+  const Spec spec = fast_spec();
   const ScenarioFrame f(spec.state_bounds);
   for (unsigned long long seed = 1; seed <= 300; ++seed) {
     INFO("seed " << seed);
@@ -114,7 +106,7 @@ TEST_CASE("a spec with other bounds: Monte Carlo draws are valid and scaled", "[
 }
 
 TEST_CASE("a spec with other bounds: adversarial and hard draws are valid", "[spec][frame]") {
-  const Spec spec = parse_spec(fast_spec_json());
+  const Spec spec = fast_spec();
   const ScenarioFrame f(spec.state_bounds);
   for (unsigned long long seed = 1; seed <= 120; ++seed) {  // 20 of each family
     INFO("adversarial seed " << seed << " (" << adversarial_family(seed) << ")");
