@@ -1,6 +1,7 @@
 // trajgen bench-qp SPEC... [--scenarios K] [--repeats R]
 // The generator's benchmark (not a test): per spec, generation time, compile
-// time and object size of the emitted solver at -O2, workspace bytes, nnz(L),
+// time and object size of the emitted solver at the C flags (qp/c_compiler.hpp,
+// default -O2), workspace bytes, nnz(L),
 // flops per factorisation, and interior-point iterations and time per QP on
 // SCP subproblems recorded from K seeded Monte Carlo solves.
 #include <sys/wait.h>
