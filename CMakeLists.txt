@@ -15,7 +15,8 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The host tool is split into one static library per folder of generator/,
 # so that data flows one way: spec -> model -> qp (structure, emission) and
-# scenario -> verify. cli/ holds the command-line front end only.
+# scenario -> verify; host/ runs the compiled runtime; cli/ holds the
+# commands, on top of all of them.
 function(trajgen_component name)
   file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generator/${name}/*.cpp)
   if(srcs)
@@ -33,7 +34,14 @@ function(trajgen_component name)
     Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
 endfunction()
 
-trajgen_component(qp)
+# common/: what every part shares (InputError), headers only.
+trajgen_component(common)
+trajgen_component(qp trajgen_common)
+# The flags the tool compiles emitted C with unless $TRAJGEN_CFLAGS says
+# otherwise (generator/qp/c_compiler.hpp: `solve`, `bench`, `qp`, `bench-qp`).
+set(TRAJGEN_DEFAULT_CFLAGS "-O2" CACHE STRING "C flags trajgen compiles emitted code with by default")
+set_property(SOURCE ${PROJECT_SOURCE_DIR}/generator/qp/c_compiler.cpp APPEND PROPERTY
+             COMPILE_DEFINITIONS "TRAJGEN_DEFAULT_CFLAGS=\"${TRAJGEN_DEFAULT_CFLAGS}\"")
 # The templates and runtime sources, embedded in the tool (cmake/embed_files.cmake,
 # generator/qp/embedded_files.hpp): an installed trajgen needs no source tree.
 file(GLOB trajgen_embedded CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.in
@@ -47,7 +55,7 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/embedded_files.cpp
   DEPENDS ${trajgen_embedded} ${PROJECT_BINARY_DIR}/embedded_files.txt ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding templates/ and runtime/ in trajgen" VERBATIM)
 target_sources(trajgen_qp PRIVATE ${PROJECT_BINARY_DIR}/embedded_files.cpp)
-trajgen_component(spec)
+trajgen_component(spec trajgen_common)
 # The runtime's elementary functions (runtime/tg_math.c), so that the host's
 # speed/heading -> velocity and standoff -> level conversions are the
 # runtime's to the bit, on every platform.
@@ -56,13 +64,19 @@ target_include_directories(trajgen_spec PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 trajgen_component(model trajgen_spec trajgen_qp)
 trajgen_component(verify trajgen_spec)
 
-# The command line: everything but main() is a library, so that benchmarks
-# can drive the same solve path as `trajgen solve`.
+# host/: the compiled runtime in the host (RuntimeLibrary: generate, compile,
+# cache, load; the C ABI conversion; solve_scenario; QP dumps), for the
+# commands, the benchmarks and the tests.
+trajgen_component(host trajgen_model ${CMAKE_DL_LIBS})
+target_include_directories(trajgen_host PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+
+# The command line: every command (cli/*_command.cpp) and its options;
+# everything but main() is a library, so that benchmarks can drive the same
+# solve path as `trajgen solve`.
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generator/cli/*.cpp)
 list(REMOVE_ITEM cli_srcs ${PROJECT_SOURCE_DIR}/generator/cli/main.cpp)
 add_library(trajgen_cli STATIC ${cli_srcs})
-target_link_libraries(trajgen_cli PUBLIC trajgen_model trajgen_verify ${CMAKE_DL_LIBS})
-target_include_directories(trajgen_cli PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(trajgen_cli PUBLIC trajgen_host trajgen_verify)
 target_compile_options(trajgen_cli PRIVATE -Wall -Wextra)
 add_executable(trajgen ${PROJECT_SOURCE_DIR}/generator/cli/main.cpp)
 target_link_libraries(trajgen PRIVATE trajgen_cli)

@@ -1,7 +1,7 @@
 // trajgen library SPEC [-o FILE] [--json]
 // The spec's runtime as a shared library, for callers in other languages
 // (python/trajgen.py): the same object `trajgen solve` builds, caches and
-// loads (cli/runtime_library.hpp), so there is one compiler path.
+// loads (host/runtime_library.hpp), so there is one compiler path.
 #include <unistd.h>
 
 #include <cerrno>
@@ -15,8 +15,8 @@
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
-#include "cli/runtime_cache.hpp"
-#include "cli/runtime_library.hpp"
+#include "host/runtime_cache.hpp"
+#include "host/runtime_library.hpp"
 #include "spec/output_file.hpp"
 #include "spec/spec.hpp"
 

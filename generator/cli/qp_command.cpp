@@ -1,4 +1,6 @@
-#include "qp/qp_command.hpp"
+// `trajgen qp INSTANCE ...` (usage below): emit a solver for the instance's
+// sparsity, compile it, solve, print one JSON line.
+#include "cli/commands.hpp"
 
 #include <cctype>
 #include <cstdlib>
@@ -9,9 +11,8 @@
 #include "cli/arguments.hpp"
 #include "qp/convexity_check.hpp"
 #include "qp/qp_harness.hpp"
-#include "qp/qp_json.hpp"
-#include "qp/qps_reader.hpp"
-#include "spec/spec.hpp"
+#include "qp/qp_instance_file.hpp"
+#include "common/input_error.hpp"
 
 namespace trajgen {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 const char* kUsage =
     "usage: trajgen qp INSTANCE [--emit DIR] [--tolerance T] [--max-iterations K]\n"
     "  Solves a QP (QP JSON, or QPS/SIF) with a solver emitted for its sparsity,\n"
-    "  compiled by $CC (default cc) -O2, and prints one JSON line:\n"
+    "  compiled by $CC (default cc) with $TRAJGEN_CFLAGS (default -O2), and prints one JSON line:\n"
     "  {\"status\":...,\"objective\":...,\"iterations\":...,\"solve_time_s\":...}\n"
     "  status: solved, max_iterations, primal_infeasible, dual_infeasible (unbounded),\n"
     "  numerical_error, or non_convex (P is not positive semidefinite: checked before\n"
@@ -30,26 +31,7 @@ const char* kUsage =
     "  --max-iterations K  interior-point iterations, 1 to 100 (default 40, the emitted default)\n"
     "  exit status: 0 solved; 1 any other status; 2 bad input or usage error.\n";
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 }  // namespace
-
-QpInstance read_qp_instance(const std::string& path) {
-  std::string ext = lower_extension(path);
-  bool json = ext == ".json";
-  if (ext != ".json" && ext != ".sif" && ext != ".qps" && ext != ".mps") {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot open file", path));
-    char c = 0;
-    while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {}
-    json = c == '{';
-  }
-  return json ? read_qp_json_file(path) : read_qps_file(path);
-}
 
 int run_qp_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   ParsedArgs a;
