@@ -4,7 +4,12 @@
 // bench/results/ stays reproducible. The hashes below were computed with the
 // generators of commit 51a8489 (the paper's constants written in), over the
 // JSON text of every scenario (scenario_to_json(...).dump(), which prints each
-// double so that it reads back to the same bits).
+// double so that it reads back to the same bits). The adversarial and hard
+// hashes were then recomputed once, when Obstacle::velocity and
+// clearance_level took the runtime's sin, cos and log (runtime/tg_math.h):
+// those generators place moving obstacles at meet - v t, so their centres
+// moved in the last bits; with the libm's functions put back, the hashes of
+// 51a8489 still matched (checked by hand), so nothing else changed.
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -58,16 +63,16 @@ TEST_CASE("generated scenarios for the paper's specs are those of the paper's co
     check_hash("random plain", hash_of(1, 300, [&](auto s) { return random_scenario(s); }), 0x0d0c3066da75f741ull);
   }
   SECTION("adversarial") {
-    check_hash("adversarial n30", hash_of(1, 1200, [&](auto s) { return adversarial_scenario_valid(s, n30); }), 0xc23bc8683ffa719cull);
-    check_hash("adversarial n5", hash_of(1, 120, [&](auto s) { return adversarial_scenario_valid(s, n5); }), 0x37bd6e2dc587d905ull);
+    check_hash("adversarial n30", hash_of(1, 1200, [&](auto s) { return adversarial_scenario_valid(s, n30); }), 0x59dac0d8a8c32f99ull);
+    check_hash("adversarial n5", hash_of(1, 120, [&](auto s) { return adversarial_scenario_valid(s, n5); }), 0x6dd8a193e897a98full);
     check_hash("adversarial standoff",
-               hash_of(1, 300, [&](auto s) { return adversarial_scenario_valid(s, standoff); }), 0x8ef4c172f45e3cb5ull);
+               hash_of(1, 300, [&](auto s) { return adversarial_scenario_valid(s, standoff); }), 0x91ee0cd0b1dfa027ull);
     check_hash("adversarial capacity 10",
-               hash_of(1, 300, [&](auto s) { return adversarial_scenario_valid(s, small); }), 0x806b5e86e3d22ddcull);
+               hash_of(1, 300, [&](auto s) { return adversarial_scenario_valid(s, small); }), 0x77be0e38e10f7412ull);
   }
   SECTION("hard") {
-    check_hash("hard n30", hash_of(1, 300, [&](auto s) { return hard_scenario_valid(s, n30); }), 0xd62130f472dc9ddeull);
-    check_hash("hard n5", hash_of(1, 50, [&](auto s) { return hard_scenario_valid(s, n5); }), 0x2945fdb1f25b93e9ull);
-    check_hash("hard standoff", hash_of(1, 100, [&](auto s) { return hard_scenario_valid(s, standoff); }), 0xab4ae010dde98d5full);
+    check_hash("hard n30", hash_of(1, 300, [&](auto s) { return hard_scenario_valid(s, n30); }), 0x432c595b430529aeull);
+    check_hash("hard n5", hash_of(1, 50, [&](auto s) { return hard_scenario_valid(s, n5); }), 0x89e6ec8e722aad60ull);
+    check_hash("hard standoff", hash_of(1, 100, [&](auto s) { return hard_scenario_valid(s, standoff); }), 0xecea61dcdce9a99eull);
   }
 }
