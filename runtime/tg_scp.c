@@ -167,6 +167,24 @@ typedef struct {
  * field added here without the model stops the build. */
 typedef char tg_workspace_model_is_enough[(sizeof(tg_scp_workspace) <= TG_RUNTIME_WORKSPACE_BYTES) ? 1 : -1];
 
+/* The structure the generator emitted (tg_layout.h) is the one this file
+ * writes: the QP's sizes (tg_qp.h) and the order of each row family's local
+ * variables, which the model's derivatives (tg_model.h) fill in. */
+#define TG_STATIC_CHECK(name, cond) typedef char tg_static_check_##name[(cond) ? 1 : -1]
+TG_STATIC_CHECK(qp_sizes, TG_QP_N == TG_NVAR && TG_QP_M == TG_NROW && TG_QP_P == TG_N);
+TG_STATIC_CHECK(segment_rows, TG_SEGMENT_ROWS == TG_SEG_ROWS && TG_SEGMENT_LOCALS == TG_SEG_LOCALS + 1 &&
+                                  TG_SEGMENT_L_SLACK == TG_SEG_LOCALS);
+TG_STATIC_CHECK(segment_locals, TG_SEGMENT_L_PREV2 == TG_L_PREV2 && TG_SEGMENT_L_PREV == TG_L_PREV &&
+                                    TG_SEGMENT_L_CUR == TG_L_CUR && TG_SEGMENT_L_SPEED_PREV == TG_L_VPREV &&
+                                    TG_SEGMENT_L_SPEED_CUR == TG_L_VCUR);
+/* tg_spacing's gradient: P_{i-1}, P_i, P_{i+1}; tg_segment_time's Jacobian:
+ * P_{i-1}, P_i, v_{i-1}, v_i */
+TG_STATIC_CHECK(spacing_locals, TG_SPACING_L_PREV == 0 && TG_SPACING_L_CUR == 3 && TG_SPACING_L_NEXT == 6 &&
+                                    TG_SPACING_L_SLACK == 9 && TG_SPACING_LOCALS == 10);
+TG_STATIC_CHECK(time_locals, TG_TIME_L_PREV == 0 && TG_TIME_L_CUR == 3 && TG_TIME_L_SPEED_PREV == 6 &&
+                                 TG_TIME_L_SPEED_CUR == 7 && TG_TIME_LOCALS == 10);
+TG_STATIC_CHECK(clearance_locals, TG_CLEARANCE_LOCALS == 5 && TG_SEGMENT_CLEARANCE_LOCALS == 9);
+
 /* min and max that pass a NaN on from either argument (never drop it). */
 static double min2(double a, double b) { return (a < b || tg_is_nan(a)) ? a : b; }
 static double max2(double a, double b) { return (a > b || tg_is_nan(a)) ? a : b; }
@@ -234,12 +252,9 @@ void tg_default_settings(tg_scp_settings *s) {
   s->qp_iteration_budget = 0;
 }
 
-/* QP variable of coordinate c (x y z v) of point k; -1 for fixed data. */
-static int var_index(int k, int c) {
-  if (c == 3 && k == TG_N + 1) k = TG_N; /* v_{N+1} := v_N */
-  if (k < 1 || k > TG_N) return -1;
-  return 4 * (k - 1) + c;
-}
+/* QP variable of coordinate c (x y z v) of point k; -1 for fixed data
+ * (tg_layout.h's rule, checked against the generator's in tg_layout.c). */
+static int var_index(int k, int c) { return TG_VAR_INDEX(k, c); }
 
 /* Clearance row of point i inside obstacle obs, as g . P - dh_dt t >= rhs'
  * (written like the linearised h): the tangent half-space of the level set
@@ -374,7 +389,7 @@ static void segment_clearance_rows(tg_scp_workspace *ws, tg_qp_data *d, const do
   if (reassign) assign_slots(ws, sc, slot, TG_SEGMENT_SLOTS, radius, margin);
   for (k = 0; k < TG_SEGMENT_SLOTS; ++k) {
     const int row = TG_ROW_SEGMENT_CLEARANCE + (i - 1) * TG_SEGMENT_SLOTS + k;
-    const int *pos = &tg_layout_segment_clearance_pos[((i - 1) * TG_SEGMENT_SLOTS + k) *
+    const tg_layout_pos_t *pos = &tg_layout_segment_clearance_pos[((i - 1) * TG_SEGMENT_SLOTS + k) *
                                                       TG_SEGMENT_CLEARANCE_LOCALS];
     double h0, tau, f, dh_dt, rhs, eps;
     const double *gh;
@@ -390,7 +405,7 @@ static void segment_clearance_rows(tg_scp_workspace *ws, tg_qp_data *d, const do
     f = tg_segment_time_fraction(vv[i - 1], vv[i], tau);
     dh_dt = tg_clearance_rate(&sc->obstacles[j], gh);
     if (!clearance_finite(h0, gh, dh_dt, ta + (tb - ta) * f) || !tg_is_finite(tau)) {
-      d->G[pos[8]] = -1.0; /* violated, as for a point: slack >= 1 */
+      d->G[pos[TG_SEGMENT_CLEARANCE_L_SLACK]] = -1.0; /* violated, as for a point: slack >= 1 */
       d->h[row] = -1.0;
       continue;
     }
@@ -398,24 +413,24 @@ static void segment_clearance_rows(tg_scp_workspace *ws, tg_qp_data *d, const do
     rhs = h0 >= eps ? 1.0 - tg_exp(eps - h0) : h0 - eps;
     for (a = 0; a < 3; ++a) {
       const double wa = (1.0 - tau) * gh[a], wb = tau * gh[a];
-      if (pos[a] >= 0) {
-        d->G[pos[a]] = -wa;
+      if (pos[TG_SEGMENT_CLEARANCE_L_FROM + a] >= 0) {
+        d->G[pos[TG_SEGMENT_CLEARANCE_L_FROM + a]] = -wa;
         rhs -= wa * pa[a];
       }
-      if (pos[3 + a] >= 0) {
-        d->G[pos[3 + a]] = -wb;
+      if (pos[TG_SEGMENT_CLEARANCE_L_TO + a] >= 0) {
+        d->G[pos[TG_SEGMENT_CLEARANCE_L_TO + a]] = -wb;
         rhs -= wb * pb[a];
       }
     }
-    if (pos[6] >= 0) {
-      d->G[pos[6]] = -(1.0 - f) * dh_dt;
+    if (pos[TG_SEGMENT_CLEARANCE_L_TIME_FROM] >= 0) {
+      d->G[pos[TG_SEGMENT_CLEARANCE_L_TIME_FROM]] = -(1.0 - f) * dh_dt;
       rhs -= (1.0 - f) * dh_dt * ta;
     }
-    if (pos[7] >= 0) {
-      d->G[pos[7]] = -f * dh_dt;
+    if (pos[TG_SEGMENT_CLEARANCE_L_TIME_TO] >= 0) {
+      d->G[pos[TG_SEGMENT_CLEARANCE_L_TIME_TO]] = -f * dh_dt;
       rhs -= f * dh_dt * tb;
     }
-    d->G[pos[8]] = -1.0;
+    d->G[pos[TG_SEGMENT_CLEARANCE_L_SLACK]] = -1.0;
     d->h[row] = rhs;
   }
 }
@@ -498,7 +513,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
     }
     for (k = 0; k < TG_SLOTS; ++k) {
       const int row = TG_ROW_CLEARANCE + (i - 1) * TG_SLOTS + k;
-      const int *pos = &tg_layout_clearance_pos[((i - 1) * TG_SLOTS + k) * TG_CLEARANCE_LOCALS];
+      const tg_layout_pos_t *pos = &tg_layout_clearance_pos[((i - 1) * TG_SLOTS + k) * TG_CLEARANCE_LOCALS];
       double gh[3], h0, rhs, dh_dt, eps;
       int a;
       j = ws->slot_obstacle[(i - 1) * TG_SLOTS + k];
@@ -516,7 +531,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
         /* A clearance that overflowed is violated, not unknown: the row
          * becomes "slack >= 1", which no step can satisfy without paying
          * the penalty. */
-        d->G[pos[3]] = -1.0;
+        d->G[pos[TG_CLEARANCE_L_SLACK]] = -1.0;
         d->h[row] = -1.0;
         continue;
       }
@@ -529,9 +544,9 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
         rhs = h0 >= eps ? 1.0 - tg_exp(eps - h0) : h0 - eps;
         for (a = 0; a < 3; ++a) rhs -= gh[a] * p[a];
       }
-      for (a = 0; a < 3; ++a) d->G[pos[a]] = -gh[a];
-      d->G[pos[3]] = -1.0;
-      d->G[pos[4]] = -dh_dt;
+      for (a = 0; a < 3; ++a) d->G[pos[TG_CLEARANCE_L_POINT + a]] = -gh[a];
+      d->G[pos[TG_CLEARANCE_L_SLACK]] = -1.0;
+      d->G[pos[TG_CLEARANCE_L_TIME]] = -dh_dt;
       d->h[row] = rhs - dh_dt * ws->t[i];
     }
   }
@@ -552,14 +567,14 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
                            &pts[3 * i], vv[i - 1], vv[i], sc->start[4], sc->start[5], g,
                            jac, NULL);
     for (r = 0; r < TG_SEG_ROWS; ++r) {
-      const int *pos = &tg_layout_segment_pos[((i - 1) * TG_SEGMENT_ROWS + r) * TG_SEGMENT_LOCALS];
+      const tg_layout_pos_t *pos = &tg_layout_segment_pos[((i - 1) * TG_SEGMENT_ROWS + r) * TG_SEGMENT_LOCALS];
       double rhs = -g[r];
       for (l = 0; l < TG_SEG_LOCALS; ++l)
         if (pos[l] >= 0) {
           d->G[pos[l]] += jac[r][l]; /* += : v_{N+1} and v_N share a column */
           rhs += jac[r][l] * local[l];
         }
-      d->G[pos[TG_SEG_LOCALS]] = -1.0;
+      d->G[pos[TG_SEGMENT_L_SLACK]] = -1.0;
       d->h[TG_ROW_SEGMENT + (i - 1) * TG_SEGMENT_ROWS + r] = rhs;
     }
   }
@@ -571,7 +586,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
     const double c0 = tg_spacing(p0, &pts[3 * i], &pts[3 * (i + 1)], grad);
     double lin = 0.0;
     for (r = 0; r < 2; ++r) {
-      const int *pos = &tg_layout_spacing_pos[(2 * (i - 1) + r) * TG_SPACING_LOCALS];
+      const tg_layout_pos_t *pos = &tg_layout_spacing_pos[(2 * (i - 1) + r) * TG_SPACING_LOCALS];
       const double sgn = r == 0 ? 1.0 : -1.0;
       lin = 0.0;
       for (l = 0; l < 9; ++l)
@@ -579,7 +594,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
           d->G[pos[l]] = sgn * grad[l];
           lin += grad[l] * p0[l];
         }
-      d->G[pos[9]] = -1.0;
+      d->G[pos[TG_SPACING_L_SLACK]] = -1.0;
       d->h[TG_ROW_SPACING + 2 * (i - 1) + r] = sgn * (lin - c0);
     }
   }
@@ -587,7 +602,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
   /* Time equations t_i - t_{i-1} = dt_i (Eq. 13), linearised: moving
    * obstacles then see how every point and speed shifts t_i. */
   for (i = 1; i <= TG_N; ++i) {
-    const int *pos = &tg_layout_time_pos[(i - 1) * TG_TIME_LOCALS];
+    const tg_layout_pos_t *pos = &tg_layout_time_pos[(i - 1) * TG_TIME_LOCALS];
     double jac[8], local[8], rhs;
     const double dt0 = tg_segment_time(&pts[3 * (i - 1)], &pts[3 * i], vv[i - 1], vv[i], jac);
     for (c = 0; c < 3; ++c) {
@@ -602,8 +617,8 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
         d->A[pos[l]] -= jac[l];
         rhs -= jac[l] * local[l];
       }
-    if (pos[8] >= 0) d->A[pos[8]] -= 1.0;
-    d->A[pos[9]] += 1.0;
+    if (pos[TG_TIME_L_TIME_PREV] >= 0) d->A[pos[TG_TIME_L_TIME_PREV]] -= 1.0;
+    d->A[pos[TG_TIME_L_TIME_CUR]] += 1.0;
     d->b[i - 1] = rhs;
   }
 

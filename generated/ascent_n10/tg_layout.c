@@ -3,7 +3,25 @@
 #include "tg_runtime.h"     /* with tg_names.h: the spec's entry points ... */
 #include "trajgen_solver.h" /* ... agree with the public header (checked here) */
 
-const int tg_layout_clearance_pos[200] = {
+/* TG_VAR_INDEX agrees with the generator's variable numbering */
+typedef char tg_check_var_0_0[TG_VAR_INDEX(0, 0) == -1 ? 1 : -1];
+typedef char tg_check_var_0_1[TG_VAR_INDEX(0, 1) == -1 ? 1 : -1];
+typedef char tg_check_var_0_2[TG_VAR_INDEX(0, 2) == -1 ? 1 : -1];
+typedef char tg_check_var_0_3[TG_VAR_INDEX(0, 3) == -1 ? 1 : -1];
+typedef char tg_check_var_1_0[TG_VAR_INDEX(1, 0) == 0 ? 1 : -1];
+typedef char tg_check_var_1_1[TG_VAR_INDEX(1, 1) == 1 ? 1 : -1];
+typedef char tg_check_var_1_2[TG_VAR_INDEX(1, 2) == 2 ? 1 : -1];
+typedef char tg_check_var_1_3[TG_VAR_INDEX(1, 3) == 3 ? 1 : -1];
+typedef char tg_check_var_10_0[TG_VAR_INDEX(10, 0) == 36 ? 1 : -1];
+typedef char tg_check_var_10_1[TG_VAR_INDEX(10, 1) == 37 ? 1 : -1];
+typedef char tg_check_var_10_2[TG_VAR_INDEX(10, 2) == 38 ? 1 : -1];
+typedef char tg_check_var_10_3[TG_VAR_INDEX(10, 3) == 39 ? 1 : -1];
+typedef char tg_check_var_11_0[TG_VAR_INDEX(11, 0) == -1 ? 1 : -1];
+typedef char tg_check_var_11_1[TG_VAR_INDEX(11, 1) == -1 ? 1 : -1];
+typedef char tg_check_var_11_2[TG_VAR_INDEX(11, 2) == -1 ? 1 : -1];
+typedef char tg_check_var_11_3[TG_VAR_INDEX(11, 3) == 39 ? 1 : -1];
+
+const tg_layout_pos_t tg_layout_clearance_pos[200] = {
   0, 38, 76, 1344, 1545, 1, 39, 77, 1345, 1546, 2, 40, 78, 1346, 1547, 3,
   41, 79, 1347, 1548, 132, 172, 212, 1349, 1553, 133, 173, 213, 1350, 1554, 134, 174,
   214, 1351, 1555, 135, 175, 215, 1352, 1556, 270, 310, 350, 1354, 1561, 271, 311, 351,
@@ -19,7 +37,7 @@ const int tg_layout_clearance_pos[200] = {
   1298, 1391, 1619, 1239, 1269, 1299, 1392, 1620,
 };
 
-const int tg_layout_segment_clearance_pos[198] = {
+const tg_layout_pos_t tg_layout_segment_clearance_pos[198] = {
   -1, -1, -1, 4, 42, 80, -1, 1549, 1394, -1, -1, -1, 5, 43, 81, -1,
   1550, 1395, 6, 44, 82, 136, 176, 216, 1551, 1557, 1405, 7, 45, 83, 137, 177,
   217, 1552, 1558, 1406, 138, 178, 218, 274, 314, 354, 1559, 1565, 1416, 139, 179, 219,
@@ -35,7 +53,7 @@ const int tg_layout_segment_clearance_pos[198] = {
   -1, -1, -1, 1624, -1, 1505,
 };
 
-const int tg_layout_segment_pos[1056] = {
+const tg_layout_pos_t tg_layout_segment_pos[1056] = {
   -1, -1, -1, -1, -1, -1, 8, 46, 84, -1, 114, 1396, -1, -1, -1, -1,
   -1, -1, 9, 47, 85, -1, 115, 1397, -1, -1, -1, -1, -1, -1, 10, 48,
   86, -1, 116, 1398, -1, -1, -1, -1, -1, -1, 11, 49, 87, -1, 117, 1399,
@@ -104,7 +122,7 @@ const int tg_layout_segment_pos[1056] = {
   -1, 1340, 1340, 1512, 1129, 1169, 1209, 1259, 1289, 1319, -1, -1, -1, 1341, 1341, 1513,
 };
 
-const int tg_layout_spacing_pos[200] = {
+const tg_layout_pos_t tg_layout_spacing_pos[200] = {
   -1, -1, -1, 32, 70, 108, 164, 204, 244, 1515, -1, -1, -1, 33, 71, 109,
   165, 205, 245, 1516, 34, 72, 110, 166, 206, 246, 302, 342, 382, 1518, 35, 73,
   111, 167, 207, 247, 303, 343, 383, 1519, 168, 208, 248, 304, 344, 384, 440, 480,
@@ -120,12 +138,12 @@ const int tg_layout_spacing_pos[200] = {
   1215, 1263, 1293, 1323, -1, -1, -1, 1543,
 };
 
-const int tg_layout_slack_pos[31] = {
+const tg_layout_pos_t tg_layout_slack_pos[31] = {
   1348, 1353, 1358, 1363, 1368, 1373, 1378, 1383, 1388, 1393, 1404, 1415, 1426, 1437, 1448, 1459,
   1470, 1481, 1492, 1503, 1514, 1517, 1520, 1523, 1526, 1529, 1532, 1535, 1538, 1541, 1544,
 };
 
-const int tg_layout_time_pos[100] = {
+const tg_layout_pos_t tg_layout_time_pos[100] = {
   -1, -1, -1, 0, 2, 4, -1, 6, -1, 76, 1, 3, 5, 8, 10, 12,
   7, 14, 77, 78, 9, 11, 13, 16, 18, 20, 15, 22, 79, 80, 17, 19,
   21, 24, 26, 28, 23, 30, 81, 82, 25, 27, 29, 32, 34, 36, 31, 38,
@@ -135,19 +153,19 @@ const int tg_layout_time_pos[100] = {
   71, 75, 93, 94,
 };
 
-const int tg_layout_lower_pos[40] = {
+const tg_layout_pos_t tg_layout_lower_pos[40] = {
   36, 74, 112, 130, 170, 210, 250, 268, 308, 348, 388, 406, 446, 486, 526, 544,
   584, 624, 664, 682, 722, 762, 802, 820, 860, 900, 940, 958, 998, 1038, 1078, 1096,
   1136, 1176, 1216, 1234, 1264, 1294, 1324, 1342,
 };
 
-const int tg_layout_upper_pos[40] = {
+const tg_layout_pos_t tg_layout_upper_pos[40] = {
   37, 75, 113, 131, 171, 211, 251, 269, 309, 349, 389, 407, 447, 487, 527, 545,
   585, 625, 665, 683, 723, 763, 803, 821, 861, 901, 941, 959, 999, 1039, 1079, 1097,
   1137, 1177, 1217, 1235, 1265, 1295, 1325, 1343,
 };
 
-const int tg_layout_p_diag_pos[81] = {
+const tg_layout_pos_t tg_layout_p_diag_pos[81] = {
   0, 2, 5, 6, 8, 11, 15, 16, 18, 21, 25, 26, 28, 31, 35, 36,
   38, 41, 45, 46, 48, 51, 55, 56, 58, 61, 65, 66, 68, 71, 75, 76,
   78, 81, 85, 86, 88, 91, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104,
@@ -156,12 +174,12 @@ const int tg_layout_p_diag_pos[81] = {
   137,
 };
 
-const int tg_layout_p_chain_pos[27] = {
+const tg_layout_pos_t tg_layout_p_chain_pos[27] = {
   7, 9, 12, 17, 19, 22, 27, 29, 32, 37, 39, 42, 47, 49, 52, 57,
   59, 62, 67, 69, 72, 77, 79, 82, 87, 89, 92,
 };
 
-const int tg_layout_p_block_pos[90] = {
+const tg_layout_pos_t tg_layout_p_block_pos[90] = {
   0, 1, 3, 1, 2, 4, 3, 4, 5, 8, 10, 13, 10, 11, 14, 13,
   14, 15, 18, 20, 23, 20, 21, 24, 23, 24, 25, 28, 30, 33, 30, 31,
   34, 33, 34, 35, 38, 40, 43, 40, 41, 44, 43, 44, 45, 48, 50, 53,

@@ -3,7 +3,25 @@
 #include "tg_runtime.h"     /* with tg_names.h: the spec's entry points ... */
 #include "trajgen_solver.h" /* ... agree with the public header (checked here) */
 
-const int tg_layout_clearance_pos[300] = {
+/* TG_VAR_INDEX agrees with the generator's variable numbering */
+typedef char tg_check_var_0_0[TG_VAR_INDEX(0, 0) == -1 ? 1 : -1];
+typedef char tg_check_var_0_1[TG_VAR_INDEX(0, 1) == -1 ? 1 : -1];
+typedef char tg_check_var_0_2[TG_VAR_INDEX(0, 2) == -1 ? 1 : -1];
+typedef char tg_check_var_0_3[TG_VAR_INDEX(0, 3) == -1 ? 1 : -1];
+typedef char tg_check_var_1_0[TG_VAR_INDEX(1, 0) == 0 ? 1 : -1];
+typedef char tg_check_var_1_1[TG_VAR_INDEX(1, 1) == 1 ? 1 : -1];
+typedef char tg_check_var_1_2[TG_VAR_INDEX(1, 2) == 2 ? 1 : -1];
+typedef char tg_check_var_1_3[TG_VAR_INDEX(1, 3) == 3 ? 1 : -1];
+typedef char tg_check_var_15_0[TG_VAR_INDEX(15, 0) == 56 ? 1 : -1];
+typedef char tg_check_var_15_1[TG_VAR_INDEX(15, 1) == 57 ? 1 : -1];
+typedef char tg_check_var_15_2[TG_VAR_INDEX(15, 2) == 58 ? 1 : -1];
+typedef char tg_check_var_15_3[TG_VAR_INDEX(15, 3) == 59 ? 1 : -1];
+typedef char tg_check_var_16_0[TG_VAR_INDEX(16, 0) == -1 ? 1 : -1];
+typedef char tg_check_var_16_1[TG_VAR_INDEX(16, 1) == -1 ? 1 : -1];
+typedef char tg_check_var_16_2[TG_VAR_INDEX(16, 2) == -1 ? 1 : -1];
+typedef char tg_check_var_16_3[TG_VAR_INDEX(16, 3) == 59 ? 1 : -1];
+
+const tg_layout_pos_t tg_layout_clearance_pos[300] = {
   0, 38, 76, 2034, 2330, 1, 39, 77, 2035, 2331, 2, 40, 78, 2036, 2332, 3,
   41, 79, 2037, 2333, 132, 172, 212, 2039, 2338, 133, 173, 213, 2040, 2339, 134, 174,
   214, 2041, 2340, 135, 175, 215, 2042, 2341, 270, 310, 350, 2044, 2346, 271, 311, 351,
@@ -25,7 +43,7 @@ const int tg_layout_clearance_pos[300] = {
   2105, 2443, 1928, 1958, 1988, 2106, 2444, 1929, 1959, 1989, 2107, 2445,
 };
 
-const int tg_layout_segment_clearance_pos[288] = {
+const tg_layout_pos_t tg_layout_segment_clearance_pos[288] = {
   -1, -1, -1, 4, 42, 80, -1, 2334, 2109, -1, -1, -1, 5, 43, 81, -1,
   2335, 2110, 6, 44, 82, 136, 176, 216, 2336, 2342, 2120, 7, 45, 83, 137, 177,
   217, 2337, 2343, 2121, 138, 178, 218, 274, 314, 354, 2344, 2350, 2131, 139, 179, 219,
@@ -46,7 +64,7 @@ const int tg_layout_segment_clearance_pos[288] = {
   1992, -1, -1, -1, 2448, -1, 2274, 1933, 1963, 1993, -1, -1, -1, 2449, -1, 2275,
 };
 
-const int tg_layout_segment_pos[1536] = {
+const tg_layout_pos_t tg_layout_segment_pos[1536] = {
   -1, -1, -1, -1, -1, -1, 8, 46, 84, -1, 114, 2111, -1, -1, -1, -1,
   -1, -1, 9, 47, 85, -1, 115, 2112, -1, -1, -1, -1, -1, -1, 10, 48,
   86, -1, 116, 2113, -1, -1, -1, -1, -1, -1, 11, 49, 87, -1, 117, 2114,
@@ -145,7 +163,7 @@ const int tg_layout_segment_pos[1536] = {
   -1, 2030, 2030, 2282, 1819, 1859, 1899, 1949, 1979, 2009, -1, -1, -1, 2031, 2031, 2283,
 };
 
-const int tg_layout_spacing_pos[300] = {
+const tg_layout_pos_t tg_layout_spacing_pos[300] = {
   -1, -1, -1, 32, 70, 108, 164, 204, 244, 2285, -1, -1, -1, 33, 71, 109,
   165, 205, 245, 2286, 34, 72, 110, 166, 206, 246, 302, 342, 382, 2288, 35, 73,
   111, 167, 207, 247, 303, 343, 383, 2289, 168, 208, 248, 304, 344, 384, 440, 480,
@@ -167,13 +185,13 @@ const int tg_layout_spacing_pos[300] = {
   -1, 2327, 1825, 1865, 1905, 1953, 1983, 2013, -1, -1, -1, 2328,
 };
 
-const int tg_layout_slack_pos[46] = {
+const tg_layout_pos_t tg_layout_slack_pos[46] = {
   2038, 2043, 2048, 2053, 2058, 2063, 2068, 2073, 2078, 2083, 2088, 2093, 2098, 2103, 2108, 2119,
   2130, 2141, 2152, 2163, 2174, 2185, 2196, 2207, 2218, 2229, 2240, 2251, 2262, 2273, 2284, 2287,
   2290, 2293, 2296, 2299, 2302, 2305, 2308, 2311, 2314, 2317, 2320, 2323, 2326, 2329,
 };
 
-const int tg_layout_time_pos[150] = {
+const tg_layout_pos_t tg_layout_time_pos[150] = {
   -1, -1, -1, 0, 2, 4, -1, 6, -1, 116, 1, 3, 5, 8, 10, 12,
   7, 14, 117, 118, 9, 11, 13, 16, 18, 20, 15, 22, 119, 120, 17, 19,
   21, 24, 26, 28, 23, 30, 121, 122, 25, 27, 29, 32, 34, 36, 31, 38,
@@ -186,21 +204,21 @@ const int tg_layout_time_pos[150] = {
   113, 114, 111, 115, 143, 144,
 };
 
-const int tg_layout_lower_pos[60] = {
+const tg_layout_pos_t tg_layout_lower_pos[60] = {
   36, 74, 112, 130, 170, 210, 250, 268, 308, 348, 388, 406, 446, 486, 526, 544,
   584, 624, 664, 682, 722, 762, 802, 820, 860, 900, 940, 958, 998, 1038, 1078, 1096,
   1136, 1176, 1216, 1234, 1274, 1314, 1354, 1372, 1412, 1452, 1492, 1510, 1550, 1590, 1630, 1648,
   1688, 1728, 1768, 1786, 1826, 1866, 1906, 1924, 1954, 1984, 2014, 2032,
 };
 
-const int tg_layout_upper_pos[60] = {
+const tg_layout_pos_t tg_layout_upper_pos[60] = {
   37, 75, 113, 131, 171, 211, 251, 269, 309, 349, 389, 407, 447, 487, 527, 545,
   585, 625, 665, 683, 723, 763, 803, 821, 861, 901, 941, 959, 999, 1039, 1079, 1097,
   1137, 1177, 1217, 1235, 1275, 1315, 1355, 1373, 1413, 1453, 1493, 1511, 1551, 1591, 1631, 1649,
   1689, 1729, 1769, 1787, 1827, 1867, 1907, 1925, 1955, 1985, 2015, 2033,
 };
 
-const int tg_layout_p_diag_pos[121] = {
+const tg_layout_pos_t tg_layout_p_diag_pos[121] = {
   0, 2, 5, 6, 8, 11, 15, 16, 18, 21, 25, 26, 28, 31, 35, 36,
   38, 41, 45, 46, 48, 51, 55, 56, 58, 61, 65, 66, 68, 71, 75, 76,
   78, 81, 85, 86, 88, 91, 95, 96, 98, 101, 105, 106, 108, 111, 115, 116,
@@ -211,13 +229,13 @@ const int tg_layout_p_diag_pos[121] = {
   199, 200, 201, 202, 203, 204, 205, 206, 207,
 };
 
-const int tg_layout_p_chain_pos[42] = {
+const tg_layout_pos_t tg_layout_p_chain_pos[42] = {
   7, 9, 12, 17, 19, 22, 27, 29, 32, 37, 39, 42, 47, 49, 52, 57,
   59, 62, 67, 69, 72, 77, 79, 82, 87, 89, 92, 97, 99, 102, 107, 109,
   112, 117, 119, 122, 127, 129, 132, 137, 139, 142,
 };
 
-const int tg_layout_p_block_pos[135] = {
+const tg_layout_pos_t tg_layout_p_block_pos[135] = {
   0, 1, 3, 1, 2, 4, 3, 4, 5, 8, 10, 13, 10, 11, 14, 13,
   14, 15, 18, 20, 23, 20, 21, 24, 23, 24, 25, 28, 30, 33, 30, 31,
   34, 33, 34, 35, 38, 40, 43, 40, 41, 44, 43, 44, 45, 48, 50, 53,

@@ -3,7 +3,25 @@
 #include "tg_runtime.h"     /* with tg_names.h: the spec's entry points ... */
 #include "trajgen_solver.h" /* ... agree with the public header (checked here) */
 
-const int tg_layout_clearance_pos[400] = {
+/* TG_VAR_INDEX agrees with the generator's variable numbering */
+typedef char tg_check_var_0_0[TG_VAR_INDEX(0, 0) == -1 ? 1 : -1];
+typedef char tg_check_var_0_1[TG_VAR_INDEX(0, 1) == -1 ? 1 : -1];
+typedef char tg_check_var_0_2[TG_VAR_INDEX(0, 2) == -1 ? 1 : -1];
+typedef char tg_check_var_0_3[TG_VAR_INDEX(0, 3) == -1 ? 1 : -1];
+typedef char tg_check_var_1_0[TG_VAR_INDEX(1, 0) == 0 ? 1 : -1];
+typedef char tg_check_var_1_1[TG_VAR_INDEX(1, 1) == 1 ? 1 : -1];
+typedef char tg_check_var_1_2[TG_VAR_INDEX(1, 2) == 2 ? 1 : -1];
+typedef char tg_check_var_1_3[TG_VAR_INDEX(1, 3) == 3 ? 1 : -1];
+typedef char tg_check_var_20_0[TG_VAR_INDEX(20, 0) == 76 ? 1 : -1];
+typedef char tg_check_var_20_1[TG_VAR_INDEX(20, 1) == 77 ? 1 : -1];
+typedef char tg_check_var_20_2[TG_VAR_INDEX(20, 2) == 78 ? 1 : -1];
+typedef char tg_check_var_20_3[TG_VAR_INDEX(20, 3) == 79 ? 1 : -1];
+typedef char tg_check_var_21_0[TG_VAR_INDEX(21, 0) == -1 ? 1 : -1];
+typedef char tg_check_var_21_1[TG_VAR_INDEX(21, 1) == -1 ? 1 : -1];
+typedef char tg_check_var_21_2[TG_VAR_INDEX(21, 2) == -1 ? 1 : -1];
+typedef char tg_check_var_21_3[TG_VAR_INDEX(21, 3) == 79 ? 1 : -1];
+
+const tg_layout_pos_t tg_layout_clearance_pos[400] = {
   0, 38, 76, 2724, 3115, 1, 39, 77, 2725, 3116, 2, 40, 78, 2726, 3117, 3,
   41, 79, 2727, 3118, 132, 172, 212, 2729, 3123, 133, 173, 213, 2730, 3124, 134, 174,
   214, 2731, 3125, 135, 175, 215, 2732, 3126, 270, 310, 350, 2734, 3131, 271, 311, 351,
@@ -31,7 +49,7 @@ const int tg_layout_clearance_pos[400] = {
   3267, 2617, 2647, 2677, 2820, 3268, 2618, 2648, 2678, 2821, 3269, 2619, 2649, 2679, 2822, 3270,
 };
 
-const int tg_layout_segment_clearance_pos[378] = {
+const tg_layout_pos_t tg_layout_segment_clearance_pos[378] = {
   -1, -1, -1, 4, 42, 80, -1, 3119, 2824, -1, -1, -1, 5, 43, 81, -1,
   3120, 2825, 6, 44, 82, 136, 176, 216, 3121, 3127, 2835, 7, 45, 83, 137, 177,
   217, 3122, 3128, 2836, 138, 178, 218, 274, 314, 354, 3129, 3135, 2846, 139, 179, 219,
@@ -58,7 +76,7 @@ const int tg_layout_segment_clearance_pos[378] = {
   3044, 2623, 2653, 2683, -1, -1, -1, 3274, -1, 3045,
 };
 
-const int tg_layout_segment_pos[2016] = {
+const tg_layout_pos_t tg_layout_segment_pos[2016] = {
   -1, -1, -1, -1, -1, -1, 8, 46, 84, -1, 114, 2826, -1, -1, -1, -1,
   -1, -1, 9, 47, 85, -1, 115, 2827, -1, -1, -1, -1, -1, -1, 10, 48,
   86, -1, 116, 2828, -1, -1, -1, -1, -1, -1, 11, 49, 87, -1, 117, 2829,
@@ -187,7 +205,7 @@ const int tg_layout_segment_pos[2016] = {
   -1, 2720, 2720, 3052, 2509, 2549, 2589, 2639, 2669, 2699, -1, -1, -1, 2721, 2721, 3053,
 };
 
-const int tg_layout_spacing_pos[400] = {
+const tg_layout_pos_t tg_layout_spacing_pos[400] = {
   -1, -1, -1, 32, 70, 108, 164, 204, 244, 3055, -1, -1, -1, 33, 71, 109,
   165, 205, 245, 3056, 34, 72, 110, 166, 206, 246, 302, 342, 382, 3058, 35, 73,
   111, 167, 207, 247, 303, 343, 383, 3059, 168, 208, 248, 304, 344, 384, 440, 480,
@@ -215,14 +233,14 @@ const int tg_layout_spacing_pos[400] = {
   2672, 2702, -1, -1, -1, 3112, 2515, 2555, 2595, 2643, 2673, 2703, -1, -1, -1, 3113,
 };
 
-const int tg_layout_slack_pos[61] = {
+const tg_layout_pos_t tg_layout_slack_pos[61] = {
   2728, 2733, 2738, 2743, 2748, 2753, 2758, 2763, 2768, 2773, 2778, 2783, 2788, 2793, 2798, 2803,
   2808, 2813, 2818, 2823, 2834, 2845, 2856, 2867, 2878, 2889, 2900, 2911, 2922, 2933, 2944, 2955,
   2966, 2977, 2988, 2999, 3010, 3021, 3032, 3043, 3054, 3057, 3060, 3063, 3066, 3069, 3072, 3075,
   3078, 3081, 3084, 3087, 3090, 3093, 3096, 3099, 3102, 3105, 3108, 3111, 3114,
 };
 
-const int tg_layout_time_pos[200] = {
+const tg_layout_pos_t tg_layout_time_pos[200] = {
   -1, -1, -1, 0, 2, 4, -1, 6, -1, 156, 1, 3, 5, 8, 10, 12,
   7, 14, 157, 158, 9, 11, 13, 16, 18, 20, 15, 22, 159, 160, 17, 19,
   21, 24, 26, 28, 23, 30, 161, 162, 25, 27, 29, 32, 34, 36, 31, 38,
@@ -238,7 +256,7 @@ const int tg_layout_time_pos[200] = {
   149, 152, 153, 154, 151, 155, 193, 194,
 };
 
-const int tg_layout_lower_pos[80] = {
+const tg_layout_pos_t tg_layout_lower_pos[80] = {
   36, 74, 112, 130, 170, 210, 250, 268, 308, 348, 388, 406, 446, 486, 526, 544,
   584, 624, 664, 682, 722, 762, 802, 820, 860, 900, 940, 958, 998, 1038, 1078, 1096,
   1136, 1176, 1216, 1234, 1274, 1314, 1354, 1372, 1412, 1452, 1492, 1510, 1550, 1590, 1630, 1648,
@@ -246,7 +264,7 @@ const int tg_layout_lower_pos[80] = {
   2240, 2280, 2320, 2338, 2378, 2418, 2458, 2476, 2516, 2556, 2596, 2614, 2644, 2674, 2704, 2722,
 };
 
-const int tg_layout_upper_pos[80] = {
+const tg_layout_pos_t tg_layout_upper_pos[80] = {
   37, 75, 113, 131, 171, 211, 251, 269, 309, 349, 389, 407, 447, 487, 527, 545,
   585, 625, 665, 683, 723, 763, 803, 821, 861, 901, 941, 959, 999, 1039, 1079, 1097,
   1137, 1177, 1217, 1235, 1275, 1315, 1355, 1373, 1413, 1453, 1493, 1511, 1551, 1591, 1631, 1649,
@@ -254,7 +272,7 @@ const int tg_layout_upper_pos[80] = {
   2241, 2281, 2321, 2339, 2379, 2419, 2459, 2477, 2517, 2557, 2597, 2615, 2645, 2675, 2705, 2723,
 };
 
-const int tg_layout_p_diag_pos[161] = {
+const tg_layout_pos_t tg_layout_p_diag_pos[161] = {
   0, 2, 5, 6, 8, 11, 15, 16, 18, 21, 25, 26, 28, 31, 35, 36,
   38, 41, 45, 46, 48, 51, 55, 56, 58, 61, 65, 66, 68, 71, 75, 76,
   78, 81, 85, 86, 88, 91, 95, 96, 98, 101, 105, 106, 108, 111, 115, 116,
@@ -268,14 +286,14 @@ const int tg_layout_p_diag_pos[161] = {
   277,
 };
 
-const int tg_layout_p_chain_pos[57] = {
+const tg_layout_pos_t tg_layout_p_chain_pos[57] = {
   7, 9, 12, 17, 19, 22, 27, 29, 32, 37, 39, 42, 47, 49, 52, 57,
   59, 62, 67, 69, 72, 77, 79, 82, 87, 89, 92, 97, 99, 102, 107, 109,
   112, 117, 119, 122, 127, 129, 132, 137, 139, 142, 147, 149, 152, 157, 159, 162,
   167, 169, 172, 177, 179, 182, 187, 189, 192,
 };
 
-const int tg_layout_p_block_pos[180] = {
+const tg_layout_pos_t tg_layout_p_block_pos[180] = {
   0, 1, 3, 1, 2, 4, 3, 4, 5, 8, 10, 13, 10, 11, 14, 13,
   14, 15, 18, 20, 23, 20, 21, 24, 23, 24, 25, 28, 30, 33, 30, 31,
   34, 33, 34, 35, 38, 40, 43, 40, 41, 44, 43, 44, 45, 48, 50, 53,

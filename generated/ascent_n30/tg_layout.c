@@ -3,7 +3,25 @@
 #include "tg_runtime.h"     /* with tg_names.h: the spec's entry points ... */
 #include "trajgen_solver.h" /* ... agree with the public header (checked here) */
 
-const int tg_layout_clearance_pos[600] = {
+/* TG_VAR_INDEX agrees with the generator's variable numbering */
+typedef char tg_check_var_0_0[TG_VAR_INDEX(0, 0) == -1 ? 1 : -1];
+typedef char tg_check_var_0_1[TG_VAR_INDEX(0, 1) == -1 ? 1 : -1];
+typedef char tg_check_var_0_2[TG_VAR_INDEX(0, 2) == -1 ? 1 : -1];
+typedef char tg_check_var_0_3[TG_VAR_INDEX(0, 3) == -1 ? 1 : -1];
+typedef char tg_check_var_1_0[TG_VAR_INDEX(1, 0) == 0 ? 1 : -1];
+typedef char tg_check_var_1_1[TG_VAR_INDEX(1, 1) == 1 ? 1 : -1];
+typedef char tg_check_var_1_2[TG_VAR_INDEX(1, 2) == 2 ? 1 : -1];
+typedef char tg_check_var_1_3[TG_VAR_INDEX(1, 3) == 3 ? 1 : -1];
+typedef char tg_check_var_30_0[TG_VAR_INDEX(30, 0) == 116 ? 1 : -1];
+typedef char tg_check_var_30_1[TG_VAR_INDEX(30, 1) == 117 ? 1 : -1];
+typedef char tg_check_var_30_2[TG_VAR_INDEX(30, 2) == 118 ? 1 : -1];
+typedef char tg_check_var_30_3[TG_VAR_INDEX(30, 3) == 119 ? 1 : -1];
+typedef char tg_check_var_31_0[TG_VAR_INDEX(31, 0) == -1 ? 1 : -1];
+typedef char tg_check_var_31_1[TG_VAR_INDEX(31, 1) == -1 ? 1 : -1];
+typedef char tg_check_var_31_2[TG_VAR_INDEX(31, 2) == -1 ? 1 : -1];
+typedef char tg_check_var_31_3[TG_VAR_INDEX(31, 3) == 119 ? 1 : -1];
+
+const tg_layout_pos_t tg_layout_clearance_pos[600] = {
   0, 38, 76, 4104, 4685, 1, 39, 77, 4105, 4686, 2, 40, 78, 4106, 4687, 3,
   41, 79, 4107, 4688, 132, 172, 212, 4109, 4693, 133, 173, 213, 4110, 4694, 134, 174,
   214, 4111, 4695, 135, 175, 215, 4112, 4696, 270, 310, 350, 4114, 4701, 271, 311, 351,
@@ -44,7 +62,7 @@ const int tg_layout_clearance_pos[600] = {
   4058, 4251, 4919, 3999, 4029, 4059, 4252, 4920,
 };
 
-const int tg_layout_segment_clearance_pos[558] = {
+const tg_layout_pos_t tg_layout_segment_clearance_pos[558] = {
   -1, -1, -1, 4, 42, 80, -1, 4689, 4254, -1, -1, -1, 5, 43, 81, -1,
   4690, 4255, 6, 44, 82, 136, 176, 216, 4691, 4697, 4265, 7, 45, 83, 137, 177,
   217, 4692, 4698, 4266, 138, 178, 218, 274, 314, 354, 4699, 4705, 4276, 139, 179, 219,
@@ -82,7 +100,7 @@ const int tg_layout_segment_clearance_pos[558] = {
   -1, -1, 4923, -1, 4584, 4003, 4033, 4063, -1, -1, -1, 4924, -1, 4585,
 };
 
-const int tg_layout_segment_pos[2976] = {
+const tg_layout_pos_t tg_layout_segment_pos[2976] = {
   -1, -1, -1, -1, -1, -1, 8, 46, 84, -1, 114, 4256, -1, -1, -1, -1,
   -1, -1, 9, 47, 85, -1, 115, 4257, -1, -1, -1, -1, -1, -1, 10, 48,
   86, -1, 116, 4258, -1, -1, -1, -1, -1, -1, 11, 49, 87, -1, 117, 4259,
@@ -271,7 +289,7 @@ const int tg_layout_segment_pos[2976] = {
   -1, 4100, 4100, 4592, 3889, 3929, 3969, 4019, 4049, 4079, -1, -1, -1, 4101, 4101, 4593,
 };
 
-const int tg_layout_spacing_pos[600] = {
+const tg_layout_pos_t tg_layout_spacing_pos[600] = {
   -1, -1, -1, 32, 70, 108, 164, 204, 244, 4595, -1, -1, -1, 33, 71, 109,
   165, 205, 245, 4596, 34, 72, 110, 166, 206, 246, 302, 342, 382, 4598, 35, 73,
   111, 167, 207, 247, 303, 343, 383, 4599, 168, 208, 248, 304, 344, 384, 440, 480,
@@ -312,7 +330,7 @@ const int tg_layout_spacing_pos[600] = {
   3975, 4023, 4053, 4083, -1, -1, -1, 4683,
 };
 
-const int tg_layout_slack_pos[91] = {
+const tg_layout_pos_t tg_layout_slack_pos[91] = {
   4108, 4113, 4118, 4123, 4128, 4133, 4138, 4143, 4148, 4153, 4158, 4163, 4168, 4173, 4178, 4183,
   4188, 4193, 4198, 4203, 4208, 4213, 4218, 4223, 4228, 4233, 4238, 4243, 4248, 4253, 4264, 4275,
   4286, 4297, 4308, 4319, 4330, 4341, 4352, 4363, 4374, 4385, 4396, 4407, 4418, 4429, 4440, 4451,
@@ -321,7 +339,7 @@ const int tg_layout_slack_pos[91] = {
   4654, 4657, 4660, 4663, 4666, 4669, 4672, 4675, 4678, 4681, 4684,
 };
 
-const int tg_layout_time_pos[300] = {
+const tg_layout_pos_t tg_layout_time_pos[300] = {
   -1, -1, -1, 0, 2, 4, -1, 6, -1, 236, 1, 3, 5, 8, 10, 12,
   7, 14, 237, 238, 9, 11, 13, 16, 18, 20, 15, 22, 239, 240, 17, 19,
   21, 24, 26, 28, 23, 30, 241, 242, 25, 27, 29, 32, 34, 36, 31, 38,
@@ -343,7 +361,7 @@ const int tg_layout_time_pos[300] = {
   291, 292, 225, 227, 229, 232, 233, 234, 231, 235, 293, 294,
 };
 
-const int tg_layout_lower_pos[120] = {
+const tg_layout_pos_t tg_layout_lower_pos[120] = {
   36, 74, 112, 130, 170, 210, 250, 268, 308, 348, 388, 406, 446, 486, 526, 544,
   584, 624, 664, 682, 722, 762, 802, 820, 860, 900, 940, 958, 998, 1038, 1078, 1096,
   1136, 1176, 1216, 1234, 1274, 1314, 1354, 1372, 1412, 1452, 1492, 1510, 1550, 1590, 1630, 1648,
@@ -354,7 +372,7 @@ const int tg_layout_lower_pos[120] = {
   3896, 3936, 3976, 3994, 4024, 4054, 4084, 4102,
 };
 
-const int tg_layout_upper_pos[120] = {
+const tg_layout_pos_t tg_layout_upper_pos[120] = {
   37, 75, 113, 131, 171, 211, 251, 269, 309, 349, 389, 407, 447, 487, 527, 545,
   585, 625, 665, 683, 723, 763, 803, 821, 861, 901, 941, 959, 999, 1039, 1079, 1097,
   1137, 1177, 1217, 1235, 1275, 1315, 1355, 1373, 1413, 1453, 1493, 1511, 1551, 1591, 1631, 1649,
@@ -365,7 +383,7 @@ const int tg_layout_upper_pos[120] = {
   3897, 3937, 3977, 3995, 4025, 4055, 4085, 4103,
 };
 
-const int tg_layout_p_diag_pos[241] = {
+const tg_layout_pos_t tg_layout_p_diag_pos[241] = {
   0, 2, 5, 6, 8, 11, 15, 16, 18, 21, 25, 26, 28, 31, 35, 36,
   38, 41, 45, 46, 48, 51, 55, 56, 58, 61, 65, 66, 68, 71, 75, 76,
   78, 81, 85, 86, 88, 91, 95, 96, 98, 101, 105, 106, 108, 111, 115, 116,
@@ -384,7 +402,7 @@ const int tg_layout_p_diag_pos[241] = {
   417,
 };
 
-const int tg_layout_p_chain_pos[87] = {
+const tg_layout_pos_t tg_layout_p_chain_pos[87] = {
   7, 9, 12, 17, 19, 22, 27, 29, 32, 37, 39, 42, 47, 49, 52, 57,
   59, 62, 67, 69, 72, 77, 79, 82, 87, 89, 92, 97, 99, 102, 107, 109,
   112, 117, 119, 122, 127, 129, 132, 137, 139, 142, 147, 149, 152, 157, 159, 162,
@@ -393,7 +411,7 @@ const int tg_layout_p_chain_pos[87] = {
   272, 277, 279, 282, 287, 289, 292,
 };
 
-const int tg_layout_p_block_pos[270] = {
+const tg_layout_pos_t tg_layout_p_block_pos[270] = {
   0, 1, 3, 1, 2, 4, 3, 4, 5, 8, 10, 13, 10, 11, 14, 13,
   14, 15, 18, 20, 23, 20, 21, 24, 23, 24, 25, 28, 30, 33, 30, 31,
   34, 33, 34, 35, 38, 40, 43, 40, 41, 44, 43, 44, 45, 48, 50, 53,

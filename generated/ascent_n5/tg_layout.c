@@ -3,7 +3,25 @@
 #include "tg_runtime.h"     /* with tg_names.h: the spec's entry points ... */
 #include "trajgen_solver.h" /* ... agree with the public header (checked here) */
 
-const int tg_layout_clearance_pos[100] = {
+/* TG_VAR_INDEX agrees with the generator's variable numbering */
+typedef char tg_check_var_0_0[TG_VAR_INDEX(0, 0) == -1 ? 1 : -1];
+typedef char tg_check_var_0_1[TG_VAR_INDEX(0, 1) == -1 ? 1 : -1];
+typedef char tg_check_var_0_2[TG_VAR_INDEX(0, 2) == -1 ? 1 : -1];
+typedef char tg_check_var_0_3[TG_VAR_INDEX(0, 3) == -1 ? 1 : -1];
+typedef char tg_check_var_1_0[TG_VAR_INDEX(1, 0) == 0 ? 1 : -1];
+typedef char tg_check_var_1_1[TG_VAR_INDEX(1, 1) == 1 ? 1 : -1];
+typedef char tg_check_var_1_2[TG_VAR_INDEX(1, 2) == 2 ? 1 : -1];
+typedef char tg_check_var_1_3[TG_VAR_INDEX(1, 3) == 3 ? 1 : -1];
+typedef char tg_check_var_5_0[TG_VAR_INDEX(5, 0) == 16 ? 1 : -1];
+typedef char tg_check_var_5_1[TG_VAR_INDEX(5, 1) == 17 ? 1 : -1];
+typedef char tg_check_var_5_2[TG_VAR_INDEX(5, 2) == 18 ? 1 : -1];
+typedef char tg_check_var_5_3[TG_VAR_INDEX(5, 3) == 19 ? 1 : -1];
+typedef char tg_check_var_6_0[TG_VAR_INDEX(6, 0) == -1 ? 1 : -1];
+typedef char tg_check_var_6_1[TG_VAR_INDEX(6, 1) == -1 ? 1 : -1];
+typedef char tg_check_var_6_2[TG_VAR_INDEX(6, 2) == -1 ? 1 : -1];
+typedef char tg_check_var_6_3[TG_VAR_INDEX(6, 3) == 19 ? 1 : -1];
+
+const tg_layout_pos_t tg_layout_clearance_pos[100] = {
   0, 38, 76, 654, 760, 1, 39, 77, 655, 761, 2, 40, 78, 656, 762, 3,
   41, 79, 657, 763, 132, 172, 212, 659, 768, 133, 173, 213, 660, 769, 134, 174,
   214, 661, 770, 135, 175, 215, 662, 771, 270, 310, 350, 664, 776, 271, 311, 351,
@@ -13,7 +31,7 @@ const int tg_layout_clearance_pos[100] = {
   579, 609, 677, 795,
 };
 
-const int tg_layout_segment_clearance_pos[108] = {
+const tg_layout_pos_t tg_layout_segment_clearance_pos[108] = {
   -1, -1, -1, 4, 42, 80, -1, 764, 679, -1, -1, -1, 5, 43, 81, -1,
   765, 680, 6, 44, 82, 136, 176, 216, 766, 772, 690, 7, 45, 83, 137, 177,
   217, 767, 773, 691, 138, 178, 218, 274, 314, 354, 774, 780, 701, 139, 179, 219,
@@ -23,7 +41,7 @@ const int tg_layout_segment_clearance_pos[108] = {
   798, -1, 734, 553, 583, 613, -1, -1, -1, 799, -1, 735,
 };
 
-const int tg_layout_segment_pos[576] = {
+const tg_layout_pos_t tg_layout_segment_pos[576] = {
   -1, -1, -1, -1, -1, -1, 8, 46, 84, -1, 114, 681, -1, -1, -1, -1,
   -1, -1, 9, 47, 85, -1, 115, 682, -1, -1, -1, -1, -1, -1, 10, 48,
   86, -1, 116, 683, -1, -1, -1, -1, -1, -1, 11, 49, 87, -1, 117, 684,
@@ -62,7 +80,7 @@ const int tg_layout_segment_pos[576] = {
   -1, 650, 650, 742, 439, 479, 519, 569, 599, 629, -1, -1, -1, 651, 651, 743,
 };
 
-const int tg_layout_spacing_pos[100] = {
+const tg_layout_pos_t tg_layout_spacing_pos[100] = {
   -1, -1, -1, 32, 70, 108, 164, 204, 244, 745, -1, -1, -1, 33, 71, 109,
   165, 205, 245, 746, 34, 72, 110, 166, 206, 246, 302, 342, 382, 748, 35, 73,
   111, 167, 207, 247, 303, 343, 383, 749, 168, 208, 248, 304, 344, 384, 440, 480,
@@ -72,38 +90,38 @@ const int tg_layout_spacing_pos[100] = {
   -1, -1, -1, 758,
 };
 
-const int tg_layout_slack_pos[16] = {
+const tg_layout_pos_t tg_layout_slack_pos[16] = {
   658, 663, 668, 673, 678, 689, 700, 711, 722, 733, 744, 747, 750, 753, 756, 759,
 };
 
-const int tg_layout_time_pos[50] = {
+const tg_layout_pos_t tg_layout_time_pos[50] = {
   -1, -1, -1, 0, 2, 4, -1, 6, -1, 36, 1, 3, 5, 8, 10, 12,
   7, 14, 37, 38, 9, 11, 13, 16, 18, 20, 15, 22, 39, 40, 17, 19,
   21, 24, 26, 28, 23, 30, 41, 42, 25, 27, 29, 32, 33, 34, 31, 35,
   43, 44,
 };
 
-const int tg_layout_lower_pos[20] = {
+const tg_layout_pos_t tg_layout_lower_pos[20] = {
   36, 74, 112, 130, 170, 210, 250, 268, 308, 348, 388, 406, 446, 486, 526, 544,
   574, 604, 634, 652,
 };
 
-const int tg_layout_upper_pos[20] = {
+const tg_layout_pos_t tg_layout_upper_pos[20] = {
   37, 75, 113, 131, 171, 211, 251, 269, 309, 349, 389, 407, 447, 487, 527, 545,
   575, 605, 635, 653,
 };
 
-const int tg_layout_p_diag_pos[41] = {
+const tg_layout_pos_t tg_layout_p_diag_pos[41] = {
   0, 2, 5, 6, 8, 11, 15, 16, 18, 21, 25, 26, 28, 31, 35, 36,
   38, 41, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58,
   59, 60, 61, 62, 63, 64, 65, 66, 67,
 };
 
-const int tg_layout_p_chain_pos[12] = {
+const tg_layout_pos_t tg_layout_p_chain_pos[12] = {
   7, 9, 12, 17, 19, 22, 27, 29, 32, 37, 39, 42,
 };
 
-const int tg_layout_p_block_pos[45] = {
+const tg_layout_pos_t tg_layout_p_block_pos[45] = {
   0, 1, 3, 1, 2, 4, 3, 4, 5, 8, 10, 13, 10, 11, 14, 13,
   14, 15, 18, 20, 23, 20, 21, 24, 23, 24, 25, 28, 30, 33, 30, 31,
   34, 33, 34, 35, 38, 40, 43, 40, 41, 44, 43, 44, 45,

@@ -5,6 +5,8 @@
 #ifndef TG_LAYOUT_H
 #define TG_LAYOUT_H
 
+#include <stdint.h>
+
 #include "tg_names.h" /* the spec's C names */
 
 /* Sizes */
@@ -36,6 +38,36 @@
 #define TG_SEGMENT_LOCALS 12
 #define TG_SPACING_LOCALS 10
 #define TG_TIME_LOCALS 10
+/* Where each local variable of a row family sits in its position table
+ * (a point's x y z from the offset on) */
+#define TG_CLEARANCE_L_POINT 0
+#define TG_CLEARANCE_L_SLACK 3
+#define TG_CLEARANCE_L_TIME 4
+#define TG_SEGMENT_CLEARANCE_L_FROM 0
+#define TG_SEGMENT_CLEARANCE_L_TO 3
+#define TG_SEGMENT_CLEARANCE_L_TIME_FROM 6
+#define TG_SEGMENT_CLEARANCE_L_TIME_TO 7
+#define TG_SEGMENT_CLEARANCE_L_SLACK 8
+#define TG_SEGMENT_L_PREV2 0
+#define TG_SEGMENT_L_PREV 3
+#define TG_SEGMENT_L_CUR 6
+#define TG_SEGMENT_L_SPEED_PREV 9
+#define TG_SEGMENT_L_SPEED_CUR 10
+#define TG_SEGMENT_L_SLACK 11
+#define TG_SPACING_L_PREV 0
+#define TG_SPACING_L_CUR 3
+#define TG_SPACING_L_NEXT 6
+#define TG_SPACING_L_SLACK 9
+#define TG_TIME_L_PREV 0
+#define TG_TIME_L_CUR 3
+#define TG_TIME_L_SPEED_PREV 6
+#define TG_TIME_L_SPEED_CUR 7
+#define TG_TIME_L_TIME_PREV 8
+#define TG_TIME_L_TIME_CUR 9
+/* QP variable of coordinate c (0..3: x y z v) of point k; -1 where the point
+ * is fixed data (P_0, P_{N+1}); v_{N+1} := v_N (checked in tg_layout.c) */
+#define TG_VAR_INDEX(k, c) \
+  ((c) == 3 && (k) == TG_N + 1 ? 4 * (TG_N - 1) + 3 : ((k) < 1 || (k) > TG_N) ? -1 : 4 * ((k) - 1) + (c))
 /* Variable offsets: x y z v of P_1..P_N, then slacks */
 #define TG_VAR_SLACK_CLEARANCE 20
 #define TG_VAR_SLACK_SEGMENT 25
@@ -88,18 +120,21 @@
 #define TG_SCP_PENALTY 1000.0
 #define TG_SCP_TOLERANCE 1e-07
 
+/* The narrowest signed type that holds every position (-1: fixed data). */
+typedef int16_t tg_layout_pos_t;
+
 /* Position tables (index into the G / P value arrays; -1: fixed data).
  * Entries that share a position (v_{N+1} := v_N) must be accumulated. */
-extern const int tg_layout_clearance_pos[]; /* [N][CAPACITY][CLEARANCE_LOCALS] */
-extern const int tg_layout_segment_clearance_pos[]; /* [N+1][SEGMENT_SLOTS][SEGMENT_CLEARANCE_LOCALS] */
-extern const int tg_layout_segment_pos[];   /* [N+1][SEGMENT_ROWS][SEGMENT_LOCALS] */
-extern const int tg_layout_spacing_pos[];   /* [N][2][SPACING_LOCALS] */
-extern const int tg_layout_slack_pos[];     /* [N_SLACKS] */
-extern const int tg_layout_time_pos[];      /* [N][TIME_LOCALS], in A */
-extern const int tg_layout_lower_pos[];     /* [NW] */
-extern const int tg_layout_upper_pos[];     /* [NW] */
-extern const int tg_layout_p_diag_pos[];    /* [NVAR] */
-extern const int tg_layout_p_chain_pos[];   /* [N-1][3] */
-extern const int tg_layout_p_block_pos[];   /* [N][3][3] */
+extern const tg_layout_pos_t tg_layout_clearance_pos[]; /* [N][CAPACITY][CLEARANCE_LOCALS] */
+extern const tg_layout_pos_t tg_layout_segment_clearance_pos[]; /* [N+1][SEGMENT_SLOTS][SEGMENT_CLEARANCE_LOCALS] */
+extern const tg_layout_pos_t tg_layout_segment_pos[];   /* [N+1][SEGMENT_ROWS][SEGMENT_LOCALS] */
+extern const tg_layout_pos_t tg_layout_spacing_pos[];   /* [N][2][SPACING_LOCALS] */
+extern const tg_layout_pos_t tg_layout_slack_pos[];     /* [N_SLACKS] */
+extern const tg_layout_pos_t tg_layout_time_pos[];      /* [N][TIME_LOCALS], in A */
+extern const tg_layout_pos_t tg_layout_lower_pos[];     /* [NW] */
+extern const tg_layout_pos_t tg_layout_upper_pos[];     /* [NW] */
+extern const tg_layout_pos_t tg_layout_p_diag_pos[];    /* [NVAR] */
+extern const tg_layout_pos_t tg_layout_p_chain_pos[];   /* [N-1][3] */
+extern const tg_layout_pos_t tg_layout_p_block_pos[];   /* [N][3][3] */
 
 #endif

@@ -4,19 +4,21 @@
 #include "model/runtime_wcet.hpp"
 #include "qp/c_literals.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <fmt/format.h>
 
 namespace trajgen {
 
 namespace {
 
-// "const int name[n] = {...};": 16 a row, each followed by ','.
+// "const tg_layout_pos_t name[n] = {...};": 16 a row, each followed by ','.
 std::string int_table(const char* name, const std::vector<int>& values) {
-  return fmt::format("const int {}[{}] = {};\n\n", name, values.empty() ? 1 : values.size(),
+  return fmt::format("const tg_layout_pos_t {}[{}] = {};\n\n", name, values.empty() ? 1 : values.size(),
                      c_int_array(values, 16, true));
 }
 
@@ -32,7 +34,7 @@ void emit_layout(const Spec& spec, const ScpStructure& st, long long runtime_wor
        " * Layout of the SCP subproblem (docs/scp_subproblem.md): sizes, offsets,\n"
        " * positions of every written entry in the CSC value arrays of tg_qp.h,\n"
        " * and the spec's constants. */\n"
-       "#ifndef TG_LAYOUT_H\n#define TG_LAYOUT_H\n\n#include \"tg_names.h\" /* the spec's C names */\n\n";
+       "#ifndef TG_LAYOUT_H\n#define TG_LAYOUT_H\n\n#include <stdint.h>\n\n#include \"tg_names.h\" /* the spec's C names */\n\n";
   auto def = [&](const char* name, const std::string& value) {
     h << "#define " << name << " " << value << "\n";
   };
@@ -70,6 +72,28 @@ void emit_layout(const Spec& spec, const ScpStructure& st, long long runtime_wor
   defi("TG_SEGMENT_LOCALS", kSegmentLocals);
   defi("TG_SPACING_LOCALS", kSpacingLocals);
   defi("TG_TIME_LOCALS", kTimeLocals);
+  h << "/* Where each local variable of a row family sits in its position table\n"
+       " * (a point's x y z from the offset on) */\n";
+  const std::pair<const char*, std::vector<LocalOffset>> local_offsets[] = {
+      {"CLEARANCE", {{"POINT", clearance_local::kPoint}, {"SLACK", clearance_local::kSlack},
+                     {"TIME", clearance_local::kTime}}},
+      {"SEGMENT_CLEARANCE", {{"FROM", segment_clearance_local::kFrom}, {"TO", segment_clearance_local::kTo},
+                             {"TIME_FROM", segment_clearance_local::kTimeFrom},
+                             {"TIME_TO", segment_clearance_local::kTimeTo}, {"SLACK", segment_clearance_local::kSlack}}},
+      {"SEGMENT", {{"PREV2", segment_local::kPrev2}, {"PREV", segment_local::kPrev}, {"CUR", segment_local::kCur},
+                   {"SPEED_PREV", segment_local::kSpeedPrev}, {"SPEED_CUR", segment_local::kSpeedCur},
+                   {"SLACK", segment_local::kSlack}}},
+      {"SPACING", {{"PREV", spacing_local::kPrev}, {"CUR", spacing_local::kCur}, {"NEXT", spacing_local::kNext},
+                   {"SLACK", spacing_local::kSlack}}},
+      {"TIME", {{"PREV", time_local::kPrev}, {"CUR", time_local::kCur}, {"SPEED_PREV", time_local::kSpeedPrev},
+                {"SPEED_CUR", time_local::kSpeedCur}, {"TIME_PREV", time_local::kTimePrev},
+                {"TIME_CUR", time_local::kTimeCur}}}};
+  for (const auto& [family, locals] : local_offsets)
+    for (const LocalOffset& l : locals) defi(fmt::format("TG_{}_L_{}", family, l.name).c_str(), l.offset);
+  h << "/* QP variable of coordinate c (0..3: x y z v) of point k; -1 where the point\n"
+       " * is fixed data (P_0, P_{N+1}); v_{N+1} := v_N (checked in tg_layout.c) */\n"
+       "#define TG_VAR_INDEX(k, c) \\\n"
+       "  ((c) == 3 && (k) == TG_N + 1 ? 4 * (TG_N - 1) + 3 : ((k) < 1 || (k) > TG_N) ? -1 : 4 * ((k) - 1) + (c))\n";
   h << "/* Variable offsets: x y z v of P_1..P_N, then slacks */\n";
   defi("TG_VAR_SLACK_CLEARANCE", st.slack_clearance);
   defi("TG_VAR_SLACK_SEGMENT", st.slack_segment);
@@ -114,25 +138,41 @@ void emit_layout(const Spec& spec, const ScpStructure& st, long long runtime_wor
   defd("TG_SCP_TRUST_RADIUS", spec.scp.trust_radius);
   defd("TG_SCP_PENALTY", spec.scp.penalty);
   defd("TG_SCP_TOLERANCE", spec.scp.tolerance);
+  {
+    int largest = 0;
+    for (const std::vector<int>* t : {&st.clearance_pos, &st.segment_clearance_pos, &st.segment_pos, &st.spacing_pos,
+                                      &st.slack_pos, &st.time_pos, &st.lower_pos, &st.upper_pos, &st.p_diag_pos,
+                                      &st.p_chain_pos, &st.p_block_pos})
+      for (int v : *t) largest = std::max(largest, v);
+    h << "\n/* The narrowest signed type that holds every position (-1: fixed data). */\n"
+      << "typedef " << (largest <= 32767 ? "int16_t" : "int32_t") << " tg_layout_pos_t;\n";
+  }
   h << "\n/* Position tables (index into the G / P value arrays; -1: fixed data).\n"
        " * Entries that share a position (v_{N+1} := v_N) must be accumulated. */\n"
-       "extern const int tg_layout_clearance_pos[]; /* [N][CAPACITY][CLEARANCE_LOCALS] */\n"
-       "extern const int tg_layout_segment_clearance_pos[]; /* [N+1][SEGMENT_SLOTS][SEGMENT_CLEARANCE_LOCALS] */\n"
-       "extern const int tg_layout_segment_pos[];   /* [N+1][SEGMENT_ROWS][SEGMENT_LOCALS] */\n"
-       "extern const int tg_layout_spacing_pos[];   /* [N][2][SPACING_LOCALS] */\n"
-       "extern const int tg_layout_slack_pos[];     /* [N_SLACKS] */\n"
-       "extern const int tg_layout_time_pos[];      /* [N][TIME_LOCALS], in A */\n"
-       "extern const int tg_layout_lower_pos[];     /* [NW] */\n"
-       "extern const int tg_layout_upper_pos[];     /* [NW] */\n"
-       "extern const int tg_layout_p_diag_pos[];    /* [NVAR] */\n"
-       "extern const int tg_layout_p_chain_pos[];   /* [N-1][3] */\n"
-       "extern const int tg_layout_p_block_pos[];   /* [N][3][3] */\n"
+       "extern const tg_layout_pos_t tg_layout_clearance_pos[]; /* [N][CAPACITY][CLEARANCE_LOCALS] */\n"
+       "extern const tg_layout_pos_t tg_layout_segment_clearance_pos[]; /* [N+1][SEGMENT_SLOTS][SEGMENT_CLEARANCE_LOCALS] */\n"
+       "extern const tg_layout_pos_t tg_layout_segment_pos[];   /* [N+1][SEGMENT_ROWS][SEGMENT_LOCALS] */\n"
+       "extern const tg_layout_pos_t tg_layout_spacing_pos[];   /* [N][2][SPACING_LOCALS] */\n"
+       "extern const tg_layout_pos_t tg_layout_slack_pos[];     /* [N_SLACKS] */\n"
+       "extern const tg_layout_pos_t tg_layout_time_pos[];      /* [N][TIME_LOCALS], in A */\n"
+       "extern const tg_layout_pos_t tg_layout_lower_pos[];     /* [NW] */\n"
+       "extern const tg_layout_pos_t tg_layout_upper_pos[];     /* [NW] */\n"
+       "extern const tg_layout_pos_t tg_layout_p_diag_pos[];    /* [NVAR] */\n"
+       "extern const tg_layout_pos_t tg_layout_p_chain_pos[];   /* [N-1][3] */\n"
+       "extern const tg_layout_pos_t tg_layout_p_block_pos[];   /* [N][3][3] */\n"
        "\n#endif\n";
 
   std::string c = "/* Generated by trajgen from spec \"" + spec.name + "\". Do not edit. */\n"
                   "#include \"tg_layout.h\"\n"
                   "#include \"tg_runtime.h\"     /* with tg_names.h: the spec's entry points ... */\n"
                   "#include \"trajgen_solver.h\" /* ... agree with the public header (checked here) */\n\n";
+  // TG_VAR_INDEX is the structure's own rule at every kind of point.
+  c += "/* TG_VAR_INDEX agrees with the generator's variable numbering */\n";
+  for (int k : {0, 1, st.points, st.points + 1})
+    for (int comp = 0; comp < 4; ++comp)
+      c += fmt::format("typedef char tg_check_var_{}_{}[TG_VAR_INDEX({}, {}) == {} ? 1 : -1];\n", k, comp, k, comp,
+                       st.variable(k, comp));
+  c += "\n";
   c += int_table("tg_layout_clearance_pos", st.clearance_pos);
   c += int_table("tg_layout_segment_clearance_pos", st.segment_clearance_pos);
   c += int_table("tg_layout_segment_pos", st.segment_pos);

@@ -62,15 +62,8 @@ ScpStructure build_scp_structure(const Spec& spec) {
   s.row_upper = s.row_lower + nw;
   const int m = s.row_upper + nw;
 
-  // Global index of coordinate c (0..3 = x y z v) of point k, or -1 when the
-  // point is fixed data (P_0, P_{N+1}) or outside 0..N+1. v_{N+1} := v_N.
-  auto var = [&](int k, int c) -> int {
-    if (c == 3 && k == N + 1) k = N;
-    if (k < 1 || k > N) return -1;
-    return 4 * (k - 1) + c;
-  };
-
-  auto tvar = [&](int k) { return k >= 1 && k <= N ? s.time + (k - 1) : -1; };
+  auto var = [&](int k, int c) { return s.variable(k, c); };
+  auto tvar = [&](int k) { return s.time_variable(k); };
 
   // Each family of G rows described once: instance i (1-based) has `rows`
   // consecutive rows from first + (i - 1) rows, every one over the same local
@@ -90,43 +83,47 @@ ScpStructure build_scp_structure(const Spec& spec) {
   RowFamily clearance = family(s.row_clearance, N, cap, kClearanceLocals, &s.clearance_pos);
   for (int i = 1; i <= N; ++i) {
     int* v = clearance.at(i);
-    for (int c = 0; c < 3; ++c) v[c] = var(i, c);
-    v[3] = s.slack_clearance + (i - 1);
-    v[4] = tvar(i);
+    namespace L = clearance_local;
+    for (int c = 0; c < 3; ++c) v[L::kPoint + c] = var(i, c);
+    v[L::kSlack] = s.slack_clearance + (i - 1);
+    v[L::kTime] = tvar(i);
   }
   RowFamily segment_clearance =
       family(s.row_segment_clearance, N + 1, seg_slots, kSegmentClearanceLocals, &s.segment_clearance_pos);
   for (int i = 1; i <= N + 1; ++i) {
     int* v = segment_clearance.at(i);
+    namespace L = segment_clearance_local;
     for (int c = 0; c < 3; ++c) {
-      v[c] = var(i - 1, c);
-      v[3 + c] = var(i, c);
+      v[L::kFrom + c] = var(i - 1, c);
+      v[L::kTo + c] = var(i, c);
     }
-    v[6] = tvar(i - 1);
-    v[7] = tvar(i);
-    v[8] = s.slack_segment + (i - 1);
+    v[L::kTimeFrom] = tvar(i - 1);
+    v[L::kTimeTo] = tvar(i);
+    v[L::kSlack] = s.slack_segment + (i - 1);
   }
   RowFamily segment = family(s.row_segment, N + 1, kSegmentRows, kSegmentLocals, &s.segment_pos);
   for (int i = 1; i <= N + 1; ++i) {
     int* v = segment.at(i);
+    namespace L = segment_local;
     for (int c = 0; c < 3; ++c) {
-      v[c] = var(i - 2, c);
-      v[3 + c] = var(i - 1, c);
-      v[6 + c] = var(i, c);
+      v[L::kPrev2 + c] = var(i - 2, c);
+      v[L::kPrev + c] = var(i - 1, c);
+      v[L::kCur + c] = var(i, c);
     }
-    v[9] = var(i - 1, 3);
-    v[10] = var(i, 3);
-    v[11] = s.slack_segment + (i - 1);
+    v[L::kSpeedPrev] = var(i - 1, 3);
+    v[L::kSpeedCur] = var(i, 3);
+    v[L::kSlack] = s.slack_segment + (i - 1);
   }
   RowFamily spacing = family(s.row_spacing, N, 2, kSpacingLocals, &s.spacing_pos);
   for (int i = 1; i <= N; ++i) {
     int* v = spacing.at(i);
+    namespace L = spacing_local;
     for (int c = 0; c < 3; ++c) {
-      v[c] = var(i - 1, c);
-      v[3 + c] = var(i, c);
-      v[6 + c] = var(i + 1, c);
+      v[L::kPrev + c] = var(i - 1, c);
+      v[L::kCur + c] = var(i, c);
+      v[L::kNext + c] = var(i + 1, c);
     }
-    v[9] = s.slack_spacing + (i - 1);
+    v[L::kSlack] = s.slack_spacing + (i - 1);
   }
   // One local each: the slacks' "-s <= 0" and the bounds of x y z v.
   RowFamily slack = family(s.row_slack, s.n_slacks(), 1, 1, &s.slack_pos);
@@ -158,14 +155,15 @@ ScpStructure build_scp_structure(const Spec& spec) {
   PatternBuilder a(N, n);
   for (int i = 1; i <= N; ++i) {
     int* v = &time_vars[static_cast<size_t>(i - 1) * kTimeLocals];
+    namespace L = time_local;
     for (int c = 0; c < 3; ++c) {
-      v[c] = var(i - 1, c);
-      v[3 + c] = var(i, c);
+      v[L::kPrev + c] = var(i - 1, c);
+      v[L::kCur + c] = var(i, c);
     }
-    v[6] = var(i - 1, 3);
-    v[7] = var(i, 3);
-    v[8] = tvar(i - 1);
-    v[9] = tvar(i);
+    v[L::kSpeedPrev] = var(i - 1, 3);
+    v[L::kSpeedCur] = var(i, 3);
+    v[L::kTimePrev] = tvar(i - 1);
+    v[L::kTimeCur] = tvar(i);
     for (int l = 0; l < kTimeLocals; ++l)
       if (v[l] >= 0) a.add(i - 1, v[l]);
   }

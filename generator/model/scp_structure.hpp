@@ -24,6 +24,29 @@ inline constexpr int kSegmentClearanceLocals = 9;
 // P_{i-1}, P_i, v_{i-1}, v_i, t_{i-1}, t_i.
 inline constexpr int kTimeLocals = 10;
 
+// Where each local variable of a row family sits (a point's x y z take three
+// places from its offset); the runtime writes the rows by these offsets,
+// emitted as TG_<FAMILY>_L_<NAME> in tg_layout.h.
+struct LocalOffset {
+  const char* name;
+  int offset;
+};
+namespace clearance_local {
+inline constexpr int kPoint = 0, kSlack = 3, kTime = 4;
+}
+namespace segment_clearance_local {
+inline constexpr int kFrom = 0, kTo = 3, kTimeFrom = 6, kTimeTo = 7, kSlack = 8;
+}
+namespace segment_local {
+inline constexpr int kPrev2 = 0, kPrev = 3, kCur = 6, kSpeedPrev = 9, kSpeedCur = 10, kSlack = 11;
+}
+namespace spacing_local {
+inline constexpr int kPrev = 0, kCur = 3, kNext = 6, kSlack = 9;
+}
+namespace time_local {
+inline constexpr int kPrev = 0, kCur = 3, kSpeedPrev = 6, kSpeedCur = 7, kTimePrev = 8, kTimeCur = 9;
+}
+
 struct ScpStructure {
   int points = 0;    // N
   int capacity = 0;  // obstacles a scenario may hold (checked by the runtime, no rows)
@@ -64,6 +87,15 @@ struct ScpStructure {
   std::vector<int> p_block_pos;    // [N][3][3]: positional block of point i (symmetric)
 
   int n_slacks() const { return 3 * points + 1; }
+  // QP variable of coordinate c (0..3: x y z v) of point k, -1 where the
+  // point is fixed data (P_0, P_{N+1}) or outside 0..N+1; v_{N+1} := v_N.
+  int variable(int k, int c) const {
+    if (c == 3 && k == points + 1) k = points;
+    if (k < 1 || k > points) return -1;
+    return 4 * (k - 1) + c;
+  }
+  // QP variable of t_k (k = 1..N), -1 for t_0 (fixed) or outside.
+  int time_variable(int k) const { return k >= 1 && k <= points ? time + (k - 1) : -1; }
 };
 
 ScpStructure build_scp_structure(const Spec& spec);
