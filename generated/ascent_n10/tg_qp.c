@@ -173,83 +173,10 @@ static const double pow2_table[2 * SCALE_EXP_MAX + 1] = {
  * vector and the scales of the factored unknowns: the factorisation runs
  * only when none of the three is live (before the solves that fill them,
  * after the ray test). */
-#define SOL(w) ((w)->kkt)
-#define RES(w) ((w)->kkt + DIM)
-#define PERMUTED(w) ((w)->kkt + 2 * DIM)
-
-/* ---- condensed KKT structure ---------------------------------------------- */
-/* 281 of the 281 rows of G (those with at most 12 entries) are
- * eliminated: dz_E = W (G_E dx - r_E), W = (S_E/Z_E + reg)^-1, leaving
- *   [ P + G_E'W G_E   A'   G_K'   ]
- *   [ A               0    0      ]   (+ static regularisation)
- *   [ G_K             0   -S_K/Z_K ]
- * assembled into H every iteration from the tables below (permuted upper
- * triangle, diagonal last in a column). perm[k]: index in the full KKT
- * system of position k (x: < N, y: < N+P, kept z row: N+P+row). Each table
- * has the narrowest integer type that holds its values. */
-static const uint8_t kkt_perm[91] = { 41, 40, 81, 50, 61, 71, 3, 82, 51, 62, 63, 64, 65, 66, 67, 68, 69, 48, 49, 70, 60, 80, 90, 36, 37,
-  39, 59, 38, 47, 79, 89, 32, 33, 35, 58, 34, 46, 78, 88, 28, 29, 31, 57, 30, 45, 77, 87, 24, 25,
-  27, 56, 26, 44, 76, 86, 20, 21, 23, 55, 22, 43, 75, 85, 16, 17, 19, 54, 18, 42, 74, 84, 12, 13,
-  15, 53, 14, 73, 83, 0, 1, 2, 4, 5, 6, 72, 7, 8, 9, 11, 52, 10 };
-static const uint16_t kkt_colptr[91 + 1] = { 0, 1, 2, 3, 4, 5, 9, 12, 15, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 33, 35, 42, 50,
-  55, 60, 71, 72, 80, 82, 97, 113, 123, 128, 147, 148, 156, 158, 177, 197, 207, 212, 235, 236, 244,
-  246, 265, 285, 295, 300, 323, 324, 332, 334, 353, 373, 383, 388, 411, 412, 420, 422, 441, 461,
-  471, 476, 499, 500, 508, 510, 529, 549, 559, 564, 587, 595, 597, 607, 618, 630, 649, 669, 690,
-  703, 714, 741, 769, 786, 799, 830 };
-static const uint8_t kkt_rowind[830] = { 0, 1, 2, 3, 4, 1, 2, 3, 5, 2, 3, 6, 5, 6, 7, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
-  20, 18, 20, 21, 21, 22, 16, 18, 19, 20, 21, 22, 23, 16, 18, 19, 20, 21, 22, 23, 24, 20, 22, 23,
-  24, 25, 21, 23, 24, 25, 26, 16, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 17, 21, 22, 23, 24,
-  26, 27, 29, 29, 30, 15, 16, 17, 19, 20, 21, 22, 23, 24, 25, 26, 27, 29, 30, 31, 15, 16, 17, 19,
-  20, 21, 22, 23, 24, 25, 26, 27, 29, 30, 31, 32, 22, 23, 24, 25, 26, 27, 30, 31, 32, 33, 29, 31,
-  32, 33, 34, 15, 16, 17, 19, 20, 21, 22, 23, 24, 25, 26, 27, 29, 30, 31, 32, 33, 34, 35, 36, 28,
-  29, 30, 31, 32, 34, 35, 37, 37, 38, 14, 15, 16, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34,
-  35, 37, 38, 39, 14, 15, 16, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 37, 38, 39, 40,
-  30, 31, 32, 33, 34, 35, 38, 39, 40, 41, 37, 39, 40, 41, 42, 14, 15, 16, 23, 24, 25, 26, 27, 28,
-  29, 30, 31, 32, 33, 34, 35, 37, 38, 39, 40, 41, 42, 43, 44, 36, 37, 38, 39, 40, 42, 43, 45, 45,
-  46, 13, 14, 15, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 45, 46, 47, 13, 14, 15, 31,
-  32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 45, 46, 47, 48, 38, 39, 40, 41, 42, 43, 46, 47,
-  48, 49, 45, 47, 48, 49, 50, 13, 14, 15, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 45,
-  46, 47, 48, 49, 50, 51, 52, 44, 45, 46, 47, 48, 50, 51, 53, 53, 54, 12, 13, 14, 39, 40, 41, 42,
-  43, 44, 45, 46, 47, 48, 49, 50, 51, 53, 54, 55, 12, 13, 14, 39, 40, 41, 42, 43, 44, 45, 46, 47,
-  48, 49, 50, 51, 53, 54, 55, 56, 46, 47, 48, 49, 50, 51, 54, 55, 56, 57, 53, 55, 56, 57, 58, 12,
-  13, 14, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59, 60, 52,
-  53, 54, 55, 56, 58, 59, 61, 61, 62, 11, 12, 13, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58,
-  59, 61, 62, 63, 11, 12, 13, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 61, 62, 63, 64,
-  54, 55, 56, 57, 58, 59, 62, 63, 64, 65, 61, 63, 64, 65, 66, 11, 12, 13, 47, 48, 49, 50, 51, 52,
-  53, 54, 55, 56, 57, 58, 59, 61, 62, 63, 64, 65, 66, 67, 68, 60, 61, 62, 63, 64, 66, 67, 69, 69,
-  70, 10, 11, 12, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 69, 70, 71, 10, 11, 12, 55,
-  56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 69, 70, 71, 72, 62, 63, 64, 65, 66, 67, 70, 71,
-  72, 73, 69, 71, 72, 73, 74, 10, 11, 12, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 69,
-  70, 71, 72, 73, 74, 75, 68, 69, 70, 71, 72, 74, 75, 76, 76, 77, 1, 2, 3, 4, 5, 6, 7, 8, 9, 78, 1,
-  2, 3, 4, 5, 6, 7, 8, 9, 78, 79, 1, 2, 3, 4, 5, 6, 7, 8, 9, 78, 79, 80, 0, 4, 5, 6, 7, 8, 9, 10,
-  71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 0, 4, 5, 6, 7, 8, 9, 10, 71, 72, 73, 74, 75, 76, 77,
-  78, 79, 80, 81, 82, 0, 4, 5, 6, 7, 8, 9, 10, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83,
-  0, 5, 7, 8, 76, 77, 78, 79, 80, 81, 82, 83, 84, 6, 7, 8, 77, 78, 79, 80, 81, 82, 83, 85, 9, 10,
-  11, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85,
-  86, 9, 10, 11, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83,
-  84, 85, 86, 87, 70, 71, 72, 73, 74, 75, 77, 78, 79, 80, 81, 82, 83, 85, 86, 87, 88, 76, 78, 79,
-  80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 9, 10, 11, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74,
-  75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90 };
-/* Position in H of each P value and each A value. */
-static const uint16_t P_to_H[138] = { 606, 616, 617, 627, 628, 629, 11, 645, 648, 665, 667, 668, 686, 687, 688, 689, 713, 735, 740, 763,
-  767, 768, 822, 825, 826, 829, 785, 725, 528, 753, 547, 548, 814, 582, 583, 586, 558, 521, 440,
-  541, 459, 460, 579, 494, 495, 498, 470, 433, 352, 453, 371, 372, 491, 406, 407, 410, 382, 345,
-  264, 365, 283, 284, 403, 318, 319, 322, 294, 257, 176, 277, 195, 196, 315, 230, 231, 234, 206,
-  169, 96, 189, 111, 112, 227, 142, 143, 146, 122, 89, 41, 105, 48, 49, 139, 66, 67, 70, 54, 1, 0,
-  499, 411, 323, 235, 147, 71, 26, 27, 3, 17, 798, 563, 475, 387, 299, 211, 127, 59, 29, 4, 18, 19,
-  20, 21, 22, 23, 24, 25, 28, 8, 702, 594, 507, 419, 331, 243, 155, 79, 32 };
-static const uint16_t A_to_H[95] = { 598, 603, 608, 613, 619, 624, 9, 13, 634, 644, 653, 663, 673, 683, 704, 706, 731, 724, 758, 751,
-  816, 809, 775, 769, 527, 520, 546, 539, 581, 574, 555, 549, 439, 432, 458, 451, 493, 486, 467,
-  461, 351, 344, 370, 363, 405, 398, 379, 373, 263, 256, 282, 275, 317, 310, 291, 285, 175, 168,
-  194, 187, 229, 222, 203, 197, 95, 88, 110, 103, 141, 134, 119, 113, 40, 47, 65, 51, 6, 12, 692,
-  695, 595, 589, 508, 502, 420, 414, 332, 326, 244, 238, 156, 150, 80, 74, 33 };
-/* (no row of G is kept) */
-/* Eliminated row e is row ELIM_ROW(e) of G; its values G[elim_val[a]] sit in
- * columns elim_col[a] for a in elim_ptr[e] .. elim_ptr[e+1]-1; pair_pos: for
- * each such row and each pair a <= b of its entries (a-major), the position
- * in H of the product g_a g_b. */
-#define ELIM_ROW(e) (e) /* every row of G, in order: no table */
-static const uint16_t elim_ptr[281 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115,
+/* G by rows: row r's values G[G_rval[a]] in columns G_rcol[a], a in
+ * G_rptr[r] .. G_rptr[r+1]-1, columns ascending (the loops over the rows
+ * with entries walk these). */
+static const uint16_t G_rptr[281 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115,
   120, 125, 130, 135, 140, 145, 150, 155, 160, 165, 170, 175, 180, 185, 190, 195, 200, 205, 210,
   219, 228, 237, 246, 255, 264, 273, 282, 291, 300, 309, 318, 327, 336, 345, 354, 363, 372, 377,
   382, 387, 392, 397, 402, 407, 412, 417, 422, 431, 440, 449, 458, 467, 476, 485, 494, 506, 518,
@@ -266,7 +193,7 @@ static const uint16_t elim_ptr[281 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45
   1591, 1592, 1593, 1594, 1595, 1596, 1597, 1598, 1599, 1600, 1601, 1602, 1603, 1604, 1605, 1606,
   1607, 1608, 1609, 1610, 1611, 1612, 1613, 1614, 1615, 1616, 1617, 1618, 1619, 1620, 1621, 1622,
   1623, 1624, 1625 };
-static const uint16_t elim_val[1625] = { 0, 38, 76, 1344, 1545, 1, 39, 77, 1345, 1546, 2, 40, 78, 1346, 1547, 3, 41, 79, 1347, 1548, 132,
+static const uint16_t G_rval[1625] = { 0, 38, 76, 1344, 1545, 1, 39, 77, 1345, 1546, 2, 40, 78, 1346, 1547, 3, 41, 79, 1347, 1548, 132,
   172, 212, 1349, 1553, 133, 173, 213, 1350, 1554, 134, 174, 214, 1351, 1555, 135, 175, 215, 1352,
   1556, 270, 310, 350, 1354, 1561, 271, 311, 351, 1355, 1562, 272, 312, 352, 1356, 1563, 273, 313,
   353, 1357, 1564, 408, 448, 488, 1359, 1569, 409, 449, 489, 1360, 1570, 410, 450, 490, 1361, 1571,
@@ -356,7 +283,7 @@ static const uint16_t elim_val[1625] = { 0, 38, 76, 1344, 1545, 1, 39, 77, 1345,
   1078, 1096, 1136, 1176, 1216, 1234, 1264, 1294, 1324, 1342, 37, 75, 113, 131, 171, 211, 251, 269,
   309, 349, 389, 407, 447, 487, 527, 545, 585, 625, 665, 683, 723, 763, 803, 821, 861, 901, 941,
   959, 999, 1039, 1079, 1097, 1137, 1177, 1217, 1235, 1265, 1295, 1325, 1343 };
-static const uint8_t elim_col[1625] = { 0, 1, 2, 40, 71, 0, 1, 2, 40, 71, 0, 1, 2, 40, 71, 0, 1, 2, 40, 71, 4, 5, 6, 41, 72, 4, 5, 6, 41,
+static const uint8_t G_rcol[1625] = { 0, 1, 2, 40, 71, 0, 1, 2, 40, 71, 0, 1, 2, 40, 71, 0, 1, 2, 40, 71, 4, 5, 6, 41, 72, 4, 5, 6, 41,
   72, 4, 5, 6, 41, 72, 4, 5, 6, 41, 72, 8, 9, 10, 42, 73, 8, 9, 10, 42, 73, 8, 9, 10, 42, 73, 8, 9,
   10, 42, 73, 12, 13, 14, 43, 74, 12, 13, 14, 43, 74, 12, 13, 14, 43, 74, 12, 13, 14, 43, 74, 16,
   17, 18, 44, 75, 16, 17, 18, 44, 75, 16, 17, 18, 44, 75, 16, 17, 18, 44, 75, 20, 21, 22, 45, 76,
@@ -420,6 +347,87 @@ static const uint8_t elim_col[1625] = { 0, 1, 2, 40, 71, 0, 1, 2, 40, 71, 0, 1, 
   14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37,
   38, 39, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
   25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39 };
+
+#define SOL(w) ((w)->kkt)
+#define RES(w) ((w)->kkt + DIM)
+#define PERMUTED(w) ((w)->kkt + 2 * DIM)
+
+/* ---- condensed KKT structure ---------------------------------------------- */
+/* 281 of the 281 rows of G (those with at most 12 entries) are
+ * eliminated: dz_E = W (G_E dx - r_E), W = (S_E/Z_E + reg)^-1, leaving
+ *   [ P + G_E'W G_E   A'   G_K'   ]
+ *   [ A               0    0      ]   (+ static regularisation)
+ *   [ G_K             0   -S_K/Z_K ]
+ * assembled into H every iteration from the tables below (permuted upper
+ * triangle, diagonal last in a column). perm[k]: index in the full KKT
+ * system of position k (x: < N, y: < N+P, kept z row: N+P+row). Each table
+ * has the narrowest integer type that holds its values. */
+static const uint8_t kkt_perm[91] = { 41, 40, 81, 50, 61, 71, 3, 82, 51, 62, 63, 64, 65, 66, 67, 68, 69, 48, 49, 70, 60, 80, 90, 36, 37,
+  39, 59, 38, 47, 79, 89, 32, 33, 35, 58, 34, 46, 78, 88, 28, 29, 31, 57, 30, 45, 77, 87, 24, 25,
+  27, 56, 26, 44, 76, 86, 20, 21, 23, 55, 22, 43, 75, 85, 16, 17, 19, 54, 18, 42, 74, 84, 12, 13,
+  15, 53, 14, 73, 83, 0, 1, 2, 4, 5, 6, 72, 7, 8, 9, 11, 52, 10 };
+static const uint16_t kkt_colptr[91 + 1] = { 0, 1, 2, 3, 4, 5, 9, 12, 15, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 33, 35, 42, 50,
+  55, 60, 71, 72, 80, 82, 97, 113, 123, 128, 147, 148, 156, 158, 177, 197, 207, 212, 235, 236, 244,
+  246, 265, 285, 295, 300, 323, 324, 332, 334, 353, 373, 383, 388, 411, 412, 420, 422, 441, 461,
+  471, 476, 499, 500, 508, 510, 529, 549, 559, 564, 587, 595, 597, 607, 618, 630, 649, 669, 690,
+  703, 714, 741, 769, 786, 799, 830 };
+static const uint8_t kkt_rowind[830] = { 0, 1, 2, 3, 4, 1, 2, 3, 5, 2, 3, 6, 5, 6, 7, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+  20, 18, 20, 21, 21, 22, 16, 18, 19, 20, 21, 22, 23, 16, 18, 19, 20, 21, 22, 23, 24, 20, 22, 23,
+  24, 25, 21, 23, 24, 25, 26, 16, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 17, 21, 22, 23, 24,
+  26, 27, 29, 29, 30, 15, 16, 17, 19, 20, 21, 22, 23, 24, 25, 26, 27, 29, 30, 31, 15, 16, 17, 19,
+  20, 21, 22, 23, 24, 25, 26, 27, 29, 30, 31, 32, 22, 23, 24, 25, 26, 27, 30, 31, 32, 33, 29, 31,
+  32, 33, 34, 15, 16, 17, 19, 20, 21, 22, 23, 24, 25, 26, 27, 29, 30, 31, 32, 33, 34, 35, 36, 28,
+  29, 30, 31, 32, 34, 35, 37, 37, 38, 14, 15, 16, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34,
+  35, 37, 38, 39, 14, 15, 16, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 37, 38, 39, 40,
+  30, 31, 32, 33, 34, 35, 38, 39, 40, 41, 37, 39, 40, 41, 42, 14, 15, 16, 23, 24, 25, 26, 27, 28,
+  29, 30, 31, 32, 33, 34, 35, 37, 38, 39, 40, 41, 42, 43, 44, 36, 37, 38, 39, 40, 42, 43, 45, 45,
+  46, 13, 14, 15, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 45, 46, 47, 13, 14, 15, 31,
+  32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 45, 46, 47, 48, 38, 39, 40, 41, 42, 43, 46, 47,
+  48, 49, 45, 47, 48, 49, 50, 13, 14, 15, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 45,
+  46, 47, 48, 49, 50, 51, 52, 44, 45, 46, 47, 48, 50, 51, 53, 53, 54, 12, 13, 14, 39, 40, 41, 42,
+  43, 44, 45, 46, 47, 48, 49, 50, 51, 53, 54, 55, 12, 13, 14, 39, 40, 41, 42, 43, 44, 45, 46, 47,
+  48, 49, 50, 51, 53, 54, 55, 56, 46, 47, 48, 49, 50, 51, 54, 55, 56, 57, 53, 55, 56, 57, 58, 12,
+  13, 14, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59, 60, 52,
+  53, 54, 55, 56, 58, 59, 61, 61, 62, 11, 12, 13, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58,
+  59, 61, 62, 63, 11, 12, 13, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 61, 62, 63, 64,
+  54, 55, 56, 57, 58, 59, 62, 63, 64, 65, 61, 63, 64, 65, 66, 11, 12, 13, 47, 48, 49, 50, 51, 52,
+  53, 54, 55, 56, 57, 58, 59, 61, 62, 63, 64, 65, 66, 67, 68, 60, 61, 62, 63, 64, 66, 67, 69, 69,
+  70, 10, 11, 12, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 69, 70, 71, 10, 11, 12, 55,
+  56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 69, 70, 71, 72, 62, 63, 64, 65, 66, 67, 70, 71,
+  72, 73, 69, 71, 72, 73, 74, 10, 11, 12, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 69,
+  70, 71, 72, 73, 74, 75, 68, 69, 70, 71, 72, 74, 75, 76, 76, 77, 1, 2, 3, 4, 5, 6, 7, 8, 9, 78, 1,
+  2, 3, 4, 5, 6, 7, 8, 9, 78, 79, 1, 2, 3, 4, 5, 6, 7, 8, 9, 78, 79, 80, 0, 4, 5, 6, 7, 8, 9, 10,
+  71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 0, 4, 5, 6, 7, 8, 9, 10, 71, 72, 73, 74, 75, 76, 77,
+  78, 79, 80, 81, 82, 0, 4, 5, 6, 7, 8, 9, 10, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83,
+  0, 5, 7, 8, 76, 77, 78, 79, 80, 81, 82, 83, 84, 6, 7, 8, 77, 78, 79, 80, 81, 82, 83, 85, 9, 10,
+  11, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85,
+  86, 9, 10, 11, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83,
+  84, 85, 86, 87, 70, 71, 72, 73, 74, 75, 77, 78, 79, 80, 81, 82, 83, 85, 86, 87, 88, 76, 78, 79,
+  80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 9, 10, 11, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74,
+  75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90 };
+/* Position in H of each P value and each A value. */
+static const uint16_t P_to_H[138] = { 606, 616, 617, 627, 628, 629, 11, 645, 648, 665, 667, 668, 686, 687, 688, 689, 713, 735, 740, 763,
+  767, 768, 822, 825, 826, 829, 785, 725, 528, 753, 547, 548, 814, 582, 583, 586, 558, 521, 440,
+  541, 459, 460, 579, 494, 495, 498, 470, 433, 352, 453, 371, 372, 491, 406, 407, 410, 382, 345,
+  264, 365, 283, 284, 403, 318, 319, 322, 294, 257, 176, 277, 195, 196, 315, 230, 231, 234, 206,
+  169, 96, 189, 111, 112, 227, 142, 143, 146, 122, 89, 41, 105, 48, 49, 139, 66, 67, 70, 54, 1, 0,
+  499, 411, 323, 235, 147, 71, 26, 27, 3, 17, 798, 563, 475, 387, 299, 211, 127, 59, 29, 4, 18, 19,
+  20, 21, 22, 23, 24, 25, 28, 8, 702, 594, 507, 419, 331, 243, 155, 79, 32 };
+static const uint16_t A_to_H[95] = { 598, 603, 608, 613, 619, 624, 9, 13, 634, 644, 653, 663, 673, 683, 704, 706, 731, 724, 758, 751,
+  816, 809, 775, 769, 527, 520, 546, 539, 581, 574, 555, 549, 439, 432, 458, 451, 493, 486, 467,
+  461, 351, 344, 370, 363, 405, 398, 379, 373, 263, 256, 282, 275, 317, 310, 291, 285, 175, 168,
+  194, 187, 229, 222, 203, 197, 95, 88, 110, 103, 141, 134, 119, 113, 40, 47, 65, 51, 6, 12, 692,
+  695, 595, 589, 508, 502, 420, 414, 332, 326, 244, 238, 156, 150, 80, 74, 33 };
+/* (no row of G is kept) */
+/* Row r of G is eliminated row e = ELIM_OF_ROW(r) (or kept: -1); its values G[elim_val[a]] sit in
+ * columns elim_col[a] for a in elim_ptr[e] .. elim_ptr[e+1]-1; pair_pos: for
+ * each such row and each pair a <= b of its entries (a-major), the position
+ * in H of the product g_a g_b. */
+#define ELIM_ROW(e) (e) /* every row of G, in order: no table */
+#define ELIM_OF_ROW(r) ((int)(r))
+#define elim_ptr G_rptr /* G by rows */
+#define elim_val G_rval
+#define elim_col G_rcol
 static const uint16_t pair_pos[8333] = { 606, 616, 627, 597, 601, 617, 628, 607, 611, 629, 618, 622, 1, 5, 8, 606, 616, 627, 597, 601, 617,
   628, 607, 611, 629, 618, 622, 1, 5, 8, 606, 616, 627, 597, 601, 617, 628, 607, 611, 629, 618, 622,
   1, 5, 8, 606, 616, 627, 597, 601, 617, 628, 607, 611, 629, 618, 622, 1, 5, 8, 648, 667, 687, 630,
@@ -847,6 +855,24 @@ static const uint16_t pair_pos[8333] = { 606, 616, 627, 597, 601, 617, 628, 607,
   410, 382, 264, 284, 322, 294, 176, 196, 234, 206, 96, 112, 146, 122, 41, 49, 70, 54, 606, 617,
   629, 11, 648, 668, 689, 713, 740, 768, 829, 785, 528, 548, 586, 558, 440, 460, 498, 470, 352, 372,
   410, 382, 264, 284, 322, 294, 176, 196, 234, 206, 96, 112, 146, 122, 41, 49, 70, 54 };
+/* Row e's pairs begin at pair_pos[pair_ptr[e]] (idle rows are skipped). */
+static const uint16_t pair_ptr[281 + 1] = { 0, 15, 30, 45, 60, 75, 90, 105, 120, 135, 150, 165, 180, 195, 210, 225, 240, 255, 270, 285, 300,
+  315, 330, 345, 360, 375, 390, 405, 420, 435, 450, 465, 480, 495, 510, 525, 540, 555, 570, 585,
+  600, 615, 630, 675, 720, 765, 810, 855, 900, 945, 990, 1035, 1080, 1125, 1170, 1215, 1260, 1305,
+  1350, 1395, 1440, 1455, 1470, 1485, 1500, 1515, 1530, 1545, 1560, 1575, 1590, 1635, 1680, 1725,
+  1770, 1815, 1860, 1905, 1950, 2028, 2106, 2184, 2262, 2340, 2418, 2496, 2574, 2652, 2730, 2808,
+  2886, 2964, 3042, 3120, 3198, 3276, 3354, 3432, 3510, 3588, 3666, 3744, 3822, 3900, 3978, 4056,
+  4134, 4212, 4290, 4368, 4446, 4524, 4602, 4680, 4758, 4836, 4914, 4992, 5070, 5148, 5226, 5304,
+  5382, 5460, 5538, 5616, 5694, 5772, 5850, 5928, 6006, 6084, 6162, 6240, 6318, 6396, 6474, 6552,
+  6630, 6708, 6786, 6864, 6942, 6978, 7014, 7050, 7086, 7122, 7158, 7194, 7230, 7258, 7286, 7341,
+  7396, 7451, 7506, 7561, 7616, 7671, 7726, 7781, 7836, 7891, 7946, 8001, 8056, 8111, 8166, 8194,
+  8222, 8223, 8224, 8225, 8226, 8227, 8228, 8229, 8230, 8231, 8232, 8233, 8234, 8235, 8236, 8237,
+  8238, 8239, 8240, 8241, 8242, 8243, 8244, 8245, 8246, 8247, 8248, 8249, 8250, 8251, 8252, 8253,
+  8254, 8255, 8256, 8257, 8258, 8259, 8260, 8261, 8262, 8263, 8264, 8265, 8266, 8267, 8268, 8269,
+  8270, 8271, 8272, 8273, 8274, 8275, 8276, 8277, 8278, 8279, 8280, 8281, 8282, 8283, 8284, 8285,
+  8286, 8287, 8288, 8289, 8290, 8291, 8292, 8293, 8294, 8295, 8296, 8297, 8298, 8299, 8300, 8301,
+  8302, 8303, 8304, 8305, 8306, 8307, 8308, 8309, 8310, 8311, 8312, 8313, 8314, 8315, 8316, 8317,
+  8318, 8319, 8320, 8321, 8322, 8323, 8324, 8325, 8326, 8327, 8328, 8329, 8330, 8331, 8332, 8333 };
 #define ELIM_COUNT 281
 
 /* ---- symbolic LDL' (ordering "amd", nnz(L) = 767) ---------- */
@@ -1033,6 +1059,24 @@ static double dot_q(const tg_qp_workspace *work, const double *v) {
   return r;
 }
 
+/* Rows with entries: a row of G whose values are all 0 (an idle obstacle
+ * slot, a row the caller left out) adds exactly nothing to G x, G'z or
+ * G'WG, so the loops over G walk active[0 .. n_active-1] (the other rows,
+ * ascending) and never touch it; the idle rows follow in active[]. Found
+ * once per solve, for any QP of the pattern. Everything else treats an
+ * idle row as before (its s and z iterate, 0 <= h - s): the results are
+ * the same bits, only the products with its zeros are not formed. */
+static void find_active_rows(tg_qp_workspace *work, const tg_qp_data *data) {
+  int r, a, lo = 0, hi = NZ;
+  for (r = 0; r < NZ; ++r) {
+    int idle = 1;
+    for (a = G_rptr[r]; a < G_rptr[r + 1] && idle; ++a) idle = data->G[G_rval[a]] == 0.0;
+    if (idle) work->active[--hi] = (uint16_t)r;
+    else work->active[lo++] = (uint16_t)r;
+  }
+  work->n_active = lo;
+}
+
 /* The exponent k of pow2_inv_sqrt(v) = 2^k (the same steps). */
 static int pow2_inv_sqrt_exp(double v) {
   int k = 0, i;
@@ -1071,41 +1115,26 @@ static void mul_P(const tg_qp_workspace *work, const double *v, double *out) {
     }
 }
 
-/* out = A v and out_t = A' u in one pass over A. */
-static void mul_A_both(const tg_qp_workspace *work, const double *v, double *out, const double *u, double *out_t) {
-  int j, k;
-  for (k = 0; k < NY; ++k) out[k] = 0.0;
-  for (j = 0; j < NX; ++j) {
-    const double vj = v[j];
-    double t = 0.0;
-    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
-      const int r = tg_qp_A_rowind[k];
-      const double a = A_VAL(work, k, r, j);
-      t += a * u[r];
-      out[r] += a * vj;
-    }
-    out_t[j] = t;
-  }
-}
-
 /* The products of an iteration's residuals, with no P x, A'y, G'z stored:
  * rhs_x = -(P x + q + A'y + G'z) (summed in this order), rhs_y = A x,
- * rg = G x, t = A'y + G'z (for the certificate) and norms = the unscaled
- * norms of P x, A'y, G'z (maxima taken in index order, as unscaled_norm).
- * Returns x'Px. P and G are used as given: x and z are multiplied by their
- * scales first (xc, zr), each sum is taken in units divided by its row's or
- * column's scale and multiplied back; with powers of two every step is
- * exact, so these are the bits of the products with the scaled data. */
+ * rg = G x, t = A'y + G'z (for the certificate) and
+ * norms = the unscaled norms of P x, A'y, G'z (maxima taken in index order,
+ * as unscaled_norm). Returns x'Px. P and G are used as given: x and z are
+ * multiplied by their scales first (xc, z times the row scale), each sum is
+ * taken in units divided by its row's or column's scale and multiplied
+ * back; with powers of two every step is exact, so these are the bits of
+ * the products with the scaled data. G is walked by rows, the active ones
+ * only: G x is gathered per row, G'z scattered into t (per column the same
+ * order of additions as by columns). */
 static double residual_products(tg_qp_workspace *work, double *t, double *norms) {
   const double *xs = work->x, *ys = work->y, *zs = work->z;
   const double *P = work->data->P, *G = work->data->G;
   const double cost = work->cost_scale;
   double *rhs = work->rhs, *rg = work->rg;
-  double *xc = PERMUTED(work), *zr = PERMUTED(work) + NX; /* free until the ray test */
+  double *xc = PERMUTED(work); /* free until the ray test */
   double xpx, na = 0.0, ng = 0.0;
-  int i, j, k;
+  int i, j, k, a;
   for (j = 0; j < NX; ++j) xc[j] = SCALE(work, j) * xs[j];
-  for (i = 0; i < NZ; ++i) zr[i] = SCALE(work, NX + NY + i) * zs[i];
   memset(rhs, 0, sizeof(double) * 81);
   for (j = 0; j < NX; ++j)
     for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
@@ -1118,26 +1147,37 @@ static double residual_products(tg_qp_workspace *work, double *t, double *norms)
   xpx = dot(xs, rhs, NX);
   norms[0] = unscaled_norm(rhs, work->scale_exp, NX);
   for (i = 0; i < NX; ++i) rhs[i] += QS(work, i);
-  mul_A_both(work, xs, rhs + NX, ys, t);
-  for (i = 0; i < NX; ++i) {
-    na = max_value(na, abs_value(t[i]) * INV_SCALE(work, i));
-    rhs[i] += t[i];
-  }
-  for (i = 0; i < NZ; ++i) rg[i] = 0.0;
-  for (j = 0; j < NX; ++j) {
-    const double vj = xc[j];
+  /* G x and G'z over the active rows */
+  for (j = 0; j < NX; ++j) t[j] = 0.0;
+  for (k = 0; k < work->n_active; ++k) {
+    const int r = work->active[k], end = G_rptr[r + 1];
+    const double rs = SCALE(work, NX + NY + r), zr = rs * zs[r];
     double g = 0.0;
-    for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
-      const int r = tg_qp_G_rowind[k];
-      g += G[k] * zr[r];
-      rg[r] += G[k] * vj;
+    for (a = G_rptr[r]; a < end; ++a) {
+      const int c = G_rcol[a];
+      const double v = G[G_rval[a]];
+      g += v * xc[c];
+      t[c] += v * zr;
     }
-    g *= SCALE(work, j); /* (G'z)_j */
-    ng = max_value(ng, abs_value(g) * INV_SCALE(work, j));
-    rhs[j] = -(rhs[j] + g);
-    t[j] += g;
+    rg[r] = g * rs; /* G x */
   }
-  for (i = 0; i < NZ; ++i) rg[i] *= SCALE(work, NX + NY + i); /* G x */
+  for (k = work->n_active; k < NZ; ++k) rg[work->active[k]] = 0.0; /* idle rows: G x = 0 */
+  /* A x, A'y; then the sums and norms by column */
+  for (k = 0; k < NY; ++k) rhs[NX + k] = 0.0;
+  for (j = 0; j < NX; ++j) {
+    const double vj = xs[j], gz = t[j] * SCALE(work, j); /* (G'z)_j */
+    double aty = 0.0;
+    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
+      const int r = tg_qp_A_rowind[k];
+      const double av = A_VAL(work, k, r, j);
+      aty += av * ys[r];
+      rhs[NX + r] += av * vj;
+    }
+    na = max_value(na, abs_value(aty) * INV_SCALE(work, j));
+    ng = max_value(ng, abs_value(gz) * INV_SCALE(work, j));
+    rhs[j] = -((rhs[j] + aty) + gz);
+    t[j] = aty + gz;
+  }
   norms[1] = na;
   norms[2] = ng;
   return xpx;
@@ -1227,18 +1267,27 @@ static void assemble(tg_qp_workspace *work, double reg) {
   const double *restrict G = work->data->G;
   const double *restrict w = work->w;
   const double cost = work->cost_scale;
-  int e, a, b, k, t = 0;
+  double g[12]; /* one row's values */
+  int e, a, b, k;
   memset(H, 0, sizeof(double) * FNNZ);
   for (k = 0; k < TG_QP_P_NNZ; ++k) H[P_to_H[k]] += work->data->P[k] * cost;
   for (k = 0; k < TG_QP_A_NNZ; ++k) H[A_to_H[k]] = work->data->A[k];
 
-  for (e = 0; e < ELIM_COUNT; ++e) {
-    const int row = ELIM_ROW(e), end = elim_ptr[e + 1];
-    const double We = 1.0 / (w[row] + reg), rs = SCALE(work, NX + NY + row), Wr = We * rs * rs;
-    W[e] = We;
-    for (a = elim_ptr[e]; a < end; ++a) {
-      const double wga = Wr * G[elim_val[a]];
-      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * G[elim_val[b]];
+  for (e = 0; e < ELIM_COUNT; ++e) W[e] = 1.0 / (w[ELIM_ROW(e)] + reg);
+  /* The pairs of the rows with entries only (an idle row's are all 0). */
+  for (k = 0; k < work->n_active; ++k) {
+    const int row = work->active[k];
+    e = ELIM_OF_ROW(row);
+    if (e >= 0) {
+      const int start = elim_ptr[e], len = elim_ptr[e + 1] - start;
+      const double rs = SCALE(work, NX + NY + row), Wr = W[e] * rs * rs;
+      const uint16_t *restrict pp = pair_pos + pair_ptr[e];
+      /* the row's values once: the pair loop then reads no index table but pair_pos */
+      for (a = 0; a < len; ++a) g[a] = G[elim_val[start + a]];
+      for (a = 0; a < len; ++a) {
+        const double wga = Wr * g[a];
+        for (b = a; b < len; ++b) H[*pp++] += wga * g[b];
+      }
     }
   }
 }
@@ -1306,12 +1355,19 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
   const double *restrict W = work->W;
   const double *restrict G = work->data->G;
   double *xe = x + NX + NY;
-  int e, a, j, q;
+  const int na = work->n_active;
+  int e, a, j, q, k;
   for (e = 0; e < ELIM_COUNT; ++e) xe[ELIM_ROW(e)] = W[e] * b[NX + NY + ELIM_ROW(e)];
   for (j = 0; j < NX; ++j) x[j] = b[j] * INV_SCALE(work, j);
-  for (e = 0; e < ELIM_COUNT; ++e) {
-    const double wb = SCALE(work, NX + NY + ELIM_ROW(e)) * xe[ELIM_ROW(e)];
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) x[elim_col[a]] += G[elim_val[a]] * wb;
+  /* G products over the rows with entries only (an idle row adds 0) */
+  for (k = 0; k < na; ++k) {
+    const int row = work->active[k];
+    e = ELIM_OF_ROW(row);
+    if (e >= 0) {
+      const int end = elim_ptr[e + 1];
+      const double wb = SCALE(work, NX + NY + row) * xe[row];
+      for (a = elim_ptr[e]; a < end; ++a) x[elim_col[a]] += G[elim_val[a]] * wb;
+    }
   }
   for (j = 0; j < NX; ++j) x[j] *= SCALE(work, j);
   for (j = 0; j < FDIM; ++j) {
@@ -1334,10 +1390,21 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
   for (j = 0; j < FDIM; ++j) x[kkt_perm[j]] = t[j];
   /* t is free now: x_x times the column scales, by column */
   for (j = 0; j < NX; ++j) t[j] = x[j] * SCALE(work, j);
-  for (e = 0; e < ELIM_COUNT; ++e) {
-    double gx = 0.0;
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) gx += G[elim_val[a]] * t[elim_col[a]];
-    xe[ELIM_ROW(e)] = W[e] * (SCALE(work, NX + NY + ELIM_ROW(e)) * gx) - xe[ELIM_ROW(e)];
+  for (k = 0; k < na; ++k) {
+    const int row = work->active[k];
+    e = ELIM_OF_ROW(row);
+    if (e >= 0) {
+      const int end = elim_ptr[e + 1];
+      double gx = 0.0;
+      for (a = elim_ptr[e]; a < end; ++a) gx += G[elim_val[a]] * t[elim_col[a]];
+      xe[row] = W[e] * (SCALE(work, NX + NY + row) * gx) - xe[row];
+    }
+  }
+  /* an idle row: G_E x_x = +0 exactly, so x_E = W (+0) - x_E = 0 - x_E */
+  for (k = na; k < NZ; ++k) {
+    const int row = work->active[k];
+    e = ELIM_OF_ROW(row);
+    if (e >= 0) xe[row] = 0.0 - xe[row];
   }
 }
 
@@ -1457,6 +1524,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
         all_finite(data->b, NY) && all_finite(data->G, TG_QP_G_NNZ) && all_finite(data->h, NZ)))
     return info->status;
   work->data = data;
+  find_active_rows(work, data);
   scale_problem(work, settings->scaling_iterations);
   inv_c = 1.0 / work->cost_scale;
   hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is HS() (exact) */
@@ -1676,6 +1744,19 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
   }
   unscale_results(work);
+  { /* An idle row with h >= 0 (0 <= h: it can neither bind nor be
+     * violated) is returned solved exactly: s = h, z = 0 (its iterates took
+     * part in mu and the steps as before; x, y, the other rows and info are
+     * unchanged, and a certificate stays one: z = 0 only drops h z >= 0). */
+    int k;
+    for (k = work->n_active; k < NZ; ++k) {
+      const int r = work->active[k];
+      if (data->h[r] >= 0.0) {
+        work->s[r] = data->h[r];
+        work->z[r] = 0.0;
+      }
+    }
+  }
   info->dynamic_regularisations = work->dynamic_regularisations;
   return info->status;
 }

@@ -131,7 +131,7 @@ typedef struct {
   double z[416];
   double s[416];
   /* Private scratch below: do not use. (During a solve x, y, z, s hold the
-   * scaled iterates; they are unscaled on return.) 46528 bytes
+   * scaled iterates; they are unscaled on return.) 47360 bytes
    * in all (docs/qp_solver.md, "Memory"): the scaled data are not copied but
    * formed from *data and the scales where used; arrays never live
    * at the same time share scratch. */
@@ -146,6 +146,12 @@ typedef struct {
   int dynamic_regularisations;
   int factor_regularised; /* pivots replaced in the last factorisation */
   int factor_yz_regularised; /* of them, y and z pivots (a sign lost: instability) */
+  /* Rows of G that count, found once per solve: active[0 .. n_active-1]
+   * (ascending); the idle rows (all entries 0 and h >= 0: they cannot bind)
+   * follow. An idle row costs nothing in the iterations and returns s = h,
+   * z = 0. */
+  int n_active;
+  uint16_t active[416];
   /* Ruiz scales 2^e, e in [-20, 20] (x columns, rows of A, rows of G). */
   signed char scale_exp[552];
 } tg_qp_workspace;

@@ -50,7 +50,8 @@ std::string index_type(const std::vector<int>& values) {
 
 // sizeof(workspace) as the C compiler will lay it out: one pointer (8 bytes
 // with its padding before the doubles, on 64- and 32-bit targets alike),
-// doubles, three ints, one signed char per KKT unknown (the scale exponents),
+// doubles, four ints, the active-row list (one index per row of G), one
+// signed char per KKT unknown (the scale exponents),
 // padding to 8.
 long long workspace_bytes(const QpPattern& qp, int dim, bool condensed, int factor_dim, long long factor_nnz,
                           long long l_nnz, long long eliminated) {
@@ -65,7 +66,9 @@ long long workspace_bytes(const QpPattern& qp, int dim, bool condensed, int fact
                       + dim                               // rhs
                       + scratch_doubles(dim, condensed, factor_dim, factor_nnz)  // sol res permuted | H scatter
                       + m;                                // r_g
-  long long bytes = 8 + doubles * 8 + 3 * 4 + dim;        // data pointer, ..., three ints, scale exponents
+  // the active-row list: one entry per row of G in the narrowest type (qp_emitter's index_type)
+  const long long active_entry = qp.m <= 0x100 ? 1 : qp.m <= 0x10000 ? 2 : 4;
+  long long bytes = 8 + doubles * 8 + 4 * 4 + active_entry * m + dim;  // data pointer, ..., four ints, active rows, scale exponents
   return (bytes + 7) / 8 * 8;
 }
 
@@ -297,6 +300,28 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   table("A_ROWIND", pattern.A.rowind);
   table("G_COLPTR", pattern.G.colptr);
   table("G_ROWIND", pattern.G.rowind);
+  {
+    // G by rows (columns ascending within a row): the row-wise loops over the
+    // active rows (residual products; the condensed form's assembly and
+    // solves read the same tables when every row is eliminated).
+    std::vector<std::vector<std::pair<int, int>>> rows(pattern.m);
+    for (int j = 0; j < pattern.n; ++j)
+      for (int k = pattern.G.colptr[j]; k < pattern.G.colptr[j + 1]; ++k) rows[pattern.G.rowind[k]].emplace_back(j, k);
+    std::vector<int> rptr(1, 0), rval, rcol;
+    for (const auto& row : rows) {
+      for (const auto& [col, k] : row) {
+        rval.push_back(k);
+        rcol.push_back(col);
+      }
+      rptr.push_back(static_cast<int>(rval.size()));
+    }
+    table("G_RPTR", rptr);
+    table("G_RVAL", rval);
+    table("G_RCOL", rcol);
+    std::vector<int> row_ids(std::max(pattern.m, 1));
+    for (size_t r = 0; r < row_ids.size(); ++r) row_ids[r] = static_cast<int>(r);
+    v["ACTIVE_T"] = index_type(row_ids);
+  }
   table("KKT_PERM", kkt.perm);
   table("KKT_COLPTR", kkt.colptr);
   table("KKT_ROWIND", kkt.rowind);
@@ -327,22 +352,48 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
           "    H[kept_pos[k]] = G[kept_val[k]];");
     }
     // Eliminated rows in order: when they are all rows of G, elim_row is the
-    // identity and not emitted.
+    // identity and not emitted, and their tables are G by rows.
     bool identity = true;
     for (size_t e = 0; e < cond.elim_rows.size(); ++e) identity &= cond.elim_rows[e] == static_cast<int>(e);
-    if (identity) {
-      v["ELIM_ROW_TABLE"] = "#define ELIM_ROW(e) (e) /* every row of G, in order: no table */";
+    // pair_ptr[e]: where row e's pairs begin in pair_pos (rows can be skipped).
+    std::vector<int> pair_ptr(1, 0);
+    for (size_t e = 0; e + 1 < cond.g_ptr.size(); ++e) {
+      const int r = cond.g_ptr[e + 1] - cond.g_ptr[e];
+      pair_ptr.push_back(pair_ptr.back() + r * (r + 1) / 2);
+    }
+    table("PAIR_PTR", pair_ptr);
+    if (identity && static_cast<int>(cond.elim_rows.size()) == pattern.m) {
+      // The eliminated rows' tables are G by rows (G_rptr, ...): aliases, no copy.
+      v["ELIM_ROW_TABLE"] =
+          "#define ELIM_ROW(e) (e) /* every row of G, in order: no table */\n"
+          "#define ELIM_OF_ROW(r) ((int)(r))\n"
+          "#define elim_ptr G_rptr /* G by rows */\n"
+          "#define elim_val G_rval\n"
+          "#define elim_col G_rcol";
     } else {
-      v["ELIM_ROW_TABLE"] = fmt::format("static const {} elim_row[{}] = {};\n#define ELIM_ROW(e) (elim_row[e])",
-                                        index_type(cond.elim_rows), alloc(eliminated), c_int_array(cond.elim_rows));
+      std::vector<int> of_row(std::max(pattern.m, 1), -1);
+      for (size_t e = 0; e < cond.elim_rows.size(); ++e) of_row[cond.elim_rows[e]] = static_cast<int>(e);
+      v["ELIM_ROW_TABLE"] = fmt::format(
+          "static const {} elim_row[{}] = {};\n#define ELIM_ROW(e) (elim_row[e])\n"
+          "/* elim_of_row[r]: the eliminated index e of row r, -1 for a kept row */\n"
+          "static const {} elim_of_row[{}] = {};\n#define ELIM_OF_ROW(r) (elim_of_row[r])\n"
+          "static const {} elim_ptr[{} + 1] = {};\n"
+          "static const {} elim_val[{}] = {};\n"
+          "static const {} elim_col[{}] = {};",
+          index_type(cond.elim_rows), alloc(eliminated), c_int_array(cond.elim_rows), index_type(of_row),
+          of_row.size(), c_int_array(of_row), index_type(cond.g_ptr), alloc(eliminated), c_int_array(cond.g_ptr),
+          index_type(cond.g_val), alloc(cond.elim_g_nnz()), c_int_array(cond.g_val), index_type(cond.g_col),
+          alloc(cond.elim_g_nnz()), c_int_array(cond.g_col));
     }
     v["ELIM_COUNT"] = std::to_string(eliminated);
     v["ELIM_MAX_NNZ"] = std::to_string(best_limit);
+    {
+      int longest = 0;  // the longest eliminated row (assembly's row buffer)
+      for (size_t e = 0; e + 1 < cond.g_ptr.size(); ++e) longest = std::max(longest, cond.g_ptr[e + 1] - cond.g_ptr[e]);
+      v["ELIM_MAX_NNZ_ALLOC"] = alloc(longest);
+    }
     v["ELIM_ALLOC"] = alloc(eliminated);
     v["ELIM_NNZ_ALLOC"] = alloc(cond.elim_g_nnz());
-    table("ELIM_PTR", cond.g_ptr);
-    table("ELIM_VAL", cond.g_val);
-    table("ELIM_COL", cond.g_col);
     table("PAIR_POS", cond.pair_pos);
     v["PAIRS_ALLOC"] = alloc(static_cast<long long>(cond.pair_pos.size()));
     v["FACTOR_WORKSPACE"] = fmt::format("  double Lx[{}], Dinv[{}], W[{}]; /* the factor; W per eliminated row */",
