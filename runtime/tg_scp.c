@@ -100,6 +100,17 @@
 /* The most a budget can ask for: every QP of the longest solve at its bound. */
 #define TG_QP_BUDGET_MAX (TG_SCP_MAX_ITERATIONS_BOUND * TG_QP_MAX_ITERATIONS_BOUND)
 
+/* Rows the trust region cannot reach (docs/scp_subproblem.md, "Rows the
+ * trust region cannot reach"): a row g.x <= h is left out of a QP (written
+ * as an idle row, 0 <= h) when g.x + TG_SCREEN_DELTA |g|_1 <= h at every
+ * x of the QP's box; after the solve the answer must lie in the box
+ * widened by TG_SCREEN_DELTA (m, m/s), which proves every such row holds
+ * there. 0 turns the screen off. */
+#ifndef TG_SCREEN_ROWS
+#define TG_SCREEN_ROWS 1
+#endif
+#define TG_SCREEN_DELTA 1e-4
+
 /* Array sizes that stay valid C99 when a count is zero. */
 #define TG_SLOT_TABLE (TG_N * (TG_SLOTS > 0 ? TG_SLOTS : 1))
 #define TG_OBSTACLE_TABLE (TG_CAPACITY > 0 ? TG_CAPACITY : 1)
@@ -646,6 +657,65 @@ static void row_values(const tg_qp_data *d, const double *x, double *out) {
       out[tg_qp_G_rowind[k]] += d->G[k] * x[col];
 }
 
+/* The screen (TG_SCREEN_ROWS above). Over the QP's box — a point's x, y, z,
+ * v within its lower and upper rows (the state bounds intersected with the
+ * trust region), slacks >= 0, times free — the largest value of each row
+ * before the slack rows is the sum of max(g lo, g hi) over its entries
+ * (+inf with a time entry or a positive slack entry); a row whose largest
+ * value plus TG_SCREEN_DELTA |g|_1 is at most h cannot bind anywhere in
+ * the box: its entries are zeroed and h is kept (raised to 0 if below), so
+ * the QP solver sees an idle row and skips it. The lower, upper and slack
+ * rows are never touched. Returns how many rows were left out. Uses the
+ * second-order correction's row buffers as scratch (free here). */
+static int screen_rows(tg_scp_workspace *ws, tg_qp_data *d) {
+  tg_scp_scratch *scr = &ws->u.between_solves.s;
+  double *most = scr->row_lin, *l1 = scr->row_true;
+  int col, k, r, dropped = 0;
+  if (!TG_SCREEN_ROWS) return 0;
+  for (r = 0; r < TG_ROW_SLACK; ++r) most[r] = l1[r] = 0.0;
+  for (col = 0; col < TG_QP_N; ++col) {
+    const int box = col < TG_NW, slack = !box && col < TG_NW + TG_N_SLACKS;
+    const double lo = box ? -d->h[TG_ROW_LOWER + col] : slack ? 0.0 : -HUGE_VAL;
+    const double hi = box ? d->h[TG_ROW_UPPER + col] : HUGE_VAL;
+    for (k = tg_qp_G_colptr[col]; k < tg_qp_G_colptr[col + 1]; ++k) {
+      const double g = d->G[k];
+      r = tg_qp_G_rowind[k];
+      if (r >= TG_ROW_SLACK || g == 0.0) continue;
+      most[r] += g > 0.0 ? g * hi : g * lo;
+      l1[r] += fabs(g);
+    }
+  }
+  for (r = 0; r < TG_ROW_SLACK; ++r) {
+    if (!(l1[r] > 0.0 && tg_is_finite(most[r]) && most[r] + TG_SCREEN_DELTA * l1[r] <= d->h[r])) {
+      l1[r] = 0.0; /* kept */
+      continue;
+    }
+    l1[r] = 1.0; /* left out */
+    if (d->h[r] < 0.0) d->h[r] = 0.0;
+    ++dropped;
+  }
+  if (dropped)
+    for (k = 0; k < TG_QP_G_NNZ; ++k) {
+      r = tg_qp_G_rowind[k];
+      if (r < TG_ROW_SLACK && l1[r] > 0.0) d->G[k] = 0.0;
+    }
+  return dropped;
+}
+
+/* After a screened solve: the answer lies in the box widened by
+ * TG_SCREEN_DELTA (slacks >= -TG_SCREEN_DELTA), so every row the screen
+ * left out holds at it. The box rows are never screened: d still has them. */
+static int screened_answer_holds(const tg_scp_workspace *ws, const tg_qp_data *d) {
+  const double *x = ws->u.qp.x;
+  int col;
+  for (col = 0; col < TG_NW; ++col)
+    if (!(x[col] >= -d->h[TG_ROW_LOWER + col] - TG_SCREEN_DELTA && x[col] <= d->h[TG_ROW_UPPER + col] + TG_SCREEN_DELTA))
+      return 0;
+  for (col = TG_NW; col < TG_NW + TG_N_SLACKS; ++col)
+    if (!(x[col] >= -TG_SCREEN_DELTA)) return 0;
+  return 1;
+}
+
 /* An evaluation with no non-finite value in it (tg_evaluate turns those
  * into TG_NONFINITE_VIOLATION): only such a trial point may be stepped to. */
 static int evaluation_usable(const tg_evaluation *e) {
@@ -953,6 +1023,36 @@ static void solve_in_loop(tg_loop *L, const tg_qp_data *data, int *usable) {
                 L->observer, L->ctx, usable);
 }
 
+/* The arguments of one step's QP (assemble), to build it again. */
+typedef struct {
+  const double *pts, *v;
+  double radius, mu, cs;
+} tg_qp_build;
+
+static void build_qp(tg_loop *L, const tg_qp_build *b, int reassign) {
+  assemble(L->ws, &L->ws->data, b->pts, b->v, 1, reassign, &L->prm, L->sc, b->radius, b->mu, L->set.penalty,
+           L->set.clearance_margin, b->cs);
+}
+
+/* Solves ws->data with the rows the trust region cannot reach left out
+ * (screen_rows). When the answer is usable but outside the box (so a row
+ * left out might not hold), the QP is built again whole (same slots) and
+ * solved once more: at most one re-solve. again == NULL (the second-order
+ * correction, whose data cannot be rebuilt after its solve): the answer is
+ * then not used. */
+static void solve_screened(tg_loop *L, const tg_qp_build *again, int *usable) {
+  tg_scp_workspace *ws = L->ws;
+  const int dropped = screen_rows(ws, &ws->data);
+  solve_in_loop(L, &ws->data, usable);
+  if (!dropped || !*usable || screened_answer_holds(ws, &ws->data)) return;
+  if (!again) {
+    *usable = 0;
+    return;
+  }
+  build_qp(L, again, 0);
+  solve_in_loop(L, &ws->data, usable);
+}
+
 /* Multipliers of the spacing equations of the QP just solved; the ones it
  * was built with go to lambda_prev. */
 static void keep_spacing_multipliers(tg_scp_workspace *ws) {
@@ -983,10 +1083,15 @@ static double objective_at_iterate(tg_scp_workspace *ws);
 
 static int cost_pass_step(tg_loop *L) {
   tg_scp_workspace *ws = L->ws;
+  tg_qp_build b;
   L->cost_step = 0;
-  assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &L->prm, L->sc, min2(L->radius, TG_COST_RADIUS),
-           L->set.proximal, L->set.penalty, L->set.clearance_margin, 1.0);
-  solve_in_loop(L, &ws->data, &L->ok);
+  b.pts = ws->pts;
+  b.v = ws->v;
+  b.radius = min2(L->radius, TG_COST_RADIUS);
+  b.mu = L->set.proximal;
+  b.cs = 1.0;
+  build_qp(L, &b, 1);
+  solve_screened(L, &b, &L->ok);
   if (!L->ok) return TG_PASS_END;
   keep_spacing_multipliers(ws);
   take_trial(ws);
@@ -1008,9 +1113,14 @@ static int cost_pass_step(tg_loop *L) {
  * near the end. Kept while it cuts the worst violation. */
 static void projection_step(tg_loop *L) {
   tg_scp_workspace *ws = L->ws;
-  assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &L->prm, L->sc, max2(L->radius, 1.0),
-           TG_POLISH_PROXIMAL, L->set.penalty, L->set.clearance_margin, TG_POLISH_COST);
-  solve_in_loop(L, &ws->data, &L->ok);
+  tg_qp_build b;
+  b.pts = ws->pts;
+  b.v = ws->v;
+  b.radius = max2(L->radius, 1.0);
+  b.mu = TG_POLISH_PROXIMAL;
+  b.cs = TG_POLISH_COST;
+  build_qp(L, &b, 1);
+  solve_screened(L, &b, &L->ok);
   if (L->ok) {
     L->step = take_trial(ws);
     tg_evaluate(&L->prm, L->sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &L->trial);
@@ -1065,10 +1175,6 @@ static double second_order_correction(tg_loop *L, double ratio) {
   tg_scp_scratch *scr = &ws->u.between_solves.s;
   int usable2, i;
   L->soc_used = 1;
-  /* linearised rows at the QP's answer (its own linearised times) */
-  memcpy(scr->scratch_x, ws->u.qp.x, sizeof scr->scratch_x);
-  for (i = TG_NW; i < TG_NW + TG_N_SLACKS; ++i) scr->scratch_x[i] = 0.0;
-  row_values(&ws->data, scr->scratch_x, scr->row_lin);
   /* true rows at the trial point and its true times: its QP, assembled in
    * place of this one (no second QP's worth of RAM) with the same slots, so
    * the rows line up */
@@ -1085,8 +1191,13 @@ static double second_order_correction(tg_loop *L, double ratio) {
            L->set.penalty, L->set.clearance_margin, 1.0);
   swap_multipliers(ws);
   memcpy(ws->t, scr->t_keep, sizeof ws->t);
+  /* linearised rows at the QP's answer (its own linearised times), on the
+   * whole QP just rebuilt (the solved one had its screened rows left out) */
+  memcpy(scr->scratch_x, ws->u.qp.x, sizeof scr->scratch_x);
+  for (i = TG_NW; i < TG_NW + TG_N_SLACKS; ++i) scr->scratch_x[i] = 0.0;
+  row_values(&ws->data, scr->scratch_x, scr->row_lin);
   for (i = 0; i < TG_ROW_SLACK; ++i) ws->data.h[i] -= scr->row_true[i] - scr->row_lin[i];
-  solve_in_loop(L, &ws->data, &usable2);
+  solve_screened(L, NULL, &usable2);
   if (usable2) { /* solved or at its limit, and finite */
     const double step2 = take_trial(ws);
     tg_evaluate(&L->prm, L->sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &L->trial);
@@ -1103,12 +1214,17 @@ static void trust_region_step(tg_loop *L) {
   tg_scp_workspace *ws = L->ws;
   const tg_scp_settings *set = &L->set;
   double obj_x, obj_w, ratio;
-  assemble(ws, &ws->data, ws->pts, ws->v, 1, 1, &L->prm, L->sc, L->radius, set->proximal,
-           set->penalty, set->clearance_margin, 1.0);
+  tg_qp_build b;
+  b.pts = ws->pts;
+  b.v = ws->v;
+  b.radius = L->radius;
+  b.mu = set->proximal;
+  b.cs = 1.0;
+  build_qp(L, &b, 1);
   /* The merit at the iterate's true times (the QP models how t moves). */
   tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, ws->t, &L->cur);
   L->merit = L->cur.cost + set->penalty * L->cur.l1;
-  solve_in_loop(L, &ws->data, &L->ok);
+  solve_screened(L, &b, &L->ok);
   if (!L->ok) {
     L->radius *= 0.25;
     if (L->radius < set->trust_radius_min) { L->status = TG_STATUS_QP_FAILURE; L->stalled = 1; }
