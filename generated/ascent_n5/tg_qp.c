@@ -1106,7 +1106,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   memset(sol, 0, sizeof(double) * DIM);
 
   for (iter = 0; iter <= TG_QP_MAX_ITERATIONS_BOUND; ++iter) {
-    double pres, dres, pnorm, dnorm, gap, pobj, xpx, norms[3];
+    double pres, dres, pnorm, dnorm, gap, pobj, xpx, norms[3], ry_norm, rg_norm, sz;
     double *aty_gtz = RES(work); /* A'y + G'z, free until the ray test */
     /* The Newton right-hand side's x and y parts are -r_d and -r_p, the same
      * for both solves; A x and G x are accumulated in place first. */
@@ -1114,15 +1114,28 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     /* Tests in the units of the original problem. */
     dres = unscaled_norm(rhs, work->scale_exp, NX) * inv_c;
     dnorm = max_value(max_value(norms[0], qnorm), max_value(norms[1], norms[2])) * inv_c;
-    pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
-                                bnorm),
-                      max_value(max_value(unscaled_norm(rg, work->scale_exp + NX + NY, NZ), hnorm),
-                                unscaled_norm(ss, work->scale_exp + NX + NY, NZ)));
+    { /* |G x|, |s|, r_g = G x + s - h and |r_g|, s'z in one pass over the
+       * rows (the same values as one pass each: maxima are exact, the sum
+       * runs in the same order) */
+      const signed char *e = work->scale_exp + NX + NY;
+      double gx_norm = 0.0, s_norm = 0.0;
+      rg_norm = 0.0;
+      sz = 0.0;
+      for (i = 0; i < NZ; ++i) {
+        const double inv = pow2_table[SCALE_EXP_MAX - e[i]];
+        gx_norm = max_value(gx_norm, abs_value(rg[i]) * inv);
+        s_norm = max_value(s_norm, abs_value(ss[i]) * inv);
+        rg[i] += ss[i] - HS(work, i);
+        rg_norm = max_value(rg_norm, abs_value(rg[i]) * inv);
+        sz += ss[i] * zs[i];
+      }
+      pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY), bnorm),
+                        max_value(max_value(gx_norm, hnorm), s_norm));
+    }
     for (i = 0; i < NY; ++i) rhs[NX + i] = -(rhs[NX + i] - BS(work, i));
-    for (i = 0; i < NZ; ++i) rg[i] += ss[i] - HS(work, i);
-    pres = max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
-                     unscaled_norm(rg, work->scale_exp + NX + NY, NZ));
-    gap = dot(ss, zs, NZ) * inv_c;
+    ry_norm = unscaled_norm(rhs + NX, work->scale_exp + NX, NY);
+    pres = max_value(ry_norm, rg_norm);
+    gap = sz * inv_c;
     pobj = (0.5 * xpx + dot_q(work, xs)) * inv_c;
     info->iterations = iter;
     info->primal_residual = pres;
@@ -1199,8 +1212,8 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
         target[0] = max_value(max_value(REFINE_RATIO * dres,
                                         0.1 * gap_ratio * (settings->tol_abs + settings->tol_rel * dnorm)),
                               TARGET_MIN);
-        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->scale_exp + NX, NY), floor_p);
-        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->scale_exp + NX + NY, NZ), floor_p);
+        target[1] = max_value(REFINE_RATIO * ry_norm, floor_p); /* |r_p|, |r_g| of the tests */
+        target[2] = max_value(REFINE_RATIO * rg_norm, floor_p);
       }
       for (i = 0; i < NZ; ++i) w[i] = ss[i] / zs[i];
       /* x pivots: static_reg, lowered with mu (to REG_X_FLOOR of it). A
@@ -1208,7 +1221,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
        * ~z/s << static_reg; there the regularised solve is off by a factor
        * ~static_reg s/z that refinement cannot remove, and the dual residual
        * stalls. */
-      mu = dot(ss, zs, NZ) * inv_m;
+      mu = sz * inv_m; /* s'z of the tests (s, z unchanged since) */
       work->reg_x = max_value(REG_X_FLOOR * settings->static_reg, settings->static_reg * (mu < 1.0 ? mu : 1.0));
       factor(work, settings);
       /* A smaller x regularisation can cost the factorisation its stability
