@@ -16,7 +16,7 @@ def r8(x):
 def qp_bytes(n, p, m, l_nnz, h_nnz, f):
     d = n + p + m
     return r8(8 * (n + p + 2 * m) + 24 + 8 * m + 8 * l_nnz + 8 * f + 8 * m + 8 * d + 8 * max(3 * d, h_nnz + 2 * f)
-              + 8 * m + 12 + d)
+              + 8 * m + 16 + (1 if m <= 256 else 2 if m <= 65536 else 4) * m + d)  # four ints, active rows
 
 
 def runtime(N, C, K, Ks):

@@ -3453,6 +3453,388 @@ static void scale_problem(tg_qp_workspace *work, int passes) {
 }
 
 /* ---- condensed KKT: assembly, factorisation, solves ----------------------- */
+/* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 5 entries. */
+static void pairs_5(double *restrict H, const uint16_t *restrict pp, const double *restrict g, double w) {
+  const double g0 = g[0];
+  const double g1 = g[1];
+  const double g2 = g[2];
+  const double g3 = g[3];
+  const double g4 = g[4];
+  double t;
+  t = w * g0;
+  H[pp[0]] += t * g0;
+  H[pp[1]] += t * g1;
+  H[pp[2]] += t * g2;
+  H[pp[3]] += t * g3;
+  H[pp[4]] += t * g4;
+  t = w * g1;
+  H[pp[5]] += t * g1;
+  H[pp[6]] += t * g2;
+  H[pp[7]] += t * g3;
+  H[pp[8]] += t * g4;
+  t = w * g2;
+  H[pp[9]] += t * g2;
+  H[pp[10]] += t * g3;
+  H[pp[11]] += t * g4;
+  t = w * g3;
+  H[pp[12]] += t * g3;
+  H[pp[13]] += t * g4;
+  t = w * g4;
+  H[pp[14]] += t * g4;
+}
+/* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 9 entries. */
+static void pairs_9(double *restrict H, const uint16_t *restrict pp, const double *restrict g, double w) {
+  const double g0 = g[0];
+  const double g1 = g[1];
+  const double g2 = g[2];
+  const double g3 = g[3];
+  const double g4 = g[4];
+  const double g5 = g[5];
+  const double g6 = g[6];
+  const double g7 = g[7];
+  const double g8 = g[8];
+  double t;
+  t = w * g0;
+  H[pp[0]] += t * g0;
+  H[pp[1]] += t * g1;
+  H[pp[2]] += t * g2;
+  H[pp[3]] += t * g3;
+  H[pp[4]] += t * g4;
+  H[pp[5]] += t * g5;
+  H[pp[6]] += t * g6;
+  H[pp[7]] += t * g7;
+  H[pp[8]] += t * g8;
+  t = w * g1;
+  H[pp[9]] += t * g1;
+  H[pp[10]] += t * g2;
+  H[pp[11]] += t * g3;
+  H[pp[12]] += t * g4;
+  H[pp[13]] += t * g5;
+  H[pp[14]] += t * g6;
+  H[pp[15]] += t * g7;
+  H[pp[16]] += t * g8;
+  t = w * g2;
+  H[pp[17]] += t * g2;
+  H[pp[18]] += t * g3;
+  H[pp[19]] += t * g4;
+  H[pp[20]] += t * g5;
+  H[pp[21]] += t * g6;
+  H[pp[22]] += t * g7;
+  H[pp[23]] += t * g8;
+  t = w * g3;
+  H[pp[24]] += t * g3;
+  H[pp[25]] += t * g4;
+  H[pp[26]] += t * g5;
+  H[pp[27]] += t * g6;
+  H[pp[28]] += t * g7;
+  H[pp[29]] += t * g8;
+  t = w * g4;
+  H[pp[30]] += t * g4;
+  H[pp[31]] += t * g5;
+  H[pp[32]] += t * g6;
+  H[pp[33]] += t * g7;
+  H[pp[34]] += t * g8;
+  t = w * g5;
+  H[pp[35]] += t * g5;
+  H[pp[36]] += t * g6;
+  H[pp[37]] += t * g7;
+  H[pp[38]] += t * g8;
+  t = w * g6;
+  H[pp[39]] += t * g6;
+  H[pp[40]] += t * g7;
+  H[pp[41]] += t * g8;
+  t = w * g7;
+  H[pp[42]] += t * g7;
+  H[pp[43]] += t * g8;
+  t = w * g8;
+  H[pp[44]] += t * g8;
+}
+/* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 10 entries. */
+static void pairs_10(double *restrict H, const uint16_t *restrict pp, const double *restrict g, double w) {
+  const double g0 = g[0];
+  const double g1 = g[1];
+  const double g2 = g[2];
+  const double g3 = g[3];
+  const double g4 = g[4];
+  const double g5 = g[5];
+  const double g6 = g[6];
+  const double g7 = g[7];
+  const double g8 = g[8];
+  const double g9 = g[9];
+  double t;
+  t = w * g0;
+  H[pp[0]] += t * g0;
+  H[pp[1]] += t * g1;
+  H[pp[2]] += t * g2;
+  H[pp[3]] += t * g3;
+  H[pp[4]] += t * g4;
+  H[pp[5]] += t * g5;
+  H[pp[6]] += t * g6;
+  H[pp[7]] += t * g7;
+  H[pp[8]] += t * g8;
+  H[pp[9]] += t * g9;
+  t = w * g1;
+  H[pp[10]] += t * g1;
+  H[pp[11]] += t * g2;
+  H[pp[12]] += t * g3;
+  H[pp[13]] += t * g4;
+  H[pp[14]] += t * g5;
+  H[pp[15]] += t * g6;
+  H[pp[16]] += t * g7;
+  H[pp[17]] += t * g8;
+  H[pp[18]] += t * g9;
+  t = w * g2;
+  H[pp[19]] += t * g2;
+  H[pp[20]] += t * g3;
+  H[pp[21]] += t * g4;
+  H[pp[22]] += t * g5;
+  H[pp[23]] += t * g6;
+  H[pp[24]] += t * g7;
+  H[pp[25]] += t * g8;
+  H[pp[26]] += t * g9;
+  t = w * g3;
+  H[pp[27]] += t * g3;
+  H[pp[28]] += t * g4;
+  H[pp[29]] += t * g5;
+  H[pp[30]] += t * g6;
+  H[pp[31]] += t * g7;
+  H[pp[32]] += t * g8;
+  H[pp[33]] += t * g9;
+  t = w * g4;
+  H[pp[34]] += t * g4;
+  H[pp[35]] += t * g5;
+  H[pp[36]] += t * g6;
+  H[pp[37]] += t * g7;
+  H[pp[38]] += t * g8;
+  H[pp[39]] += t * g9;
+  t = w * g5;
+  H[pp[40]] += t * g5;
+  H[pp[41]] += t * g6;
+  H[pp[42]] += t * g7;
+  H[pp[43]] += t * g8;
+  H[pp[44]] += t * g9;
+  t = w * g6;
+  H[pp[45]] += t * g6;
+  H[pp[46]] += t * g7;
+  H[pp[47]] += t * g8;
+  H[pp[48]] += t * g9;
+  t = w * g7;
+  H[pp[49]] += t * g7;
+  H[pp[50]] += t * g8;
+  H[pp[51]] += t * g9;
+  t = w * g8;
+  H[pp[52]] += t * g8;
+  H[pp[53]] += t * g9;
+  t = w * g9;
+  H[pp[54]] += t * g9;
+}
+/* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 12 entries. */
+static void pairs_12(double *restrict H, const uint16_t *restrict pp, const double *restrict g, double w) {
+  const double g0 = g[0];
+  const double g1 = g[1];
+  const double g2 = g[2];
+  const double g3 = g[3];
+  const double g4 = g[4];
+  const double g5 = g[5];
+  const double g6 = g[6];
+  const double g7 = g[7];
+  const double g8 = g[8];
+  const double g9 = g[9];
+  const double g10 = g[10];
+  const double g11 = g[11];
+  double t;
+  t = w * g0;
+  H[pp[0]] += t * g0;
+  H[pp[1]] += t * g1;
+  H[pp[2]] += t * g2;
+  H[pp[3]] += t * g3;
+  H[pp[4]] += t * g4;
+  H[pp[5]] += t * g5;
+  H[pp[6]] += t * g6;
+  H[pp[7]] += t * g7;
+  H[pp[8]] += t * g8;
+  H[pp[9]] += t * g9;
+  H[pp[10]] += t * g10;
+  H[pp[11]] += t * g11;
+  t = w * g1;
+  H[pp[12]] += t * g1;
+  H[pp[13]] += t * g2;
+  H[pp[14]] += t * g3;
+  H[pp[15]] += t * g4;
+  H[pp[16]] += t * g5;
+  H[pp[17]] += t * g6;
+  H[pp[18]] += t * g7;
+  H[pp[19]] += t * g8;
+  H[pp[20]] += t * g9;
+  H[pp[21]] += t * g10;
+  H[pp[22]] += t * g11;
+  t = w * g2;
+  H[pp[23]] += t * g2;
+  H[pp[24]] += t * g3;
+  H[pp[25]] += t * g4;
+  H[pp[26]] += t * g5;
+  H[pp[27]] += t * g6;
+  H[pp[28]] += t * g7;
+  H[pp[29]] += t * g8;
+  H[pp[30]] += t * g9;
+  H[pp[31]] += t * g10;
+  H[pp[32]] += t * g11;
+  t = w * g3;
+  H[pp[33]] += t * g3;
+  H[pp[34]] += t * g4;
+  H[pp[35]] += t * g5;
+  H[pp[36]] += t * g6;
+  H[pp[37]] += t * g7;
+  H[pp[38]] += t * g8;
+  H[pp[39]] += t * g9;
+  H[pp[40]] += t * g10;
+  H[pp[41]] += t * g11;
+  t = w * g4;
+  H[pp[42]] += t * g4;
+  H[pp[43]] += t * g5;
+  H[pp[44]] += t * g6;
+  H[pp[45]] += t * g7;
+  H[pp[46]] += t * g8;
+  H[pp[47]] += t * g9;
+  H[pp[48]] += t * g10;
+  H[pp[49]] += t * g11;
+  t = w * g5;
+  H[pp[50]] += t * g5;
+  H[pp[51]] += t * g6;
+  H[pp[52]] += t * g7;
+  H[pp[53]] += t * g8;
+  H[pp[54]] += t * g9;
+  H[pp[55]] += t * g10;
+  H[pp[56]] += t * g11;
+  t = w * g6;
+  H[pp[57]] += t * g6;
+  H[pp[58]] += t * g7;
+  H[pp[59]] += t * g8;
+  H[pp[60]] += t * g9;
+  H[pp[61]] += t * g10;
+  H[pp[62]] += t * g11;
+  t = w * g7;
+  H[pp[63]] += t * g7;
+  H[pp[64]] += t * g8;
+  H[pp[65]] += t * g9;
+  H[pp[66]] += t * g10;
+  H[pp[67]] += t * g11;
+  t = w * g8;
+  H[pp[68]] += t * g8;
+  H[pp[69]] += t * g9;
+  H[pp[70]] += t * g10;
+  H[pp[71]] += t * g11;
+  t = w * g9;
+  H[pp[72]] += t * g9;
+  H[pp[73]] += t * g10;
+  H[pp[74]] += t * g11;
+  t = w * g10;
+  H[pp[75]] += t * g10;
+  H[pp[76]] += t * g11;
+  t = w * g11;
+  H[pp[77]] += t * g11;
+}
+/* x[col[a]] += G[val[a]] wb and the sum of G[val[a]] t[col[a]], a < 5 (the solve's G products). */
+static void gscatter_5(double *x, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G, double wb) {
+  x[col[0]] += G[val[0]] * wb;
+  x[col[1]] += G[val[1]] * wb;
+  x[col[2]] += G[val[2]] * wb;
+  x[col[3]] += G[val[3]] * wb;
+  x[col[4]] += G[val[4]] * wb;
+}
+static double ggather_5(const double *restrict t, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G) {
+  double gx = 0.0;
+  gx += G[val[0]] * t[col[0]];
+  gx += G[val[1]] * t[col[1]];
+  gx += G[val[2]] * t[col[2]];
+  gx += G[val[3]] * t[col[3]];
+  gx += G[val[4]] * t[col[4]];
+  return gx;
+}
+/* x[col[a]] += G[val[a]] wb and the sum of G[val[a]] t[col[a]], a < 9 (the solve's G products). */
+static void gscatter_9(double *x, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G, double wb) {
+  x[col[0]] += G[val[0]] * wb;
+  x[col[1]] += G[val[1]] * wb;
+  x[col[2]] += G[val[2]] * wb;
+  x[col[3]] += G[val[3]] * wb;
+  x[col[4]] += G[val[4]] * wb;
+  x[col[5]] += G[val[5]] * wb;
+  x[col[6]] += G[val[6]] * wb;
+  x[col[7]] += G[val[7]] * wb;
+  x[col[8]] += G[val[8]] * wb;
+}
+static double ggather_9(const double *restrict t, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G) {
+  double gx = 0.0;
+  gx += G[val[0]] * t[col[0]];
+  gx += G[val[1]] * t[col[1]];
+  gx += G[val[2]] * t[col[2]];
+  gx += G[val[3]] * t[col[3]];
+  gx += G[val[4]] * t[col[4]];
+  gx += G[val[5]] * t[col[5]];
+  gx += G[val[6]] * t[col[6]];
+  gx += G[val[7]] * t[col[7]];
+  gx += G[val[8]] * t[col[8]];
+  return gx;
+}
+/* x[col[a]] += G[val[a]] wb and the sum of G[val[a]] t[col[a]], a < 10 (the solve's G products). */
+static void gscatter_10(double *x, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G, double wb) {
+  x[col[0]] += G[val[0]] * wb;
+  x[col[1]] += G[val[1]] * wb;
+  x[col[2]] += G[val[2]] * wb;
+  x[col[3]] += G[val[3]] * wb;
+  x[col[4]] += G[val[4]] * wb;
+  x[col[5]] += G[val[5]] * wb;
+  x[col[6]] += G[val[6]] * wb;
+  x[col[7]] += G[val[7]] * wb;
+  x[col[8]] += G[val[8]] * wb;
+  x[col[9]] += G[val[9]] * wb;
+}
+static double ggather_10(const double *restrict t, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G) {
+  double gx = 0.0;
+  gx += G[val[0]] * t[col[0]];
+  gx += G[val[1]] * t[col[1]];
+  gx += G[val[2]] * t[col[2]];
+  gx += G[val[3]] * t[col[3]];
+  gx += G[val[4]] * t[col[4]];
+  gx += G[val[5]] * t[col[5]];
+  gx += G[val[6]] * t[col[6]];
+  gx += G[val[7]] * t[col[7]];
+  gx += G[val[8]] * t[col[8]];
+  gx += G[val[9]] * t[col[9]];
+  return gx;
+}
+/* x[col[a]] += G[val[a]] wb and the sum of G[val[a]] t[col[a]], a < 12 (the solve's G products). */
+static void gscatter_12(double *x, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G, double wb) {
+  x[col[0]] += G[val[0]] * wb;
+  x[col[1]] += G[val[1]] * wb;
+  x[col[2]] += G[val[2]] * wb;
+  x[col[3]] += G[val[3]] * wb;
+  x[col[4]] += G[val[4]] * wb;
+  x[col[5]] += G[val[5]] * wb;
+  x[col[6]] += G[val[6]] * wb;
+  x[col[7]] += G[val[7]] * wb;
+  x[col[8]] += G[val[8]] * wb;
+  x[col[9]] += G[val[9]] * wb;
+  x[col[10]] += G[val[10]] * wb;
+  x[col[11]] += G[val[11]] * wb;
+}
+static double ggather_12(const double *restrict t, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G) {
+  double gx = 0.0;
+  gx += G[val[0]] * t[col[0]];
+  gx += G[val[1]] * t[col[1]];
+  gx += G[val[2]] * t[col[2]];
+  gx += G[val[3]] * t[col[3]];
+  gx += G[val[4]] * t[col[4]];
+  gx += G[val[5]] * t[col[5]];
+  gx += G[val[6]] * t[col[6]];
+  gx += G[val[7]] * t[col[7]];
+  gx += G[val[8]] * t[col[8]];
+  gx += G[val[9]] * t[col[9]];
+  gx += G[val[10]] * t[col[10]];
+  gx += G[val[11]] * t[col[11]];
+  return gx;
+}
+
 /* H = P + G_E'WG_E, A and G_K in the permuted upper pattern, assembled in
  * the units of the data as given (P times the cost scale): the scaled
  * matrix is D H D, D the Ruiz scales of the factored unknowns, and factor()
@@ -3483,9 +3865,16 @@ static void assemble(tg_qp_workspace *work, double reg) {
       const uint16_t *restrict pp = pair_pos + pair_ptr[e];
       /* the row's values once: the pair loop then reads no index table but pair_pos */
       for (a = 0; a < len; ++a) g[a] = G[elim_val[start + a]];
-      for (a = 0; a < len; ++a) {
-        const double wga = Wr * g[a];
-        for (b = a; b < len; ++b) H[*pp++] += wga * g[b];
+      switch (len) { /* fixed-size kernels for the common lengths */
+      case 5: pairs_5(H, pp, g, Wr); break;
+      case 9: pairs_9(H, pp, g, Wr); break;
+      case 10: pairs_10(H, pp, g, Wr); break;
+      case 12: pairs_12(H, pp, g, Wr); break;
+      default:
+        for (a = 0; a < len; ++a) {
+          const double wga = Wr * g[a];
+          for (b = a; b < len; ++b) H[*pp++] += wga * g[b];
+        }
       }
     }
   }
@@ -3565,7 +3954,14 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
     if (e >= 0) {
       const int end = elim_ptr[e + 1];
       const double wb = SCALE(work, NX + NY + row) * xe[row];
-      for (a = elim_ptr[e]; a < end; ++a) x[elim_col[a]] += G[elim_val[a]] * wb;
+      switch (end - elim_ptr[e]) {
+      case 5: gscatter_5(x, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G, wb); break;
+      case 9: gscatter_9(x, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G, wb); break;
+      case 10: gscatter_10(x, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G, wb); break;
+      case 12: gscatter_12(x, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G, wb); break;
+      default:
+        for (a = elim_ptr[e]; a < end; ++a) x[elim_col[a]] += G[elim_val[a]] * wb;
+      }
     }
   }
   for (j = 0; j < NX; ++j) x[j] *= SCALE(work, j);
@@ -3595,7 +3991,14 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
     if (e >= 0) {
       const int end = elim_ptr[e + 1];
       double gx = 0.0;
-      for (a = elim_ptr[e]; a < end; ++a) gx += G[elim_val[a]] * t[elim_col[a]];
+      switch (end - elim_ptr[e]) {
+      case 5: gx = ggather_5(t, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G); break;
+      case 9: gx = ggather_9(t, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G); break;
+      case 10: gx = ggather_10(t, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G); break;
+      case 12: gx = ggather_12(t, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G); break;
+      default:
+        for (a = elim_ptr[e]; a < end; ++a) gx += G[elim_val[a]] * t[elim_col[a]];
+      }
       xe[row] = W[e] * (SCALE(work, NX + NY + row) * gx) - xe[row];
     }
   }

@@ -2,6 +2,7 @@
 
 #include "qp/emitted_file.hpp"
 #include <algorithm>
+#include <map>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -362,6 +363,82 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
       pair_ptr.push_back(pair_ptr.back() + r * (r + 1) / 2);
     }
     table("PAIR_PTR", pair_ptr);
+    {
+      // Fixed-size kernels of the assembly's pair loop for the row lengths
+      // that carry the most pairs (at most 4 lengths of 2..16 entries, each
+      // >= 5 % of all pairs): unrolled, the row's values in registers, the
+      // same operations in the same order as the loop (same bits).
+      std::map<int, long long> pairs_of_len;
+      long long all_pairs = 0;
+      for (size_t e = 0; e + 1 < cond.g_ptr.size(); ++e) {
+        const int r = cond.g_ptr[e + 1] - cond.g_ptr[e];
+        pairs_of_len[r] += r * (r + 1) / 2;
+        all_pairs += r * (r + 1) / 2;
+      }
+      std::vector<std::pair<long long, int>> ranked;
+      for (const auto& [len, pairs] : pairs_of_len)
+        if (len >= 2 && len <= 16 && 20 * pairs >= all_pairs) ranked.emplace_back(-pairs, len);
+      std::sort(ranked.begin(), ranked.end());
+      if (ranked.size() > 4) ranked.resize(4);
+      std::vector<int> lens;
+      for (const auto& r : ranked) lens.push_back(r.second);
+      std::sort(lens.begin(), lens.end());
+      const std::string pt = index_type(cond.pair_pos);
+      std::string kernels, cases;
+      for (int len : lens) {
+        kernels += fmt::format(
+            "/* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of {} entries. */\n"
+            "static void pairs_{}(double *restrict H, const {} *restrict pp, const double *restrict g, double w) {{\n",
+            len, len, pt);
+        for (int a = 0; a < len; ++a) kernels += fmt::format("  const double g{} = g[{}];\n", a, a);
+        kernels += "  double t;\n";
+        int q = 0;
+        for (int a = 0; a < len; ++a) {
+          kernels += fmt::format("  t = w * g{};\n", a);
+          for (int b = a; b < len; ++b) kernels += fmt::format("  H[pp[{}]] += t * g{};\n", q++, b);
+        }
+        kernels += "}\n";
+        cases += fmt::format("      case {}: pairs_{}(H, pp, g, Wr); break;\n", len, len);
+      }
+      // The condensed solve's two G products for the same lengths, unrolled
+      // (same operations, same order).
+      const std::string ct = index_type(cond.g_col), vt = index_type(cond.g_val);
+      std::string gcases_s, gcases_g;
+      for (int len : lens) {
+        kernels += fmt::format(
+            "/* x[col[a]] += G[val[a]] wb and the sum of G[val[a]] t[col[a]], a < {} (the solve's G products). */\n"
+            "static void gscatter_{}(double *x, const {} *restrict col, const {} *restrict val, const double *restrict G, double wb) {{\n",
+            len, len, ct, vt);
+        for (int a = 0; a < len; ++a) kernels += fmt::format("  x[col[{}]] += G[val[{}]] * wb;\n", a, a);
+        kernels += fmt::format(
+            "}}\nstatic double ggather_{}(const double *restrict t, const {} *restrict col, const {} *restrict val, const double *restrict G) {{\n"
+            "  double gx = 0.0;\n",
+            len, ct, vt);
+        for (int a = 0; a < len; ++a) kernels += fmt::format("  gx += G[val[{}]] * t[col[{}]];\n", a, a);
+        kernels += "  return gx;\n}\n";
+        gcases_s += fmt::format(
+            "      case {}: gscatter_{}(x, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G, wb); break;\n", len, len);
+        gcases_g += fmt::format(
+            "      case {}: gx = ggather_{}(t, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G); break;\n", len, len);
+      }
+      const std::string sloop = "for (a = elim_ptr[e]; a < end; ++a) x[elim_col[a]] += G[elim_val[a]] * wb;";
+      const std::string gloop = "for (a = elim_ptr[e]; a < end; ++a) gx += G[elim_val[a]] * t[elim_col[a]];";
+      auto dispatch = [&](const std::string& cs, const std::string& loop) {
+        return lens.empty() ? "      " + loop
+                            : "      switch (end - elim_ptr[e]) {\n" + cs + "      default:\n        " + loop + "\n      }";
+      };
+      v["GSCATTER_DISPATCH"] = dispatch(gcases_s, sloop);
+      v["GGATHER_DISPATCH"] = dispatch(gcases_g, gloop);
+      const std::string loop =
+          "for (a = 0; a < len; ++a) {\n"
+          "          const double wga = Wr * g[a];\n"
+          "          for (b = a; b < len; ++b) H[*pp++] += wga * g[b];\n"
+          "        }";
+      v["PAIR_KERNELS"] = kernels;
+      v["PAIR_DISPATCH"] = lens.empty() ? "      " + loop
+                                        : "      switch (len) { /* fixed-size kernels for the common lengths */\n" +
+                                              cases + "      default:\n        " + loop + "\n      }";
+    }
     if (identity && static_cast<int>(cond.elim_rows.size()) == pattern.m) {
       // The eliminated rows' tables are G by rows (G_rptr, ...): aliases, no copy.
       v["ELIM_ROW_TABLE"] =
