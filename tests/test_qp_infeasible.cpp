@@ -148,3 +148,59 @@ TEST_CASE("an SCP-like QP with an impossible bound is primal infeasible", "[qp][
     CHECK(r.status == 2);
   }
 }
+
+// Issue 12, item 4: a row of G whose values are all 0 (an idle row) is skipped
+// by the loops over G; the optimum is that of the QP without the row, and the
+// row comes back solved exactly (s = h, z = 0). A zero row with h < 0 is still
+// a contradiction the certificate finds.
+TEST_CASE("idle rows are skipped and returned solved exactly", "[qp][infeasible][idle]") {
+  ScpLikeSize size;
+  size.points = 8;
+  size.obstacles = 4;
+  size.coupling_rows = 16;
+  size.slacks = 16;
+  size.bound_rows = 64;
+  const QpPattern pattern = scp_like_pattern(size);
+  const KnownOptimumQp k = make_known_optimum_qp(pattern, 11, false);
+  // Rows inactive at the known optimum (z = 0, slack > 0.1): zeroing them
+  // (h = 1) leaves the optimum where it is.
+  std::vector<double> gx(pattern.m, 0.0);
+  for (int j = 0; j < pattern.n; ++j)
+    for (int t = pattern.G.colptr[j]; t < pattern.G.colptr[j + 1]; ++t)
+      gx[pattern.G.rowind[t]] += k.qp.G[t] * k.x[j];
+  std::vector<int> idle;
+  for (int r = 0; r < pattern.m && idle.size() < 12; ++r)
+    if (k.z[r] == 0.0 && k.qp.h[r] - gx[r] > 0.1) idle.push_back(r);
+  REQUIRE(idle.size() >= 4);
+  QpInstance zeroed = k.qp, contradiction = k.qp;
+  for (int j = 0; j < pattern.n; ++j)
+    for (int t = pattern.G.colptr[j]; t < pattern.G.colptr[j + 1]; ++t)
+      for (int r : idle)
+        if (pattern.G.rowind[t] == r) zeroed.G[t] = contradiction.G[t] = 0.0;
+  for (int r : idle) zeroed.h[r] = contradiction.h[r] = 1.0;
+  contradiction.h[idle[0]] = -1.0;  // 0 <= -1
+  for (const NamedKktForm& form : kkt_forms()) {
+    INFO(form.name << " form");
+    fs::path dir = make_temp_dir("trajgen-test-idle");
+    CompiledQpSolver solver(pattern, dir, form.options);
+    const auto runs = solver.run({k.qp, zeroed, contradiction});
+    fs::remove_all(dir);
+    const QpRunResult &whole = runs.at(0), &r = runs.at(1), &c = runs.at(2);
+    REQUIRE(whole.status == 0);
+    REQUIRE(r.status == 0);
+    CHECK(std::abs(r.objective - whole.objective) <= 1e-7 * (1.0 + std::abs(whole.objective)));
+    // The answer is an optimum of the whole QP: the same objective, and the
+    // zeroed rows (inactive there) hold at it (x itself is not unique here).
+    std::vector<double> gx2(pattern.m, 0.0);
+    for (int j = 0; j < pattern.n; ++j)
+      for (int t = pattern.G.colptr[j]; t < pattern.G.colptr[j + 1]; ++t)
+        gx2[pattern.G.rowind[t]] += k.qp.G[t] * r.x[j];
+    for (int row : idle) CHECK(gx2[row] <= k.qp.h[row] + 1e-6);
+    for (int row : idle) {
+      CHECK(r.s[row] == 1.0);
+      CHECK(r.z[row] == 0.0);
+    }
+    CHECK(c.status == 2);
+    CHECK(c.z[idle[0]] > 0.0);
+  }
+}
