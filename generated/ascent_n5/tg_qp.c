@@ -778,12 +778,13 @@ static void scale_problem(tg_qp_workspace *work, int passes) {
 
 /* ---- condensed KKT: assembly, factorisation, solves ----------------------- */
 /* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 5 entries. */
-static void pairs_5(double *restrict H, const uint16_t *restrict pp, const double *restrict g, double w) {
-  const double g0 = g[0];
-  const double g1 = g[1];
-  const double g2 = g[2];
-  const double g3 = g[3];
-  const double g4 = g[4];
+static void pairs_5(double *restrict H, const uint16_t *restrict pp, const double *restrict G,
+                     const uint16_t *restrict val, double w) {
+  const double g0 = G[val[0]];
+  const double g1 = G[val[1]];
+  const double g2 = G[val[2]];
+  const double g3 = G[val[3]];
+  const double g4 = G[val[4]];
   double t;
   t = w * g0;
   H[pp[0]] += t * g0;
@@ -807,16 +808,17 @@ static void pairs_5(double *restrict H, const uint16_t *restrict pp, const doubl
   H[pp[14]] += t * g4;
 }
 /* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 9 entries. */
-static void pairs_9(double *restrict H, const uint16_t *restrict pp, const double *restrict g, double w) {
-  const double g0 = g[0];
-  const double g1 = g[1];
-  const double g2 = g[2];
-  const double g3 = g[3];
-  const double g4 = g[4];
-  const double g5 = g[5];
-  const double g6 = g[6];
-  const double g7 = g[7];
-  const double g8 = g[8];
+static void pairs_9(double *restrict H, const uint16_t *restrict pp, const double *restrict G,
+                     const uint16_t *restrict val, double w) {
+  const double g0 = G[val[0]];
+  const double g1 = G[val[1]];
+  const double g2 = G[val[2]];
+  const double g3 = G[val[3]];
+  const double g4 = G[val[4]];
+  const double g5 = G[val[5]];
+  const double g6 = G[val[6]];
+  const double g7 = G[val[7]];
+  const double g8 = G[val[8]];
   double t;
   t = w * g0;
   H[pp[0]] += t * g0;
@@ -874,17 +876,18 @@ static void pairs_9(double *restrict H, const uint16_t *restrict pp, const doubl
   H[pp[44]] += t * g8;
 }
 /* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 10 entries. */
-static void pairs_10(double *restrict H, const uint16_t *restrict pp, const double *restrict g, double w) {
-  const double g0 = g[0];
-  const double g1 = g[1];
-  const double g2 = g[2];
-  const double g3 = g[3];
-  const double g4 = g[4];
-  const double g5 = g[5];
-  const double g6 = g[6];
-  const double g7 = g[7];
-  const double g8 = g[8];
-  const double g9 = g[9];
+static void pairs_10(double *restrict H, const uint16_t *restrict pp, const double *restrict G,
+                     const uint16_t *restrict val, double w) {
+  const double g0 = G[val[0]];
+  const double g1 = G[val[1]];
+  const double g2 = G[val[2]];
+  const double g3 = G[val[3]];
+  const double g4 = G[val[4]];
+  const double g5 = G[val[5]];
+  const double g6 = G[val[6]];
+  const double g7 = G[val[7]];
+  const double g8 = G[val[8]];
+  const double g9 = G[val[9]];
   double t;
   t = w * g0;
   H[pp[0]] += t * g0;
@@ -953,19 +956,20 @@ static void pairs_10(double *restrict H, const uint16_t *restrict pp, const doub
   H[pp[54]] += t * g9;
 }
 /* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 12 entries. */
-static void pairs_12(double *restrict H, const uint16_t *restrict pp, const double *restrict g, double w) {
-  const double g0 = g[0];
-  const double g1 = g[1];
-  const double g2 = g[2];
-  const double g3 = g[3];
-  const double g4 = g[4];
-  const double g5 = g[5];
-  const double g6 = g[6];
-  const double g7 = g[7];
-  const double g8 = g[8];
-  const double g9 = g[9];
-  const double g10 = g[10];
-  const double g11 = g[11];
+static void pairs_12(double *restrict H, const uint16_t *restrict pp, const double *restrict G,
+                     const uint16_t *restrict val, double w) {
+  const double g0 = G[val[0]];
+  const double g1 = G[val[1]];
+  const double g2 = G[val[2]];
+  const double g3 = G[val[3]];
+  const double g4 = G[val[4]];
+  const double g5 = G[val[5]];
+  const double g6 = G[val[6]];
+  const double g7 = G[val[7]];
+  const double g8 = G[val[8]];
+  const double g9 = G[val[9]];
+  const double g10 = G[val[10]];
+  const double g11 = G[val[11]];
   double t;
   t = w * g0;
   H[pp[0]] += t * g0;
@@ -1187,14 +1191,13 @@ static void assemble(tg_qp_workspace *work, double reg) {
       const int start = elim_ptr[e], len = elim_ptr[e + 1] - start;
       const double rs = SCALE(work, NX + NY + row), Wr = W[e] * rs * rs;
       const uint16_t *restrict pp = pair_pos + pair_ptr[e];
-      /* the row's values once: the pair loop then reads no index table but pair_pos */
-      for (a = 0; a < len; ++a) g[a] = G[elim_val[start + a]];
       switch (len) { /* fixed-size kernels for the common lengths */
-      case 5: pairs_5(H, pp, g, Wr); break;
-      case 9: pairs_9(H, pp, g, Wr); break;
-      case 10: pairs_10(H, pp, g, Wr); break;
-      case 12: pairs_12(H, pp, g, Wr); break;
+      case 5: pairs_5(H, pp, G, elim_val + start, Wr); break;
+      case 9: pairs_9(H, pp, G, elim_val + start, Wr); break;
+      case 10: pairs_10(H, pp, G, elim_val + start, Wr); break;
+      case 12: pairs_12(H, pp, G, elim_val + start, Wr); break;
       default:
+        for (a = 0; a < len; ++a) g[a] = G[elim_val[start + a]];
         for (a = 0; a < len; ++a) {
           const double wga = Wr * g[a];
           for (b = a; b < len; ++b) H[*pp++] += wga * g[b];

@@ -388,9 +388,10 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
       for (int len : lens) {
         kernels += fmt::format(
             "/* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of {} entries. */\n"
-            "static void pairs_{}(double *restrict H, const {} *restrict pp, const double *restrict g, double w) {{\n",
-            len, len, pt);
-        for (int a = 0; a < len; ++a) kernels += fmt::format("  const double g{} = g[{}];\n", a, a);
+            "static void pairs_{}(double *restrict H, const {} *restrict pp, const double *restrict G,\n"
+            "                     const {} *restrict val, double w) {{\n",
+            len, len, pt, index_type(cond.g_val));
+        for (int a = 0; a < len; ++a) kernels += fmt::format("  const double g{} = G[val[{}]];\n", a, a);
         kernels += "  double t;\n";
         int q = 0;
         for (int a = 0; a < len; ++a) {
@@ -398,7 +399,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
           for (int b = a; b < len; ++b) kernels += fmt::format("  H[pp[{}]] += t * g{};\n", q++, b);
         }
         kernels += "}\n";
-        cases += fmt::format("      case {}: pairs_{}(H, pp, g, Wr); break;\n", len, len);
+        cases += fmt::format("      case {}: pairs_{}(H, pp, G, elim_val + start, Wr); break;\n", len, len);
       }
       // The condensed solve's two G products for the same lengths, unrolled
       // (same operations, same order).
@@ -429,8 +430,10 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
       };
       v["GSCATTER_DISPATCH"] = dispatch(gcases_s, sloop);
       v["GGATHER_DISPATCH"] = dispatch(gcases_g, gloop);
+      // the loop reads the row's values once into g (then no index table but pair_pos)
       const std::string loop =
-          "for (a = 0; a < len; ++a) {\n"
+          "for (a = 0; a < len; ++a) g[a] = G[elim_val[start + a]];\n"
+          "        for (a = 0; a < len; ++a) {\n"
           "          const double wga = Wr * g[a];\n"
           "          for (b = a; b < len; ++b) H[*pp++] += wga * g[b];\n"
           "        }";
