@@ -120,6 +120,89 @@ static const double pow2_table[2 * SCALE_EXP_MAX + 1] = {
  * vector and the scales of the factored unknowns: the factorisation runs
  * only when none of the three is live (before the solves that fill them,
  * after the ray test). */
+/* G by rows: row r's values G[G_rval[a]] in columns G_rcol[a], a in
+ * G_rptr[r] .. G_rptr[r+1]-1, columns ascending (the loops over the rows
+ * with entries walk these). */
+static const uint16_t G_rptr[146 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 119,
+  128, 137, 146, 155, 164, 173, 182, 187, 192, 197, 202, 207, 212, 217, 222, 227, 232, 241, 250,
+  259, 268, 277, 286, 295, 304, 316, 328, 340, 352, 364, 376, 388, 400, 412, 424, 436, 448, 460,
+  472, 484, 496, 508, 520, 532, 544, 556, 568, 580, 592, 600, 608, 616, 624, 632, 640, 648, 656,
+  663, 670, 680, 690, 700, 710, 720, 730, 737, 744, 745, 746, 747, 748, 749, 750, 751, 752, 753,
+  754, 755, 756, 757, 758, 759, 760, 761, 762, 763, 764, 765, 766, 767, 768, 769, 770, 771, 772,
+  773, 774, 775, 776, 777, 778, 779, 780, 781, 782, 783, 784, 785, 786, 787, 788, 789, 790, 791,
+  792, 793, 794, 795, 796, 797, 798, 799, 800 };
+static const uint16_t G_rval[800] = { 0, 38, 76, 654, 760, 1, 39, 77, 655, 761, 2, 40, 78, 656, 762, 3, 41, 79, 657, 763, 132, 172, 212,
+  659, 768, 133, 173, 213, 660, 769, 134, 174, 214, 661, 770, 135, 175, 215, 662, 771, 270, 310,
+  350, 664, 776, 271, 311, 351, 665, 777, 272, 312, 352, 666, 778, 273, 313, 353, 667, 779, 408,
+  448, 488, 669, 784, 409, 449, 489, 670, 785, 410, 450, 490, 671, 786, 411, 451, 491, 672, 787,
+  546, 576, 606, 674, 792, 547, 577, 607, 675, 793, 548, 578, 608, 676, 794, 549, 579, 609, 677,
+  795, 4, 42, 80, 679, 764, 5, 43, 81, 680, 765, 6, 44, 82, 136, 176, 216, 690, 766, 772, 7, 45, 83,
+  137, 177, 217, 691, 767, 773, 138, 178, 218, 274, 314, 354, 701, 774, 780, 139, 179, 219, 275,
+  315, 355, 702, 775, 781, 276, 316, 356, 412, 452, 492, 712, 782, 788, 277, 317, 357, 413, 453,
+  493, 713, 783, 789, 414, 454, 494, 550, 580, 610, 723, 790, 796, 415, 455, 495, 551, 581, 611,
+  724, 791, 797, 552, 582, 612, 734, 798, 553, 583, 613, 735, 799, 8, 46, 84, 114, 681, 9, 47, 85,
+  115, 682, 10, 48, 86, 116, 683, 11, 49, 87, 117, 684, 12, 50, 88, 118, 685, 13, 51, 89, 119, 686,
+  14, 52, 90, 120, 687, 15, 53, 91, 121, 688, 16, 54, 92, 122, 140, 180, 220, 252, 692, 17, 55, 93,
+  123, 141, 181, 221, 253, 693, 18, 56, 94, 124, 142, 182, 222, 254, 694, 19, 57, 95, 125, 143, 183,
+  223, 255, 695, 20, 58, 96, 126, 144, 184, 224, 256, 696, 21, 59, 97, 127, 145, 185, 225, 257, 697,
+  22, 60, 98, 128, 146, 186, 226, 258, 698, 23, 61, 99, 129, 147, 187, 227, 259, 699, 24, 62, 100,
+  148, 188, 228, 260, 278, 318, 358, 390, 703, 25, 63, 101, 149, 189, 229, 261, 279, 319, 359, 391,
+  704, 26, 64, 102, 150, 190, 230, 262, 280, 320, 360, 392, 705, 27, 65, 103, 151, 191, 231, 263,
+  281, 321, 361, 393, 706, 28, 66, 104, 152, 192, 232, 264, 282, 322, 362, 394, 707, 29, 67, 105,
+  153, 193, 233, 265, 283, 323, 363, 395, 708, 30, 68, 106, 154, 194, 234, 266, 284, 324, 364, 396,
+  709, 31, 69, 107, 155, 195, 235, 267, 285, 325, 365, 397, 710, 156, 196, 236, 286, 326, 366, 398,
+  416, 456, 496, 528, 714, 157, 197, 237, 287, 327, 367, 399, 417, 457, 497, 529, 715, 158, 198,
+  238, 288, 328, 368, 400, 418, 458, 498, 530, 716, 159, 199, 239, 289, 329, 369, 401, 419, 459,
+  499, 531, 717, 160, 200, 240, 290, 330, 370, 402, 420, 460, 500, 532, 718, 161, 201, 241, 291,
+  331, 371, 403, 421, 461, 501, 533, 719, 162, 202, 242, 292, 332, 372, 404, 422, 462, 502, 534,
+  720, 163, 203, 243, 293, 333, 373, 405, 423, 463, 503, 535, 721, 294, 334, 374, 424, 464, 504,
+  536, 554, 584, 614, 636, 725, 295, 335, 375, 425, 465, 505, 537, 555, 585, 615, 637, 726, 296,
+  336, 376, 426, 466, 506, 538, 556, 586, 616, 638, 727, 297, 337, 377, 427, 467, 507, 539, 557,
+  587, 617, 639, 728, 298, 338, 378, 428, 468, 508, 540, 558, 588, 618, 640, 729, 299, 339, 379,
+  429, 469, 509, 541, 559, 589, 619, 641, 730, 300, 340, 380, 430, 470, 510, 542, 560, 590, 620,
+  642, 731, 301, 341, 381, 431, 471, 511, 543, 561, 591, 621, 643, 732, 432, 472, 512, 562, 592,
+  622, 644, 736, 433, 473, 513, 563, 593, 623, 645, 737, 434, 474, 514, 564, 594, 624, 646, 738,
+  435, 475, 515, 565, 595, 625, 647, 739, 436, 476, 516, 566, 596, 626, 648, 740, 437, 477, 517,
+  567, 597, 627, 649, 741, 438, 478, 518, 568, 598, 628, 650, 742, 439, 479, 519, 569, 599, 629,
+  651, 743, 32, 70, 108, 164, 204, 244, 745, 33, 71, 109, 165, 205, 245, 746, 34, 72, 110, 166, 206,
+  246, 302, 342, 382, 748, 35, 73, 111, 167, 207, 247, 303, 343, 383, 749, 168, 208, 248, 304, 344,
+  384, 440, 480, 520, 751, 169, 209, 249, 305, 345, 385, 441, 481, 521, 752, 306, 346, 386, 442,
+  482, 522, 570, 600, 630, 754, 307, 347, 387, 443, 483, 523, 571, 601, 631, 755, 444, 484, 524,
+  572, 602, 632, 757, 445, 485, 525, 573, 603, 633, 758, 658, 663, 668, 673, 678, 689, 700, 711,
+  722, 733, 744, 747, 750, 753, 756, 759, 36, 74, 112, 130, 170, 210, 250, 268, 308, 348, 388, 406,
+  446, 486, 526, 544, 574, 604, 634, 652, 37, 75, 113, 131, 171, 211, 251, 269, 309, 349, 389, 407,
+  447, 487, 527, 545, 575, 605, 635, 653 };
+static const uint8_t G_rcol[800] = { 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 4, 5, 6, 21, 37, 4, 5, 6, 21,
+  37, 4, 5, 6, 21, 37, 4, 5, 6, 21, 37, 8, 9, 10, 22, 38, 8, 9, 10, 22, 38, 8, 9, 10, 22, 38, 8, 9,
+  10, 22, 38, 12, 13, 14, 23, 39, 12, 13, 14, 23, 39, 12, 13, 14, 23, 39, 12, 13, 14, 23, 39, 16,
+  17, 18, 24, 40, 16, 17, 18, 24, 40, 16, 17, 18, 24, 40, 16, 17, 18, 24, 40, 0, 1, 2, 25, 36, 0, 1,
+  2, 25, 36, 0, 1, 2, 4, 5, 6, 26, 36, 37, 0, 1, 2, 4, 5, 6, 26, 36, 37, 4, 5, 6, 8, 9, 10, 27, 37,
+  38, 4, 5, 6, 8, 9, 10, 27, 37, 38, 8, 9, 10, 12, 13, 14, 28, 38, 39, 8, 9, 10, 12, 13, 14, 28, 38,
+  39, 12, 13, 14, 16, 17, 18, 29, 39, 40, 12, 13, 14, 16, 17, 18, 29, 39, 40, 16, 17, 18, 30, 40,
+  16, 17, 18, 30, 40, 0, 1, 2, 3, 25, 0, 1, 2, 3, 25, 0, 1, 2, 3, 25, 0, 1, 2, 3, 25, 0, 1, 2, 3,
+  25, 0, 1, 2, 3, 25, 0, 1, 2, 3, 25, 0, 1, 2, 3, 25, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 3, 4, 5,
+  6, 7, 26, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0,
+  1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 4, 5, 6,
+  7, 8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27,
+  0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7,
+  8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27, 4,
+  5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 28, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 28, 4, 5, 6, 8, 9,
+  10, 11, 12, 13, 14, 15, 28, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 28, 4, 5, 6, 8, 9, 10, 11, 12,
+  13, 14, 15, 28, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 28, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15,
+  28, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 28, 8, 9, 10, 12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9,
+  10, 12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10, 12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10,
+  12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10, 12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10, 12,
+  13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10, 12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10, 12, 13,
+  14, 15, 16, 17, 18, 19, 29, 12, 13, 14, 16, 17, 18, 19, 30, 12, 13, 14, 16, 17, 18, 19, 30, 12,
+  13, 14, 16, 17, 18, 19, 30, 12, 13, 14, 16, 17, 18, 19, 30, 12, 13, 14, 16, 17, 18, 19, 30, 12,
+  13, 14, 16, 17, 18, 19, 30, 12, 13, 14, 16, 17, 18, 19, 30, 12, 13, 14, 16, 17, 18, 19, 30, 0, 1,
+  2, 4, 5, 6, 31, 0, 1, 2, 4, 5, 6, 31, 0, 1, 2, 4, 5, 6, 8, 9, 10, 32, 0, 1, 2, 4, 5, 6, 8, 9, 10,
+  32, 4, 5, 6, 8, 9, 10, 12, 13, 14, 33, 4, 5, 6, 8, 9, 10, 12, 13, 14, 33, 8, 9, 10, 12, 13, 14,
+  16, 17, 18, 34, 8, 9, 10, 12, 13, 14, 16, 17, 18, 34, 12, 13, 14, 16, 17, 18, 35, 12, 13, 14, 16,
+  17, 18, 35, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 0, 1, 2, 3, 4, 5, 6,
+  7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14,
+  15, 16, 17, 18, 19 };
+
 #define SOL(w) ((w)->kkt)
 #define RES(w) ((w)->kkt + DIM)
 #define PERMUTED(w) ((w)->kkt + 2 * DIM)
@@ -163,90 +246,15 @@ static const uint16_t A_to_H[45] = { 153, 158, 163, 168, 174, 179, 9, 13, 189, 1
   371, 364, 330, 324, 90, 83, 105, 98, 136, 129, 114, 108, 35, 42, 60, 46, 6, 12, 247, 250, 150,
   144, 75, 69, 28 };
 /* (no row of G is kept) */
-/* Eliminated row e is row ELIM_ROW(e) of G; its values G[elim_val[a]] sit in
+/* Row r of G is eliminated row e = ELIM_OF_ROW(r) (or kept: -1); its values G[elim_val[a]] sit in
  * columns elim_col[a] for a in elim_ptr[e] .. elim_ptr[e+1]-1; pair_pos: for
  * each such row and each pair a <= b of its entries (a-major), the position
  * in H of the product g_a g_b. */
 #define ELIM_ROW(e) (e) /* every row of G, in order: no table */
-static const uint16_t elim_ptr[146 + 1] = { 0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 119,
-  128, 137, 146, 155, 164, 173, 182, 187, 192, 197, 202, 207, 212, 217, 222, 227, 232, 241, 250,
-  259, 268, 277, 286, 295, 304, 316, 328, 340, 352, 364, 376, 388, 400, 412, 424, 436, 448, 460,
-  472, 484, 496, 508, 520, 532, 544, 556, 568, 580, 592, 600, 608, 616, 624, 632, 640, 648, 656,
-  663, 670, 680, 690, 700, 710, 720, 730, 737, 744, 745, 746, 747, 748, 749, 750, 751, 752, 753,
-  754, 755, 756, 757, 758, 759, 760, 761, 762, 763, 764, 765, 766, 767, 768, 769, 770, 771, 772,
-  773, 774, 775, 776, 777, 778, 779, 780, 781, 782, 783, 784, 785, 786, 787, 788, 789, 790, 791,
-  792, 793, 794, 795, 796, 797, 798, 799, 800 };
-static const uint16_t elim_val[800] = { 0, 38, 76, 654, 760, 1, 39, 77, 655, 761, 2, 40, 78, 656, 762, 3, 41, 79, 657, 763, 132, 172, 212,
-  659, 768, 133, 173, 213, 660, 769, 134, 174, 214, 661, 770, 135, 175, 215, 662, 771, 270, 310,
-  350, 664, 776, 271, 311, 351, 665, 777, 272, 312, 352, 666, 778, 273, 313, 353, 667, 779, 408,
-  448, 488, 669, 784, 409, 449, 489, 670, 785, 410, 450, 490, 671, 786, 411, 451, 491, 672, 787,
-  546, 576, 606, 674, 792, 547, 577, 607, 675, 793, 548, 578, 608, 676, 794, 549, 579, 609, 677,
-  795, 4, 42, 80, 679, 764, 5, 43, 81, 680, 765, 6, 44, 82, 136, 176, 216, 690, 766, 772, 7, 45, 83,
-  137, 177, 217, 691, 767, 773, 138, 178, 218, 274, 314, 354, 701, 774, 780, 139, 179, 219, 275,
-  315, 355, 702, 775, 781, 276, 316, 356, 412, 452, 492, 712, 782, 788, 277, 317, 357, 413, 453,
-  493, 713, 783, 789, 414, 454, 494, 550, 580, 610, 723, 790, 796, 415, 455, 495, 551, 581, 611,
-  724, 791, 797, 552, 582, 612, 734, 798, 553, 583, 613, 735, 799, 8, 46, 84, 114, 681, 9, 47, 85,
-  115, 682, 10, 48, 86, 116, 683, 11, 49, 87, 117, 684, 12, 50, 88, 118, 685, 13, 51, 89, 119, 686,
-  14, 52, 90, 120, 687, 15, 53, 91, 121, 688, 16, 54, 92, 122, 140, 180, 220, 252, 692, 17, 55, 93,
-  123, 141, 181, 221, 253, 693, 18, 56, 94, 124, 142, 182, 222, 254, 694, 19, 57, 95, 125, 143, 183,
-  223, 255, 695, 20, 58, 96, 126, 144, 184, 224, 256, 696, 21, 59, 97, 127, 145, 185, 225, 257, 697,
-  22, 60, 98, 128, 146, 186, 226, 258, 698, 23, 61, 99, 129, 147, 187, 227, 259, 699, 24, 62, 100,
-  148, 188, 228, 260, 278, 318, 358, 390, 703, 25, 63, 101, 149, 189, 229, 261, 279, 319, 359, 391,
-  704, 26, 64, 102, 150, 190, 230, 262, 280, 320, 360, 392, 705, 27, 65, 103, 151, 191, 231, 263,
-  281, 321, 361, 393, 706, 28, 66, 104, 152, 192, 232, 264, 282, 322, 362, 394, 707, 29, 67, 105,
-  153, 193, 233, 265, 283, 323, 363, 395, 708, 30, 68, 106, 154, 194, 234, 266, 284, 324, 364, 396,
-  709, 31, 69, 107, 155, 195, 235, 267, 285, 325, 365, 397, 710, 156, 196, 236, 286, 326, 366, 398,
-  416, 456, 496, 528, 714, 157, 197, 237, 287, 327, 367, 399, 417, 457, 497, 529, 715, 158, 198,
-  238, 288, 328, 368, 400, 418, 458, 498, 530, 716, 159, 199, 239, 289, 329, 369, 401, 419, 459,
-  499, 531, 717, 160, 200, 240, 290, 330, 370, 402, 420, 460, 500, 532, 718, 161, 201, 241, 291,
-  331, 371, 403, 421, 461, 501, 533, 719, 162, 202, 242, 292, 332, 372, 404, 422, 462, 502, 534,
-  720, 163, 203, 243, 293, 333, 373, 405, 423, 463, 503, 535, 721, 294, 334, 374, 424, 464, 504,
-  536, 554, 584, 614, 636, 725, 295, 335, 375, 425, 465, 505, 537, 555, 585, 615, 637, 726, 296,
-  336, 376, 426, 466, 506, 538, 556, 586, 616, 638, 727, 297, 337, 377, 427, 467, 507, 539, 557,
-  587, 617, 639, 728, 298, 338, 378, 428, 468, 508, 540, 558, 588, 618, 640, 729, 299, 339, 379,
-  429, 469, 509, 541, 559, 589, 619, 641, 730, 300, 340, 380, 430, 470, 510, 542, 560, 590, 620,
-  642, 731, 301, 341, 381, 431, 471, 511, 543, 561, 591, 621, 643, 732, 432, 472, 512, 562, 592,
-  622, 644, 736, 433, 473, 513, 563, 593, 623, 645, 737, 434, 474, 514, 564, 594, 624, 646, 738,
-  435, 475, 515, 565, 595, 625, 647, 739, 436, 476, 516, 566, 596, 626, 648, 740, 437, 477, 517,
-  567, 597, 627, 649, 741, 438, 478, 518, 568, 598, 628, 650, 742, 439, 479, 519, 569, 599, 629,
-  651, 743, 32, 70, 108, 164, 204, 244, 745, 33, 71, 109, 165, 205, 245, 746, 34, 72, 110, 166, 206,
-  246, 302, 342, 382, 748, 35, 73, 111, 167, 207, 247, 303, 343, 383, 749, 168, 208, 248, 304, 344,
-  384, 440, 480, 520, 751, 169, 209, 249, 305, 345, 385, 441, 481, 521, 752, 306, 346, 386, 442,
-  482, 522, 570, 600, 630, 754, 307, 347, 387, 443, 483, 523, 571, 601, 631, 755, 444, 484, 524,
-  572, 602, 632, 757, 445, 485, 525, 573, 603, 633, 758, 658, 663, 668, 673, 678, 689, 700, 711,
-  722, 733, 744, 747, 750, 753, 756, 759, 36, 74, 112, 130, 170, 210, 250, 268, 308, 348, 388, 406,
-  446, 486, 526, 544, 574, 604, 634, 652, 37, 75, 113, 131, 171, 211, 251, 269, 309, 349, 389, 407,
-  447, 487, 527, 545, 575, 605, 635, 653 };
-static const uint8_t elim_col[800] = { 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 0, 1, 2, 20, 36, 4, 5, 6, 21, 37, 4, 5, 6, 21,
-  37, 4, 5, 6, 21, 37, 4, 5, 6, 21, 37, 8, 9, 10, 22, 38, 8, 9, 10, 22, 38, 8, 9, 10, 22, 38, 8, 9,
-  10, 22, 38, 12, 13, 14, 23, 39, 12, 13, 14, 23, 39, 12, 13, 14, 23, 39, 12, 13, 14, 23, 39, 16,
-  17, 18, 24, 40, 16, 17, 18, 24, 40, 16, 17, 18, 24, 40, 16, 17, 18, 24, 40, 0, 1, 2, 25, 36, 0, 1,
-  2, 25, 36, 0, 1, 2, 4, 5, 6, 26, 36, 37, 0, 1, 2, 4, 5, 6, 26, 36, 37, 4, 5, 6, 8, 9, 10, 27, 37,
-  38, 4, 5, 6, 8, 9, 10, 27, 37, 38, 8, 9, 10, 12, 13, 14, 28, 38, 39, 8, 9, 10, 12, 13, 14, 28, 38,
-  39, 12, 13, 14, 16, 17, 18, 29, 39, 40, 12, 13, 14, 16, 17, 18, 29, 39, 40, 16, 17, 18, 30, 40,
-  16, 17, 18, 30, 40, 0, 1, 2, 3, 25, 0, 1, 2, 3, 25, 0, 1, 2, 3, 25, 0, 1, 2, 3, 25, 0, 1, 2, 3,
-  25, 0, 1, 2, 3, 25, 0, 1, 2, 3, 25, 0, 1, 2, 3, 25, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 3, 4, 5,
-  6, 7, 26, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0,
-  1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 3, 4, 5, 6, 7, 26, 0, 1, 2, 4, 5, 6,
-  7, 8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27,
-  0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7,
-  8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27, 0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 27, 4,
-  5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 28, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 28, 4, 5, 6, 8, 9,
-  10, 11, 12, 13, 14, 15, 28, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 28, 4, 5, 6, 8, 9, 10, 11, 12,
-  13, 14, 15, 28, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 28, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15,
-  28, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 28, 8, 9, 10, 12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9,
-  10, 12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10, 12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10,
-  12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10, 12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10, 12,
-  13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10, 12, 13, 14, 15, 16, 17, 18, 19, 29, 8, 9, 10, 12, 13,
-  14, 15, 16, 17, 18, 19, 29, 12, 13, 14, 16, 17, 18, 19, 30, 12, 13, 14, 16, 17, 18, 19, 30, 12,
-  13, 14, 16, 17, 18, 19, 30, 12, 13, 14, 16, 17, 18, 19, 30, 12, 13, 14, 16, 17, 18, 19, 30, 12,
-  13, 14, 16, 17, 18, 19, 30, 12, 13, 14, 16, 17, 18, 19, 30, 12, 13, 14, 16, 17, 18, 19, 30, 0, 1,
-  2, 4, 5, 6, 31, 0, 1, 2, 4, 5, 6, 31, 0, 1, 2, 4, 5, 6, 8, 9, 10, 32, 0, 1, 2, 4, 5, 6, 8, 9, 10,
-  32, 4, 5, 6, 8, 9, 10, 12, 13, 14, 33, 4, 5, 6, 8, 9, 10, 12, 13, 14, 33, 8, 9, 10, 12, 13, 14,
-  16, 17, 18, 34, 8, 9, 10, 12, 13, 14, 16, 17, 18, 34, 12, 13, 14, 16, 17, 18, 35, 12, 13, 14, 16,
-  17, 18, 35, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 0, 1, 2, 3, 4, 5, 6,
-  7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14,
-  15, 16, 17, 18, 19 };
+#define ELIM_OF_ROW(r) ((int)(r))
+#define elim_ptr G_rptr /* G by rows */
+#define elim_val G_rval
+#define elim_col G_rcol
 static const uint16_t pair_pos[3858] = { 161, 171, 182, 152, 156, 172, 183, 162, 166, 184, 173, 177, 1, 5, 8, 161, 171, 182, 152, 156, 172,
   183, 162, 166, 184, 173, 177, 1, 5, 8, 161, 171, 182, 152, 156, 172, 183, 162, 166, 184, 173, 177,
   1, 5, 8, 161, 171, 182, 152, 156, 172, 183, 162, 166, 184, 173, 177, 1, 5, 8, 203, 222, 242, 185,
@@ -439,6 +447,16 @@ static const uint16_t pair_pos[3858] = { 161, 171, 182, 152, 156, 172, 183, 162,
   62, 39, 65, 57, 23, 1, 0, 66, 21, 22, 3, 17, 353, 122, 54, 24, 4, 18, 19, 20, 23, 161, 172, 184,
   11, 203, 223, 244, 268, 295, 323, 384, 340, 91, 107, 141, 117, 36, 44, 65, 49, 161, 172, 184, 11,
   203, 223, 244, 268, 295, 323, 384, 340, 91, 107, 141, 117, 36, 44, 65, 49 };
+/* Row e's pairs begin at pair_pos[pair_ptr[e]] (idle rows are skipped). */
+static const uint16_t pair_ptr[146 + 1] = { 0, 15, 30, 45, 60, 75, 90, 105, 120, 135, 150, 165, 180, 195, 210, 225, 240, 255, 270, 285, 300,
+  315, 330, 375, 420, 465, 510, 555, 600, 645, 690, 705, 720, 735, 750, 765, 780, 795, 810, 825,
+  840, 885, 930, 975, 1020, 1065, 1110, 1155, 1200, 1278, 1356, 1434, 1512, 1590, 1668, 1746, 1824,
+  1902, 1980, 2058, 2136, 2214, 2292, 2370, 2448, 2526, 2604, 2682, 2760, 2838, 2916, 2994, 3072,
+  3108, 3144, 3180, 3216, 3252, 3288, 3324, 3360, 3388, 3416, 3471, 3526, 3581, 3636, 3691, 3746,
+  3774, 3802, 3803, 3804, 3805, 3806, 3807, 3808, 3809, 3810, 3811, 3812, 3813, 3814, 3815, 3816,
+  3817, 3818, 3819, 3820, 3821, 3822, 3823, 3824, 3825, 3826, 3827, 3828, 3829, 3830, 3831, 3832,
+  3833, 3834, 3835, 3836, 3837, 3838, 3839, 3840, 3841, 3842, 3843, 3844, 3845, 3846, 3847, 3848,
+  3849, 3850, 3851, 3852, 3853, 3854, 3855, 3856, 3857, 3858 };
 #define ELIM_COUNT 146
 
 /* ---- symbolic LDL' (ordering "amd", nnz(L) = 352) ---------- */
@@ -564,6 +582,24 @@ static double dot_q(const tg_qp_workspace *work, const double *v) {
   return r;
 }
 
+/* Rows with entries: a row of G whose values are all 0 (an idle obstacle
+ * slot, a row the caller left out) adds exactly nothing to G x, G'z or
+ * G'WG, so the loops over G walk active[0 .. n_active-1] (the other rows,
+ * ascending) and never touch it; the idle rows follow in active[]. Found
+ * once per solve, for any QP of the pattern. Everything else treats an
+ * idle row as before (its s and z iterate, 0 <= h - s): the results are
+ * the same bits, only the products with its zeros are not formed. */
+static void find_active_rows(tg_qp_workspace *work, const tg_qp_data *data) {
+  int r, a, lo = 0, hi = NZ;
+  for (r = 0; r < NZ; ++r) {
+    int idle = 1;
+    for (a = G_rptr[r]; a < G_rptr[r + 1] && idle; ++a) idle = data->G[G_rval[a]] == 0.0;
+    if (idle) work->active[--hi] = (uint8_t)r;
+    else work->active[lo++] = (uint8_t)r;
+  }
+  work->n_active = lo;
+}
+
 /* The exponent k of pow2_inv_sqrt(v) = 2^k (the same steps). */
 static int pow2_inv_sqrt_exp(double v) {
   int k = 0, i;
@@ -602,41 +638,26 @@ static void mul_P(const tg_qp_workspace *work, const double *v, double *out) {
     }
 }
 
-/* out = A v and out_t = A' u in one pass over A. */
-static void mul_A_both(const tg_qp_workspace *work, const double *v, double *out, const double *u, double *out_t) {
-  int j, k;
-  for (k = 0; k < NY; ++k) out[k] = 0.0;
-  for (j = 0; j < NX; ++j) {
-    const double vj = v[j];
-    double t = 0.0;
-    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
-      const int r = tg_qp_A_rowind[k];
-      const double a = A_VAL(work, k, r, j);
-      t += a * u[r];
-      out[r] += a * vj;
-    }
-    out_t[j] = t;
-  }
-}
-
 /* The products of an iteration's residuals, with no P x, A'y, G'z stored:
  * rhs_x = -(P x + q + A'y + G'z) (summed in this order), rhs_y = A x,
- * rg = G x, t = A'y + G'z (for the certificate) and norms = the unscaled
- * norms of P x, A'y, G'z (maxima taken in index order, as unscaled_norm).
- * Returns x'Px. P and G are used as given: x and z are multiplied by their
- * scales first (xc, zr), each sum is taken in units divided by its row's or
- * column's scale and multiplied back; with powers of two every step is
- * exact, so these are the bits of the products with the scaled data. */
+ * rg = G x, t = A'y + G'z (for the certificate) and
+ * norms = the unscaled norms of P x, A'y, G'z (maxima taken in index order,
+ * as unscaled_norm). Returns x'Px. P and G are used as given: x and z are
+ * multiplied by their scales first (xc, z times the row scale), each sum is
+ * taken in units divided by its row's or column's scale and multiplied
+ * back; with powers of two every step is exact, so these are the bits of
+ * the products with the scaled data. G is walked by rows, the active ones
+ * only: G x is gathered per row, G'z scattered into t (per column the same
+ * order of additions as by columns). */
 static double residual_products(tg_qp_workspace *work, double *t, double *norms) {
   const double *xs = work->x, *ys = work->y, *zs = work->z;
   const double *P = work->data->P, *G = work->data->G;
   const double cost = work->cost_scale;
   double *rhs = work->rhs, *rg = work->rg;
-  double *xc = PERMUTED(work), *zr = PERMUTED(work) + NX; /* free until the ray test */
+  double *xc = PERMUTED(work); /* free until the ray test */
   double xpx, na = 0.0, ng = 0.0;
-  int i, j, k;
+  int i, j, k, a;
   for (j = 0; j < NX; ++j) xc[j] = SCALE(work, j) * xs[j];
-  for (i = 0; i < NZ; ++i) zr[i] = SCALE(work, NX + NY + i) * zs[i];
   memset(rhs, 0, sizeof(double) * 41);
   for (j = 0; j < NX; ++j)
     for (k = tg_qp_P_colptr[j]; k < tg_qp_P_colptr[j + 1]; ++k) {
@@ -649,26 +670,37 @@ static double residual_products(tg_qp_workspace *work, double *t, double *norms)
   xpx = dot(xs, rhs, NX);
   norms[0] = unscaled_norm(rhs, work->scale_exp, NX);
   for (i = 0; i < NX; ++i) rhs[i] += QS(work, i);
-  mul_A_both(work, xs, rhs + NX, ys, t);
-  for (i = 0; i < NX; ++i) {
-    na = max_value(na, abs_value(t[i]) * INV_SCALE(work, i));
-    rhs[i] += t[i];
-  }
-  for (i = 0; i < NZ; ++i) rg[i] = 0.0;
-  for (j = 0; j < NX; ++j) {
-    const double vj = xc[j];
+  /* G x and G'z over the active rows */
+  for (j = 0; j < NX; ++j) t[j] = 0.0;
+  for (k = 0; k < work->n_active; ++k) {
+    const int r = work->active[k], end = G_rptr[r + 1];
+    const double rs = SCALE(work, NX + NY + r), zr = rs * zs[r];
     double g = 0.0;
-    for (k = tg_qp_G_colptr[j]; k < tg_qp_G_colptr[j + 1]; ++k) {
-      const int r = tg_qp_G_rowind[k];
-      g += G[k] * zr[r];
-      rg[r] += G[k] * vj;
+    for (a = G_rptr[r]; a < end; ++a) {
+      const int c = G_rcol[a];
+      const double v = G[G_rval[a]];
+      g += v * xc[c];
+      t[c] += v * zr;
     }
-    g *= SCALE(work, j); /* (G'z)_j */
-    ng = max_value(ng, abs_value(g) * INV_SCALE(work, j));
-    rhs[j] = -(rhs[j] + g);
-    t[j] += g;
+    rg[r] = g * rs; /* G x */
   }
-  for (i = 0; i < NZ; ++i) rg[i] *= SCALE(work, NX + NY + i); /* G x */
+  for (k = work->n_active; k < NZ; ++k) rg[work->active[k]] = 0.0; /* idle rows: G x = 0 */
+  /* A x, A'y; then the sums and norms by column */
+  for (k = 0; k < NY; ++k) rhs[NX + k] = 0.0;
+  for (j = 0; j < NX; ++j) {
+    const double vj = xs[j], gz = t[j] * SCALE(work, j); /* (G'z)_j */
+    double aty = 0.0;
+    for (k = tg_qp_A_colptr[j]; k < tg_qp_A_colptr[j + 1]; ++k) {
+      const int r = tg_qp_A_rowind[k];
+      const double av = A_VAL(work, k, r, j);
+      aty += av * ys[r];
+      rhs[NX + r] += av * vj;
+    }
+    na = max_value(na, abs_value(aty) * INV_SCALE(work, j));
+    ng = max_value(ng, abs_value(gz) * INV_SCALE(work, j));
+    rhs[j] = -((rhs[j] + aty) + gz);
+    t[j] = aty + gz;
+  }
   norms[1] = na;
   norms[2] = ng;
   return xpx;
@@ -745,6 +777,392 @@ static void scale_problem(tg_qp_workspace *work, int passes) {
 }
 
 /* ---- condensed KKT: assembly, factorisation, solves ----------------------- */
+/* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 5 entries. */
+static void pairs_5(double *restrict H, const uint16_t *restrict pp, const double *restrict G,
+                     const uint16_t *restrict val, double w) {
+  const double g0 = G[val[0]];
+  const double g1 = G[val[1]];
+  const double g2 = G[val[2]];
+  const double g3 = G[val[3]];
+  const double g4 = G[val[4]];
+  double t;
+  t = w * g0;
+  H[pp[0]] += t * g0;
+  H[pp[1]] += t * g1;
+  H[pp[2]] += t * g2;
+  H[pp[3]] += t * g3;
+  H[pp[4]] += t * g4;
+  t = w * g1;
+  H[pp[5]] += t * g1;
+  H[pp[6]] += t * g2;
+  H[pp[7]] += t * g3;
+  H[pp[8]] += t * g4;
+  t = w * g2;
+  H[pp[9]] += t * g2;
+  H[pp[10]] += t * g3;
+  H[pp[11]] += t * g4;
+  t = w * g3;
+  H[pp[12]] += t * g3;
+  H[pp[13]] += t * g4;
+  t = w * g4;
+  H[pp[14]] += t * g4;
+}
+/* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 9 entries. */
+static void pairs_9(double *restrict H, const uint16_t *restrict pp, const double *restrict G,
+                     const uint16_t *restrict val, double w) {
+  const double g0 = G[val[0]];
+  const double g1 = G[val[1]];
+  const double g2 = G[val[2]];
+  const double g3 = G[val[3]];
+  const double g4 = G[val[4]];
+  const double g5 = G[val[5]];
+  const double g6 = G[val[6]];
+  const double g7 = G[val[7]];
+  const double g8 = G[val[8]];
+  double t;
+  t = w * g0;
+  H[pp[0]] += t * g0;
+  H[pp[1]] += t * g1;
+  H[pp[2]] += t * g2;
+  H[pp[3]] += t * g3;
+  H[pp[4]] += t * g4;
+  H[pp[5]] += t * g5;
+  H[pp[6]] += t * g6;
+  H[pp[7]] += t * g7;
+  H[pp[8]] += t * g8;
+  t = w * g1;
+  H[pp[9]] += t * g1;
+  H[pp[10]] += t * g2;
+  H[pp[11]] += t * g3;
+  H[pp[12]] += t * g4;
+  H[pp[13]] += t * g5;
+  H[pp[14]] += t * g6;
+  H[pp[15]] += t * g7;
+  H[pp[16]] += t * g8;
+  t = w * g2;
+  H[pp[17]] += t * g2;
+  H[pp[18]] += t * g3;
+  H[pp[19]] += t * g4;
+  H[pp[20]] += t * g5;
+  H[pp[21]] += t * g6;
+  H[pp[22]] += t * g7;
+  H[pp[23]] += t * g8;
+  t = w * g3;
+  H[pp[24]] += t * g3;
+  H[pp[25]] += t * g4;
+  H[pp[26]] += t * g5;
+  H[pp[27]] += t * g6;
+  H[pp[28]] += t * g7;
+  H[pp[29]] += t * g8;
+  t = w * g4;
+  H[pp[30]] += t * g4;
+  H[pp[31]] += t * g5;
+  H[pp[32]] += t * g6;
+  H[pp[33]] += t * g7;
+  H[pp[34]] += t * g8;
+  t = w * g5;
+  H[pp[35]] += t * g5;
+  H[pp[36]] += t * g6;
+  H[pp[37]] += t * g7;
+  H[pp[38]] += t * g8;
+  t = w * g6;
+  H[pp[39]] += t * g6;
+  H[pp[40]] += t * g7;
+  H[pp[41]] += t * g8;
+  t = w * g7;
+  H[pp[42]] += t * g7;
+  H[pp[43]] += t * g8;
+  t = w * g8;
+  H[pp[44]] += t * g8;
+}
+/* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 10 entries. */
+static void pairs_10(double *restrict H, const uint16_t *restrict pp, const double *restrict G,
+                     const uint16_t *restrict val, double w) {
+  const double g0 = G[val[0]];
+  const double g1 = G[val[1]];
+  const double g2 = G[val[2]];
+  const double g3 = G[val[3]];
+  const double g4 = G[val[4]];
+  const double g5 = G[val[5]];
+  const double g6 = G[val[6]];
+  const double g7 = G[val[7]];
+  const double g8 = G[val[8]];
+  const double g9 = G[val[9]];
+  double t;
+  t = w * g0;
+  H[pp[0]] += t * g0;
+  H[pp[1]] += t * g1;
+  H[pp[2]] += t * g2;
+  H[pp[3]] += t * g3;
+  H[pp[4]] += t * g4;
+  H[pp[5]] += t * g5;
+  H[pp[6]] += t * g6;
+  H[pp[7]] += t * g7;
+  H[pp[8]] += t * g8;
+  H[pp[9]] += t * g9;
+  t = w * g1;
+  H[pp[10]] += t * g1;
+  H[pp[11]] += t * g2;
+  H[pp[12]] += t * g3;
+  H[pp[13]] += t * g4;
+  H[pp[14]] += t * g5;
+  H[pp[15]] += t * g6;
+  H[pp[16]] += t * g7;
+  H[pp[17]] += t * g8;
+  H[pp[18]] += t * g9;
+  t = w * g2;
+  H[pp[19]] += t * g2;
+  H[pp[20]] += t * g3;
+  H[pp[21]] += t * g4;
+  H[pp[22]] += t * g5;
+  H[pp[23]] += t * g6;
+  H[pp[24]] += t * g7;
+  H[pp[25]] += t * g8;
+  H[pp[26]] += t * g9;
+  t = w * g3;
+  H[pp[27]] += t * g3;
+  H[pp[28]] += t * g4;
+  H[pp[29]] += t * g5;
+  H[pp[30]] += t * g6;
+  H[pp[31]] += t * g7;
+  H[pp[32]] += t * g8;
+  H[pp[33]] += t * g9;
+  t = w * g4;
+  H[pp[34]] += t * g4;
+  H[pp[35]] += t * g5;
+  H[pp[36]] += t * g6;
+  H[pp[37]] += t * g7;
+  H[pp[38]] += t * g8;
+  H[pp[39]] += t * g9;
+  t = w * g5;
+  H[pp[40]] += t * g5;
+  H[pp[41]] += t * g6;
+  H[pp[42]] += t * g7;
+  H[pp[43]] += t * g8;
+  H[pp[44]] += t * g9;
+  t = w * g6;
+  H[pp[45]] += t * g6;
+  H[pp[46]] += t * g7;
+  H[pp[47]] += t * g8;
+  H[pp[48]] += t * g9;
+  t = w * g7;
+  H[pp[49]] += t * g7;
+  H[pp[50]] += t * g8;
+  H[pp[51]] += t * g9;
+  t = w * g8;
+  H[pp[52]] += t * g8;
+  H[pp[53]] += t * g9;
+  t = w * g9;
+  H[pp[54]] += t * g9;
+}
+/* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 12 entries. */
+static void pairs_12(double *restrict H, const uint16_t *restrict pp, const double *restrict G,
+                     const uint16_t *restrict val, double w) {
+  const double g0 = G[val[0]];
+  const double g1 = G[val[1]];
+  const double g2 = G[val[2]];
+  const double g3 = G[val[3]];
+  const double g4 = G[val[4]];
+  const double g5 = G[val[5]];
+  const double g6 = G[val[6]];
+  const double g7 = G[val[7]];
+  const double g8 = G[val[8]];
+  const double g9 = G[val[9]];
+  const double g10 = G[val[10]];
+  const double g11 = G[val[11]];
+  double t;
+  t = w * g0;
+  H[pp[0]] += t * g0;
+  H[pp[1]] += t * g1;
+  H[pp[2]] += t * g2;
+  H[pp[3]] += t * g3;
+  H[pp[4]] += t * g4;
+  H[pp[5]] += t * g5;
+  H[pp[6]] += t * g6;
+  H[pp[7]] += t * g7;
+  H[pp[8]] += t * g8;
+  H[pp[9]] += t * g9;
+  H[pp[10]] += t * g10;
+  H[pp[11]] += t * g11;
+  t = w * g1;
+  H[pp[12]] += t * g1;
+  H[pp[13]] += t * g2;
+  H[pp[14]] += t * g3;
+  H[pp[15]] += t * g4;
+  H[pp[16]] += t * g5;
+  H[pp[17]] += t * g6;
+  H[pp[18]] += t * g7;
+  H[pp[19]] += t * g8;
+  H[pp[20]] += t * g9;
+  H[pp[21]] += t * g10;
+  H[pp[22]] += t * g11;
+  t = w * g2;
+  H[pp[23]] += t * g2;
+  H[pp[24]] += t * g3;
+  H[pp[25]] += t * g4;
+  H[pp[26]] += t * g5;
+  H[pp[27]] += t * g6;
+  H[pp[28]] += t * g7;
+  H[pp[29]] += t * g8;
+  H[pp[30]] += t * g9;
+  H[pp[31]] += t * g10;
+  H[pp[32]] += t * g11;
+  t = w * g3;
+  H[pp[33]] += t * g3;
+  H[pp[34]] += t * g4;
+  H[pp[35]] += t * g5;
+  H[pp[36]] += t * g6;
+  H[pp[37]] += t * g7;
+  H[pp[38]] += t * g8;
+  H[pp[39]] += t * g9;
+  H[pp[40]] += t * g10;
+  H[pp[41]] += t * g11;
+  t = w * g4;
+  H[pp[42]] += t * g4;
+  H[pp[43]] += t * g5;
+  H[pp[44]] += t * g6;
+  H[pp[45]] += t * g7;
+  H[pp[46]] += t * g8;
+  H[pp[47]] += t * g9;
+  H[pp[48]] += t * g10;
+  H[pp[49]] += t * g11;
+  t = w * g5;
+  H[pp[50]] += t * g5;
+  H[pp[51]] += t * g6;
+  H[pp[52]] += t * g7;
+  H[pp[53]] += t * g8;
+  H[pp[54]] += t * g9;
+  H[pp[55]] += t * g10;
+  H[pp[56]] += t * g11;
+  t = w * g6;
+  H[pp[57]] += t * g6;
+  H[pp[58]] += t * g7;
+  H[pp[59]] += t * g8;
+  H[pp[60]] += t * g9;
+  H[pp[61]] += t * g10;
+  H[pp[62]] += t * g11;
+  t = w * g7;
+  H[pp[63]] += t * g7;
+  H[pp[64]] += t * g8;
+  H[pp[65]] += t * g9;
+  H[pp[66]] += t * g10;
+  H[pp[67]] += t * g11;
+  t = w * g8;
+  H[pp[68]] += t * g8;
+  H[pp[69]] += t * g9;
+  H[pp[70]] += t * g10;
+  H[pp[71]] += t * g11;
+  t = w * g9;
+  H[pp[72]] += t * g9;
+  H[pp[73]] += t * g10;
+  H[pp[74]] += t * g11;
+  t = w * g10;
+  H[pp[75]] += t * g10;
+  H[pp[76]] += t * g11;
+  t = w * g11;
+  H[pp[77]] += t * g11;
+}
+/* x[col[a]] += G[val[a]] wb and the sum of G[val[a]] t[col[a]], a < 5 (the solve's G products). */
+static void gscatter_5(double *x, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G, double wb) {
+  x[col[0]] += G[val[0]] * wb;
+  x[col[1]] += G[val[1]] * wb;
+  x[col[2]] += G[val[2]] * wb;
+  x[col[3]] += G[val[3]] * wb;
+  x[col[4]] += G[val[4]] * wb;
+}
+static double ggather_5(const double *restrict t, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G) {
+  double gx = 0.0;
+  gx += G[val[0]] * t[col[0]];
+  gx += G[val[1]] * t[col[1]];
+  gx += G[val[2]] * t[col[2]];
+  gx += G[val[3]] * t[col[3]];
+  gx += G[val[4]] * t[col[4]];
+  return gx;
+}
+/* x[col[a]] += G[val[a]] wb and the sum of G[val[a]] t[col[a]], a < 9 (the solve's G products). */
+static void gscatter_9(double *x, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G, double wb) {
+  x[col[0]] += G[val[0]] * wb;
+  x[col[1]] += G[val[1]] * wb;
+  x[col[2]] += G[val[2]] * wb;
+  x[col[3]] += G[val[3]] * wb;
+  x[col[4]] += G[val[4]] * wb;
+  x[col[5]] += G[val[5]] * wb;
+  x[col[6]] += G[val[6]] * wb;
+  x[col[7]] += G[val[7]] * wb;
+  x[col[8]] += G[val[8]] * wb;
+}
+static double ggather_9(const double *restrict t, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G) {
+  double gx = 0.0;
+  gx += G[val[0]] * t[col[0]];
+  gx += G[val[1]] * t[col[1]];
+  gx += G[val[2]] * t[col[2]];
+  gx += G[val[3]] * t[col[3]];
+  gx += G[val[4]] * t[col[4]];
+  gx += G[val[5]] * t[col[5]];
+  gx += G[val[6]] * t[col[6]];
+  gx += G[val[7]] * t[col[7]];
+  gx += G[val[8]] * t[col[8]];
+  return gx;
+}
+/* x[col[a]] += G[val[a]] wb and the sum of G[val[a]] t[col[a]], a < 10 (the solve's G products). */
+static void gscatter_10(double *x, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G, double wb) {
+  x[col[0]] += G[val[0]] * wb;
+  x[col[1]] += G[val[1]] * wb;
+  x[col[2]] += G[val[2]] * wb;
+  x[col[3]] += G[val[3]] * wb;
+  x[col[4]] += G[val[4]] * wb;
+  x[col[5]] += G[val[5]] * wb;
+  x[col[6]] += G[val[6]] * wb;
+  x[col[7]] += G[val[7]] * wb;
+  x[col[8]] += G[val[8]] * wb;
+  x[col[9]] += G[val[9]] * wb;
+}
+static double ggather_10(const double *restrict t, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G) {
+  double gx = 0.0;
+  gx += G[val[0]] * t[col[0]];
+  gx += G[val[1]] * t[col[1]];
+  gx += G[val[2]] * t[col[2]];
+  gx += G[val[3]] * t[col[3]];
+  gx += G[val[4]] * t[col[4]];
+  gx += G[val[5]] * t[col[5]];
+  gx += G[val[6]] * t[col[6]];
+  gx += G[val[7]] * t[col[7]];
+  gx += G[val[8]] * t[col[8]];
+  gx += G[val[9]] * t[col[9]];
+  return gx;
+}
+/* x[col[a]] += G[val[a]] wb and the sum of G[val[a]] t[col[a]], a < 12 (the solve's G products). */
+static void gscatter_12(double *x, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G, double wb) {
+  x[col[0]] += G[val[0]] * wb;
+  x[col[1]] += G[val[1]] * wb;
+  x[col[2]] += G[val[2]] * wb;
+  x[col[3]] += G[val[3]] * wb;
+  x[col[4]] += G[val[4]] * wb;
+  x[col[5]] += G[val[5]] * wb;
+  x[col[6]] += G[val[6]] * wb;
+  x[col[7]] += G[val[7]] * wb;
+  x[col[8]] += G[val[8]] * wb;
+  x[col[9]] += G[val[9]] * wb;
+  x[col[10]] += G[val[10]] * wb;
+  x[col[11]] += G[val[11]] * wb;
+}
+static double ggather_12(const double *restrict t, const uint8_t *restrict col, const uint16_t *restrict val, const double *restrict G) {
+  double gx = 0.0;
+  gx += G[val[0]] * t[col[0]];
+  gx += G[val[1]] * t[col[1]];
+  gx += G[val[2]] * t[col[2]];
+  gx += G[val[3]] * t[col[3]];
+  gx += G[val[4]] * t[col[4]];
+  gx += G[val[5]] * t[col[5]];
+  gx += G[val[6]] * t[col[6]];
+  gx += G[val[7]] * t[col[7]];
+  gx += G[val[8]] * t[col[8]];
+  gx += G[val[9]] * t[col[9]];
+  gx += G[val[10]] * t[col[10]];
+  gx += G[val[11]] * t[col[11]];
+  return gx;
+}
+
 /* H = P + G_E'WG_E, A and G_K in the permuted upper pattern, assembled in
  * the units of the data as given (P times the cost scale): the scaled
  * matrix is D H D, D the Ruiz scales of the factored unknowns, and factor()
@@ -758,18 +1176,33 @@ static void assemble(tg_qp_workspace *work, double reg) {
   const double *restrict G = work->data->G;
   const double *restrict w = work->w;
   const double cost = work->cost_scale;
-  int e, a, b, k, t = 0;
+  double g[12]; /* one row's values */
+  int e, a, b, k;
   memset(H, 0, sizeof(double) * FNNZ);
   for (k = 0; k < TG_QP_P_NNZ; ++k) H[P_to_H[k]] += work->data->P[k] * cost;
   for (k = 0; k < TG_QP_A_NNZ; ++k) H[A_to_H[k]] = work->data->A[k];
 
-  for (e = 0; e < ELIM_COUNT; ++e) {
-    const int row = ELIM_ROW(e), end = elim_ptr[e + 1];
-    const double We = 1.0 / (w[row] + reg), rs = SCALE(work, NX + NY + row), Wr = We * rs * rs;
-    W[e] = We;
-    for (a = elim_ptr[e]; a < end; ++a) {
-      const double wga = Wr * G[elim_val[a]];
-      for (b = a; b < end; ++b) H[pair_pos[t++]] += wga * G[elim_val[b]];
+  for (e = 0; e < ELIM_COUNT; ++e) W[e] = 1.0 / (w[ELIM_ROW(e)] + reg);
+  /* The pairs of the rows with entries only (an idle row's are all 0). */
+  for (k = 0; k < work->n_active; ++k) {
+    const int row = work->active[k];
+    e = ELIM_OF_ROW(row);
+    if (e >= 0) {
+      const int start = elim_ptr[e], len = elim_ptr[e + 1] - start;
+      const double rs = SCALE(work, NX + NY + row), Wr = W[e] * rs * rs;
+      const uint16_t *restrict pp = pair_pos + pair_ptr[e];
+      switch (len) { /* fixed-size kernels for the common lengths */
+      case 5: pairs_5(H, pp, G, elim_val + start, Wr); break;
+      case 9: pairs_9(H, pp, G, elim_val + start, Wr); break;
+      case 10: pairs_10(H, pp, G, elim_val + start, Wr); break;
+      case 12: pairs_12(H, pp, G, elim_val + start, Wr); break;
+      default:
+        for (a = 0; a < len; ++a) g[a] = G[elim_val[start + a]];
+        for (a = 0; a < len; ++a) {
+          const double wga = Wr * g[a];
+          for (b = a; b < len; ++b) H[*pp++] += wga * g[b];
+        }
+      }
     }
   }
 }
@@ -837,12 +1270,26 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
   const double *restrict W = work->W;
   const double *restrict G = work->data->G;
   double *xe = x + NX + NY;
-  int e, a, j, q;
+  const int na = work->n_active;
+  int e, a, j, q, k;
   for (e = 0; e < ELIM_COUNT; ++e) xe[ELIM_ROW(e)] = W[e] * b[NX + NY + ELIM_ROW(e)];
   for (j = 0; j < NX; ++j) x[j] = b[j] * INV_SCALE(work, j);
-  for (e = 0; e < ELIM_COUNT; ++e) {
-    const double wb = SCALE(work, NX + NY + ELIM_ROW(e)) * xe[ELIM_ROW(e)];
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) x[elim_col[a]] += G[elim_val[a]] * wb;
+  /* G products over the rows with entries only (an idle row adds 0) */
+  for (k = 0; k < na; ++k) {
+    const int row = work->active[k];
+    e = ELIM_OF_ROW(row);
+    if (e >= 0) {
+      const int end = elim_ptr[e + 1];
+      const double wb = SCALE(work, NX + NY + row) * xe[row];
+      switch (end - elim_ptr[e]) {
+      case 5: gscatter_5(x, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G, wb); break;
+      case 9: gscatter_9(x, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G, wb); break;
+      case 10: gscatter_10(x, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G, wb); break;
+      case 12: gscatter_12(x, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G, wb); break;
+      default:
+        for (a = elim_ptr[e]; a < end; ++a) x[elim_col[a]] += G[elim_val[a]] * wb;
+      }
+    }
   }
   for (j = 0; j < NX; ++j) x[j] *= SCALE(work, j);
   for (j = 0; j < FDIM; ++j) {
@@ -865,10 +1312,28 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
   for (j = 0; j < FDIM; ++j) x[kkt_perm[j]] = t[j];
   /* t is free now: x_x times the column scales, by column */
   for (j = 0; j < NX; ++j) t[j] = x[j] * SCALE(work, j);
-  for (e = 0; e < ELIM_COUNT; ++e) {
-    double gx = 0.0;
-    for (a = elim_ptr[e]; a < elim_ptr[e + 1]; ++a) gx += G[elim_val[a]] * t[elim_col[a]];
-    xe[ELIM_ROW(e)] = W[e] * (SCALE(work, NX + NY + ELIM_ROW(e)) * gx) - xe[ELIM_ROW(e)];
+  for (k = 0; k < na; ++k) {
+    const int row = work->active[k];
+    e = ELIM_OF_ROW(row);
+    if (e >= 0) {
+      const int end = elim_ptr[e + 1];
+      double gx = 0.0;
+      switch (end - elim_ptr[e]) {
+      case 5: gx = ggather_5(t, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G); break;
+      case 9: gx = ggather_9(t, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G); break;
+      case 10: gx = ggather_10(t, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G); break;
+      case 12: gx = ggather_12(t, elim_col + elim_ptr[e], elim_val + elim_ptr[e], G); break;
+      default:
+        for (a = elim_ptr[e]; a < end; ++a) gx += G[elim_val[a]] * t[elim_col[a]];
+      }
+      xe[row] = W[e] * (SCALE(work, NX + NY + row) * gx) - xe[row];
+    }
+  }
+  /* an idle row: G_E x_x = +0 exactly, so x_E = W (+0) - x_E = 0 - x_E */
+  for (k = na; k < NZ; ++k) {
+    const int row = work->active[k];
+    e = ELIM_OF_ROW(row);
+    if (e >= 0) xe[row] = 0.0 - xe[row];
   }
 }
 
@@ -988,6 +1453,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
         all_finite(data->b, NY) && all_finite(data->G, TG_QP_G_NNZ) && all_finite(data->h, NZ)))
     return info->status;
   work->data = data;
+  find_active_rows(work, data);
   scale_problem(work, settings->scaling_iterations);
   inv_c = 1.0 / work->cost_scale;
   hnorm = inf_norm(data->h, NZ); /* |h| in original units; scaled h is HS() (exact) */
@@ -1046,7 +1512,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
   memset(sol, 0, sizeof(double) * DIM);
 
   for (iter = 0; iter <= TG_QP_MAX_ITERATIONS_BOUND; ++iter) {
-    double pres, dres, pnorm, dnorm, gap, pobj, xpx, norms[3];
+    double pres, dres, pnorm, dnorm, gap, pobj, xpx, norms[3], ry_norm, rg_norm, sz;
     double *aty_gtz = RES(work); /* A'y + G'z, free until the ray test */
     /* The Newton right-hand side's x and y parts are -r_d and -r_p, the same
      * for both solves; A x and G x are accumulated in place first. */
@@ -1054,15 +1520,28 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     /* Tests in the units of the original problem. */
     dres = unscaled_norm(rhs, work->scale_exp, NX) * inv_c;
     dnorm = max_value(max_value(norms[0], qnorm), max_value(norms[1], norms[2])) * inv_c;
-    pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
-                                bnorm),
-                      max_value(max_value(unscaled_norm(rg, work->scale_exp + NX + NY, NZ), hnorm),
-                                unscaled_norm(ss, work->scale_exp + NX + NY, NZ)));
+    { /* |G x|, |s|, r_g = G x + s - h and |r_g|, s'z in one pass over the
+       * rows (the same values as one pass each: maxima are exact, the sum
+       * runs in the same order) */
+      const signed char *e = work->scale_exp + NX + NY;
+      double gx_norm = 0.0, s_norm = 0.0;
+      rg_norm = 0.0;
+      sz = 0.0;
+      for (i = 0; i < NZ; ++i) {
+        const double inv = pow2_table[SCALE_EXP_MAX - e[i]];
+        gx_norm = max_value(gx_norm, abs_value(rg[i]) * inv);
+        s_norm = max_value(s_norm, abs_value(ss[i]) * inv);
+        rg[i] += ss[i] - HS(work, i);
+        rg_norm = max_value(rg_norm, abs_value(rg[i]) * inv);
+        sz += ss[i] * zs[i];
+      }
+      pnorm = max_value(max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY), bnorm),
+                        max_value(max_value(gx_norm, hnorm), s_norm));
+    }
     for (i = 0; i < NY; ++i) rhs[NX + i] = -(rhs[NX + i] - BS(work, i));
-    for (i = 0; i < NZ; ++i) rg[i] += ss[i] - HS(work, i);
-    pres = max_value(unscaled_norm(rhs + NX, work->scale_exp + NX, NY),
-                     unscaled_norm(rg, work->scale_exp + NX + NY, NZ));
-    gap = dot(ss, zs, NZ) * inv_c;
+    ry_norm = unscaled_norm(rhs + NX, work->scale_exp + NX, NY);
+    pres = max_value(ry_norm, rg_norm);
+    gap = sz * inv_c;
     pobj = (0.5 * xpx + dot_q(work, xs)) * inv_c;
     info->iterations = iter;
     info->primal_residual = pres;
@@ -1139,8 +1618,8 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
         target[0] = max_value(max_value(REFINE_RATIO * dres,
                                         0.1 * gap_ratio * (settings->tol_abs + settings->tol_rel * dnorm)),
                               TARGET_MIN);
-        target[1] = max_value(REFINE_RATIO * unscaled_norm(rhs + NX, work->scale_exp + NX, NY), floor_p);
-        target[2] = max_value(REFINE_RATIO * unscaled_norm(rg, work->scale_exp + NX + NY, NZ), floor_p);
+        target[1] = max_value(REFINE_RATIO * ry_norm, floor_p); /* |r_p|, |r_g| of the tests */
+        target[2] = max_value(REFINE_RATIO * rg_norm, floor_p);
       }
       for (i = 0; i < NZ; ++i) w[i] = ss[i] / zs[i];
       /* x pivots: static_reg, lowered with mu (to REG_X_FLOOR of it). A
@@ -1148,7 +1627,7 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
        * ~z/s << static_reg; there the regularised solve is off by a factor
        * ~static_reg s/z that refinement cannot remove, and the dual residual
        * stalls. */
-      mu = dot(ss, zs, NZ) * inv_m;
+      mu = sz * inv_m; /* s'z of the tests (s, z unchanged since) */
       work->reg_x = max_value(REG_X_FLOOR * settings->static_reg, settings->static_reg * (mu < 1.0 ? mu : 1.0));
       factor(work, settings);
       /* A smaller x regularisation can cost the factorisation its stability
@@ -1207,6 +1686,19 @@ int tg_qp_solve(tg_qp_workspace *work, const tg_qp_data *data,
     }
   }
   unscale_results(work);
+  { /* An idle row with h >= 0 (0 <= h: it can neither bind nor be
+     * violated) is returned solved exactly: s = h, z = 0 (its iterates took
+     * part in mu and the steps as before; x, y, the other rows and info are
+     * unchanged, and a certificate stays one: z = 0 only drops h z >= 0). */
+    int k;
+    for (k = work->n_active; k < NZ; ++k) {
+      const int r = work->active[k];
+      if (data->h[r] >= 0.0) {
+        work->s[r] = data->h[r];
+        work->z[r] = 0.0;
+      }
+    }
+  }
   info->dynamic_regularisations = work->dynamic_regularisations;
   return info->status;
 }
