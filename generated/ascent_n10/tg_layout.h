@@ -25,9 +25,9 @@
  * a + b (N+1)(C+1) above the maxima measured on the five specs of problems/
  * (at C = 20), times 1.25 (generator/model/runtime_wcet.cpp; measured, not a
  * proof; at another capacity an extrapolation). */
-#define TG_RUNTIME_WCET_START_INSTR_HOST 13505461
-#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 10847413
-#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 4982225
+#define TG_RUNTIME_WCET_START_INSTR_HOST 15971705
+#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 13048532
+#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 5930896
 #define TG_NW 40
 #define TG_N_SLACKS 31
 #define TG_NVAR 81

@@ -25,9 +25,9 @@
  * a + b (N+1)(C+1) above the maxima measured on the five specs of problems/
  * (at C = 20), times 1.25 (generator/model/runtime_wcet.cpp; measured, not a
  * proof; at another capacity an extrapolation). */
-#define TG_RUNTIME_WCET_START_INSTR_HOST 16646470
-#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 13556203
-#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 6198046
+#define TG_RUNTIME_WCET_START_INSTR_HOST 19572667
+#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 16308979
+#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 7347819
 #define TG_NW 60
 #define TG_N_SLACKS 46
 #define TG_NVAR 121

@@ -25,9 +25,9 @@
  * a + b (N+1)(C+1) above the maxima measured on the five specs of problems/
  * (at C = 20), times 1.25 (generator/model/runtime_wcet.cpp; measured, not a
  * proof; at another capacity an extrapolation). */
-#define TG_RUNTIME_WCET_START_INSTR_HOST 19787480
-#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 16264993
-#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 7413867
+#define TG_RUNTIME_WCET_START_INSTR_HOST 23173629
+#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 19569426
+#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 8764741
 #define TG_NW 80
 #define TG_N_SLACKS 61
 #define TG_NVAR 161

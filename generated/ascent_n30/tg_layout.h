@@ -25,9 +25,9 @@
  * a + b (N+1)(C+1) above the maxima measured on the five specs of problems/
  * (at C = 20), times 1.25 (generator/model/runtime_wcet.cpp; measured, not a
  * proof; at another capacity an extrapolation). */
-#define TG_RUNTIME_WCET_START_INSTR_HOST 26069499
-#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 21682573
-#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 9845510
+#define TG_RUNTIME_WCET_START_INSTR_HOST 30375553
+#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 26090320
+#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 11598586
 #define TG_NW 120
 #define TG_N_SLACKS 91
 #define TG_NVAR 241

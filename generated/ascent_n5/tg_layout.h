@@ -25,9 +25,9 @@
  * a + b (N+1)(C+1) above the maxima measured on the five specs of problems/
  * (at C = 20), times 1.25 (generator/model/runtime_wcet.cpp; measured, not a
  * proof; at another capacity an extrapolation). */
-#define TG_RUNTIME_WCET_START_INSTR_HOST 10364452
-#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 8138623
-#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 3766403
+#define TG_RUNTIME_WCET_START_INSTR_HOST 12370743
+#define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 9788085
+#define TG_RUNTIME_WCET_FINISH_INSTR_HOST 4513974
 #define TG_NW 20
 #define TG_N_SLACKS 16
 #define TG_NVAR 41

@@ -14,9 +14,10 @@ namespace {
 struct Affine {
   double a, b;
 };
-// Fitted 2026-12-16 on 11 scenarios per spec (problems/scenarios, 4 random
-// with 1-6 obstacles, 4 with 20).
-constexpr Affine kStart = {5276192, 23931.5}, kPerQp = {3910460, 20638.4}, kFinish = {1845934, 9263.4};
+// Fitted 2026-12-21 on 11 scenarios per spec (problems/scenarios, 4 random
+// with 1-6 obstacles, 4 with 20), with the runtime's own elementary functions
+// (runtime/tg_math.h) and the trust-region row screen.
+constexpr Affine kStart = {6439671, 27435.9}, kPerQp = {4700439, 24841.5}, kFinish = {2250933, 10795.6};
 // Measured maxima are not a proof (segment minimisation, recovery and the
 // exit search run data-dependent, bounded loops): a margin on top.
 constexpr double kSafety = 1.25;
