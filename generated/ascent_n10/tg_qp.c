@@ -1253,6 +1253,63 @@ static void scale_problem(tg_qp_workspace *work, int passes) {
   store_scaled_values(work);
 }
 
+/* ---- LDL' steps shared by both KKT forms ---------------------------------- */
+/* Row k of the up-looking LDL': with the part of column k above the diagonal
+ * scattered in y (in factor order) and the diagonal in d, solves
+ * L(0:k,0:k) D l = y along the precomputed row pattern, stores l as row k of
+ * L, leaves y zero and returns the pivot d - l'D l. */
+static double ldl_row(double *restrict y, double *restrict Lx, const double *restrict Dinv, int k, double d) {
+  int t, q;
+  for (t = row_ptr[k]; t < row_ptr[k + 1]; ++t) {
+    const int j = row_col[t], pos = row_pos[t];
+    const double yj = y[j];
+    double l;
+    y[j] = 0.0;
+    for (q = L_colptr[j]; q < pos; ++q) y[L_rowind[q]] -= Lx[q] * yj;
+    l = yj * Dinv[j];
+    Lx[pos] = l;
+    d -= l * yj;
+  }
+  return d;
+}
+
+/* The pivot of unknown orig (original order): x rows must be > 0, y and z
+ * rows < 0; a pivot of the wrong sign or too small is replaced by
+ * +-dynamic_reg and counted (in *yz as well for a y or z row). */
+static double ldl_pivot(const tg_qp_settings *settings, int orig, double d, int *regularised, int *yz) {
+  if (orig < NX) {
+    if (!(d > settings->dynamic_reg_threshold)) {
+      d = settings->dynamic_reg;
+      ++*regularised;
+    }
+  } else if (!(d < -settings->dynamic_reg_threshold)) {
+    d = -settings->dynamic_reg;
+    ++*regularised;
+    ++*yz;
+  }
+  return d;
+}
+
+/* t = (L D L')^-1 t, t in factor order: forward solve by rows (a gather, no
+ * stores in the inner loop; the subtractions happen in the same order as
+ * column by column), D^-1, backward solve by columns. */
+static void ldl_triangular_solves(const tg_qp_workspace *work, double *restrict t) {
+  const double *restrict Lx = work->Lx;
+  const double *restrict Dinv = work->Dinv;
+  int j, q;
+  for (j = 0; j < FDIM; ++j) {
+    double tj = t[j];
+    for (q = row_ptr[j]; q < row_ptr[j + 1]; ++q) tj -= Lx[row_pos[q]] * t[row_col[q]];
+    t[j] = tj;
+  }
+  for (j = 0; j < FDIM; ++j) t[j] *= Dinv[j];
+  for (j = FDIM - 1; j >= 0; --j) {
+    double tj = t[j];
+    for (q = L_colptr[j]; q < L_colptr[j + 1]; ++q) tj -= Lx[q] * t[L_rowind[q]];
+    t[j] = tj;
+  }
+}
+
 /* ---- condensed KKT: assembly, factorisation, solves ----------------------- */
 /* H[pp[.]] += (w g_a) g_b for the pairs a <= b (a-major) of a row of 5 entries. */
 static void pairs_5(double *restrict H, const uint16_t *restrict pp, const double *restrict G,
@@ -1684,9 +1741,8 @@ static void assemble(tg_qp_workspace *work, double reg) {
   }
 }
 
-/* Up-looking LDL' of the assembled H: row k of L solves L(0:k,0:k) D l =
- * H(0:k,k) along the precomputed row pattern. A pivot of the wrong sign
- * (x rows > 0, y and z rows < 0) or too small is replaced by +-dynamic_reg. */
+/* Up-looking LDL' of the assembled H, read with the Ruiz scales applied
+ * (ldl_row, ldl_pivot). */
 static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
   const double reg = settings->static_reg;
   double *restrict y = SCATTER(work);
@@ -1695,7 +1751,7 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
   double *restrict Dinv = work->Dinv;
   const double *restrict H = HMAT(work);
   const double *restrict w = work->w;
-  int k, t, q, regularised = 0, yz_regularised = 0;
+  int k, q, regularised = 0, yz_regularised = 0;
   assemble(work, reg);
   memset(y, 0, sizeof(double) * FDIM);
   for (k = 0; k < FDIM; ++k) dsc[k] = SCALE(work, kkt_perm[k]);
@@ -1707,24 +1763,8 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
       const int r = kkt_rowind[q];
       y[r] = H[q] * (dsc[r] * dk);
     }
-    for (t = row_ptr[k]; t < row_ptr[k + 1]; ++t) {
-      const int j = row_col[t], pos = row_pos[t];
-      const double yj = y[j];
-      double l;
-      y[j] = 0.0;
-      for (q = L_colptr[j]; q < pos; ++q) y[L_rowind[q]] -= Lx[q] * yj;
-      l = yj * Dinv[j];
-      Lx[pos] = l;
-      d -= l * yj;
-    }
-    if (orig < NX) {
-      if (!(d > settings->dynamic_reg_threshold)) { d = settings->dynamic_reg; ++regularised; }
-    } else if (!(d < -settings->dynamic_reg_threshold)) {
-      d = -settings->dynamic_reg;
-      ++regularised;
-      ++yz_regularised;
-    }
-    Dinv[k] = 1.0 / d;
+    d = ldl_row(y, Lx, Dinv, k, d);
+    Dinv[k] = 1.0 / ldl_pivot(settings, orig, d, &regularised, &yz_regularised);
   }
   work->dynamic_regularisations += regularised;
   work->factor_regularised = regularised;
@@ -1742,13 +1782,11 @@ static void factor(tg_qp_workspace *work, const tg_qp_settings *settings) {
  * the scaled G). */
 static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
   double *restrict t = PERMUTED(work);
-  const double *restrict Lx = work->Lx;
-  const double *restrict Dinv = work->Dinv;
   const double *restrict W = work->W;
   const double *restrict G = work->data->G;
   double *xe = x + NX + NY;
   const int na = work->n_active;
-  int e, a, j, q, k;
+  int e, a, j, k;
   for (e = 0; e < ELIM_COUNT; ++e) xe[ELIM_ROW(e)] = W[e] * b[NX + NY + ELIM_ROW(e)];
   for (j = 0; j < NX; ++j) x[j] = b[j] * INV_SCALE(work, j);
   /* G products over the rows with entries only (an idle row adds 0) */
@@ -1773,19 +1811,7 @@ static void ldl_solve(tg_qp_workspace *work, const double *b, double *x) {
     const int o = kkt_perm[j];
     t[j] = o < NX ? x[o] : b[o];
   }
-  /* Forward solve by rows (a gather, no stores in the inner loop); the
-   * subtractions happen in the same order as column by column. */
-  for (j = 0; j < FDIM; ++j) {
-    double tj = t[j];
-    for (q = row_ptr[j]; q < row_ptr[j + 1]; ++q) tj -= Lx[row_pos[q]] * t[row_col[q]];
-    t[j] = tj;
-  }
-  for (j = 0; j < FDIM; ++j) t[j] *= Dinv[j];
-  for (j = FDIM - 1; j >= 0; --j) {
-    double tj = t[j];
-    for (q = L_colptr[j]; q < L_colptr[j + 1]; ++q) tj -= Lx[q] * t[L_rowind[q]];
-    t[j] = tj;
-  }
+  ldl_triangular_solves(work, t);
   for (j = 0; j < FDIM; ++j) x[kkt_perm[j]] = t[j];
   /* t is free now: x_x times the column scales, by column */
   for (j = 0; j < NX; ++j) t[j] = x[j] * SCALE(work, j);

@@ -502,7 +502,9 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
 
   std::filesystem::create_directories(dir);
   write_emitted_file(dir / (pl + ".h"), fill_template(read_template("tg_qp.h.in"), v, "tg_qp.h.in"));
-  // The form's tables and KKT functions are filled first, then placed in the main template.
+  // The form's tables and KKT functions (with the LDL' steps both forms
+  // share) are filled first, then placed in the main template.
+  v["LDL_FUNCTIONS"] = fill_template(read_template("tg_qp_ldl.c.in"), v, "tg_qp_ldl.c.in");
   const std::string form = condensed ? "condensed" : "full";
   for (const char* part : {"tables", "kkt"}) {
     const std::string name = fmt::format("tg_qp_{}_{}.c.in", form, part);
