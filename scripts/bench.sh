@@ -34,6 +34,10 @@ if [ -x "$b/bench/trajgen_compare" ]; then
   "$b/bench/trajgen_compare" --table7 problems --count 20 --seed 1 --json "$r/table7.json" | tee "$r/table7.txt"
 fi
 
+if command -v arm-none-eabi-gcc >/dev/null 2>&1 && command -v qemu-system-arm >/dev/null 2>&1; then
+  echo "== per spec on Cortex-M7: flash, RAM, stack, instructions per solve, bits against the host (~10 min)"
+  BUILD="$b" bench/cortex_m7/specs.sh | tee "$r/m7_specs.md"
+fi
 for s in ascent_n5 ascent_n10 ascent_n15 ascent_n20 ascent_n30; do
   if [ -x "$b/bench/trajgen_micro_bench_$s" ]; then
     echo "== micro $s"
