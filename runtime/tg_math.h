@@ -9,8 +9,9 @@
  * semantics (no -ffast-math, no contraction into fused multiply-adds: the
  * build uses -ffp-contract=off) gives the same result everywhere.
  *
- * Accuracy (tests/test_runtime_math.cpp, against glibc over 10^6 arguments
- * per function): within 2 ulp. Special values follow C99 Annex F (NaN in,
+ * Accuracy (tests/test_runtime_math.cpp, against glibc over 2e5 arguments
+ * per range): within 2 ulp. Sameness (tests/math_bits/compare_builds.sh):
+ * gcc -O0 and -O2, gcc and clang for an FMA CPU give the same bits. Special values follow C99 Annex F (NaN in,
  * NaN out; exp overflow +Inf, underflow +0; log(0) = -Inf, log(x < 0) = NaN;
  * atan2's signed zeros and infinities). tg_sin and tg_cos reduce their
  * argument with a three-part pi/2: accurate for |x| <= TG_TRIG_MAX_ARGUMENT

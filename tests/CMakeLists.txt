@@ -105,6 +105,14 @@ add_test(NAME qp_wcet_callgrind COMMAND ${PROJECT_SOURCE_DIR}/tests/qp_wcet_call
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(qp_wcet_callgrind PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
+# Same input, same bits (runtime/tg_math.h): the runtime's elementary
+# functions built by gcc -O0 / -O2, gcc for an FMA CPU with -ffp-contract=off
+# and clang for it (the file's pragma) print the same bits
+# (tests/math_bits/compare_builds.sh; the FMA builds only on an FMA CPU).
+add_test(NAME math_bits COMMAND ${PROJECT_SOURCE_DIR}/tests/math_bits/compare_builds.sh ${CMAKE_BINARY_DIR}/math_bits
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(math_bits PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # One trajectory solve on Cortex-M7 (issue 10, item 3): tests/m7/m7_solve.sh
 # cross-compiles tests/m7/solve_driver.c with the runtime and the ascent_n10 and
 # ascent_n30 solvers (-Os, -O2), runs it under qemu-system-arm (mps2-an500,
