@@ -5,7 +5,6 @@
 #include "tg_math.h"
 #include "tg_runtime.h"
 
-#include <math.h>
 
 const char *tg_status_name(int status) {
   switch (status) {

@@ -105,7 +105,7 @@ cc -O2 -std=c99 -ffp-contract=off $inc $driver_defs -o "$host/solve" "$root/test
 "$host/solve" > "$host/out.txt" || true
 grep -v '^stack_used ' "$work/out.txt" > "$work/out_text.txt"
 if cmp -s "$host/out.txt" "$work/out_text.txt"; then
-  echo "host text: the same, bit for bit ($(grep -c '^point ' "$host/out.txt") points)"
+  echo "host text: same, bit for bit ($(grep -c '^point ' "$host/out.txt") points)"
 else
   echo "host text: DIFFERENT ($host/out.txt vs $work/out_text.txt)"
   exit 1

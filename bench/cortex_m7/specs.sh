@@ -55,5 +55,5 @@ for spec in $specs; do
   awk -v n="$name" -v p="$points" -v f="$flash" -v r="$ram" -v b="$bound" -v pa="$painted" -v t0="$t0" -v t1="$t1" \
     -v t2="$t2" -v me="$med" -v mx="$max" -v fe="$feasible" -v c="$count" -v bi="$bits" 'BEGIN {
       printf "| %s | %s | %s | %s | %s / %s | %.2f + %.2f | %.1f M / %.1f M | %s/%s | %s |\n",
-        n, p, f, r, b, pa, t1 - t0, t2 - t1, me / 1e6, mx / 1e6, fe, c, (bi == "the" ? "same" : bi) }'
+        n, p, f, r, b, pa, t1 - t0, t2 - t1, me / 1e6, mx / 1e6, fe, c, bi }'
 done
