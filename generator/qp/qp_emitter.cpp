@@ -38,6 +38,50 @@ long long scratch_doubles(int dim, bool condensed, int factor_dim, long long fac
   return std::max(3LL * dim, condensed ? factor_nnz + 2LL * factor_dim : 0LL);
 }
 
+// The condensed form's assembled matrix H can be stored in the pattern of L
+// (row k of L holds the entries above the diagonal of H's column k, zero
+// where L fills in) followed by the diagonal: the factorisation then reads
+// it through L's row tables and H's own pattern tables (kkt_colptr,
+// kkt_rowind: flash) are not emitted. That costs no RAM when H, its scatter
+// vector and the scales still fit in the solves' 3 dim doubles that they
+// share (scratch_doubles), which is the usual case; otherwise H keeps its
+// own pattern (fill-in would cost 8 bytes of RAM to save 2 of flash).
+bool h_in_l_pattern(int dim, int factor_dim, long long l_nnz) {
+  return l_nnz + 3LL * factor_dim <= 3LL * dim;
+}
+long long condensed_h_size(int dim, int factor_dim, long long factor_nnz, long long l_nnz) {
+  return h_in_l_pattern(dim, factor_dim, l_nnz) ? l_nnz + factor_dim : factor_nnz;
+}
+
+// Every position in H (P_to_kkt, A_to_kkt, G_to_kkt, pair_pos) moves from
+// H's own pattern to L's (h_in_l_pattern).
+void move_h_to_l_pattern(CondensedStructure& cond, const SymbolicLdl& sym) {
+  const KktStructure& kkt = cond.kkt;
+  std::vector<int> h_pos(kkt.nnz(), -1);
+  for (int k = 0; k < kkt.dim; ++k) {
+    int t = sym.row_ptr[k];
+    for (int q = kkt.colptr[k]; q < kkt.colptr[k + 1]; ++q) {
+      const int r = kkt.rowind[q];
+      if (r == k) {
+        h_pos[q] = static_cast<int>(sym.l_nnz()) + k;
+        continue;
+      }
+      while (t < sym.row_ptr[k + 1] && sym.row_col[t] < r) ++t;  // both ascending
+      if (t == sym.row_ptr[k + 1] || sym.row_col[t] != r)
+        throw std::logic_error("condensed KKT: an entry of H outside the pattern of L");
+      h_pos[q] = t;
+    }
+  }
+  auto move = [&h_pos](std::vector<int>& positions) {
+    for (int& p : positions)
+      if (p >= 0) p = h_pos[p];
+  };
+  move(cond.kkt.P_to_kkt);
+  move(cond.kkt.A_to_kkt);
+  move(cond.kkt.G_to_kkt);
+  move(cond.pair_pos);
+}
+
 // The narrowest C integer type that holds every value (C99 <stdint.h>).
 std::string index_type(const std::vector<int>& values) {
   int lo = 0, hi = 0;
@@ -169,7 +213,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
     k.flops = c.assembly_flops + s.factor_flops +
               static_cast<long long>(kSolvesPerIteration * (s.solve_flops + condensed_gprod_flops(c) + mult));
     k.instructions = modelled_instructions(s.factor_flops, c.assembly_flops, s.solve_flops, condensed_gprod_flops(c));
-    k.workspace = workspace_bytes(pattern, dim, true, c.kkt.dim, c.kkt.nnz(), s.l_nnz(),
+    k.workspace = workspace_bytes(pattern, dim, true, c.kkt.dim, condensed_h_size(dim, c.kkt.dim, c.kkt.nnz(), s.l_nnz()), s.l_nnz(),
                                   static_cast<long long>(c.elim_rows.size()));
     k.footprint = tie_break_footprint(pattern, dim, true, c.kkt.dim, c.kkt.nnz(), s.l_nnz(),
                                       static_cast<long long>(c.elim_rows.size()));
@@ -222,7 +266,8 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   report.assembly_flops = condensed ? cond.assembly_flops : 0;
   report.factor_flops = sym.factor_flops + report.assembly_flops;
   report.solve_flops = condensed ? cond_sym.solve_flops + condensed_gprod_flops(cond) : sym.solve_flops;
-  report.workspace_bytes = workspace_bytes(pattern, dim, condensed, kkt.dim, kkt.nnz(), sym.l_nnz(), eliminated);
+  const long long factor_storage = condensed ? condensed_h_size(dim, kkt.dim, kkt.nnz(), sym.l_nnz()) : kkt.nnz();
+  report.workspace_bytes = workspace_bytes(pattern, dim, condensed, kkt.dim, factor_storage, sym.l_nnz(), eliminated);
   report.ordering = ordering_name(KktOrdering::amd);
 
   const std::string pl = options.prefix, pu = upper(options.prefix);
@@ -326,7 +371,27 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
   table("KKT_COLPTR", kkt.colptr);
   table("KKT_ROWIND", kkt.rowind);
   v["WORKSPACE_BYTES"] = std::to_string(report.workspace_bytes);
-  v["SCRATCH"] = std::to_string(scratch_doubles(dim, condensed, kkt.dim, kkt.nnz()));
+  v["SCRATCH"] = std::to_string(scratch_doubles(dim, condensed, kkt.dim, factor_storage));
+  if (condensed) {
+    if (h_in_l_pattern(dim, kkt.dim, sym.l_nnz())) {
+      move_h_to_l_pattern(cond, sym);
+      v["H_PATTERN"] = fmt::format(
+          "/* H in the pattern of L: its column k above the diagonal is row k of L\n"
+          " * (0 where L fills in), its diagonal follows L's entries (no table of its own) */\n"
+          "#define HNNZ ({0}_L_NNZ + FDIM)\n#define H_COL_BEGIN(k) (row_ptr[k])\n"
+          "#define H_COL_END(k) (row_ptr[(k) + 1])\n#define H_ROW(q) (row_col[q])\n"
+          "#define H_DIAG(k) ({0}_L_NNZ + (k))",
+          pu);
+    } else {
+      v["H_PATTERN"] = fmt::format(
+          "/* H in its own pattern (permuted upper triangle, diagonal last in a column) */\n"
+          "static const {} kkt_colptr[{} + 1] = {};\nstatic const {} kkt_rowind[{}] = {};\n"
+          "#define HNNZ FNNZ\n#define H_COL_BEGIN(k) (kkt_colptr[k])\n#define H_COL_END(k) (kkt_colptr[(k) + 1] - 1)\n"
+          "#define H_ROW(q) (kkt_rowind[q])\n#define H_DIAG(k) (kkt_colptr[(k) + 1] - 1)",
+          index_type(kkt.colptr), kkt.dim, c_int_array(kkt.colptr), index_type(kkt.rowind), kkt.nnz(),
+          c_int_array(kkt.rowind));
+    }
+  }
   if (condensed) {
     // Kept entries of G: value index and position in H.
     std::vector<int> kept_val, kept_pos;
@@ -355,11 +420,23 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
     // identity and not emitted, and their tables are G by rows.
     bool identity = true;
     for (size_t e = 0; e < cond.elim_rows.size(); ++e) identity &= cond.elim_rows[e] == static_cast<int>(e);
-    // pair_ptr[e]: where row e's pairs begin in pair_pos (rows can be skipped).
-    std::vector<int> pair_ptr(1, 0);
-    for (size_t e = 0; e + 1 < cond.g_ptr.size(); ++e) {
-      const int r = cond.g_ptr[e + 1] - cond.g_ptr[e];
-      pair_ptr.push_back(pair_ptr.back() + r * (r + 1) / 2);
+    // Rows with the same columns have the same pair positions (the rows of
+    // one segment, the obstacle slots of one point): their pairs are stored
+    // once and pair_ptr[e] says where row e's begin in pair_pos. The
+    // assembly adds exactly what it added with one copy per row.
+    std::vector<int> pair_pos, pair_ptr;
+    {
+      std::map<std::vector<int>, int> first_of;  // a row's pair positions -> their offset
+      int offset = 0;
+      for (size_t e = 0; e + 1 < cond.g_ptr.size(); ++e) {
+        const int r = cond.g_ptr[e + 1] - cond.g_ptr[e];
+        const std::vector<int> pairs(cond.pair_pos.begin() + offset, cond.pair_pos.begin() + offset + r * (r + 1) / 2);
+        offset += r * (r + 1) / 2;
+        const auto [it, added] = first_of.emplace(pairs, static_cast<int>(pair_pos.size()));
+        if (added) pair_pos.insert(pair_pos.end(), pairs.begin(), pairs.end());
+        pair_ptr.push_back(it->second);
+      }
+      pair_ptr.push_back(static_cast<int>(pair_pos.size()));  // keeps the type wide enough for any start
     }
     table("PAIR_PTR", pair_ptr);
     {
@@ -382,7 +459,7 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
       std::vector<int> lens;
       for (const auto& r : ranked) lens.push_back(r.second);
       std::sort(lens.begin(), lens.end());
-      const std::string pt = index_type(cond.pair_pos);
+      const std::string pt = index_type(pair_pos);
       std::string kernels, cases;
       for (int len : lens) {
         kernels += fmt::format(
@@ -473,8 +550,8 @@ FactorReport emit_qp_solver(const QpPattern& pattern, const EmitOptions& options
     }
     v["ELIM_ALLOC"] = alloc(eliminated);
     v["ELIM_NNZ_ALLOC"] = alloc(cond.elim_g_nnz());
-    table("PAIR_POS", cond.pair_pos);
-    v["PAIRS_ALLOC"] = alloc(static_cast<long long>(cond.pair_pos.size()));
+    table("PAIR_POS", pair_pos);
+    v["PAIRS_ALLOC"] = alloc(static_cast<long long>(pair_pos.size()));
     v["FACTOR_WORKSPACE"] = fmt::format("  double Lx[{}], Dinv[{}], W[{}]; /* the factor; W per eliminated row */",
                                         alloc(sym.l_nnz()), kkt.dim, alloc(eliminated));
     v["VALS_NOTE"] = "";

@@ -13,7 +13,10 @@
 # Environment: SPECS (default "ascent_n10 ascent_n30"), CC (host, default cc),
 # M7_OPTS (default "-Os -O2"), M7_EXTRA (more M7 flags),
 # M7_CORRUPT=1 changes one number of the M7 text by ~2 % (the test must then
-# fail; for checking the test itself).
+# fail; for checking the test itself), M7_FLASH_BUDGET (default
+# "ascent_n30:131072": SPEC:BYTES pairs) the flash the whole image of SPEC
+# (vectors, code, constants and the .data initialisers, newlib and start-up
+# included) may take at every OPT: issue 10's 128 KiB for ascent_n30.
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 work=${1:-$(mktemp -d /tmp/m7_solve.XXXXXX)}
@@ -66,6 +69,16 @@ for spec in $specs; do
     arm-none-eabi-gcc $arch -Os -std=gnu99 -Wall -Wextra -Werror -c -o "$d/startup.o" "$m/startup.c"
     arm-none-eabi-gcc $arch -nostartfiles --specs=nano.specs --specs=nosys.specs -T "$m/m7.ld" \
       -Wl,--gc-sections -Wl,-Map="$d/solve.map" -o "$d/solve.elf" "$d"/*.o -lm
+    budget=$(echo "${M7_FLASH_BUDGET-ascent_n30:131072}" | tr ' ' '\n' | awk -F: -v s="$spec" '$1 == s { print $2 }')
+    if [ -n "$budget" ]; then
+      flash=$(arm-none-eabi-size -A "$d/solve.elf" | awk '$1 == ".vectors" || $1 == ".text" || $1 == ".rodata" || $1 == ".data" { f += $2 } END { print f }')
+      if [ "$flash" -gt "$budget" ]; then
+        echo "m7_solve: $spec $opt: the image needs $flash B of flash, over the budget of $budget B" >&2
+        status=1
+      else
+        echo "m7_solve: $spec $opt: flash $flash B (budget $budget B)"
+      fi
+    fi
     # -serial none -monitor none: semihosting output (QEMU writes it to stderr) is the only text
     set +e
     timeout 120 qemu-system-arm -M mps2-an500 -cpu cortex-m7 -nographic -monitor none -serial none \
