@@ -111,6 +111,12 @@
 #define TG_SCREEN_ROWS 1
 #endif
 #define TG_SCREEN_DELTA 1e-4
+/* For tests only: 1 treats every screened answer that left rows out as if
+ * it were outside the box, so the re-solve with the whole QP runs after
+ * each such solve (tests/test_cli_screen_resolve.cpp). */
+#ifndef TG_SCREEN_FORCE_RESOLVE
+#define TG_SCREEN_FORCE_RESOLVE 0
+#endif
 
 /* Array sizes that stay valid C99 when a count is zero. */
 #define TG_SLOT_TABLE (TG_N * (TG_SLOTS > 0 ? TG_SLOTS : 1))
@@ -1060,7 +1066,7 @@ static void solve_screened(tg_loop *L, const tg_qp_build *again, int *usable) {
   tg_scp_workspace *ws = L->ws;
   const int dropped = screen_rows(ws, &ws->data);
   solve_in_loop(L, &ws->data, usable);
-  if (!dropped || !*usable || screened_answer_holds(ws, &ws->data)) return;
+  if (!dropped || !*usable || (!TG_SCREEN_FORCE_RESOLVE && screened_answer_holds(ws, &ws->data))) return;
   if (!again) {
     *usable = 0;
     return;
