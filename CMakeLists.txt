@@ -62,6 +62,9 @@ trajgen_component(spec trajgen_common)
 target_sources(trajgen_spec PRIVATE ${PROJECT_SOURCE_DIR}/runtime/tg_math.c)
 target_include_directories(trajgen_spec PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 trajgen_component(model trajgen_spec trajgen_qp)
+# ocp/: the pseudospectral optimal-control problem of problem.md Sec. 4
+# (LGL collocation; docs/ocp.md), the generator's second problem family.
+trajgen_component(ocp trajgen_common)
 trajgen_component(verify trajgen_spec)
 
 # host/: the compiled runtime in the host (RuntimeLibrary: generate, compile,

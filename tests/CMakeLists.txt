@@ -13,7 +13,7 @@ endif()
 target_link_libraries(trajgen_catch_main PUBLIC Catch2::Catch2)
 
 # One executable per tests/test_<component>_*.cpp; the component prefix
-# (qp, spec, model, verify, runtime, cli) decides what it links, so a test of
+# (qp, spec, model, ocp, verify, runtime, cli) decides what it links, so a test of
 # one part builds without the others.
 file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${test_srcs})
@@ -28,6 +28,8 @@ foreach(src ${test_srcs})
     target_link_libraries(${name} PRIVATE trajgen_spec)
   elseif(component STREQUAL "model")
     target_link_libraries(${name} PRIVATE trajgen_model)
+  elseif(component STREQUAL "ocp")  # the optimal-control problem's host side (generator/ocp/)
+    target_link_libraries(${name} PRIVATE trajgen_ocp)
   elseif(component STREQUAL "verify")
     target_link_libraries(${name} PRIVATE trajgen_verify)
     if(TARGET tg_recover_lib)
