@@ -61,6 +61,24 @@ TEST_CASE("generate refuses a bad spec, names the field, writes nothing") {
   CHECK(entries == 0);
 }
 
+TEST_CASE("the geometric commands refuse an ocp_lgl spec for now, naming its kind, writing nothing") {
+  // problems/ocp_n30.json is parsed and validated (docs/ocp.md); its
+  // generator and solver are the next steps of issue 11.
+  const std::string ocp = std::string(TRAJGEN_SOURCE_DIR) + "/problems/ocp_n30.json";
+  const fs::path dir = scratch("ocpkind");
+  for (const std::string command :
+       {"generate " + ocp + " -o " + (dir / "out").string(),
+        "solve " + ocp + " " + kScenario + " -o " + (dir / "t.json").string(), "bench " + ocp + " --count 1",
+        "library " + ocp + " -o " + (dir / "lib.so").string()}) {
+    const Run r = run(command);
+    INFO(command << "\n" << r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("ocp_n30.json: kind: \"ocp_lgl\" is an optimal-control spec") != std::string::npos);
+    CHECK(r.output.find("not implemented yet") != std::string::npos);
+  }
+  CHECK(fs::is_empty(dir));
+}
+
 TEST_CASE("solve refuses a bad scenario and writes no trajectory") {
   const fs::path dir = scratch("badscenario");
   nlohmann::json sc = nlohmann::json::parse(slurp(kScenario));

@@ -1,5 +1,5 @@
 // The committed generated/<name>/ folders are what generate_problem writes
-// for the default spec (ascent_n30) and for every problems/*.json.
+// for the default spec (ascent_n30) and for every geometric problems/*.json.
 // TRAJGEN_REGENERATE=1 rewrites them instead of comparing.
 #include <catch2/catch.hpp>
 
@@ -35,7 +35,9 @@ std::vector<Spec> committed_specs() {
   std::vector<fs::path> files;
   if (fs::exists(problems))
     for (const auto& e : fs::directory_iterator(problems))
-      if (e.path().extension() == ".json") files.push_back(e.path());
+      // An optimal-control spec (kind ocp_lgl, docs/ocp.md) has no generator yet.
+      if (e.path().extension() == ".json" && load_spec_kind(e.path().string()) == SpecKind::geometric)
+        files.push_back(e.path());
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     Spec s = load_spec(f.string());

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "spec/ocp_spec.hpp"
 #include "test_spec_helpers.hpp"
 
 using nlohmann::json;
@@ -114,16 +115,33 @@ void check_bounds(const json& schema, const json& good, Check check) {
 }  // namespace
 
 TEST_CASE("the schemas are JSON Schema 2020-12 documents", "[schema]") {
-  for (const char* name : {"spec", "scenario"}) {
+  for (const char* name : {"spec", "ocp_spec", "scenario"}) {
     const json schema = spec_test::read_json(std::string("problems/schema/") + name + ".schema.json");
     CHECK(schema.at("$schema") == "https://json-schema.org/draft/2020-12/schema");
     CHECK(schema.at("type") == "object");
   }
 }
 
-TEST_CASE("spec schema: same fields as the validator, all required", "[schema]") {
+TEST_CASE("spec schema: same fields as the validator, all required but kind", "[schema]") {
   const json schema = spec_test::read_json("problems/schema/spec.schema.json");
-  compare_structure(schema, trajgen::spec_to_json(spec_test::paper_spec()), "", {});
+  compare_structure(schema, trajgen::spec_to_json(spec_test::paper_spec()), "", {"kind"});
+  CHECK(schema.at("properties").at("kind").at("const") == "geometric");
+}
+
+TEST_CASE("ocp spec schema: same fields as the validator, all required", "[schema]") {
+  const json schema = spec_test::read_json("problems/schema/ocp_spec.schema.json");
+  const trajgen::OcpSpec s = trajgen::parse_ocp_spec(spec_test::read_json("problems/ocp_n30.json"));
+  compare_structure(schema, trajgen::ocp_spec_to_json(s), "", {});
+  CHECK(schema.at("properties").at("kind").at("const") == "ocp_lgl");
+}
+
+TEST_CASE("ocp spec schema: every bound it states is enforced by the validator", "[schema]") {
+  const json schema = spec_test::read_json("problems/schema/ocp_spec.schema.json");
+  // Through the struct, so every number is a double (the file writes 0, not 0.0).
+  const json good = trajgen::ocp_spec_to_json(trajgen::parse_ocp_spec(spec_test::read_json("problems/ocp_n30.json")));
+  check_bounds(schema, good, [](const json& j) {
+    return spec_test::error_of([&] { trajgen::parse_ocp_spec(j); });
+  });
 }
 
 TEST_CASE("scenario schema: same fields as the validator, velocity optional", "[schema]") {

@@ -90,7 +90,21 @@ constexpr int kMaxObstacleSlots = 32;
 constexpr double kMaxStandoff = 100.0;  // metres
 constexpr int kMaxSolverIterations = 1000;  // for qp.max_iterations and scp.max_iterations
 
-// Parse and validate; throws InputError naming the first bad field.
+// Which problem family a spec describes, from its optional top-level "kind"
+// (the one field with a default: specs written before there were two kinds
+// have none): absent or "geometric" -> this file's geometric problem;
+// "ocp_lgl" -> the LGL-collocated optimal-control problem (spec/ocp_spec.hpp,
+// docs/ocp.md). Anything else, or a kind that is not a string, is an
+// InputError "kind: ...". A JSON value that is not an object is "geometric"
+// here, so that its parser reports it.
+enum class SpecKind { geometric, ocp_lgl };
+SpecKind spec_kind(const nlohmann::json& j);
+// The kind of a spec file (its read errors prefixed with the path).
+SpecKind load_spec_kind(const std::string& path);
+
+// Parse and validate; throws InputError naming the first bad field. A spec
+// of another kind is refused with "kind: ..." (the geometric commands cannot
+// use it).
 // Every field of the JSON is required (docs/spec.md): flight code must not
 // depend on a default nobody wrote down.
 Spec parse_spec(const nlohmann::json& j);

@@ -5,9 +5,9 @@
 #include "spec/json_file.hpp"
 #include "spec/json_reader.hpp"
 #include "spec/spec.hpp"
+#include "spec/spec_parts.hpp"
 
 namespace trajgen {
-namespace {
 
 Interval read_interval(JsonObjectReader& parent, const std::string& key) {
   JsonObjectReader r(parent.object(key), parent.path_of(key), {"lo", "hi"});
@@ -53,6 +53,16 @@ ControlBounds read_control_bounds(const nlohmann::json& j, const std::string& pa
   return b;
 }
 
+QpSettings read_qp(const nlohmann::json& j, const std::string& path) {
+  JsonObjectReader r(j, path, {"max_iterations", "tolerance"});
+  QpSettings q;
+  q.max_iterations = r.integer("max_iterations");
+  q.tolerance = r.number("tolerance");
+  return q;
+}
+
+namespace {
+
 Weights read_weights(const nlohmann::json& j, const std::string& path) {
   JsonObjectReader r(j, path, {"kappa", "beta", "eta", "robustness"});
   Weights w;
@@ -61,14 +71,6 @@ Weights read_weights(const nlohmann::json& j, const std::string& path) {
   w.eta = r.number("eta");
   w.robustness = r.number("robustness");
   return w;
-}
-
-QpSettings read_qp(const nlohmann::json& j, const std::string& path) {
-  JsonObjectReader r(j, path, {"max_iterations", "tolerance"});
-  QpSettings q;
-  q.max_iterations = r.integer("max_iterations");
-  q.tolerance = r.number("tolerance");
-  return q;
 }
 
 ScpSettings read_scp(const nlohmann::json& j, const std::string& path) {
@@ -81,13 +83,53 @@ ScpSettings read_scp(const nlohmann::json& j, const std::string& path) {
   return s;
 }
 
-nlohmann::json interval_json(const Interval& i) { return {{"lo", i.lo}, {"hi", i.hi}}; }
-
 }  // namespace
 
+nlohmann::json interval_json(const Interval& i) { return {{"lo", i.lo}, {"hi", i.hi}}; }
+
+nlohmann::json vehicle_json(const Vehicle& v) {
+  return {{"mass", v.mass},
+          {"air_density", v.air_density},
+          {"wing_area", v.wing_area},
+          {"gravity", v.gravity},
+          {"cd0", v.cd0},
+          {"wingspan", v.wingspan},
+          {"oswald_efficiency", v.oswald_efficiency},
+          {"cl_alpha", v.cl_alpha}};
+}
+
+nlohmann::json state_bounds_json(const StateBounds& b) {
+  return {{"x", interval_json(b.x)},         {"y", interval_json(b.y)},
+          {"z", interval_json(b.z)},         {"v", interval_json(b.v)},
+          {"gamma", interval_json(b.gamma)}, {"psi", interval_json(b.psi)}};
+}
+
+nlohmann::json control_bounds_json(const ControlBounds& c) {
+  return {{"alpha", interval_json(c.alpha)}, {"bank", interval_json(c.bank)}, {"thrust", interval_json(c.thrust)}};
+}
+
+SpecKind spec_kind(const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("kind")) return SpecKind::geometric;
+  const nlohmann::json& k = j.at("kind");
+  if (!k.is_string()) throw InputError("kind: must be a string, not " + json_kind(k));
+  const std::string name = k.get<std::string>();
+  if (name == "geometric") return SpecKind::geometric;
+  if (name == "ocp_lgl") return SpecKind::ocp_lgl;
+  throw InputError(fmt::format("kind: unknown spec kind \"{}\" (known: \"geometric\", the default, and \"ocp_lgl\")",
+                               printable_key(name)));
+}
+
+SpecKind load_spec_kind(const std::string& path) { return load_json_with(path, spec_kind); }
+
 Spec parse_spec(const nlohmann::json& j) {
+  // Before the fields: an OCP spec's fields are not this kind's, and "nodes:
+  // unknown field" would not say what is wrong.
+  if (spec_kind(j) == SpecKind::ocp_lgl)
+    throw InputError(
+        "kind: \"ocp_lgl\" is an optimal-control spec, and this needs a geometric one; generation and "
+        "solving of ocp_lgl specs are not implemented yet (docs/ocp.md)");
   JsonObjectReader r(j, "",
-                     {"name", "points", "obstacle_capacity", "obstacle_slots", "segment_slots", "vehicle", "state_bounds", "control_bounds", "weights",
+                     {"kind", "name", "points", "obstacle_capacity", "obstacle_slots", "segment_slots", "vehicle", "state_bounds", "control_bounds", "weights",
                       "clearance", "standoff", "turn_margin", "qp", "scp"});
   Spec s;
   s.name = r.string("name");
@@ -111,33 +153,15 @@ Spec parse_spec(const nlohmann::json& j) {
 Spec load_spec(const std::string& path) { return load_json_with(path, parse_spec); }
 
 nlohmann::json spec_to_json(const Spec& s) {
-  const Vehicle& v = s.vehicle;
-  const StateBounds& b = s.state_bounds;
-  const ControlBounds& c = s.control_bounds;
   return {
       {"name", s.name},
       {"points", s.points},
       {"obstacle_capacity", s.obstacle_capacity},
       {"obstacle_slots", s.obstacle_slots},
       {"segment_slots", s.segment_slots},
-      {"vehicle",
-       {{"mass", v.mass},
-        {"air_density", v.air_density},
-        {"wing_area", v.wing_area},
-        {"gravity", v.gravity},
-        {"cd0", v.cd0},
-        {"wingspan", v.wingspan},
-        {"oswald_efficiency", v.oswald_efficiency},
-        {"cl_alpha", v.cl_alpha}}},
-      {"state_bounds",
-       {{"x", interval_json(b.x)},
-        {"y", interval_json(b.y)},
-        {"z", interval_json(b.z)},
-        {"v", interval_json(b.v)},
-        {"gamma", interval_json(b.gamma)},
-        {"psi", interval_json(b.psi)}}},
-      {"control_bounds",
-       {{"alpha", interval_json(c.alpha)}, {"bank", interval_json(c.bank)}, {"thrust", interval_json(c.thrust)}}},
+      {"vehicle", vehicle_json(s.vehicle)},
+      {"state_bounds", state_bounds_json(s.state_bounds)},
+      {"control_bounds", control_bounds_json(s.control_bounds)},
       {"weights",
        {{"kappa", s.weights.kappa},
         {"beta", s.weights.beta},

@@ -6,6 +6,7 @@
 
 #include "spec/range_checks.hpp"
 #include "spec/spec.hpp"
+#include "spec/spec_parts.hpp"
 
 namespace trajgen {
 namespace {
@@ -21,6 +22,8 @@ bool is_c_keyword(const std::string& name) {
       "volatile", "while", "_Bool", "_Complex", "_Imaginary"};
   return std::find(std::begin(keywords), std::end(keywords), name) != std::end(keywords);
 }
+
+}  // namespace
 
 void validate_name(const std::string& name) {
   const auto is_start = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
@@ -88,28 +91,44 @@ void validate_control_bounds(const ControlBounds& c) {
     throw InputError(fmt::format("control_bounds.thrust.lo: must be 0, as Table 4 assumes (got {})", c.thrust.lo));
 }
 
-}  // namespace
-
-double turn_margin_gravity_limit(const Spec& s) {
-  const StateBounds& b = s.state_bounds;
+double turn_margin_gravity_limit(const Vehicle& v, const StateBounds& b) {
   const double steepest = std::max(std::fabs(b.gamma.lo), std::fabs(b.gamma.hi));
-  return s.vehicle.gravity * std::cos(steepest) / b.v.hi;
+  return v.gravity * std::cos(steepest) / b.v.hi;
 }
 
+double turn_margin_lift_limit(const Vehicle& v, const StateBounds& b, const ControlBounds& c) {
+  return c.alpha.hi * std::cos(c.bank.hi) * v.air_density * b.v.lo * v.wing_area * v.cl_alpha / (2.0 * v.mass);
+}
+
+double turn_margin_gravity_limit(const Spec& s) { return turn_margin_gravity_limit(s.vehicle, s.state_bounds); }
+
 double turn_margin_lift_limit(const Spec& s) {
-  const Vehicle& v = s.vehicle;
-  const ControlBounds& c = s.control_bounds;
-  return c.alpha.hi * std::cos(c.bank.hi) * v.air_density * s.state_bounds.v.lo * v.wing_area * v.cl_alpha /
-         (2.0 * v.mass);
+  return turn_margin_lift_limit(s.vehicle, s.state_bounds, s.control_bounds);
+}
+
+void validate_turn_margin(double turn_margin, const Vehicle& v, const StateBounds& b, const ControlBounds& c) {
+  require_positive(turn_margin, "turn_margin");
+  require_below(turn_margin, turn_margin_gravity_limit(v, b), "turn_margin",
+                "= min g cos(gamma) / v over the state bounds (Table 4)");
+  require_below(turn_margin, turn_margin_lift_limit(v, b, c), "turn_margin",
+                "= alpha_max cos(bank_max) rho v S C_La / (2M) at v = v.lo, else the omega_gamma bounds are empty");
+}
+
+void validate_obstacle_counts(int capacity, int slots) {
+  require_integer_within(capacity, 0, kMaxObstacleCapacity, "obstacle_capacity");
+  // A slot with nothing to hold is refused; no obstacles need no slot.
+  require_integer_within(slots, capacity > 0 ? 1 : 0, std::min(capacity, kMaxObstacleSlots), "obstacle_slots");
+}
+
+void validate_qp_settings(const QpSettings& q) {
+  require_integer_within(q.max_iterations, 1, kMaxSolverIterations, "qp.max_iterations");
+  require_within(q.tolerance, 1e-14, 1e-3, "qp.tolerance");
 }
 
 void validate_spec(const Spec& s) {
   validate_name(s.name);
   require_integer_within(s.points, 1, kMaxPoints, "points");
-  require_integer_within(s.obstacle_capacity, 0, kMaxObstacleCapacity, "obstacle_capacity");
-  // A slot with nothing to hold is refused; no obstacles need no slot.
-  require_integer_within(s.obstacle_slots, s.obstacle_capacity > 0 ? 1 : 0,
-                         std::min(s.obstacle_capacity, kMaxObstacleSlots), "obstacle_slots");
+  validate_obstacle_counts(s.obstacle_capacity, s.obstacle_slots);
   // 0 turns segment clearance off (the paper's problem: points only).
   require_integer_within(s.segment_slots, 0, std::min(s.obstacle_capacity, kMaxObstacleSlots),
                          "segment_slots");
@@ -122,13 +141,8 @@ void validate_spec(const Spec& s) {
   require_at_least(s.weights.robustness, 0.0, "weights.robustness");
   require_positive(s.clearance, "clearance");
   require_within(s.standoff, 0.0, kMaxStandoff, "standoff");
-  require_positive(s.turn_margin, "turn_margin");
-  require_below(s.turn_margin, turn_margin_gravity_limit(s), "turn_margin",
-                "= min g cos(gamma) / v over the state bounds (Table 4)");
-  require_below(s.turn_margin, turn_margin_lift_limit(s), "turn_margin",
-                "= alpha_max cos(bank_max) rho v S C_La / (2M) at v = v.lo, else the omega_gamma bounds are empty");
-  require_integer_within(s.qp.max_iterations, 1, kMaxSolverIterations, "qp.max_iterations");
-  require_within(s.qp.tolerance, 1e-14, 1e-3, "qp.tolerance");
+  validate_turn_margin(s.turn_margin, s.vehicle, s.state_bounds, s.control_bounds);
+  validate_qp_settings(s.qp);
   require_integer_within(s.scp.max_iterations, 1, kMaxSolverIterations, "scp.max_iterations");
   // Upper limits as in the runtime's settings check (tg_scp.c, bad_settings).
   require_positive(s.scp.trust_radius, "scp.trust_radius");
