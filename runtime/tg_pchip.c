@@ -78,9 +78,9 @@ int tg_pchip_eval(int n, const double *x, const double *y, const double *d, doub
     if (slope) *slope = 0.0;
     return TG_PCHIP_OK;
   }
-  if (t > x[n - 1]) {
+  if (t >= x[n - 1]) { /* the last knot exactly (y_i + dy may round otherwise) */
     *value = y[n - 1];
-    if (slope) *slope = 0.0;
+    if (slope) *slope = t > x[n - 1] ? 0.0 : d[n - 1];
     return TG_PCHIP_OK;
   }
   for (k = 0; k + 2 < n; ++k) /* the interval [x[i], x[i+1]] that holds t */

@@ -38,7 +38,8 @@ int tg_pchip_slopes(int n, const double *x, const double *y, double *d);
  * tg_pchip_slopes) at t: *value, and, if slope is not NULL, its derivative
  * *slope. t outside [x[0], x[n-1]] is clamped to the nearer end (no
  * extrapolation: the end value and slope 0 beyond the ends; at x[0] and
- * x[n-1] themselves the one-sided slope d). Returns TG_PCHIP_OK or a
+ * x[n-1] themselves the one-sided slope d). At every knot the value is y[k]
+ * exactly. Returns TG_PCHIP_OK or a
  * status as above; on failure nothing is written. */
 int tg_pchip_eval(int n, const double *x, const double *y, const double *d, double t, double *value,
                   double *slope);

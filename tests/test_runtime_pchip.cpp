@@ -209,7 +209,8 @@ TEST_CASE("pchip: data from a cubic is reproduced at the knots, and converges be
       y[k] = f(x[k]);
     }
     const auto d = slopes(x, y);
-    for (int k = 0; k < n; ++k) CHECK(std::fabs(eval(x, y, d, x[k]).value - y[k]) <= 4e-16 * std::fabs(y[k]));
+    for (int k = 0; k < n; ++k) CHECK(eval(x, y, d, x[k]).value == y[k]);  // exactly, the last knot too
+    CHECK(eval(x, y, d, x[n - 1]).slope == d[n - 1]);
     double err = 0.0;
     for (int j = 0; j <= 1000; ++j) {
       const double t = -2.0 + 4.0 * j / 1000;
