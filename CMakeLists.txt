@@ -64,7 +64,7 @@ target_include_directories(trajgen_spec PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 trajgen_component(model trajgen_spec trajgen_qp)
 # ocp/: the pseudospectral optimal-control problem of problem.md Sec. 4
 # (LGL collocation; docs/ocp.md), the generator's second problem family.
-trajgen_component(ocp trajgen_spec)
+trajgen_component(ocp trajgen_spec trajgen_qp)
 trajgen_component(verify trajgen_spec)
 
 # host/: the compiled runtime in the host (RuntimeLibrary: generate, compile,

@@ -91,3 +91,8 @@ endif()
 add_executable(trajgen_qp_bits ${CMAKE_CURRENT_SOURCE_DIR}/qp_bits.cpp)
 target_link_libraries(trajgen_qp_bits PRIVATE trajgen_qp)
 target_compile_options(trajgen_qp_bits PRIVATE -Wall -Wextra)
+
+# The KKT forms of the OCP's SCP subproblem (issue 11; docs/ocp.md).
+add_executable(trajgen_ocp_structure ${CMAKE_CURRENT_SOURCE_DIR}/ocp_structure.cpp)
+target_link_libraries(trajgen_ocp_structure PRIVATE trajgen_ocp trajgen_qp)
+target_compile_options(trajgen_ocp_structure PRIVATE -Wall -Wextra)
