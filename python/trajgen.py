@@ -23,7 +23,8 @@ tg_obstacle_velocity, bit for bit the host's conversion.
 
 solve() returns the dict `trajgen solve` writes as its Trajectory JSON: the
 same fields ("status", "iterations", "solve_time_s", "cost", "points" with the
-13 numbers of each point, "qp_iterations", "max_violation") and the same
+13 numbers of each point, "qp_iterations", "max_violation", and the runtime's
+flown-path check "flown", "flown_min_h", "flown_repairs") and the same
 values (a non-finite number is None, as the CLI writes null). A status other
 than "feasible" is returned, not raised, as the CLI writes the file too.
 
@@ -109,6 +110,10 @@ POINT_FIELDS = ("t", "x", "y", "z", "v", "gamma", "psi", "a", "omega_gamma", "om
                 "thrust", "bank", "alpha")
 
 
+# tg_solve_info.flown_status (runtime/tg_runtime.h, TG_FLOWN_*), the CLI's words.
+FLOWN_WORDS = {0: "unchecked", 1: "clear", 2: "near", 3: "enters", 4: "broke_down"}
+
+
 class Point(ctypes.Structure):
     _fields_ = [(name, ctypes.c_double) for name in POINT_FIELDS]
 
@@ -116,7 +121,8 @@ class Point(ctypes.Structure):
 class SolveInfo(ctypes.Structure):
     _fields_ = [("status", ctypes.c_int), ("iterations", ctypes.c_int),
                 ("qp_iterations", ctypes.c_int), ("cost", ctypes.c_double),
-                ("max_violation", ctypes.c_double)]
+                ("max_violation", ctypes.c_double), ("flown_min_h", ctypes.c_double),
+                ("flown_status", ctypes.c_int), ("flown_repairs", ctypes.c_int)]
 
 
 class ScpSettings(ctypes.Structure):
@@ -539,6 +545,9 @@ class Solver:
             "points": [{name: _finite_or_none(getattr(p, name)) for name in POINT_FIELDS} for p in points],
             "qp_iterations": info.qp_iterations,
             "max_violation": _finite_or_none(info.max_violation),
+            "flown": FLOWN_WORDS.get(info.flown_status, "unknown"),
+            "flown_min_h": _finite_or_none(info.flown_min_h),
+            "flown_repairs": info.flown_repairs,
         }
 
 

@@ -46,6 +46,9 @@ static const tg_abi_field tg_abi_table[] = {
     TG_ABI_FIELD(tg_solve_info, qp_iterations),
     TG_ABI_FIELD(tg_solve_info, cost),
     TG_ABI_FIELD(tg_solve_info, max_violation),
+    TG_ABI_FIELD(tg_solve_info, flown_min_h),
+    TG_ABI_FIELD(tg_solve_info, flown_status),
+    TG_ABI_FIELD(tg_solve_info, flown_repairs),
 
     TG_ABI_TYPE(tg_scp_settings),
     TG_ABI_FIELD(tg_scp_settings, max_iterations),

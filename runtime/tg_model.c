@@ -282,6 +282,11 @@ double tg_clearance_level(const tg_params *prm, const tg_obstacle *obs) {
   return m > prm->eps_s ? m : prm->eps_s;
 }
 
+double tg_evaluation_level(const tg_params *prm, const tg_obstacle *obs, int j) {
+  const double level = tg_clearance_level(prm, obs);
+  return prm->level_extra ? level + prm->level_extra[j] : level;
+}
+
 double tg_clearance_rate(const tg_obstacle *obs, const double grad_h[3]) {
   return -(grad_h[0] * obs->velocity[0] + grad_h[1] * obs->velocity[1] +
            grad_h[2] * obs->velocity[2]);
@@ -399,7 +404,7 @@ void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
     for (j = 0; j < sc->n_obstacles; ++j) {
       const double h = tg_obstacle_clearance(&sc->obstacles[j], p, t[i], NULL);
       cost += tg_robustness(prm->robustness, h, NULL, NULL, NULL);
-      group = tg_worse(group, tg_clearance_level(prm, &sc->obstacles[j]) - h);
+      group = tg_worse(group, tg_evaluation_level(prm, &sc->obstacles[j], j) - h);
     }
     group = tg_worse(group, tg_is_finite(t[i]) ? 0.0 : TG_NONFINITE_VIOLATION);
     l1 += group;
@@ -422,7 +427,7 @@ void tg_evaluate(const tg_params *prm, const tg_scenario *sc, const double *pts,
     for (j = 0; j < sc->n_obstacles && prm->segment_clearance; ++j) {
       const tg_obstacle *o = &sc->obstacles[j];
       const double *a = &pts[3 * (i - 1)], *b = &pts[3 * i];
-      const double level = tg_clearance_level(prm, o);
+      const double level = tg_evaluation_level(prm, o, j);
       /* the screen is exact: a pair it skips has h > level all along */
       if (!tg_segment_near(o, a, b, t[i - 1], t[i], level, 0.0)) continue;
       group = tg_worse(group, level - tg_segment_min_clearance(o, a, b, t[i - 1], t[i], v[i - 1],

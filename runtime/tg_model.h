@@ -24,6 +24,10 @@ typedef struct {
   double eps_s, eps_c;
   double standoff; /* metres from every body the clearance must also keep (spec "standoff") */
   int segment_clearance; /* 1: the segments' clearance counts too (the runtime's setting) */
+  /* NULL, or per obstacle a level added to tg_clearance_level in tg_evaluate:
+   * the flown-path repair's raised levels (docs/scp_subproblem.md, "The flown
+   * path"); NULL gives the geometric problem's own levels. */
+  const double *level_extra;
 } tg_params;
 
 /* Local variables of a segment's derivatives, in this order. */
@@ -84,6 +88,10 @@ double tg_segment_time(const double a[3], const double b[3], double va, double v
  * "Standoff"): p ln(1 + d/a_min) when the three exponents are equal,
  * ln 2 + p_max ln(1 + d/a_min) otherwise; eps_s when d = 0. */
 double tg_clearance_level(const tg_params *prm, const tg_obstacle *obs);
+
+/* The level tg_evaluate asks of obstacle j: tg_clearance_level, plus
+ * prm->level_extra[j] when prm->level_extra is not NULL. */
+double tg_evaluation_level(const tg_params *prm, const tg_obstacle *obs, int j);
 
 /* dh/dt at fixed p: the obstacle's centre moves, dh/dt = -dh/dp . v_o. */
 double tg_clearance_rate(const tg_obstacle *obs, const double grad_h[3]);

@@ -43,6 +43,23 @@ enum {
                                     rules of tg_check_input (NaN/Inf, ranges, capacity) */
 };
 
+/* The flown-path check of a feasible answer (docs/scp_subproblem.md, "The
+ * flown path"): the plan flown open loop (Eq. 1, the recovered controls held
+ * on each segment, runtime/tg_flown_path.h) must keep h >= TG_FLOWN_CLEAR_LEVEL
+ * from every obstacle, else the runtime repairs it (raised clearance levels,
+ * a bounded number of rounds); tg_solve_info.flown_status says how it ended. */
+#define TG_FLOWN_CLEAR_LEVEL 0.02
+/* Below this the flown minimum is computed exactly (the path's steps within
+ * it of an obstacle are searched), above it only bounded. */
+#define TG_FLOWN_SCREEN_LEVEL 0.5
+enum {
+  TG_FLOWN_UNCHECKED = 0, /* the answer is not feasible: not flown */
+  TG_FLOWN_CLEAR = 1,     /* flown min h >= TG_FLOWN_CLEAR_LEVEL */
+  TG_FLOWN_NEAR = 2,      /* 0 <= flown min h < TG_FLOWN_CLEAR_LEVEL: outside every body, no repair got clear */
+  TG_FLOWN_ENTERS = 3,    /* flown min h < 0: the flown path enters a body, no repair got clear */
+  TG_FLOWN_BROKE = 4      /* Eq. 1 broke down on the way (or a NaN) */
+};
+
 /* Tunables of the SCP loop; defaults from the spec (tg_layout.h). */
 typedef struct {
   int max_iterations;           /* QP solves, accepted or not */

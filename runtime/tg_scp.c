@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "tg_finite.h"
+#include "tg_flown_path.h"
 #include "tg_math.h"
 #include "tg_layout.h"
 #include "tg_model.h"
@@ -84,6 +85,26 @@
 #define TG_MAX_ATTEMPTS 10
 #endif
 
+/* The flown-path check (docs/scp_subproblem.md, "The flown path"): the
+ * verified point to be returned is flown (tg_flown_path.h) and must keep
+ * h >= TG_FLOWN_CLEAR_LEVEL (tg_runtime.h) from every obstacle. When it does
+ * not, at most TG_FLOWN_ROUNDS repairs: each raises the clearance level of
+ * the obstacles the flown path came too near (monotone, per obstacle, this
+ * solve only, at most TG_FLOWN_EXTRA_MAX above the spec's level) to the
+ * plan's own smallest clearance of that obstacle plus the flown deficit plus
+ * TG_FLOWN_PAD, and goes on with the SCP from that point under the raised
+ * levels; what it verifies there also holds at the spec's levels. */
+#ifndef TG_FLOWN_ROUNDS
+#define TG_FLOWN_ROUNDS 3
+#endif
+#ifndef TG_FLOWN_PAD
+#define TG_FLOWN_PAD 0.05
+#endif
+#define TG_FLOWN_EXTRA_MAX 5.0
+/* A raised level stays this far below the start's (and a stationary
+ * obstacle's goal) clearance, which no plan can exceed. */
+#define TG_FLOWN_END_GAP 1e-3
+
 /* Input limits (docs/spec.md; the host's validator uses the same values:
  * generator/spec/scenario.hpp). Inside them no clearance, time or cost of
  * a point within the state bounds can overflow. */
@@ -134,6 +155,7 @@ typedef struct {
   double scratch_x[TG_QP_N];
   double t_keep[TG_NT];
   tg_point check_points[TG_NT];      /* scratch of the final check */
+  double flown[TG_FLOWN_SCRATCH_DOUBLES]; /* scratch of the flown-path check */
 } tg_scp_scratch;
 
 /* The QP workspace; between solves, its results and the loop's scratch. */
@@ -168,6 +190,13 @@ typedef struct {
   double obs_level[TG_OBSTACLE_TABLE]; /* tg_clearance_level of each obstacle, this solve */
   double slot_margin[TG_OBSTACLE_TABLE];  /* scratch of the assignment */
   unsigned char slot_class[TG_OBSTACLE_TABLE];
+  /* The flown-path check and repair (docs/scp_subproblem.md, "The flown
+   * path"): each obstacle's smallest h along the flown path, its extra
+   * clearance level this solve (0 until a repair raises it), and the verified
+   * point returned when no repair gets clear. */
+  double flown_h[TG_OBSTACLE_TABLE];
+  double level_extra[TG_OBSTACLE_TABLE];
+  double rpts[3 * TG_NT], rv[TG_NT];
   /* The interior-point budget (settings.qp_iteration_budget, 0: none). */
   int qp_budget, qp_max_per_solve, budget_spent;
 } tg_scp_workspace;
@@ -228,6 +257,7 @@ static void spec_params(tg_params *p) {
   /* Always: "feasible" means clear along the segments too, also when the
    * QP has no rows for them (segment_slots 0, the paper's problem). */
   p->segment_clearance = 1;
+  p->level_extra = NULL; /* the geometric problem's own levels (a flown repair sets them) */
 }
 
 int tg_points(void) { return TG_N; }
@@ -1029,6 +1059,9 @@ typedef struct {
    * the second-order correction ran */
   double pred, ared, step;
   int ok, stalled, soc_used;
+  /* the flown-path check of the returned point (tg_solve_info) */
+  int flown_status, flown_rounds;
+  double flown_min_h;
 } tg_loop;
 
 /* What a phase asks of the loop after it. */
@@ -1366,6 +1399,158 @@ static void restart_if_stalled(tg_loop *L) {
   }
 }
 
+/* The loop: each pass solves one QP (two with the second-order correction);
+ * the iteration limit (<= TG_SCP_MAX_ITERATIONS_BOUND, refused above it)
+ * bounds it. */
+static void run_loop(tg_loop *L) {
+  tg_scp_workspace *ws = L->ws;
+  while (L->iterations < L->set.max_iterations && !L->stopped && !ws->budget_spent) {
+    int next;
+    L->pred = L->ared = L->step = 0.0;
+    L->ok = 1;
+    L->stalled = L->soc_used = 0;
+    if (!L->polish && L->truth.worst < 0.5 * L->polish_failed_at) L->polish = 1;
+    if (L->cost_phase && !L->cost_step && !(L->polish && L->truth.worst <= TG_POLISH_START)) break;
+    if (L->cost_step) {
+      next = cost_pass_step(L);
+      if (next == TG_PASS_END) break;
+      continue;
+    }
+    if (L->polish && L->truth.worst <= TG_POLISH_START) projection_step(L);
+    else trust_region_step(L);
+    detect_stall(L);
+    keep_best(L);
+    restart_if_stalled(L);
+  }
+}
+
+/* Flies the verified point (pts, vv): its controls recovered (into the final
+ * check's scratch), Eq. 1 integrated, each obstacle's flown minimum in
+ * ws->flown_h. Returns 1 when the flown path keeps h >= TG_FLOWN_CLEAR_LEVEL
+ * from every obstacle; *min_h gets its smallest h (below
+ * TG_FLOWN_SCREEN_LEVEL exact, else TG_FLOWN_SCREEN_LEVEL) and *status the
+ * TG_FLOWN_* word. */
+static int flown_clear(tg_scp_workspace *ws, const tg_scenario *sc, const double *pts,
+                       const double *vv, double *min_h, int *status) {
+  tg_scp_scratch *scr = &ws->u.between_solves.s;
+  tg_flown_summary fs;
+  tg_vehicle veh;
+  int i;
+  memset(scr->check_points, 0, sizeof scr->check_points);
+  for (i = 0; i < TG_NT; ++i) {
+    scr->check_points[i].x = pts[3 * i];
+    scr->check_points[i].y = pts[3 * i + 1];
+    scr->check_points[i].z = pts[3 * i + 2];
+    scr->check_points[i].v = vv[i];
+  }
+  tg_spec_vehicle(&veh);
+  tg_recover(scr->check_points, TG_NT, &veh, sc->start[4], sc->start[5]);
+  tg_flown_path(&veh, sc->start, scr->check_points, TG_NT, sc->obstacles, sc->n_obstacles,
+                TG_FLOWN_SCREEN_LEVEL, ws->flown_h, scr->flown, &fs);
+  *min_h = fs.min_h < TG_FLOWN_SCREEN_LEVEL || tg_is_nan(fs.min_h) ? fs.min_h : TG_FLOWN_SCREEN_LEVEL;
+  if (!fs.ok || tg_is_nan(fs.min_h)) *status = TG_FLOWN_BROKE;
+  else if (fs.min_h >= TG_FLOWN_CLEAR_LEVEL) *status = TG_FLOWN_CLEAR;
+  else if (fs.min_h >= 0.0) *status = TG_FLOWN_NEAR;
+  else *status = TG_FLOWN_ENTERS;
+  return *status == TG_FLOWN_CLEAR;
+}
+
+/* Raises the level of every obstacle whose flown minimum (ws->flown_h, of
+ * the verified point (pts, vv)) is below TG_FLOWN_CLEAR_LEVEL: to the
+ * plan's smallest clearance of it (points and segments, true times) plus
+ * the flown deficit plus TG_FLOWN_PAD, never lower than before, at most
+ * TG_FLOWN_EXTRA_MAX above the spec's level and TG_FLOWN_END_GAP below the
+ * start's clearance (and a stationary obstacle's goal clearance). Returns
+ * how many levels rose. */
+static int raise_levels(tg_loop *L, const double *pts, const double *vv) {
+  tg_scp_workspace *ws = L->ws;
+  const tg_scenario *sc = L->sc;
+  int i, j, raised = 0;
+  tg_point_times(pts, vv, TG_NT, ws->scratch_t);
+  for (j = 0; j < sc->n_obstacles; ++j) {
+    const tg_obstacle *o = &sc->obstacles[j];
+    const double base = tg_clearance_level(&L->prm, o);
+    const int moving = o->velocity[0] != 0.0 || o->velocity[1] != 0.0 || o->velocity[2] != 0.0;
+    double plan = HUGE_VAL, cap, extra;
+    if (!(ws->flown_h[j] < TG_FLOWN_CLEAR_LEVEL)) continue; /* clear (a NaN: nothing to aim at) */
+    for (i = 1; i <= TG_N; ++i)
+      plan = min2(plan, tg_obstacle_clearance(o, &pts[3 * i], ws->scratch_t[i], NULL));
+    for (i = 1; i <= TG_N + 1; ++i)
+      plan = min2(plan, tg_segment_min_clearance(o, &pts[3 * (i - 1)], &pts[3 * i], ws->scratch_t[i - 1],
+                                                 ws->scratch_t[i], vv[i - 1], vv[i], NULL, NULL));
+    extra = plan + (TG_FLOWN_CLEAR_LEVEL - ws->flown_h[j]) + TG_FLOWN_PAD - base;
+    cap = tg_obstacle_clearance(o, sc->start, 0.0, NULL);
+    if (!moving) cap = min2(cap, tg_obstacle_clearance(o, sc->goal, 0.0, NULL));
+    cap = min2(cap - TG_FLOWN_END_GAP - base, TG_FLOWN_EXTRA_MAX);
+    extra = min2(extra, cap);
+    if (!(tg_is_finite(extra) && extra > ws->level_extra[j] + 1e-9)) continue;
+    ws->level_extra[j] = extra;
+    ws->obs_level[j] = base + extra;
+    ++raised;
+  }
+  return raised;
+}
+
+/* The flown-path check and repair (TG_FLOWN_ROUNDS above) of the verified
+ * point the loop kept. When no round gets a verified point whose flown path
+ * is clear, the verified point with the largest flown minimum is returned
+ * (it is feasible: formats.md's claim, and the segments; the flown figures
+ * say it is not clear, tg_solve_info). */
+static void flown_repair(tg_loop *L) {
+  tg_scp_workspace *ws = L->ws;
+  double kept_min_h;
+  int kept_status, clear, j;
+  L->flown_status = TG_FLOWN_UNCHECKED;
+  L->flown_min_h = 0.0;
+  L->flown_rounds = 0;
+  if (!L->have_feasible) return;
+  clear = flown_clear(ws, L->sc, ws->fpts, ws->fv, &L->flown_min_h, &L->flown_status);
+  if (clear) return;
+  memcpy(ws->rpts, ws->fpts, sizeof ws->rpts);
+  memcpy(ws->rv, ws->fv, sizeof ws->rv);
+  kept_min_h = L->flown_min_h;
+  kept_status = L->flown_status;
+  for (j = 0; j < L->sc->n_obstacles; ++j) ws->level_extra[j] = 0.0;
+  while (!clear && L->flown_rounds < TG_FLOWN_ROUNDS && L->iterations < L->set.max_iterations &&
+         !ws->budget_spent && raise_levels(L, ws->fpts, ws->fv) > 0) {
+    ++L->flown_rounds;
+    L->prm.level_extra = ws->level_extra;
+    /* on from the verified point, now short of the raised levels */
+    memcpy(ws->pts, ws->fpts, sizeof ws->pts);
+    memcpy(ws->v, ws->fv, sizeof ws->v);
+    L->have_feasible = 0;
+    L->stopped = 0;
+    L->status = TG_STATUS_ITERATION_LIMIT;
+    L->cost_phase = L->cost_step = 0;
+    L->cost_passes = L->set.cost_passes;
+    L->polish = 1;
+    L->radius = L->set.trust_radius;
+    L->attempt_iterations = TG_FREE_STEPS + 1; /* ratio-tested steps: it starts verified */
+    L->slow = L->flat = L->attempt_steps = 0;
+    tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->truth);
+    L->best_worst = L->truth.worst;
+    memcpy(ws->bpts, ws->pts, sizeof ws->pts);
+    memcpy(ws->bv, ws->v, sizeof ws->v);
+    run_loop(L);
+    if (!L->have_feasible) break;
+    clear = flown_clear(ws, L->sc, ws->fpts, ws->fv, &L->flown_min_h, &L->flown_status);
+    if (!clear && !tg_is_nan(L->flown_min_h) && (tg_is_nan(kept_min_h) || L->flown_min_h > kept_min_h)) {
+      memcpy(ws->rpts, ws->fpts, sizeof ws->rpts);
+      memcpy(ws->rv, ws->fv, sizeof ws->rv);
+      kept_min_h = L->flown_min_h;
+      kept_status = L->flown_status;
+    }
+  }
+  L->prm.level_extra = NULL; /* the claim is judged at the spec's levels */
+  if (!clear) {
+    memcpy(ws->fpts, ws->rpts, sizeof ws->fpts);
+    memcpy(ws->fv, ws->rv, sizeof ws->fv);
+    L->have_feasible = 1;
+    L->flown_min_h = kept_min_h;
+    L->flown_status = kept_status;
+  }
+}
+
 /* The point to return - the cheapest verified one, else the least violating
  * - and its status: whatever stopped the loop, only the final check may
  * claim feasibility. */
@@ -1387,12 +1572,19 @@ static int finish(tg_loop *L, tg_point *points, tg_solve_info *info) {
   write_points(ws, L->sc, points, &recovered);
   if (claim_holds(&L->cur, points, recovered)) L->status = TG_STATUS_FEASIBLE;
   else if (L->status == TG_STATUS_FEASIBLE) L->status = TG_STATUS_INFEASIBLE;
+  if (L->status != TG_STATUS_FEASIBLE) { /* the flown figures describe a feasible answer only */
+    L->flown_status = TG_FLOWN_UNCHECKED;
+    L->flown_min_h = 0.0;
+  }
   if (info) {
     info->status = L->status;
     info->iterations = L->iterations;
     info->qp_iterations = L->qp_iterations;
     info->cost = L->cur.cost;
     info->max_violation = L->cur.worst;
+    info->flown_min_h = L->flown_min_h;
+    info->flown_status = L->flown_status;
+    info->flown_repairs = L->flown_rounds;
   }
   return L->status;
 }
@@ -1441,26 +1633,7 @@ int tg_solve_with(void *workspace, size_t workspace_bytes, const tg_scp_settings
     memcpy(ws->fv, ws->v, sizeof ws->v);
   }
 
-  /* Each pass solves one QP (two with the second-order correction); the
-   * iteration limit (<= TG_SCP_MAX_ITERATIONS_BOUND, refused above it)
-   * bounds the loop. */
-  while (L->iterations < L->set.max_iterations && !L->stopped && !ws->budget_spent) {
-    int next;
-    L->pred = L->ared = L->step = 0.0;
-    L->ok = 1;
-    L->stalled = L->soc_used = 0;
-    if (!L->polish && L->truth.worst < 0.5 * L->polish_failed_at) L->polish = 1;
-    if (L->cost_phase && !L->cost_step && !(L->polish && L->truth.worst <= TG_POLISH_START)) break;
-    if (L->cost_step) {
-      next = cost_pass_step(L);
-      if (next == TG_PASS_END) break;
-      continue;
-    }
-    if (L->polish && L->truth.worst <= TG_POLISH_START) projection_step(L);
-    else trust_region_step(L);
-    detect_stall(L);
-    keep_best(L);
-    restart_if_stalled(L);
-  }
+  run_loop(L);
+  flown_repair(L);
   return finish(L, points, info);
 }

@@ -40,6 +40,13 @@ typedef struct {
   int qp_iterations;   /* interior-point iterations, summed */
   double cost;         /* J_G of the returned points */
   double max_violation;
+  /* The flown path of a feasible answer (tg_runtime.h, TG_FLOWN_*): the plan
+   * flown open loop with its recovered controls (Eq. 1). Reported beside the
+   * status, which is formats.md's claim and does not depend on them. */
+  double flown_min_h;  /* its smallest h over every obstacle: exact below
+                          TG_FLOWN_SCREEN_LEVEL, else TG_FLOWN_SCREEN_LEVEL (it stays above); 0 when unchecked */
+  int flown_status;    /* TG_FLOWN_UNCHECKED (not feasible), _CLEAR, _NEAR, _ENTERS, _BROKE */
+  int flown_repairs;   /* repair rounds run (0 ... TG_FLOWN_ROUNDS of tg_scp.c) */
 } tg_solve_info;
 
 /* Called after each QP solve with the QP's values (in the pattern of

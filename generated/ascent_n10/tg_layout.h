@@ -17,7 +17,7 @@
 /* Bytes of the runtime's whole caller-owned workspace (tg_solve_with; the
  * runtime checks at compile time that it needs no more): a flight caller can
  * size a static buffer of doubles by it. */
-#define TG_RUNTIME_WORKSPACE_BYTES 52992
+#define TG_RUNTIME_WORKSPACE_BYTES 53704
 /* Worst-case instructions of the runtime's own work, outside tg_qp_solve
  * (runtime/tg_runtime.h composes the bound of a solve): up to the first QP,
  * before each further QP, after the last. Host x86-64, gcc 12.2 -O2,

@@ -23,8 +23,8 @@
 #define ASCENT_N10_OBSTACLE_CAPACITY 20 /* most obstacles a scenario may hold */
 /* Bytes of the caller-owned workspace: at least ascent_n10_workspace_size()
  * (the runtime checks this at compile time); doubles, for a static buffer. */
-#define ASCENT_N10_WORKSPACE_BYTES 52992
-#define ASCENT_N10_WORKSPACE_DOUBLES 6624
+#define ASCENT_N10_WORKSPACE_BYTES 53704
+#define ASCENT_N10_WORKSPACE_DOUBLES 6713
 
 #ifdef __cplusplus
 extern "C" {

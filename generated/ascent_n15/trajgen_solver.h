@@ -23,8 +23,8 @@
 #define ASCENT_N15_OBSTACLE_CAPACITY 20 /* most obstacles a scenario may hold */
 /* Bytes of the caller-owned workspace: at least ascent_n15_workspace_size()
  * (the runtime checks this at compile time); doubles, for a static buffer. */
-#define ASCENT_N15_WORKSPACE_BYTES 78560
-#define ASCENT_N15_WORKSPACE_DOUBLES 9820
+#define ASCENT_N15_WORKSPACE_BYTES 79432
+#define ASCENT_N15_WORKSPACE_DOUBLES 9929
 
 #ifdef __cplusplus
 extern "C" {

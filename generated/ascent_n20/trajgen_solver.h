@@ -23,8 +23,8 @@
 #define ASCENT_N20_OBSTACLE_CAPACITY 20 /* most obstacles a scenario may hold */
 /* Bytes of the caller-owned workspace: at least ascent_n20_workspace_size()
  * (the runtime checks this at compile time); doubles, for a static buffer. */
-#define ASCENT_N20_WORKSPACE_BYTES 104136
-#define ASCENT_N20_WORKSPACE_DOUBLES 13017
+#define ASCENT_N20_WORKSPACE_BYTES 105168
+#define ASCENT_N20_WORKSPACE_DOUBLES 13146
 
 #ifdef __cplusplus
 extern "C" {

@@ -23,8 +23,8 @@
 #define ASCENT_N30_OBSTACLE_CAPACITY 20 /* most obstacles a scenario may hold */
 /* Bytes of the caller-owned workspace: at least ascent_n30_workspace_size()
  * (the runtime checks this at compile time); doubles, for a static buffer. */
-#define ASCENT_N30_WORKSPACE_BYTES 155272
-#define ASCENT_N30_WORKSPACE_DOUBLES 19409
+#define ASCENT_N30_WORKSPACE_BYTES 156624
+#define ASCENT_N30_WORKSPACE_DOUBLES 19578
 
 #ifdef __cplusplus
 extern "C" {

@@ -88,6 +88,10 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
   double worst_segment = INFINITY, worst_flown = INFINITY;
   unsigned long long worst_segment_seed = 0, worst_flown_seed = 0;
   std::map<std::string, int> statuses;  // how the runtime answered, by status word
+  // The runtime's own flown-path check of its feasible answers (tg_solve_info):
+  // its word, and how many of them a repair round made clear.
+  std::map<std::string, int> runtime_flown;
+  int repaired = 0;
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < count; ++i) {
     const unsigned long long seed = seed0 + static_cast<unsigned long long>(i);
@@ -98,6 +102,12 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
     const VerifyReport report = verify_trajectory(spec, scenario, traj);
     const bool claims = traj.status == "feasible";
     ++statuses[traj.status];
+    const std::string flown_word = traj.extra.value("flown", std::string("unchecked"));
+    const int repairs = traj.extra.value("flown_repairs", 0);
+    if (claims) {
+      ++runtime_flown[flown_word];
+      repaired += repairs > 0 && flown_word == "clear";
+    }
     claimed += claims;
     // The runtime's claim covers the points (formats.md) and the segments
     // between them: the checker's whole verdict must hold.
@@ -142,6 +152,8 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
                     {"flown_enters", report.flown.enters},
                     {"flown_breakdown_segment", report.flown.breakdown_segment},
                     {"flown_min_h", std::isfinite(report.flown.min_h) ? nlohmann::json(report.flown.min_h) : nlohmann::json()},
+                    {"runtime_flown", flown_word},
+                    {"flown_repairs", repairs},
                     {"iterations", traj.iterations},
                     {"qp_iterations", traj.extra.value("qp_iterations", 0)},
                     {"solve_time_s", traj.solve_time_s},
@@ -171,6 +183,9 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
                      segment_below, verified, worst_segment, worst_segment_seed);
   out << fmt::format("flown enters body   {} / {} verified   (worst flown min h {:.4g}, seed {}; Eq. 1 broke down "
                      "in {})\n", flown_enters, flown_checked, worst_flown, worst_flown_seed, flown_broke);
+  std::string flown_line;
+  for (const auto& [name, n] : runtime_flown) flown_line += fmt::format("  {} {}", name, n);
+  out << fmt::format("runtime flown check{}   (of the claims; made clear by a repair {})\n", flown_line, repaired);
   out << fmt::format("Ad max > 3 m        {} / {} verified   (Ad mean median {:.3f} m)\n", ad_max_over_3,
                      static_cast<int>(ad_max.size()), percentile(ad_mean, 50));
   if (a.has("--json")) {
@@ -178,6 +193,7 @@ int run_bench_command(const Args& args, std::ostream& out, std::ostream& err) {
                         {"verified_feasible", verified}, {"claimed_feasible", claimed},
                         {"refuted", refuted}, {"statuses", statuses},
                         {"segment_below_eps_s", segment_below}, {"flown_enters_body", flown_enters},
+                        {"runtime_flown", runtime_flown}, {"flown_repaired", repaired},
                         {"ad_max_over_3m", ad_max_over_3}, {"scenarios", rows}};
     write_json_atomically(a.value("--json"), j);
   }

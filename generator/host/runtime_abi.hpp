@@ -50,6 +50,19 @@ inline CScenario to_c_scenario(const Scenario& s) {
   return c;
 }
 
+// tg_solve_info.flown_status as a word (runtime/tg_runtime.h, TG_FLOWN_*):
+// what `trajgen solve` writes as "flown" beside the status.
+inline const char* flown_status_word(int flown_status) {
+  switch (flown_status) {
+    case 0: return "unchecked";
+    case 1: return "clear";
+    case 2: return "near";
+    case 3: return "enters";
+    case 4: return "broke_down";
+    default: return "unknown";
+  }
+}
+
 inline TrajectoryPoint from_c_point(const tg_point& p) {
   TrajectoryPoint t;
   t.t = p.t; t.x = p.x; t.y = p.y; t.z = p.z; t.v = p.v; t.gamma = p.gamma; t.psi = p.psi;

@@ -31,6 +31,11 @@ Trajectory solve_scenario(const RuntimeLibrary& runtime, const Scenario& scenari
   for (const auto& p : points) traj.points.push_back(from_c_point(p));
   traj.extra["qp_iterations"] = info.qp_iterations;
   traj.extra["max_violation"] = info.max_violation;
+  // The runtime's own flown-path check of a feasible answer (reported, not
+  // part of the status: docs/scp_subproblem.md, "The flown path").
+  traj.extra["flown"] = flown_status_word(info.flown_status);
+  traj.extra["flown_min_h"] = info.flown_min_h;
+  traj.extra["flown_repairs"] = info.flown_repairs;
   return traj;
 }
 

@@ -35,6 +35,7 @@ long long runtime_workspace_bytes(const ScpStructure& st, long long qp_workspace
   constexpr long long kQpSettings = 64;  // int, 6 doubles, 2 ints
   constexpr long long kPoint = 13 * 8;   // tg_point: 13 doubles
   constexpr long long kStartShapes = 21; // TG_START_SHAPES of tg_scp.c
+  constexpr long long kFlownScratch = 9 * (64 + 1);  // TG_FLOWN_SCRATCH_DOUBLES of tg_flown_path.h
   // The union of tg_qp_workspace and, over its private part (from
   // TG_QP_SCRATCH_OFFSET: after x y z s, doubles), the loop's scratch
   // between solves (tg_scp_scratch).
@@ -43,6 +44,7 @@ long long runtime_workspace_bytes(const ScpStructure& st, long long qp_workspace
   scratch.doubles(at_least_one(qp.n));      // scratch_x
   scratch.doubles(nt);                      // t_keep
   scratch.add(kPoint * nt, 8);              // check_points
+  scratch.doubles(kFlownScratch);           // flown (tg_flown_path.h)
   const long long results = 8 * (at_least_one(qp.n) + at_least_one(qp.p) + 2 * at_least_one(qp.m));
   StructLayout region;
   region.add(std::max(qp_workspace_bytes, results + scratch.size()), 8);
@@ -66,6 +68,10 @@ long long runtime_workspace_bytes(const ScpStructure& st, long long qp_workspace
   s.doubles(at_least_one(st.capacity));    // obs_level
   s.doubles(at_least_one(st.capacity));    // slot_margin
   s.add(at_least_one(st.capacity), 1);     // slot_class
+  s.doubles(at_least_one(st.capacity));    // flown_h
+  s.doubles(at_least_one(st.capacity));    // level_extra
+  s.doubles(3 * nt);                       // rpts
+  s.doubles(nt);                           // rv
   s.ints(3);                     // qp_budget, qp_max_per_solve, budget_spent
   return s.size();
 }
