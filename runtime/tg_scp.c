@@ -93,7 +93,10 @@
  * solve only, at most TG_FLOWN_EXTRA_MAX above the spec's level) to the
  * plan's own smallest clearance of that obstacle plus the flown deficit plus
  * TG_FLOWN_PAD, and goes on with the SCP from that point under the raised
- * levels; what it verifies there also holds at the spec's levels. */
+ * levels (feasibility projections first, kept while they lower the worst
+ * violation; no restart from another start shape: a stall ends the round;
+ * then the cost passes of the settings); what it verifies there also holds
+ * at the spec's levels, and is flown again. */
 #ifndef TG_FLOWN_ROUNDS
 #define TG_FLOWN_ROUNDS 3
 #endif
@@ -101,6 +104,16 @@
 #define TG_FLOWN_PAD 0.05
 #endif
 #define TG_FLOWN_EXTRA_MAX 5.0
+/* Cost passes after a repair round's first verified point (they may bring
+ * the plan back towards the obstacle, down to the raised level). */
+#ifndef TG_FLOWN_COST_PASSES
+#define TG_FLOWN_COST_PASSES TG_MAX_COST_PASSES
+#endif
+/* A repair round's projection is kept when it cuts the worst violation by
+ * this factor (TG_POLISH_FACTOR otherwise). */
+#ifndef TG_FLOWN_POLISH_FACTOR
+#define TG_FLOWN_POLISH_FACTOR 1.0
+#endif
 /* A raised level stays this far below the start's (and a stationary
  * obstacle's goal) clearance, which no plan can exceed. */
 #define TG_FLOWN_END_GAP 1e-3
@@ -1062,6 +1075,7 @@ typedef struct {
   /* the flown-path check of the returned point (tg_solve_info) */
   int flown_status, flown_rounds;
   double flown_min_h;
+  int repairing; /* a flown repair round: projections from the start, no restarts */
 } tg_loop;
 
 /* What a phase asks of the loop after it. */
@@ -1173,7 +1187,8 @@ static void projection_step(tg_loop *L) {
   if (L->ok) {
     L->step = take_trial(ws);
     tg_evaluate(&L->prm, L->sc, ws->tpts, ws->tv, ws->scratch_t, NULL, &L->trial);
-    L->ok = evaluation_usable(&L->trial) && L->trial.worst < TG_POLISH_FACTOR * L->truth.worst;
+    L->ok = evaluation_usable(&L->trial) &&
+            L->trial.worst < (L->repairing ? TG_FLOWN_POLISH_FACTOR : TG_POLISH_FACTOR) * L->truth.worst;
   }
   if (L->ok) {
     accept_trial(ws);
@@ -1387,7 +1402,7 @@ static void start_attempt(tg_loop *L) {
  * of the obstacles, keeping the best point so far; no restart once a
  * verified point exists. */
 static void restart_if_stalled(tg_loop *L) {
-  if (L->stalled && !L->stopped && L->have_feasible) L->stopped = 1;
+  if (L->stalled && !L->stopped && (L->have_feasible || L->repairing)) L->stopped = 1;
   if (!L->stalled || L->stopped) return;
   if (L->attempt + 1 < TG_MAX_ATTEMPTS) {
     ++L->attempt;
@@ -1397,6 +1412,13 @@ static void restart_if_stalled(tg_loop *L) {
   } else {
     L->stopped = 1;
   }
+}
+
+/* Feasibility projections now? Near feasibility; and in a flown repair
+ * round whenever they are on: its start is verified but for the raised
+ * levels, which a cost-free projection reaches fastest. */
+static int polish_now(const tg_loop *L) {
+  return L->polish && (L->truth.worst <= TG_POLISH_START || L->repairing);
 }
 
 /* The loop: each pass solves one QP (two with the second-order correction);
@@ -1410,13 +1432,13 @@ static void run_loop(tg_loop *L) {
     L->ok = 1;
     L->stalled = L->soc_used = 0;
     if (!L->polish && L->truth.worst < 0.5 * L->polish_failed_at) L->polish = 1;
-    if (L->cost_phase && !L->cost_step && !(L->polish && L->truth.worst <= TG_POLISH_START)) break;
+    if (L->cost_phase && !L->cost_step && !polish_now(L)) break;
     if (L->cost_step) {
       next = cost_pass_step(L);
       if (next == TG_PASS_END) break;
       continue;
     }
-    if (L->polish && L->truth.worst <= TG_POLISH_START) projection_step(L);
+    if (polish_now(L)) projection_step(L);
     else trust_region_step(L);
     detect_stall(L);
     keep_best(L);
@@ -1522,11 +1544,12 @@ static void flown_repair(tg_loop *L) {
     L->stopped = 0;
     L->status = TG_STATUS_ITERATION_LIMIT;
     L->cost_phase = L->cost_step = 0;
-    L->cost_passes = L->set.cost_passes;
+    L->cost_passes = L->set.cost_passes < TG_FLOWN_COST_PASSES ? L->set.cost_passes : TG_FLOWN_COST_PASSES;
     L->polish = 1;
     L->radius = L->set.trust_radius;
     L->attempt_iterations = TG_FREE_STEPS + 1; /* ratio-tested steps: it starts verified */
     L->slow = L->flat = L->attempt_steps = 0;
+    L->repairing = 1;
     tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->truth);
     L->best_worst = L->truth.worst;
     memcpy(ws->bpts, ws->pts, sizeof ws->pts);
@@ -1541,6 +1564,7 @@ static void flown_repair(tg_loop *L) {
       kept_status = L->flown_status;
     }
   }
+  L->repairing = 0;
   L->prm.level_extra = NULL; /* the claim is judged at the spec's levels */
   if (!clear) {
     memcpy(ws->fpts, ws->rpts, sizeof ws->fpts);
