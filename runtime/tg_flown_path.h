@@ -39,7 +39,7 @@ extern "C" {
 #define TG_FLOWN_STEP 0.025    /* s: the longest RK4 step while n_i <= TG_FLOWN_MAX_STEPS */
 #define TG_FLOWN_MAX_STEPS 64  /* RK4 steps per segment at most */
 #define TG_FLOWN_GRID 4        /* samples per step of the minimum search: s = k / TG_FLOWN_GRID */
-#define TG_FLOWN_GOLDEN_STEPS 30
+#define TG_FLOWN_GOLDEN_STEPS 20 /* 0.618^20 of a half step: ~1e-5 m */
 /* Scratch of one call, doubles: per state of a segment (x y z v gamma psi and
  * its velocity dx/dt, dy/dt, dz/dt). */
 #define TG_FLOWN_SCRATCH_DOUBLES (9 * (TG_FLOWN_MAX_STEPS + 1))

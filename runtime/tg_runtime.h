@@ -23,7 +23,11 @@
  * callgrind). The QP terms exist for the Cortex-M7 too (_M7, exact under
  * QEMU); the runtime's own work has not been measured there (it calls libm).
  * Both are calibrated measurements, not proofs: docs/benchmarks.md,
- * "Worst-case instruction counts". */
+ * "Worst-case instruction counts". Not yet in the runtime's terms: the
+ * flown-path checks after the loop (at most TG_FLOWN_ROUNDS + 1 = 4 per
+ * solve; measured up to 5.3 M instructions each, host -O2, ascent_n30 with 20
+ * obstacles; docs/scp_subproblem.md, "The flown path"); the QPs of a repair
+ * round are within Q and B. */
 #ifndef TG_RUNTIME_H
 #define TG_RUNTIME_H
 
@@ -51,7 +55,7 @@ enum {
 #define TG_FLOWN_CLEAR_LEVEL 0.02
 /* Below this the flown minimum is computed exactly (the path's steps within
  * it of an obstacle are searched), above it only bounded. */
-#define TG_FLOWN_SCREEN_LEVEL 0.5
+#define TG_FLOWN_SCREEN_LEVEL 0.25
 enum {
   TG_FLOWN_UNCHECKED = 0, /* the answer is not feasible: not flown */
   TG_FLOWN_CLEAR = 1,     /* flown min h >= TG_FLOWN_CLEAR_LEVEL */
