@@ -25,7 +25,7 @@
  * Both are calibrated measurements, not proofs: docs/benchmarks.md,
  * "Worst-case instruction counts". Not yet in the runtime's terms: the
  * flown-path checks after the loop (at most TG_FLOWN_ROUNDS + 1 = 4 per
- * solve; measured up to 5.3 M instructions each, host -O2, ascent_n30 with 20
+ * solve; measured up to 2.1 M instructions each, host -O2, ascent_n30 with 20
  * obstacles; docs/scp_subproblem.md, "The flown path"); the QPs of a repair
  * round are within Q and B. */
 #ifndef TG_RUNTIME_H

@@ -182,3 +182,29 @@ TEST_CASE("flown path of a trimmed straight flight and of a breakdown", "[runtim
   tg_flown_path(&veh, dive, pts.data(), 3, &o, 1, 5.0, per.data(), scratch.data(), &f);
   if (f.ok) CHECK_FALSE(std::isnan(f.min_h));
 }
+
+TEST_CASE("what the runtime reports of the flown path is what the verifier finds", "[runtime][flown]") {
+  // Seeds whose first verified point's flown path came within h < 0.02 of a
+  // body (Monte Carlo 1..2000): 968 is repaired in one round; 1854's round
+  // stalls, so its answer stays feasible (formats.md's claim) with the flown
+  // entry reported, never hidden.
+  const Spec spec = rt_test::default_spec();
+  for (unsigned long long seed : {968ULL, 1854ULL}) {
+    const Solved s = solve_seed(seed);
+    INFO("seed " << seed << " flown_status " << s.info.flown_status << " min h " << s.info.flown_min_h);
+    REQUIRE(s.status == TG_STATUS_FEASIBLE);
+    const VerifyReport rep = verify_trajectory(spec, s.scenario, rt_test::to_trajectory(s.points, s.info));
+    CHECK(rep.feasible);
+    REQUIRE(rep.flown.computed);
+    CHECK(s.info.flown_repairs >= 1);
+    if (s.info.flown_status == TG_FLOWN_CLEAR) {
+      CHECK_FALSE(rep.flown.enters);
+      CHECK(rep.flown.min_h >= TG_FLOWN_CLEAR_LEVEL - 1e-5);
+    } else {
+      // not clear: the figure it reports is the verifier's flown minimum
+      CHECK((s.info.flown_status == TG_FLOWN_NEAR || s.info.flown_status == TG_FLOWN_ENTERS));
+      CHECK(s.info.flown_min_h == Approx(rep.flown.min_h).margin(1e-5));
+      CHECK((s.info.flown_status == TG_FLOWN_ENTERS) == rep.flown.enters);
+    }
+  }
+}
