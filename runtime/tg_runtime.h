@@ -23,7 +23,11 @@
  * callgrind). The QP terms exist for the Cortex-M7 too (_M7, exact under
  * QEMU); the runtime's own work has not been measured there (it calls libm).
  * Both are calibrated measurements, not proofs: docs/benchmarks.md,
- * "Worst-case instruction counts". */
+ * "Worst-case instruction counts". Not yet in the runtime's terms: the
+ * flown-path checks after the loop (at most TG_FLOWN_ROUNDS + 1 = 4 per
+ * solve; measured up to 2.1 M instructions each, host -O2, ascent_n30 with 20
+ * obstacles; docs/scp_subproblem.md, "The flown path"); the QPs of a repair
+ * round are within Q and B. */
 #ifndef TG_RUNTIME_H
 #define TG_RUNTIME_H
 
@@ -41,6 +45,23 @@ enum {
   TG_STATUS_QP_FAILURE = 3,      /* the QP solver failed even with a tiny trust region */
   TG_STATUS_BAD_INPUT = 4        /* NULL pointer, or a scenario or settings outside the
                                     rules of tg_check_input (NaN/Inf, ranges, capacity) */
+};
+
+/* The flown-path check of a feasible answer (docs/scp_subproblem.md, "The
+ * flown path"): the plan flown open loop (Eq. 1, the recovered controls held
+ * on each segment, runtime/tg_flown_path.h) must keep h >= TG_FLOWN_CLEAR_LEVEL
+ * from every obstacle, else the runtime repairs it (raised clearance levels,
+ * a bounded number of rounds); tg_solve_info.flown_status says how it ended. */
+#define TG_FLOWN_CLEAR_LEVEL 0.02
+/* Below this the flown minimum is computed exactly (the path's steps within
+ * it of an obstacle are searched), above it only bounded. */
+#define TG_FLOWN_SCREEN_LEVEL 0.25
+enum {
+  TG_FLOWN_UNCHECKED = 0, /* the answer is not feasible: not flown */
+  TG_FLOWN_CLEAR = 1,     /* flown min h >= TG_FLOWN_CLEAR_LEVEL */
+  TG_FLOWN_NEAR = 2,      /* 0 <= flown min h < TG_FLOWN_CLEAR_LEVEL: outside every body, no repair got clear */
+  TG_FLOWN_ENTERS = 3,    /* flown min h < 0: the flown path enters a body, no repair got clear */
+  TG_FLOWN_BROKE = 4      /* Eq. 1 broke down on the way (or a NaN) */
 };
 
 /* Tunables of the SCP loop; defaults from the spec (tg_layout.h). */
