@@ -996,14 +996,13 @@ static int claim_holds(const tg_evaluation *e, const tg_point *pts, int recovere
   return points_finite(pts) && controls_within_bounds(pts);
 }
 
-/* The final check (formats.md tolerance plus the recovered controls) of
- * the point (pts, vv) whose evaluation is e: the only ground for "feasible". */
-static int passes_final_check(tg_scp_workspace *ws, const tg_scenario *sc, const double *pts,
-                              const double *vv, const tg_evaluation *e) {
-  tg_vehicle veh;
+/* The point (pts, vv) as trajectory points in the final check's scratch,
+ * with the times and controls tg_recover gives them; returns its status. */
+static int recover_check_points(tg_scp_workspace *ws, const tg_scenario *sc, const double *pts,
+                                const double *vv) {
   tg_scp_scratch *scr = &ws->u.between_solves.s;
+  tg_vehicle veh;
   int i;
-  if (!(e->worst <= 1e-6)) return 0;
   memset(scr->check_points, 0, sizeof scr->check_points);
   for (i = 0; i < TG_NT; ++i) {
     scr->check_points[i].x = pts[3 * i];
@@ -1012,9 +1011,16 @@ static int passes_final_check(tg_scp_workspace *ws, const tg_scenario *sc, const
     scr->check_points[i].v = vv[i];
   }
   tg_spec_vehicle(&veh);
-  if (tg_recover(scr->check_points, TG_NT, &veh, sc->start[4], sc->start[5]) != TG_RECOVER_OK)
-    return 0;
-  return controls_within_bounds(scr->check_points);
+  return tg_recover(scr->check_points, TG_NT, &veh, sc->start[4], sc->start[5]);
+}
+
+/* The final check (formats.md tolerance plus the recovered controls) of
+ * the point (pts, vv) whose evaluation is e: the only ground for "feasible". */
+static int passes_final_check(tg_scp_workspace *ws, const tg_scenario *sc, const double *pts,
+                              const double *vv, const tg_evaluation *e) {
+  if (!(e->worst <= 1e-6)) return 0;
+  if (recover_check_points(ws, sc, pts, vv) != TG_RECOVER_OK) return 0;
+  return controls_within_bounds(ws->u.between_solves.s.check_points);
 }
 
 /* One QP solve of the loop, counted and shown to the observer. Returns the
@@ -1463,16 +1469,8 @@ static int flown_clear(tg_scp_workspace *ws, const tg_scenario *sc, const double
   tg_scp_scratch *scr = &ws->u.between_solves.s;
   tg_flown_summary fs;
   tg_vehicle veh;
-  int i;
-  memset(scr->check_points, 0, sizeof scr->check_points);
-  for (i = 0; i < TG_NT; ++i) {
-    scr->check_points[i].x = pts[3 * i];
-    scr->check_points[i].y = pts[3 * i + 1];
-    scr->check_points[i].z = pts[3 * i + 2];
-    scr->check_points[i].v = vv[i];
-  }
+  (void)recover_check_points(ws, sc, pts, vv); /* a verified point: its recovery passed the final check */
   tg_spec_vehicle(&veh);
-  tg_recover(scr->check_points, TG_NT, &veh, sc->start[4], sc->start[5]);
   tg_flown_path(&veh, sc->start, scr->check_points, TG_NT, sc->obstacles, sc->n_obstacles,
                 TG_FLOWN_SCREEN_LEVEL, ws->flown_h, scr->flown, &fs);
   *min_h = fs.min_h < TG_FLOWN_SCREEN_LEVEL || tg_is_nan(fs.min_h) ? fs.min_h : TG_FLOWN_SCREEN_LEVEL;
