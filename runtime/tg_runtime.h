@@ -18,16 +18,17 @@
  * Q times the per-QP limit), the QP at its default refinement and scaling:
  *     TG_RUNTIME_WCET_START_INSTR_HOST + TG_RUNTIME_WCET_FINISH_INSTR_HOST
  *   + (Q - 1) TG_RUNTIME_WCET_PER_QP_INSTR_HOST          (the runtime's own work)
+ *   + (TG_FLOWN_ROUNDS + 1) TG_RUNTIME_WCET_FLOWN_CHECK_INSTR_HOST  (flown checks)
  *   + Q TG_QP_WCET_OVERHEAD_INSTR_HOST + B TG_QP_WCET_ITERATION_INSTR_HOST  (the QPs)
  * (macros of the spec's tg_layout.h and tg_qp.h; host x86-64 gcc 12.2 -O2,
  * callgrind). The QP terms exist for the Cortex-M7 too (_M7, exact under
  * QEMU); the runtime's own work has not been measured there (it calls libm).
  * Both are calibrated measurements, not proofs: docs/benchmarks.md,
- * "Worst-case instruction counts". Not yet in the runtime's terms: the
- * flown-path checks after the loop (at most TG_FLOWN_ROUNDS + 1 = 4 per
- * solve; measured up to 2.1 M instructions each, host -O2, ascent_n30 with 20
- * obstacles; docs/scp_subproblem.md, "The flown path"); the QPs of a repair
- * round are within Q and B. */
+ * "Worst-case instruction counts". The flown-check term is a bound from the
+ * check's loop bounds (every pair searched), ~500x what a check takes with
+ * its screen (measured 1.9-2.1 M, ascent_n30 with 20 obstacles:
+ * docs/scp_subproblem.md, "The flown path"); the QPs of a repair round are
+ * within Q and B. */
 #ifndef TG_RUNTIME_H
 #define TG_RUNTIME_H
 
@@ -56,6 +57,10 @@ enum {
 /* Below this the flown minimum is computed exactly (the path's steps within
  * it of an obstacle are searched), above it only bounded. */
 #define TG_FLOWN_SCREEN_LEVEL 0.25
+/* Repair rounds at most (each one more check after the first). */
+#ifndef TG_FLOWN_ROUNDS
+#define TG_FLOWN_ROUNDS 3
+#endif
 enum {
   TG_FLOWN_UNCHECKED = 0, /* the answer is not feasible: not flown */
   TG_FLOWN_CLEAR = 1,     /* flown min h >= TG_FLOWN_CLEAR_LEVEL */

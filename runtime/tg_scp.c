@@ -97,9 +97,7 @@
  * violation; no restart from another start shape: a stall ends the round;
  * then the cost passes of the settings); what it verifies there also holds
  * at the spec's levels, and is flown again. */
-#ifndef TG_FLOWN_ROUNDS
-#define TG_FLOWN_ROUNDS 3
-#endif
+/* TG_FLOWN_ROUNDS: tg_runtime.h (the WCET composition counts its checks). */
 #ifndef TG_FLOWN_PAD
 #define TG_FLOWN_PAD 0.05
 #endif

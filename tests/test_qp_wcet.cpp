@@ -9,11 +9,13 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -68,6 +70,29 @@ TEST_CASE("the emitted worst-case instruction counts bound the measured ones", "
   }
 }
 
+// The largest unit costs of bench/results/wcet_flown.txt (a markdown table:
+// ... | instructions | per step | per pair |).
+struct FlownUnitCosts {
+  double step = 0, pair = 0;
+};
+FlownUnitCosts flown_unit_costs() {
+  std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/bench/results/wcet_flown.txt");
+  FlownUnitCosts c;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, '|')) cells.push_back(cell);
+    if (cells.size() < 10 || cells[1].find_first_of("0123456789") == std::string::npos) continue;
+    if (cells[8].find('-') == std::string::npos) c.step = std::max(c.step, std::stod(cells[8]));
+    if (cells[9].find('-') == std::string::npos) c.pair = std::max(c.pair, std::stod(cells[9]));
+  }
+  REQUIRE(c.step > 0);
+  REQUIRE(c.pair > 0);
+  return c;
+}
+
 TEST_CASE("the runtime's worst-case instruction counts bound the measured ones", "[qp][wcet]") {
   std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/bench/results/wcet_runtime.json");
   REQUIRE(in);
@@ -84,7 +109,7 @@ TEST_CASE("the runtime's worst-case instruction counts bound the measured ones",
     const std::regex def(R"(#define TG_RUNTIME_WCET_([A-Z_]+)_INSTR_HOST ([0-9]+))");
     for (auto it = std::sregex_iterator(s.begin(), s.end(), def); it != std::sregex_iterator(); ++it)
       macros[(*it)[1].str()] = std::stoll((*it)[2].str());
-    REQUIRE(macros.size() == 3);
+    REQUIRE(macros.size() == 4);
     const auto& e = spec.at("emitted");
     const auto& m = spec.at("measured");
     CHECK(macros.at("START") == e.at("start").get<long long>());
@@ -94,5 +119,15 @@ TEST_CASE("the runtime's worst-case instruction counts bound the measured ones",
     CHECK(macros.at("PER_QP") >= m.at("between_max").get<long long>());
     CHECK(macros.at("FINISH") >= m.at("finish_max").get<long long>());
     CHECK(spec.at("worst_solve_over_bound").get<double>() <= 1.0);
+    // The flown check: its loop-bound worst case at the unit costs measured
+    // by bench/flown_wcet/run.sh (bench/results/wcet_flown.txt), plus the
+    // finish term for its recovery.
+    std::ifstream spec_file(std::string(TRAJGEN_SOURCE_DIR) + "/problems/" + name + ".json");
+    REQUIRE(spec_file);
+    const nlohmann::json sj = nlohmann::json::parse(spec_file);
+    const double steps = 64.0 * (sj.at("points").get<int>() + 1);
+    const double worst = flown_unit_costs().step * steps +
+                         flown_unit_costs().pair * steps * sj.at("obstacle_capacity").get<int>();
+    CHECK(macros.at("FLOWN_CHECK") >= static_cast<long long>(worst) + macros.at("FINISH"));
   }
 }

@@ -28,6 +28,12 @@
 #define TG_RUNTIME_WCET_START_INSTR_HOST 19572667
 #define TG_RUNTIME_WCET_PER_QP_INSTR_HOST 16308979
 #define TG_RUNTIME_WCET_FINISH_INSTR_HOST 7347819
+/* One flown-path check with its recovery (tg_runtime.h: at most
+ * TG_FLOWN_ROUNDS + 1 per solve), from its loop bounds: every segment at
+ * TG_FLOWN_MAX_STEPS steps, every (step, obstacle) pair searched, at unit
+ * costs measured by bench/flown_wcet/run.sh, times 1.25, plus the finish
+ * term for the recovery. Typical checks take ~1 % of it (the screen). */
+#define TG_RUNTIME_WCET_FLOWN_CHECK_INSTR_HOST 521395819
 #define TG_NW 60
 #define TG_N_SLACKS 46
 #define TG_NVAR 121

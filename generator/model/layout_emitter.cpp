@@ -61,6 +61,12 @@ void emit_layout(const Spec& spec, const ScpStructure& st, long long runtime_wor
     defi("TG_RUNTIME_WCET_START_INSTR_HOST", w.start);
     defi("TG_RUNTIME_WCET_PER_QP_INSTR_HOST", w.per_qp);
     defi("TG_RUNTIME_WCET_FINISH_INSTR_HOST", w.finish);
+    h << "/* One flown-path check with its recovery (tg_runtime.h: at most\n"
+         " * TG_FLOWN_ROUNDS + 1 per solve), from its loop bounds: every segment at\n"
+         " * TG_FLOWN_MAX_STEPS steps, every (step, obstacle) pair searched, at unit\n"
+         " * costs measured by bench/flown_wcet/run.sh, times 1.25, plus the finish\n"
+         " * term for the recovery. Typical checks take ~1 % of it (the screen). */\n";
+    defi("TG_RUNTIME_WCET_FLOWN_CHECK_INSTR_HOST", w.flown_check);
   }
   defi("TG_NW", 4 * st.points);
   defi("TG_N_SLACKS", st.n_slacks());

@@ -22,6 +22,13 @@ constexpr Affine kStart = {6439671, 27435.9}, kPerQp = {4700439, 24841.5}, kFini
 // exit search run data-dependent, bounded loops): a margin on top.
 constexpr double kSafety = 1.25;
 
+// The flown-path check's unit costs, host instructions
+// (bench/results/wcet_flown.txt, bench/flown_wcet/run.sh): an RK4 step
+// 1,524.5, a searched (step, obstacle) pair at most 19,880.5 (its grid and
+// golden-section clearance evaluations); rounded up. Steps per segment at
+// most TG_FLOWN_MAX_STEPS (64).
+constexpr double kFlownStep = 1600, kFlownPair = 20000, kFlownMaxSteps = 64;
+
 long long bound(const Affine& c, double size) {
   return static_cast<long long>(std::ceil(kSafety * (c.a + c.b * size)));
 }
@@ -34,6 +41,9 @@ RuntimeWcet runtime_wcet_host(int points, int capacity) {
   w.start = bound(kStart, size);
   w.per_qp = bound(kPerQp, size);
   w.finish = bound(kFinish, size);
+  const double steps = kFlownMaxSteps * (points + 1.0);
+  w.flown_check =
+      static_cast<long long>(std::ceil(kSafety * (kFlownStep * steps + kFlownPair * steps * capacity))) + w.finish;
   return w;
 }
 

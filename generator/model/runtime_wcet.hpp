@@ -11,6 +11,11 @@ struct RuntimeWcet {
   long long start = 0;   // tg_solve_with up to its first QP: input checks, start shapes, first QP assembled
   long long per_qp = 0;  // between two QP solves: one pass's evaluations, checks, restart, next QP assembled
   long long finish = 0;  // after the last QP: best point, recovery, final evaluation
+  // One flown-path check (runtime/tg_flown_path.h) with the recovery before
+  // it: from its loop bounds, every segment at TG_FLOWN_MAX_STEPS steps and
+  // every (step, obstacle) pair searched, at unit costs measured by
+  // bench/flown_wcet/run.sh, plus `finish` for the recovery (finish holds one).
+  long long flown_check = 0;
 };
 
 RuntimeWcet runtime_wcet_host(int points, int capacity);
