@@ -61,10 +61,13 @@ trajgen_component(spec trajgen_common)
 # runtime's to the bit, on every platform.
 target_sources(trajgen_spec PRIVATE ${PROJECT_SOURCE_DIR}/runtime/tg_math.c)
 target_include_directories(trajgen_spec PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
-trajgen_component(model trajgen_spec trajgen_qp)
+# emit/: what every generated folder shares, whatever the problem family
+# (the QP solver's options, tg_names.h, position tables, report.json).
+trajgen_component(emit trajgen_spec trajgen_qp)
+trajgen_component(model trajgen_spec trajgen_qp trajgen_emit)
 # ocp/: the pseudospectral optimal-control problem of problem.md Sec. 4
 # (LGL collocation; docs/ocp.md), the generator's second problem family.
-trajgen_component(ocp trajgen_spec trajgen_qp)
+trajgen_component(ocp trajgen_spec trajgen_qp trajgen_emit)
 trajgen_component(verify trajgen_spec)
 
 # host/: the compiled runtime in the host (RuntimeLibrary: generate, compile,
@@ -79,7 +82,7 @@ target_include_directories(trajgen_host PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generator/cli/*.cpp)
 list(REMOVE_ITEM cli_srcs ${PROJECT_SOURCE_DIR}/generator/cli/main.cpp)
 add_library(trajgen_cli STATIC ${cli_srcs})
-target_link_libraries(trajgen_cli PUBLIC trajgen_host trajgen_verify)
+target_link_libraries(trajgen_cli PUBLIC trajgen_host trajgen_verify trajgen_ocp)
 target_compile_options(trajgen_cli PRIVATE -Wall -Wextra)
 add_executable(trajgen ${PROJECT_SOURCE_DIR}/generator/cli/main.cpp)
 target_link_libraries(trajgen PRIVATE trajgen_cli)

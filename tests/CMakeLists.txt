@@ -26,8 +26,8 @@ foreach(src ${test_srcs})
     target_link_libraries(${name} PRIVATE trajgen_qp)
   elseif(component STREQUAL "spec")
     target_link_libraries(${name} PRIVATE trajgen_spec)
-  elseif(component STREQUAL "model")
-    target_link_libraries(${name} PRIVATE trajgen_model)
+  elseif(component STREQUAL "model")  # the generated folders of both problem families
+    target_link_libraries(${name} PRIVATE trajgen_model trajgen_ocp)
   elseif(component STREQUAL "ocp")  # the generator's LGL grid and the runtime's OCP functions
     target_link_libraries(${name} PRIVATE trajgen_ocp)
     if(TARGET trajgen_runtime)

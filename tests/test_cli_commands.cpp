@@ -2,7 +2,10 @@
 // half-written, a full solve verified by check, and same input -> same bytes.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
+#include <tuple>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -62,14 +65,14 @@ TEST_CASE("generate refuses a bad spec, names the field, writes nothing") {
 }
 
 TEST_CASE("the geometric commands refuse an ocp_lgl spec for now, naming its kind, writing nothing") {
-  // problems/ocp_n30.json is parsed and validated (docs/ocp.md); its
-  // generator and solver are the next steps of issue 11.
+  // problems/ocp_n30.json is parsed, validated and generated (docs/ocp.md);
+  // its solver is the next step of issue 11.
   const std::string ocp = std::string(TRAJGEN_SOURCE_DIR) + "/problems/ocp_n30.json";
   const fs::path dir = scratch("ocpkind");
   for (const std::string command :
-       {"generate " + ocp + " -o " + (dir / "out").string(),
-        "solve " + ocp + " " + kScenario + " -o " + (dir / "t.json").string(), "bench " + ocp + " --count 1",
-        "library " + ocp + " -o " + (dir / "lib.so").string()}) {
+       {"solve " + ocp + " " + kScenario + " -o " + (dir / "t.json").string(), "bench " + ocp + " --count 1",
+        "library " + ocp + " -o " + (dir / "lib.so").string(),
+        "check " + ocp + " " + kScenario + " " + (dir / "t.json").string(), "bench-qp " + ocp}) {
     const Run r = run(command);
     INFO(command << "\n" << r.output);
     CHECK(r.exit_code == 2);
@@ -77,6 +80,58 @@ TEST_CASE("the geometric commands refuse an ocp_lgl spec for now, naming its kin
     CHECK(r.output.find("not implemented yet") != std::string::npos);
   }
   CHECK(fs::is_empty(dir));
+}
+
+TEST_CASE("generate takes an ocp_lgl spec: the OCP's folder, the same bytes as committed") {
+  const std::string ocp = std::string(TRAJGEN_SOURCE_DIR) + "/problems/ocp_n30.json";
+  const fs::path dir = scratch("ocpgen");
+  const Run r = run("generate " + ocp + " -o " + (dir / "out").string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("ocp_n30: wrote") != std::string::npos);
+  CHECK(r.output.find("31 LGL nodes") != std::string::npos);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir / "out")) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  CHECK(names == std::vector<std::string>{"report.json", "tg_names.h", "tg_ocp_layout.c", "tg_ocp_layout.h",
+                                          "tg_qp.c", "tg_qp.h", "trajgen_ocp_solver.h"});
+  const fs::path committed = fs::path(TRAJGEN_SOURCE_DIR) / "generated" / "ocp_n30";
+  for (const std::string& f : names) {
+    INFO(f);
+    CHECK(slurp(dir / "out" / f) == slurp(committed / f));
+  }
+  // Regenerating over it (and over a geometric folder) replaces it whole.
+  const Run again = run("generate " + ocp + " -o " + (dir / "out").string());
+  CHECK(again.exit_code == 0);
+  const Run geometric = run("generate " + kSpec + " -o " + (dir / "out").string());
+  CHECK(geometric.exit_code == 0);
+  CHECK_FALSE(fs::exists(dir / "out" / "tg_ocp_layout.h"));
+  const Run back = run("generate " + ocp + " -o " + (dir / "out").string());
+  CHECK(back.exit_code == 0);
+  CHECK_FALSE(fs::exists(dir / "out" / "tg_layout.h"));
+  CHECK(fs::exists(dir / "out" / "tg_ocp_layout.h"));
+}
+
+TEST_CASE("generate refuses a bad ocp_lgl spec, naming the field, writing nothing") {
+  const std::string ocp = std::string(TRAJGEN_SOURCE_DIR) + "/problems/ocp_n30.json";
+  const fs::path dir = scratch("badocp");
+  for (const auto& [pointer, value, field] :
+       {std::tuple{"/nodes", nlohmann::json(1), std::string("nodes")},
+        std::tuple{"/final_time/lo", nlohmann::json(-1.0), std::string("final_time.lo")},
+        std::tuple{"/vehicle/mass", nlohmann::json(-1.0), std::string("vehicle.mass")},
+        std::tuple{"/scp/defect_tolerance", nlohmann::json("x"), std::string("scp.defect_tolerance")}}) {
+    nlohmann::json spec = nlohmann::json::parse(slurp(ocp));
+    spec[nlohmann::json::json_pointer(pointer)] = value;
+    std::ofstream(dir / "bad.json") << spec.dump();
+    const Run r = run("generate " + (dir / "bad.json").string() + " -o " + (dir / "out").string());
+    INFO(pointer << "\n" << r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("bad.json: " + field + ":") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+    int entries = 0;
+    for (const auto& e : fs::directory_iterator(dir)) entries += (e.path().filename() != "bad.json");
+    CHECK(entries == 0);
+  }
 }
 
 TEST_CASE("solve refuses a bad scenario and writes no trajectory") {

@@ -2,18 +2,16 @@
 #pragma once
 #include <filesystem>
 #include <string>
-#include "qp/qp_emitter.hpp"
+#include "emit/spec_folder.hpp"
 #include "spec/spec.hpp"
 
 namespace trajgen {
 
-struct GenerateReport {
+// The QP's sizes and factor (emit/spec_folder.hpp) and the spec's.
+struct GenerateReport : QpReport {
   std::string name;
   int points = 0, obstacle_capacity = 0, obstacle_slots = 0, segment_slots = 0;
   long long runtime_workspace_bytes = 0;  // sizeof(tg_scp_workspace), modelled
-  int n = 0, p = 0, m = 0;
-  int p_nnz = 0, a_nnz = 0, g_nnz = 0;
-  FactorReport factor;
 };
 
 // Writes <dir>/tg_layout.{h,c}, <dir>/tg_qp.{h,c}, <dir>/tg_names.h,

@@ -27,6 +27,15 @@ inline constexpr int kStates = 6;    // x y z v gamma psi
 inline constexpr int kControls = 3;  // a omega_gamma omega_psi
 inline constexpr int kNodeUnknowns = kStates + kControls;
 inline constexpr int kControlRows = 6;  // tg_ocp_node_control_rows, in its order
+// Local variables of a clearance row: the node's x y z, t_f, its slack.
+inline constexpr int kClearanceLocals = 5;
+namespace clearance_local {
+inline constexpr int kPoint = 0, kFinalTime = 3, kSlack = 4;
+}
+// Local variables of a control row: the node's 9 unknowns (X_i, U_i, in
+// node_variable's order), then its slack.
+inline constexpr int kControlLocals = kNodeUnknowns + 1;
+inline constexpr int kControlLocalSlack = kNodeUnknowns;
 
 struct OcpStructure {
   int nodes = 0;  // N + 1
@@ -51,6 +60,28 @@ struct OcpStructure {
   int row_lower = 0;      // n_primary()
   int row_upper = 0;      // n_primary()
 
+  // Positions in the CSC value arrays (the layout tables: where the runtime
+  // writes each entry), -1 where the entry is structurally zero. Built with
+  // the pattern from the same calls, so the two cannot disagree.
+  // In A:
+  std::vector<int> defect_d_pos;      // [N+1 (i)][N+1 (j)][6 (k)]: D_ij on X_{j,k} in defect (i, k); -1 where D_ij = 0
+  std::vector<int> defect_local_pos;  // [N+1 (i)][6 (k)][9 (local)]: -(t_f/2) df_k/d(X_i, U_i); -1 off f_k's unknowns
+  std::vector<int> defect_tf_pos;     // [N+1][6]: -f_k / 2
+  std::vector<int> defect_nu_plus_pos;   // [N+1][6]: +1
+  std::vector<int> defect_nu_minus_pos;  // [N+1][6]: -1
+  std::vector<int> start_pos;  // [6]: X_0
+  std::vector<int> goal_pos;   // [3]: position of node N
+  // In G:
+  std::vector<int> clearance_pos;  // [N (nodes 1..N)][K][kClearanceLocals]
+  std::vector<int> control_pos;    // [N+1][6][kControlLocals]; -1 off the row's unknowns
+  std::vector<int> slack_pos;      // [n - nu_plus]: "-s <= 0" of every nu and slack
+  std::vector<int> lower_pos;      // [n_primary()]
+  std::vector<int> upper_pos;      // [n_primary()]
+  // In P (upper triangle):
+  std::vector<int> p_diag_pos;   // [n]
+  std::vector<int> p_block_pos;  // [N+1][3][3]: the position block of node i (symmetric: (a, b) and (b, a) alike)
+
+  int n_slacks() const { return pattern.n - nu_plus; }
   // QP variable of state k (0..5) or control kControls + c of node i.
   int node_variable(int i, int local) const { return kNodeUnknowns * i + local; }
 };
