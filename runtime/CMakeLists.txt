@@ -4,6 +4,10 @@
 #                       cmake/TrajgenSolver.cmake), linking trajgen_runtime
 #                       (the spec-independent runtime, built once)
 #   tg_runtime_test     what tests/test_runtime_*.cpp link: ascent_n30
+#   tg_ocp_runtime_ocp_n30  the optimal-control problem's spec-dependent
+#                       runtime (runtime/ocp/, issue 11: its SCP subproblem so
+#                       far) with generated/ocp_n30, for tests/test_ocp_scp.cpp;
+#                       an OCP folder is never built as a geometric runtime
 # Here, unlike for users of the package, the runtime's own sources build
 # with -Wall -Wextra -Wpedantic -Werror, and the generated folder is on the
 # include path of the tests (tg_layout.h, tg_qp.h, tg_names.h).
@@ -29,3 +33,15 @@ endif()
 if(TARGET tg_runtime_ascent_n30)
   add_library(tg_runtime_test ALIAS tg_runtime_ascent_n30)
 endif()
+
+foreach(spec ocp_n30)
+  if(TARGET trajgen_runtime AND EXISTS ${TG_GENERATED_ROOT}/${spec}/trajgen_ocp_solver.h)
+    add_library(tg_ocp_runtime_${spec} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/ocp/tg_ocp_scp.c
+                ${TG_GENERATED_ROOT}/${spec}/tg_qp.c ${TG_GENERATED_ROOT}/${spec}/tg_ocp_layout.c)
+    set_target_properties(tg_ocp_runtime_${spec} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    target_compile_options(tg_ocp_runtime_${spec} PRIVATE ${TG_RUNTIME_WARNINGS})
+    _trajgen_same_bits(tg_ocp_runtime_${spec})
+    target_include_directories(tg_ocp_runtime_${spec} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ocp ${TG_GENERATED_ROOT}/${spec})
+    target_link_libraries(tg_ocp_runtime_${spec} PUBLIC trajgen_runtime)
+  endif()
+endforeach()

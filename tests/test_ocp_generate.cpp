@@ -187,8 +187,10 @@ TEST_CASE("the OCP folder compiles strictly and a C program reads the generator'
   const fs::path dir = scratch("c");
   const fs::path gen = dir / spec.name;
   generate_ocp(spec, gen);
-  const std::string sources = " " + (gen / "tg_qp.c").string() + " " + (gen / "tg_ocp_layout.c").string();
-  const std::string inc = " -I" + source("runtime") + " -I" + gen.string() + " ";
+  // The folder and the OCP's spec-dependent runtime (runtime/ocp/).
+  const std::string sources = " " + (gen / "tg_qp.c").string() + " " + (gen / "tg_ocp_layout.c").string() + " " +
+                              source("runtime/ocp/tg_ocp_scp.c");
+  const std::string inc = " -I" + source("runtime") + " -I" + source("runtime/ocp") + " -I" + gen.string() + " ";
   for (const std::string cc : {"gcc", "clang"}) {
     if (!have(cc)) {
       WARN(cc << " not installed: skipped");
@@ -198,6 +200,13 @@ TEST_CASE("the OCP folder compiles strictly and a C program reads the generator'
                      sources);
     INFO(cc << "\n" << r.output);
     CHECK(r.exit_code == 0);
+  }
+  // Like every runtime source, tg_ocp_scp.c refuses -ffast-math.
+  {
+    const Run r = sh("cd " + dir.string() + " && cc -std=c99 -ffast-math -c" + inc + source("runtime/ocp/tg_ocp_scp.c"));
+    INFO(r.output);
+    CHECK(r.exit_code != 0);
+    CHECK(r.output.find("fast-math") != std::string::npos);
   }
   if (have("cppcheck")) {
     const Run r = sh("cppcheck --quiet --error-exitcode=1 --std=c99 --enable=warning,portability,performance "

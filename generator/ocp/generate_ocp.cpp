@@ -39,6 +39,9 @@ const Table kTables[] = {
 };
 // The LGL tables and the grid made of them.
 const char* const kLglNames[] = {"tg_ocp_lgl_tau", "tg_ocp_lgl_w", "tg_ocp_lgl_d", "tg_ocp_lgl_grid"};
+// The spec-dependent OCP runtime (runtime/ocp/tg_ocp_scp.h).
+const char* const kOcpRuntimeNames[] = {"tg_ocp_default_subproblem", "tg_ocp_assign_slots", "tg_ocp_fill_qp",
+                                        "tg_ocp_unpack"};
 
 std::string double_table(const char* name, const std::vector<double>& values, int per_row) {
   std::vector<std::string> items;
@@ -160,14 +163,18 @@ void emit_ocp_names(const OcpSpec& spec, const OcpStructure& st, long long qp_wo
   const std::string u = upper_name(n);
   const std::string comment =
       " * The spec's C names (docs/architecture.md, \"Names\"): every symbol with\n"
-      " * linkage that this folder defines is tg_x in the sources and " + n + "_x\n"
-      " * in the objects, so that several specs link into one program. Included\n"
-      " * first by tg_qp.h and tg_ocp_layout.h. One spec per translation unit.";
+      " * linkage that this folder and runtime/ocp/tg_ocp_scp.c define is tg_x in\n"
+      " * the sources and " + n + "_x in the objects, so that several specs link\n"
+      " * into one program. Included first by tg_qp.h and tg_ocp_layout.h (and so\n"
+      " * by tg_ocp_scp.h). One spec per translation unit.";
   NameBlock layout{"OCP layout tables and LGL grid (tg_ocp_layout.h)", {}};
   for (const Table& t : kTables) layout.names.push_back(t.name);
   for (const char* s : kLglNames) layout.names.push_back(s);
+  NameBlock runtime{"OCP runtime (runtime/ocp/tg_ocp_scp.h)", {}};
+  for (const char* s : kOcpRuntimeNames) runtime.names.push_back(s);
   write_emitted_file(dir / "tg_names.h",
-                     names_header_text(n, comment, {NameBlock{"QP solver (tg_qp.h)", qp_solver_symbol_names()}, layout},
+                     names_header_text(n, comment,
+                                       {NameBlock{"QP solver (tg_qp.h)", qp_solver_symbol_names()}, layout, runtime},
                                        "trajgen_ocp_solver.h"));
 
   std::ostringstream p;
