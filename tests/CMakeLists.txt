@@ -26,12 +26,15 @@ foreach(src ${test_srcs})
     target_link_libraries(${name} PRIVATE trajgen_qp)
   elseif(component STREQUAL "spec")
     target_link_libraries(${name} PRIVATE trajgen_spec)
-  elseif(component STREQUAL "model")
-    target_link_libraries(${name} PRIVATE trajgen_model)
+  elseif(component STREQUAL "model")  # the generated folders of both problem families
+    target_link_libraries(${name} PRIVATE trajgen_model trajgen_ocp)
   elseif(component STREQUAL "ocp")  # the generator's LGL grid and the runtime's OCP functions
     target_link_libraries(${name} PRIVATE trajgen_ocp)
     if(TARGET trajgen_runtime)
       target_link_libraries(${name} PRIVATE trajgen_runtime)
+    endif()
+    if(name STREQUAL "test_ocp_scp")  # the OCP's runtime with generated/ocp_n30
+      target_link_libraries(${name} PRIVATE tg_ocp_runtime_ocp_n30)
     endif()
   elseif(component STREQUAL "verify")
     target_link_libraries(${name} PRIVATE trajgen_verify)
