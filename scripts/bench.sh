@@ -38,6 +38,14 @@ if command -v arm-none-eabi-gcc >/dev/null 2>&1 && command -v qemu-system-arm >/
   echo "== per spec on Cortex-M7: flash, RAM, stack, instructions per solve, bits against the host (~10 min)"
   BUILD="$b" bench/cortex_m7/specs.sh | tee "$r/m7_specs.md"
 fi
+if command -v valgrind >/dev/null 2>&1; then
+  echo "== unit costs of the flown-path check (its WCET term)"
+  bench/flown_wcet/run.sh | tee "$r/wcet_flown.txt"
+fi
+if [ -x "$b/bench/trajgen_ocp_structure" ]; then
+  echo "== KKT forms of the OCP's SCP subproblem (docs/ocp.md)"
+  "$b/bench/trajgen_ocp_structure" problems/ocp_n30.json | tee "$r/ocp_structure.txt"
+fi
 for s in ascent_n5 ascent_n10 ascent_n15 ascent_n20 ascent_n30; do
   if [ -x "$b/bench/trajgen_micro_bench_$s" ]; then
     echo "== micro $s"
