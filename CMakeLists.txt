@@ -65,6 +65,8 @@ target_include_directories(trajgen_spec PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 # (the QP solver's options, tg_names.h, position tables, report.json).
 trajgen_component(emit trajgen_spec trajgen_qp)
 trajgen_component(model trajgen_spec trajgen_qp trajgen_emit)
+# the flown check's loop bound (runtime/tg_flown_path.h) for its WCET term
+target_include_directories(trajgen_model PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 # ocp/: the pseudospectral optimal-control problem of problem.md Sec. 4
 # (LGL collocation; docs/ocp.md), the generator's second problem family.
 trajgen_component(ocp trajgen_spec trajgen_qp trajgen_emit)

@@ -5,9 +5,6 @@
 // the structure's and lgl_grid's to the bit.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +18,7 @@
 #include "ocp/lgl.hpp"
 #include "ocp/ocp_structure.hpp"
 #include "spec/ocp_spec.hpp"
+#include "test_cli_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace trajgen;
@@ -30,28 +28,11 @@ namespace {
 
 std::string source(const std::string& rel) { return std::string(TRAJGEN_SOURCE_DIR) + "/" + rel; }
 
-struct Run {
-  int exit_code;
-  std::string output;
-};
-Run sh(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buf[4096];
-  size_t got;
-  while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, got);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using cli_test::Run;
+using cli_test::sh;
 bool have(const std::string& tool) { return sh("command -v " + tool + " >/dev/null").exit_code == 0; }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("trajgen_ocpgen_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return cli_test::scratch_dir("ocpgen", name); }
 
 OcpSpec spec_of(int n, int slots) {
   OcpSpec s;

@@ -93,6 +93,17 @@ FlownUnitCosts flown_unit_costs() {
   return c;
 }
 
+// TG_FLOWN_MAX_STEPS, RK4 steps per segment at most (runtime/tg_flown_path.h).
+double flown_max_steps() {
+  std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/runtime/tg_flown_path.h");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  std::smatch m;
+  REQUIRE(std::regex_search(s, m, std::regex(R"(#define TG_FLOWN_MAX_STEPS ([0-9]+))")));
+  return std::stod(m[1].str());
+}
+
 TEST_CASE("the runtime's worst-case instruction counts bound the measured ones", "[qp][wcet]") {
   std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/bench/results/wcet_runtime.json");
   REQUIRE(in);
@@ -125,7 +136,7 @@ TEST_CASE("the runtime's worst-case instruction counts bound the measured ones",
     std::ifstream spec_file(std::string(TRAJGEN_SOURCE_DIR) + "/problems/" + name + ".json");
     REQUIRE(spec_file);
     const nlohmann::json sj = nlohmann::json::parse(spec_file);
-    const double steps = 64.0 * (sj.at("points").get<int>() + 1);
+    const double steps = flown_max_steps() * (sj.at("points").get<int>() + 1);
     const double worst = flown_unit_costs().step * steps +
                          flown_unit_costs().pair * steps * sj.at("obstacle_capacity").get<int>();
     CHECK(macros.at("FLOWN_CHECK") >= static_cast<long long>(worst) + macros.at("FINISH"));

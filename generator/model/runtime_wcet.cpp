@@ -1,6 +1,7 @@
 #include "model/runtime_wcet.hpp"
 
 #include <cmath>
+#include "tg_flown_path.h" /* TG_FLOWN_MAX_STEPS */
 
 namespace trajgen {
 namespace {
@@ -26,8 +27,8 @@ constexpr double kSafety = 1.25;
 // (bench/results/wcet_flown.txt, bench/flown_wcet/run.sh): an RK4 step
 // 1,524.5, a searched (step, obstacle) pair at most 19,880.5 (its grid and
 // golden-section clearance evaluations); rounded up. Steps per segment at
-// most TG_FLOWN_MAX_STEPS (64).
-constexpr double kFlownStep = 1600, kFlownPair = 20000, kFlownMaxSteps = 64;
+// most TG_FLOWN_MAX_STEPS.
+constexpr double kFlownStep = 1600, kFlownPair = 20000;
 
 long long bound(const Affine& c, double size) {
   return static_cast<long long>(std::ceil(kSafety * (c.a + c.b * size)));
@@ -41,7 +42,7 @@ RuntimeWcet runtime_wcet_host(int points, int capacity) {
   w.start = bound(kStart, size);
   w.per_qp = bound(kPerQp, size);
   w.finish = bound(kFinish, size);
-  const double steps = kFlownMaxSteps * (points + 1.0);
+  const double steps = TG_FLOWN_MAX_STEPS * (points + 1.0);
   w.flown_check =
       static_cast<long long>(std::ceil(kSafety * (kFlownStep * steps + kFlownPair * steps * capacity))) + w.finish;
   return w;

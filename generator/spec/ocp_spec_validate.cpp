@@ -27,13 +27,7 @@ void validate_ocp_spec(const OcpSpec& s) {
   require_within(s.standoff, 0.0, kMaxStandoff, "standoff");
   validate_turn_margin(s.turn_margin, s.vehicle, s.state_bounds, s.control_bounds);
   validate_qp_settings(s.qp);
-  // The same limits as the geometric spec's scp (spec_validate.cpp).
-  require_integer_within(s.scp.max_iterations, 1, kMaxSolverIterations, "scp.max_iterations");
-  require_positive(s.scp.trust_radius, "scp.trust_radius");
-  require_within(s.scp.trust_radius, 0.0, 1e6, "scp.trust_radius");
-  require_positive(s.scp.penalty, "scp.penalty");
-  require_within(s.scp.penalty, 0.0, 1e12, "scp.penalty");
-  require_within(s.scp.tolerance, 1e-14, 1e-6, "scp.tolerance");
+  validate_scp_core(s.scp.max_iterations, s.scp.trust_radius, s.scp.penalty, s.scp.tolerance);
   // In the states' units per unit of tau; 1e-3 is loose already (docs/ocp.md).
   require_within(s.scp.defect_tolerance, 1e-14, 1e-3, "scp.defect_tolerance");
 }

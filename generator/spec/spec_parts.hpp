@@ -36,5 +36,8 @@ void validate_turn_margin(double turn_margin, const Vehicle& v, const StateBound
 // (0 only when the capacity is 0).
 void validate_obstacle_counts(int capacity, int slots);
 void validate_qp_settings(const QpSettings& q);
+// The SCP settings both spec kinds have (the runtime's settings check,
+// tg_scp.c bad_settings, has the same upper limits).
+void validate_scp_core(int max_iterations, double trust_radius, double penalty, double tolerance);
 
 }  // namespace trajgen

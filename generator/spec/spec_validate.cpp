@@ -120,6 +120,17 @@ void validate_obstacle_counts(int capacity, int slots) {
   require_integer_within(slots, capacity > 0 ? 1 : 0, std::min(capacity, kMaxObstacleSlots), "obstacle_slots");
 }
 
+void validate_scp_core(int max_iterations, double trust_radius, double penalty, double tolerance) {
+  require_integer_within(max_iterations, 1, kMaxSolverIterations, "scp.max_iterations");
+  // Upper limits as in the runtime's settings check (tg_scp.c, bad_settings).
+  require_positive(trust_radius, "scp.trust_radius");
+  require_within(trust_radius, 0.0, 1e6, "scp.trust_radius");
+  require_positive(penalty, "scp.penalty");
+  require_within(penalty, 0.0, 1e12, "scp.penalty");
+  // A "feasible" trajectory claims every constraint to 1e-6 (formats.md).
+  require_within(tolerance, 1e-14, 1e-6, "scp.tolerance");
+}
+
 void validate_qp_settings(const QpSettings& q) {
   require_integer_within(q.max_iterations, 1, kMaxSolverIterations, "qp.max_iterations");
   require_within(q.tolerance, 1e-14, 1e-3, "qp.tolerance");
@@ -143,14 +154,7 @@ void validate_spec(const Spec& s) {
   require_within(s.standoff, 0.0, kMaxStandoff, "standoff");
   validate_turn_margin(s.turn_margin, s.vehicle, s.state_bounds, s.control_bounds);
   validate_qp_settings(s.qp);
-  require_integer_within(s.scp.max_iterations, 1, kMaxSolverIterations, "scp.max_iterations");
-  // Upper limits as in the runtime's settings check (tg_scp.c, bad_settings).
-  require_positive(s.scp.trust_radius, "scp.trust_radius");
-  require_within(s.scp.trust_radius, 0.0, 1e6, "scp.trust_radius");
-  require_positive(s.scp.penalty, "scp.penalty");
-  require_within(s.scp.penalty, 0.0, 1e12, "scp.penalty");
-  // A "feasible" trajectory claims every constraint to 1e-6 (formats.md).
-  require_within(s.scp.tolerance, 1e-14, 1e-6, "scp.tolerance");
+  validate_scp_core(s.scp.max_iterations, s.scp.trust_radius, s.scp.penalty, s.scp.tolerance);
 }
 
 }  // namespace trajgen
