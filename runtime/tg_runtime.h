@@ -19,6 +19,7 @@
  *     TG_RUNTIME_WCET_START_INSTR_HOST + TG_RUNTIME_WCET_FINISH_INSTR_HOST
  *   + (Q - 1) TG_RUNTIME_WCET_PER_QP_INSTR_HOST          (the runtime's own work)
  *   + (TG_FLOWN_ROUNDS + 1) TG_RUNTIME_WCET_FLOWN_CHECK_INSTR_HOST  (flown checks)
+ *   + TG_RUNTIME_WCET_CORRIDOR_INSTR_HOST              (the corridor search, once)
  *   + Q TG_QP_WCET_OVERHEAD_INSTR_HOST + B TG_QP_WCET_ITERATION_INSTR_HOST  (the QPs)
  * (macros of the spec's tg_layout.h and tg_qp.h; host x86-64 gcc 12.2 -O2,
  * callgrind). The QP terms exist for the Cortex-M7 too (_M7, exact under

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "tg_corridor.h"
 #include "tg_finite.h"
 #include "tg_flown_path.h"
 #include "tg_math.h"
@@ -83,6 +84,26 @@
  * their 7th-10th shape; the easy ones never restart, so the median is unchanged. */
 #ifndef TG_MAX_ATTEMPTS
 #define TG_MAX_ATTEMPTS 10
+#endif
+/* The attempt that starts from the corridor search's path (tg_corridor.h)
+ * instead of the next start shape (-1: none): the second, so a scenario
+ * whose first start succeeds never pays for the search. The search asks for
+ * TG_CORRIDOR_MARGIN (h units) above each obstacle's level; its corners are
+ * rounded by TG_CORRIDOR_SMOOTHING sweeps (smooth_points). Measured in
+ * docs/scp_subproblem.md, "The corridor start". */
+#ifndef TG_CORRIDOR_ATTEMPT
+#define TG_CORRIDOR_ATTEMPT 1
+#endif
+#ifndef TG_CORRIDOR_MARGIN
+#define TG_CORRIDOR_MARGIN 0.5
+#endif
+#ifndef TG_CORRIDOR_SMOOTHING
+#define TG_CORRIDOR_SMOOTHING 8
+#endif
+/* 1: when every attempt has stalled, the least violating point of them all
+ * is continued with the rest of the iteration limit (resume_best). */
+#ifndef TG_RESUME_BEST
+#define TG_RESUME_BEST 1
 #endif
 
 /* The flown-path check (docs/scp_subproblem.md, "The flown path"): the
@@ -173,6 +194,9 @@ typedef struct {
   double t_keep[TG_NT];
   tg_point check_points[TG_NT];      /* scratch of the final check */
   double flown[TG_FLOWN_SCRATCH_DOUBLES]; /* scratch of the flown-path check */
+  tg_corridor_scratch corridor;           /* scratch of the corridor search */
+  double corners[3 * TG_CORRIDOR_CORNERS];
+  double corridor_reach[3 * TG_OBSTACLE_TABLE];
 } tg_scp_scratch;
 
 /* The QP workspace; between solves, its results and the loop's scratch. */
@@ -314,6 +338,15 @@ void tg_default_settings(tg_scp_settings *s) {
  * (tg_layout.h's rule, checked against the generator's in tg_layout.c). */
 static int var_index(int k, int c) { return TG_VAR_INDEX(k, c); }
 
+/* Entries [offset, offset + count) of block b (a point's or a segment's) of
+ * a position table stored by runs (tg_layout.h) into out. */
+static void layout_row(const tg_layout_runs *t, int b, int offset, int count, tg_layout_pos_t *out) {
+  const int r = t->run[b], k = b - t->first[r];
+  const tg_layout_pos_t *base = &t->base[r * t->width + offset], *step = &t->step[r * t->width + offset];
+  int l;
+  for (l = 0; l < count; ++l) out[l] = (tg_layout_pos_t)(base[l] + k * step[l]);
+}
+
 /* Clearance row of point i inside obstacle obs, as g . P - dh_dt t >= rhs'
  * (written like the linearised h): the tangent half-space of the level set
  * h = eps where the point leaves it moving perpendicular to the path, in
@@ -447,8 +480,7 @@ static void segment_clearance_rows(tg_scp_workspace *ws, tg_qp_data *d, const do
   if (reassign) assign_slots(ws, sc, slot, TG_SEGMENT_SLOTS, radius, margin);
   for (k = 0; k < TG_SEGMENT_SLOTS; ++k) {
     const int row = TG_ROW_SEGMENT_CLEARANCE + (i - 1) * TG_SEGMENT_SLOTS + k;
-    const tg_layout_pos_t *pos = &tg_layout_segment_clearance_pos[((i - 1) * TG_SEGMENT_SLOTS + k) *
-                                                      TG_SEGMENT_CLEARANCE_LOCALS];
+    tg_layout_pos_t pos[TG_SEGMENT_CLEARANCE_LOCALS];
     double h0, tau, f, dh_dt, rhs, eps;
     const double *gh;
     j = slot[k];
@@ -456,6 +488,8 @@ static void segment_clearance_rows(tg_scp_workspace *ws, tg_qp_data *d, const do
       d->h[row] = 1.0;
       continue;
     }
+    layout_row(&tg_layout_segment_clearance_pos, i - 1, k * TG_SEGMENT_CLEARANCE_LOCALS, TG_SEGMENT_CLEARANCE_LOCALS,
+               pos);
     eps = ws->obs_level[j] + margin;
     h0 = ws->obs_h[j];
     tau = ws->obs_tau[j];
@@ -571,7 +605,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
     }
     for (k = 0; k < TG_SLOTS; ++k) {
       const int row = TG_ROW_CLEARANCE + (i - 1) * TG_SLOTS + k;
-      const tg_layout_pos_t *pos = &tg_layout_clearance_pos[((i - 1) * TG_SLOTS + k) * TG_CLEARANCE_LOCALS];
+      tg_layout_pos_t pos[TG_CLEARANCE_LOCALS];
       double gh[3], h0, rhs, dh_dt, eps;
       int a;
       j = ws->slot_obstacle[(i - 1) * TG_SLOTS + k];
@@ -579,6 +613,7 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
         d->h[row] = 1.0;
         continue;
       }
+      layout_row(&tg_layout_clearance_pos, i - 1, k * TG_CLEARANCE_LOCALS, TG_CLEARANCE_LOCALS, pos);
       eps = ws->obs_level[j] + margin;
       /* the clearance computed above; gh is a copy: exit_halfspace rewrites it */
       h0 = ws->obs_h[j];
@@ -625,8 +660,9 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
                            &pts[3 * i], vv[i - 1], vv[i], sc->start[4], sc->start[5], g,
                            jac, NULL);
     for (r = 0; r < TG_SEG_ROWS; ++r) {
-      const tg_layout_pos_t *pos = &tg_layout_segment_pos[((i - 1) * TG_SEGMENT_ROWS + r) * TG_SEGMENT_LOCALS];
+      tg_layout_pos_t pos[TG_SEGMENT_LOCALS];
       double rhs = -g[r];
+      layout_row(&tg_layout_segment_pos, i - 1, r * TG_SEGMENT_LOCALS, TG_SEGMENT_LOCALS, pos);
       for (l = 0; l < TG_SEG_LOCALS; ++l)
         if (pos[l] >= 0) {
           d->G[pos[l]] += jac[r][l]; /* += : v_{N+1} and v_N share a column */
@@ -644,8 +680,9 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
     const double c0 = tg_spacing(p0, &pts[3 * i], &pts[3 * (i + 1)], grad);
     double lin = 0.0;
     for (r = 0; r < 2; ++r) {
-      const tg_layout_pos_t *pos = &tg_layout_spacing_pos[(2 * (i - 1) + r) * TG_SPACING_LOCALS];
+      tg_layout_pos_t pos[TG_SPACING_LOCALS];
       const double sgn = r == 0 ? 1.0 : -1.0;
+      layout_row(&tg_layout_spacing_pos, i - 1, r * TG_SPACING_LOCALS, TG_SPACING_LOCALS, pos);
       lin = 0.0;
       for (l = 0; l < 9; ++l)
         if (pos[l] >= 0) {
@@ -660,9 +697,10 @@ static void assemble(tg_scp_workspace *ws, tg_qp_data *d, const double *pts, con
   /* Time equations t_i - t_{i-1} = dt_i (Eq. 13), linearised: moving
    * obstacles then see how every point and speed shifts t_i. */
   for (i = 1; i <= TG_N; ++i) {
-    const tg_layout_pos_t *pos = &tg_layout_time_pos[(i - 1) * TG_TIME_LOCALS];
+    tg_layout_pos_t pos[TG_TIME_LOCALS];
     double jac[8], local[8], rhs;
     const double dt0 = tg_segment_time(&pts[3 * (i - 1)], &pts[3 * i], vv[i - 1], vv[i], jac);
+    layout_row(&tg_layout_time_pos, i - 1, 0, TG_TIME_LOCALS, pos);
     for (c = 0; c < 3; ++c) {
       local[c] = pts[3 * (i - 1) + c];
       local[3 + c] = pts[3 * i + c];
@@ -920,6 +958,45 @@ static void initial_point(tg_scp_workspace *ws, const tg_scenario *sc, int shape
   ws->v[TG_N + 1] = ws->v[TG_N];
 }
 
+/* `passes` sweeps of Laplacian smoothing over the interior points (the ends
+ * stay): rounds the corridor's corners, which no turn-rate bound allows, over
+ * a few points without moving the path far from its side of each obstacle. */
+static void smooth_points(double *pts, int passes) {
+  int pass, i, c;
+  for (pass = 0; pass < passes; ++pass)
+    for (c = 0; c < 3; ++c) {
+      double before = pts[c]; /* the previous point's value before this sweep */
+      for (i = 1; i <= TG_N; ++i) {
+        const double here = pts[3 * i + c];
+        pts[3 * i + c] = 0.5 * here + 0.25 * (before + pts[3 * (i + 1) + c]);
+        before = here;
+      }
+    }
+}
+
+/* The corridor search's path as the current point (flown at v_lo, like the
+ * start shapes); 0 when the search finds none (the point is untouched). */
+static int corridor_point(tg_scp_workspace *ws, const tg_scenario *sc) {
+  tg_corridor_scratch *cs = &ws->u.between_solves.s.corridor;
+  double *corners = ws->u.between_solves.s.corners;
+  int i;
+  cs->box_lo[0] = TG_X_LO;
+  cs->box_lo[1] = TG_Y_LO;
+  cs->box_lo[2] = TG_Z_LO;
+  cs->box_hi[0] = TG_X_HI;
+  cs->box_hi[1] = TG_Y_HI;
+  cs->box_hi[2] = TG_Z_HI;
+  if (tg_corridor_path(sc, ws->obs_level, TG_CORRIDOR_MARGIN, TG_V_LO, cs, ws->u.between_solves.s.corridor_reach,
+                       corners) < 0)
+    return 0;
+  tg_polyline_resample(corners, TG_CORRIDOR_CORNERS, TG_NT, ws->pts);
+  smooth_points(ws->pts, TG_CORRIDOR_SMOOTHING);
+  for (i = 0; i < TG_NT; ++i) ws->v[i] = TG_V_LO;
+  ws->v[0] = sc->start[3];
+  ws->v[TG_N + 1] = ws->v[TG_N];
+  return 1;
+}
+
 /* Start shapes ordered by merit (stable: ties keep the straight line first). */
 static void rank_start_shapes(tg_scp_workspace *ws, const tg_params *prm, const tg_scenario *sc,
                               double rho) {
@@ -1086,6 +1163,8 @@ typedef struct {
   int flown_status, flown_rounds;
   double flown_min_h;
   int repairing; /* a flown repair round: projections from the start, no restarts */
+  int resumed; /* every attempt tried: the least violating point, continued without restarts */
+  int corridor_used; /* an attempt started from the corridor's path (it took no start shape) */
 } tg_loop;
 
 /* What a phase asks of the loop after it. */
@@ -1382,7 +1461,7 @@ static void detect_stall(tg_loop *L) {
   L->worst_history[L->attempt_steps % TG_FLAT_WINDOW_SLOTS] = worst;
   ++L->attempt_steps;
   if (!L->stopped && worst > 1e-2 &&
-      (L->attempt_iterations >= TG_STALL_ITERATIONS || L->slow >= 3 || L->flat > 0 ||
+      ((!L->resumed && (L->attempt_iterations >= TG_STALL_ITERATIONS || L->slow >= 3 || L->flat > 0)) ||
        L->radius < 1e-3 * L->set.trust_radius))
     L->stalled = 1;
   /* Nearly feasible but the trust region has collapsed: the last violations
@@ -1402,10 +1481,33 @@ static void start_attempt(tg_loop *L) {
   L->flat = 0;
   L->attempt_steps = 0;
   L->polish = 1;
-  initial_point(ws, L->sc, ws->shape_order[L->attempt]);
+  if (L->attempt == TG_CORRIDOR_ATTEMPT && corridor_point(ws, L->sc)) L->corridor_used = 1;
+  else /* the start shapes in merit order */
+    initial_point(ws, L->sc, ws->shape_order[L->attempt - L->corridor_used]);
   clear_slots(ws);
   memset(ws->lambda, 0, sizeof ws->lambda);
   L->radius = L->set.trust_radius;
+}
+
+/* Every start stalled: go back to the least violating point of them all and
+ * continue it with the rest of the iteration limit, restarted only when the
+ * trust region collapses (the stall rules above give up on an attempt after
+ * a few slow QPs; measured, some converge when let run: seeds 26, 41, 100). */
+static void resume_best(tg_loop *L) {
+  tg_scp_workspace *ws = L->ws;
+  L->resumed = 1;
+  L->attempt_iterations = 0;
+  L->slow = 0;
+  L->flat = 0;
+  L->attempt_steps = 0;
+  L->polish = 1;
+  memcpy(ws->pts, ws->bpts, sizeof ws->pts);
+  memcpy(ws->v, ws->bv, sizeof ws->v);
+  clear_slots(ws);
+  memset(ws->lambda, 0, sizeof ws->lambda);
+  L->radius = L->set.trust_radius;
+  tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->truth);
+  L->status = TG_STATUS_ITERATION_LIMIT;
 }
 
 /* Stuck in a local minimum of the violation: start over around another side
@@ -1419,6 +1521,8 @@ static void restart_if_stalled(tg_loop *L) {
     start_attempt(L);
     tg_evaluate(&L->prm, L->sc, L->ws->pts, L->ws->v, L->ws->scratch_t, NULL, &L->truth);
     L->status = TG_STATUS_ITERATION_LIMIT;
+  } else if (TG_RESUME_BEST && !L->resumed) {
+    resume_best(L);
   } else {
     L->stopped = 1;
   }

@@ -44,7 +44,8 @@ fi
 upper=$(echo "$spec" | tr a-z A-Z)
 objs=""
 sources="$root/runtime/tg_scp.c $gen/tg_qp.c $gen/tg_layout.c $root/runtime/tg_model.c $root/runtime/tg_recover.c
-  $root/runtime/tg_segment_clearance.c $root/runtime/tg_flown_path.c $root/runtime/tg_common.c $root/runtime/tg_math.c"
+  $root/runtime/tg_segment_clearance.c $root/runtime/tg_flown_path.c $root/runtime/tg_corridor.c $root/runtime/tg_common.c
+  $root/runtime/tg_math.c"
 for f in $sources; do
   o=$work/$(basename "${f%.c}").o
   arm-none-eabi-gcc $flags -c -o "$o" "$f"

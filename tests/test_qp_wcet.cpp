@@ -94,6 +94,33 @@ FlownUnitCosts flown_unit_costs() {
 }
 
 // TG_FLOWN_MAX_STEPS, RK4 steps per segment at most (runtime/tg_flown_path.h).
+// Unit costs of the corridor search and its grid's edge count
+// (bench/results/wcet_corridor.txt, bench/corridor_wcet/run.sh): the largest
+// measured per edge and per evaluated (point, obstacle) pair.
+struct CorridorUnitCosts {
+  double edge = 0, pair = 0, edges = 0;
+};
+
+CorridorUnitCosts corridor_unit_costs() {
+  std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/bench/results/wcet_corridor.txt");
+  CorridorUnitCosts c;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, '|')) cells.push_back(cell);
+    if (cells.size() < 9 || cells[1].find_first_of("0123456789") == std::string::npos) continue;
+    c.edges = std::max(c.edges, std::stod(cells[4]));
+    if (cells[7].find('-') == std::string::npos) c.edge = std::max(c.edge, std::stod(cells[7]));
+    if (cells[8].find('-') == std::string::npos) c.pair = std::max(c.pair, std::stod(cells[8]));
+  }
+  REQUIRE(c.edge > 0);
+  REQUIRE(c.pair > 0);
+  REQUIRE(c.edges > 0);
+  return c;
+}
+
 double flown_max_steps() {
   std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/runtime/tg_flown_path.h");
   std::stringstream text;
@@ -120,7 +147,7 @@ TEST_CASE("the runtime's worst-case instruction counts bound the measured ones",
     const std::regex def(R"(#define TG_RUNTIME_WCET_([A-Z_]+)_INSTR_HOST ([0-9]+))");
     for (auto it = std::sregex_iterator(s.begin(), s.end(), def); it != std::sregex_iterator(); ++it)
       macros[(*it)[1].str()] = std::stoll((*it)[2].str());
-    REQUIRE(macros.size() == 4);
+    REQUIRE(macros.size() == 5);
     const auto& e = spec.at("emitted");
     const auto& m = spec.at("measured");
     CHECK(macros.at("START") == e.at("start").get<long long>());
@@ -140,5 +167,11 @@ TEST_CASE("the runtime's worst-case instruction counts bound the measured ones",
     const double worst = flown_unit_costs().step * steps +
                          flown_unit_costs().pair * steps * sj.at("obstacle_capacity").get<int>();
     CHECK(macros.at("FLOWN_CHECK") >= static_cast<long long>(worst) + macros.at("FINISH"));
+    // The corridor search: every edge of its grid (as many as measured with
+    // every cell usable), every obstacle at two points of each.
+    const CorridorUnitCosts cc = corridor_unit_costs();
+    const double corridor_worst =
+        cc.edge * cc.edges + cc.pair * 2 * cc.edges * sj.at("obstacle_capacity").get<int>();
+    CHECK(macros.at("CORRIDOR") >= static_cast<long long>(corridor_worst));
   }
 }

@@ -34,6 +34,10 @@
  * costs measured by bench/flown_wcet/run.sh, times 1.25, plus the finish
  * term for the recovery. Typical checks take ~1 % of it (the screen). */
 #define TG_RUNTIME_WCET_FLOWN_CHECK_INSTR_HOST 521395819
+/* The corridor search (at most once per solve), from its loop bounds: every
+ * edge of its grid costed, every obstacle evaluated at each edge's midpoint
+ * and end, at unit costs measured by bench/corridor_wcet/run.sh, times 1.25. */
+#define TG_RUNTIME_WCET_CORRIDOR_INSTR_HOST 503174000
 #define TG_NW 60
 #define TG_N_SLACKS 46
 #define TG_NVAR 121
@@ -131,12 +135,23 @@ typedef int16_t tg_layout_pos_t;
 
 /* Position tables (index into the G / P value arrays; -1: fixed data).
  * Entries that share a position (v_{N+1} := v_N) must be accumulated. */
-extern const tg_layout_pos_t tg_layout_clearance_pos[]; /* [N][CAPACITY][CLEARANCE_LOCALS] */
-extern const tg_layout_pos_t tg_layout_segment_clearance_pos[]; /* [N+1][SEGMENT_SLOTS][SEGMENT_CLEARANCE_LOCALS] */
-extern const tg_layout_pos_t tg_layout_segment_pos[];   /* [N+1][SEGMENT_ROWS][SEGMENT_LOCALS] */
-extern const tg_layout_pos_t tg_layout_spacing_pos[];   /* [N][2][SPACING_LOCALS] */
+/* The per-point and per-segment tables are stored by runs of blocks (one
+ * block a point or segment): entry j of block b is
+ * base[r width + j] + (b - first[r]) step[r width + j], r = run[b]
+ * (the interior points' blocks differ by a constant step). */
+typedef struct {
+  int width;                   /* entries per block */
+  const unsigned char *run;    /* [blocks] */
+  const unsigned char *first;  /* [runs]: first block of each run */
+  const tg_layout_pos_t *base; /* [runs][width] */
+  const tg_layout_pos_t *step; /* [runs][width] */
+} tg_layout_runs;
+extern const tg_layout_runs tg_layout_clearance_pos;         /* [N][SLOTS][CLEARANCE_LOCALS] */
+extern const tg_layout_runs tg_layout_segment_clearance_pos; /* [N+1][SEGMENT_SLOTS][SEGMENT_CLEARANCE_LOCALS] */
+extern const tg_layout_runs tg_layout_segment_pos;   /* [N+1][SEGMENT_ROWS][SEGMENT_LOCALS] */
+extern const tg_layout_runs tg_layout_spacing_pos;   /* [N][2][SPACING_LOCALS] */
+extern const tg_layout_runs tg_layout_time_pos;      /* [N][TIME_LOCALS], in A */
 extern const tg_layout_pos_t tg_layout_slack_pos[];     /* [N_SLACKS] */
-extern const tg_layout_pos_t tg_layout_time_pos[];      /* [N][TIME_LOCALS], in A */
 extern const tg_layout_pos_t tg_layout_lower_pos[];     /* [NW] */
 extern const tg_layout_pos_t tg_layout_upper_pos[];     /* [NW] */
 extern const tg_layout_pos_t tg_layout_p_diag_pos[];    /* [NVAR] */

@@ -23,8 +23,8 @@
 #define ASCENT_N5_OBSTACLE_CAPACITY 20 /* most obstacles a scenario may hold */
 /* Bytes of the caller-owned workspace: at least ascent_n5_workspace_size()
  * (the runtime checks this at compile time); doubles, for a static buffer. */
-#define ASCENT_N5_WORKSPACE_BYTES 27832
-#define ASCENT_N5_WORKSPACE_DOUBLES 3479
+#define ASCENT_N5_WORKSPACE_BYTES 31392
+#define ASCENT_N5_WORKSPACE_DOUBLES 3924
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,6 +1,7 @@
 #include "model/runtime_wcet.hpp"
 
 #include <cmath>
+#include "tg_corridor.h"   /* the corridor grid */
 #include "tg_flown_path.h" /* TG_FLOWN_MAX_STEPS */
 
 namespace trajgen {
@@ -30,11 +31,44 @@ constexpr double kSafety = 1.25;
 // most TG_FLOWN_MAX_STEPS.
 constexpr double kFlownStep = 1600, kFlownPair = 20000;
 
+// The corridor search's unit costs, host instructions
+// (bench/results/wcet_corridor.txt, bench/corridor_wcet/run.sh): an edge
+// costed 273.2 (its length, the moves, the DP), an evaluated (point,
+// obstacle) pair at most 677.4; rounded up.
+constexpr double kCorridorEdge = 300, kCorridorPair = 700;
+
 long long bound(const Affine& c, double size) {
   return static_cast<long long>(std::ceil(kSafety * (c.a + c.b * size)));
 }
 
 }  // namespace
+
+// Edges the corridor search costs at most: the DP of tg_corridor.c over its
+// grid, every cell inside the bounds (the bounds only remove edges).
+long long corridor_edges() {
+  constexpr int kCells = TG_CORRIDOR_CELLS, kCentre = TG_CORRIDOR_HALF_VERTICAL * TG_CORRIDOR_COLUMNS +
+                                                        TG_CORRIDOR_HALF_LATERAL;
+  bool reached[kCells] = {}, next[kCells] = {};
+  reached[kCentre] = true;
+  long long edges = 0;
+  for (int layer = 1; layer <= TG_CORRIDOR_LAYERS + 1; ++layer) {
+    for (bool& r : next) r = false;
+    for (int c = 0; c < kCells; ++c) {
+      if (!reached[c]) continue;
+      for (int dv = -TG_CORRIDOR_VERTICAL_MOVE; dv <= TG_CORRIDOR_VERTICAL_MOVE; ++dv)
+        for (int dl = -TG_CORRIDOR_LATERAL_MOVE; dl <= TG_CORRIDOR_LATERAL_MOVE; ++dl) {
+          const int col = c % TG_CORRIDOR_COLUMNS + dl, row = c / TG_CORRIDOR_COLUMNS + dv;
+          if (col < 0 || col >= TG_CORRIDOR_COLUMNS || row < 0 || row >= TG_CORRIDOR_ROWS) continue;
+          const int to = row * TG_CORRIDOR_COLUMNS + col;
+          if (layer == TG_CORRIDOR_LAYERS + 1 && to != kCentre) continue;
+          ++edges;
+          next[to] = true;
+        }
+    }
+    for (int c = 0; c < kCells; ++c) reached[c] = next[c];
+  }
+  return edges;
+}
 
 RuntimeWcet runtime_wcet_host(int points, int capacity) {
   const double size = (points + 1.0) * (capacity + 1.0);
@@ -45,6 +79,8 @@ RuntimeWcet runtime_wcet_host(int points, int capacity) {
   const double steps = TG_FLOWN_MAX_STEPS * (points + 1.0);
   w.flown_check =
       static_cast<long long>(std::ceil(kSafety * (kFlownStep * steps + kFlownPair * steps * capacity))) + w.finish;
+  const double edges = static_cast<double>(corridor_edges());
+  w.corridor = static_cast<long long>(std::ceil(kSafety * (kCorridorEdge * edges + kCorridorPair * 2 * edges * capacity)));
   return w;
 }
 

@@ -16,7 +16,15 @@ struct RuntimeWcet {
   // every (step, obstacle) pair searched, at unit costs measured by
   // bench/flown_wcet/run.sh, plus `finish` for the recovery (finish holds one).
   long long flown_check = 0;
+  // The corridor search (runtime/tg_corridor.h; at most once per solve, when
+  // the first start stalls): from its loop bounds, every edge of the grid
+  // costed and every obstacle evaluated at its midpoint and end, at unit
+  // costs measured by bench/corridor_wcet/run.sh.
+  long long corridor = 0;
 };
+
+// Edges of the corridor search's grid (an upper bound for any bounds).
+long long corridor_edges();
 
 RuntimeWcet runtime_wcet_host(int points, int capacity);
 

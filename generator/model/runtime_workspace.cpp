@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "tg_corridor.h"
+
 namespace trajgen {
 namespace {
 
@@ -45,6 +47,13 @@ long long runtime_workspace_bytes(const ScpStructure& st, long long qp_workspace
   scratch.doubles(nt);                      // t_keep
   scratch.add(kPoint * nt, 8);              // check_points
   scratch.doubles(kFlownScratch);           // flown (tg_flown_path.h)
+  StructLayout corridor;                    // corridor (tg_corridor_scratch)
+  corridor.doubles(4 * TG_CORRIDOR_CELLS);  // cost, time
+  corridor.add((TG_CORRIDOR_LAYERS + 1) * TG_CORRIDOR_CELLS, 1);  // move
+  corridor.doubles(6);                      // box_lo, box_hi
+  scratch.add(corridor.size(), 8);
+  scratch.doubles(3 * TG_CORRIDOR_CORNERS); // corners
+  scratch.doubles(3 * at_least_one(st.capacity));  // corridor_reach
   const long long results = 8 * (at_least_one(qp.n) + at_least_one(qp.p) + 2 * at_least_one(qp.m));
   StructLayout region;
   region.add(std::max(qp_workspace_bytes, results + scratch.size()), 8);

@@ -36,7 +36,7 @@ fi
 
 # -ffp-contract=off: what -std=c99 implies for GCC, stated (runtime/tg_math.h)
 warn="-std=c99 -ffp-contract=off -Wall -Wextra -Wpedantic -Werror"
-runtime="tg_scp tg_common tg_math tg_model tg_recover tg_segment_clearance tg_flown_path"
+runtime="tg_scp tg_common tg_math tg_model tg_recover tg_segment_clearance tg_flown_path tg_corridor"
 arch="-mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard"
 m=$root/bench/cortex_m7
 $cc -O2 $warn -o "$work/compare" "$root/tests/m7/compare.c" -lm
