@@ -1,6 +1,7 @@
 /* The corridor start (tg_corridor.h). */
 #include "tg_corridor.h"
 
+#include "tg_finite.h" /* refuses -ffast-math, like the rest of the runtime */
 #include "tg_math.h"
 #include "tg_model.h"
 

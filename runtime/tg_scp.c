@@ -73,6 +73,18 @@
 #endif
 /* An accepted step that removes less than this share of the penalised
  * violation counts as slow; three in a row is a stall. */
+/* The first TG_PATIENT_ATTEMPTS attempts (the best-ranked start shape and
+ * the corridor's) are given up later: after TG_PATIENT_STALL_ITERATIONS QPs,
+ * a flat worst violation over TG_PATIENT_FLAT_WINDOW passes, or steps that
+ * remove less than TG_PATIENT_SLOW_PROGRESS of it (measured: some of them
+ * converge after 10-50 QPs that the eager rules cut; docs/scp_subproblem.md,
+ * "The corridor start"). */
+#ifndef TG_PATIENT_ATTEMPTS
+#define TG_PATIENT_ATTEMPTS 2
+#endif
+#define TG_PATIENT_FLAT_WINDOW 6 /* <= TG_FLAT_WINDOW_SLOTS */
+#define TG_PATIENT_STALL_ITERATIONS 25
+#define TG_PATIENT_SLOW_PROGRESS 0.005
 #ifndef TG_SLOW_PROGRESS
 #define TG_SLOW_PROGRESS 0.02
 #endif
@@ -1449,19 +1461,23 @@ static void keep_best(tg_loop *L) {
 /* Is the attempt stuck in a local minimum of the violation? */
 static void detect_stall(tg_loop *L) {
   const double worst = L->truth.worst;
+  const int patient = L->attempt < TG_PATIENT_ATTEMPTS;
+  const int window = patient ? TG_PATIENT_FLAT_WINDOW : TG_FLAT_WINDOW;
   /* Slow progress while clearly infeasible: a local minimum of the violation. */
-  if (L->ok && worst > 1e-2 && !(L->ared > TG_SLOW_PROGRESS * L->set.penalty * L->cur.l1)) ++L->slow;
+  if (L->ok && worst > 1e-2 &&
+      !(L->ared > (patient ? TG_PATIENT_SLOW_PROGRESS : TG_SLOW_PROGRESS) * L->set.penalty * L->cur.l1))
+    ++L->slow;
   else L->slow = 0;
   /* The worst violation of an attempt that will get there falls fast
    * (measured: by half or more per QP); one that has not fallen by 10% over
    * TG_FLAT_WINDOW QPs sits in a local minimum. */
-  if (L->attempt_steps >= TG_FLAT_WINDOW && worst > 1e-2 &&
-      worst > 0.9 * L->worst_history[(L->attempt_steps - TG_FLAT_WINDOW) % TG_FLAT_WINDOW_SLOTS])
+  if (L->attempt_steps >= window && worst > 1e-2 &&
+      worst > 0.9 * L->worst_history[(L->attempt_steps - window) % TG_FLAT_WINDOW_SLOTS])
     ++L->flat;
   L->worst_history[L->attempt_steps % TG_FLAT_WINDOW_SLOTS] = worst;
   ++L->attempt_steps;
   if (!L->stopped && worst > 1e-2 &&
-      ((!L->resumed && (L->attempt_iterations >= TG_STALL_ITERATIONS || L->slow >= 3 || L->flat > 0)) ||
+      ((!L->resumed && (L->attempt_iterations >= (patient ? TG_PATIENT_STALL_ITERATIONS : TG_STALL_ITERATIONS) || L->slow >= 3 || L->flat > 0)) ||
        L->radius < 1e-3 * L->set.trust_radius))
     L->stalled = 1;
   /* Nearly feasible but the trust region has collapsed: the last violations
@@ -1472,21 +1488,27 @@ static void detect_stall(tg_loop *L) {
     L->stalled = 1;
 }
 
-/* Starts attempt L->attempt from its start shape: every slot idle, no
- * multipliers, the initial trust radius. */
-static void start_attempt(tg_loop *L) {
-  tg_scp_workspace *ws = L->ws;
+/* A fresh attempt's loop state at the current point: every slot idle, no
+ * multipliers, the initial trust radius, no stall counted. */
+static void fresh_attempt_state(tg_loop *L) {
   L->attempt_iterations = 0;
   L->slow = 0;
   L->flat = 0;
   L->attempt_steps = 0;
   L->polish = 1;
+  clear_slots(L->ws);
+  memset(L->ws->lambda, 0, sizeof L->ws->lambda);
+  L->radius = L->set.trust_radius;
+}
+
+/* Starts attempt L->attempt from its start shape (the corridor's path at
+ * TG_CORRIDOR_ATTEMPT). */
+static void start_attempt(tg_loop *L) {
+  tg_scp_workspace *ws = L->ws;
   if (L->attempt == TG_CORRIDOR_ATTEMPT && corridor_point(ws, L->sc)) L->corridor_used = 1;
   else /* the start shapes in merit order */
     initial_point(ws, L->sc, ws->shape_order[L->attempt - L->corridor_used]);
-  clear_slots(ws);
-  memset(ws->lambda, 0, sizeof ws->lambda);
-  L->radius = L->set.trust_radius;
+  fresh_attempt_state(L);
 }
 
 /* Every start stalled: go back to the least violating point of them all and
@@ -1496,16 +1518,9 @@ static void start_attempt(tg_loop *L) {
 static void resume_best(tg_loop *L) {
   tg_scp_workspace *ws = L->ws;
   L->resumed = 1;
-  L->attempt_iterations = 0;
-  L->slow = 0;
-  L->flat = 0;
-  L->attempt_steps = 0;
-  L->polish = 1;
   memcpy(ws->pts, ws->bpts, sizeof ws->pts);
   memcpy(ws->v, ws->bv, sizeof ws->v);
-  clear_slots(ws);
-  memset(ws->lambda, 0, sizeof ws->lambda);
-  L->radius = L->set.trust_radius;
+  fresh_attempt_state(L);
   tg_evaluate(&L->prm, L->sc, ws->pts, ws->v, ws->scratch_t, NULL, &L->truth);
   L->status = TG_STATUS_ITERATION_LIMIT;
 }

@@ -75,16 +75,27 @@ TEST_CASE("the emitted worst-case instruction counts bound the measured ones", "
 struct FlownUnitCosts {
   double step = 0, pair = 0;
 };
-FlownUnitCosts flown_unit_costs() {
-  std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/bench/results/wcet_flown.txt");
-  FlownUnitCosts c;
+
+// The rows of a Markdown table in bench/results/ whose first cell is a
+// number, split at '|' (cell 0 is the text before the first '|').
+std::vector<std::vector<std::string>> numeric_rows(const std::string& file, size_t min_cells) {
+  std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/bench/results/" + file);
+  std::vector<std::vector<std::string>> rows;
   std::string line;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream row(line);
     std::string cell;
     while (std::getline(row, cell, '|')) cells.push_back(cell);
-    if (cells.size() < 10 || cells[1].find_first_of("0123456789") == std::string::npos) continue;
+    if (cells.size() >= min_cells && cells[1].find_first_of("0123456789") != std::string::npos)
+      rows.push_back(cells);
+  }
+  return rows;
+}
+
+FlownUnitCosts flown_unit_costs() {
+  FlownUnitCosts c;
+  for (const auto& cells : numeric_rows("wcet_flown.txt", 10)) {
     if (cells[8].find('-') == std::string::npos) c.step = std::max(c.step, std::stod(cells[8]));
     if (cells[9].find('-') == std::string::npos) c.pair = std::max(c.pair, std::stod(cells[9]));
   }
@@ -93,7 +104,6 @@ FlownUnitCosts flown_unit_costs() {
   return c;
 }
 
-// TG_FLOWN_MAX_STEPS, RK4 steps per segment at most (runtime/tg_flown_path.h).
 // Unit costs of the corridor search and its grid's edge count
 // (bench/results/wcet_corridor.txt, bench/corridor_wcet/run.sh): the largest
 // measured per edge and per evaluated (point, obstacle) pair.
@@ -102,15 +112,8 @@ struct CorridorUnitCosts {
 };
 
 CorridorUnitCosts corridor_unit_costs() {
-  std::ifstream in(std::string(TRAJGEN_SOURCE_DIR) + "/bench/results/wcet_corridor.txt");
   CorridorUnitCosts c;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    std::string cell;
-    while (std::getline(row, cell, '|')) cells.push_back(cell);
-    if (cells.size() < 9 || cells[1].find_first_of("0123456789") == std::string::npos) continue;
+  for (const auto& cells : numeric_rows("wcet_corridor.txt", 9)) {
     c.edges = std::max(c.edges, std::stod(cells[4]));
     if (cells[7].find('-') == std::string::npos) c.edge = std::max(c.edge, std::stod(cells[7]));
     if (cells[8].find('-') == std::string::npos) c.pair = std::max(c.pair, std::stod(cells[8]));
