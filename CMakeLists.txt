@@ -70,7 +70,7 @@ target_include_directories(trajgen_model PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 # ocp/: the pseudospectral optimal-control problem of problem.md Sec. 4
 # (LGL collocation; docs/ocp.md), the generator's second problem family.
 trajgen_component(ocp trajgen_spec trajgen_qp trajgen_emit)
-trajgen_component(verify trajgen_spec)
+trajgen_component(verify trajgen_spec trajgen_ocp)  # ocp: the LGL grid the OCP check uses
 
 # host/: the compiled runtime in the host (RuntimeLibrary: generate, compile,
 # cache, load; the C ABI conversion; solve_scenario; QP dumps), for the

@@ -11,6 +11,10 @@ namespace trajgen {
 
 using Vec3 = std::array<double, 3>;
 
+// A (segment, obstacle) pair is skipped when the screen proves h - eps_s >
+// this everywhere along it (docs/verification.md).
+constexpr double kSegmentScreenMargin = 1.0;
+
 // Segment i of the plan: P_{i-1} to P_i in a straight line, speed from v0 to
 // v1 at constant acceleration, leaving `from` at t0 and taking dt.
 struct StraightSegment {

@@ -10,17 +10,90 @@ namespace {
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 }  // namespace
 
+std::string format_checks_text(const std::vector<CheckSummary>& summary, const std::vector<Violation>& violations,
+                               double tolerance) {
+  std::string out;
+  out += fmt::format("{:<20} {:>9} {:>9} {:>14}\n", "check", "evaluated", "violated", "max violation");
+  for (const auto& s : summary)
+    out += fmt::format("{:<20} {:>9} {:>9} {:>14.3g}\n", s.check, s.evaluated, s.violated, s.max_violation);
+  if (!violations.empty()) {
+    out += fmt::format("violations ({}), tolerance {}:\n", violations.size(), tolerance);
+    for (const auto& v : violations) out += fmt::format("  {}: {}\n", v.check, v.detail);
+  }
+  return out;
+}
+
+std::string format_flown_text(const Flyability& f, const FlownPath& flown, const char* point_prefix, int last_point) {
+  std::string out;
+  if (f.computed && f.integration_ok)
+    out += fmt::format("flyability (Eq. 1, RK45 Dormand-Prince, rel tol 1e-10): Ad = {:.4g} m "
+                       "(mean over {}1..{}{}), max {:.4g} m at {}{}\n",
+                       f.mean_deviation, point_prefix, point_prefix, last_point, f.max_deviation, point_prefix,
+                       f.max_deviation_point);
+  else
+    out += "flyability: not computed\n";
+  out += flown.judgement() + "\n";
+  return out;
+}
+
+nlohmann::json checks_to_json(const std::vector<CheckSummary>& summary) {
+  nlohmann::json checks = nlohmann::json::object();
+  for (const auto& s : summary)
+    checks[s.check] = {{"evaluated", s.evaluated}, {"violated", s.violated}, {"max_violation", number(s.max_violation)}};
+  return checks;
+}
+
+nlohmann::json violations_to_json(const std::vector<Violation>& violations) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& v : violations) {
+    nlohmann::json e = {{"check", v.check}, {"amount", number(v.amount)}, {"detail", v.detail}};
+    if (v.point >= 0) e["point"] = v.point;
+    if (v.obstacle >= 0) e["obstacle"] = v.obstacle;
+    list.push_back(e);
+  }
+  return list;
+}
+
+nlohmann::json flyability_to_json(const Flyability& f) {
+  return {{"computed", f.computed && f.integration_ok},
+          {"mean_deviation", number(f.mean_deviation)},
+          {"max_deviation", number(f.max_deviation)},
+          {"max_deviation_point", f.max_deviation_point}};
+}
+
+nlohmann::json flown_to_json(const Flyability& f, const FlownPath& fp) {
+  nlohmann::json flown = {{"computed", fp.computed}, {"judgement", fp.judgement()}};
+  if (fp.computed) {
+    flown["clear"] = !fp.enters;
+    flown["min_h"] = number(fp.min_h);
+    flown["min_exact"] = fp.min_exact;
+    if (fp.min_obstacle >= 0) {
+      flown["min_segment"] = fp.min_segment;
+      flown["min_obstacle"] = fp.min_obstacle;
+      flown["min_time"] = number(fp.min_time);
+      flown["min_position"] = {number(fp.min_position[0]), number(fp.min_position[1]), number(fp.min_position[2])};
+    }
+    if (fp.enters)
+      flown["entry"] = {{"segment", fp.entry_segment}, {"obstacle", fp.entry_obstacle}, {"time", number(fp.entry_time)}};
+    flown["ad_mean"] = number(f.mean_deviation);
+    flown["ad_max"] = number(f.max_deviation);
+    flown["pairs"] = fp.pairs;
+    flown["screened"] = fp.pairs_screened;
+  }
+  if (!fp.computed && fp.breakdown_segment >= 0) {
+    flown["breakdown"] = {{"segment", fp.breakdown_segment}, {"time", number(fp.breakdown_time)}};
+    flown["clear_until_breakdown"] = !fp.enters;
+    if (fp.enters)
+      flown["entry"] = {{"segment", fp.entry_segment}, {"obstacle", fp.entry_obstacle}, {"time", number(fp.entry_time)}};
+  }
+  return flown;
+}
+
 std::string format_report_text(const VerifyReport& r) {
   std::string out;
   out += fmt::format("trajectory: N = {}, {} obstacle(s), status claimed \"{}\"\n", r.points, r.obstacles,
                      r.claimed_status);
-  out += fmt::format("{:<20} {:>9} {:>9} {:>14}\n", "check", "evaluated", "violated", "max violation");
-  for (const auto& s : r.summary)
-    out += fmt::format("{:<20} {:>9} {:>9} {:>14.3g}\n", s.check, s.evaluated, s.violated, s.max_violation);
-  if (!r.violations.empty()) {
-    out += fmt::format("violations ({}), tolerance {}:\n", r.violations.size(), r.tolerance);
-    for (const auto& v : r.violations) out += fmt::format("  {}: {}\n", v.check, v.detail);
-  }
+  out += format_checks_text(r.summary, r.violations, r.tolerance);
   if (r.points > 0 && r.obstacles > 0 && r.min_clearance_point >= 0)
     out += fmt::format("closest approach at the points: h - eps_s = {:.6g} at P_{}, obstacle {}\n",
                        r.min_clearance_margin, r.min_clearance_point, r.min_clearance_obstacle);
@@ -39,14 +112,7 @@ std::string format_report_text(const VerifyReport& r) {
                          r.min_segment_margin, pairs);
   }
   if (!r.t.empty()) out += fmt::format("recomputed: t_f = {:.6g} s, J_G = {:.10g}\n", r.t.back(), r.recomputed_cost);
-  const Flyability& f = r.flyability;
-  if (f.computed && f.integration_ok)
-    out += fmt::format("flyability (Eq. 1, RK45 Dormand-Prince, rel tol 1e-10): Ad = {:.4g} m "
-                       "(mean over P_1..P_{}), max {:.4g} m at P_{}\n",
-                       f.mean_deviation, r.points + 1, f.max_deviation, f.max_deviation_point);
-  else
-    out += "flyability: not computed\n";
-  out += r.flown.judgement() + "\n";
+  out += format_flown_text(r.flyability, r.flown, "P_", r.points + 1);
   for (const auto& n : r.notes) out += "note: " + n + "\n";
   size_t along = 0;
   for (const auto& v : r.violations) along += VerifyReport::is_segment_check(v.check) ? 1 : 0;
@@ -75,18 +141,8 @@ nlohmann::json report_to_json(const VerifyReport& r) {
   j["points"] = r.points;
   j["obstacles"] = r.obstacles;
   j["tolerance"] = r.tolerance;
-  nlohmann::json checks = nlohmann::json::object();
-  for (const auto& s : r.summary)
-    checks[s.check] = {{"evaluated", s.evaluated}, {"violated", s.violated}, {"max_violation", number(s.max_violation)}};
-  j["checks"] = checks;
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& v : r.violations) {
-    nlohmann::json e = {{"check", v.check}, {"amount", number(v.amount)}, {"detail", v.detail}};
-    if (v.point >= 0) e["point"] = v.point;
-    if (v.obstacle >= 0) e["obstacle"] = v.obstacle;
-    list.push_back(e);
-  }
-  j["violations"] = list;
+  j["checks"] = checks_to_json(r.summary);
+  j["violations"] = violations_to_json(r.violations);
   j["min_clearance_margin"] = number(r.min_clearance_margin);
   nlohmann::json seg = {{"min_margin", number(r.min_segment_margin)},
                         {"exact", r.min_segment_exact},
@@ -101,37 +157,8 @@ nlohmann::json report_to_json(const VerifyReport& r) {
   j["segment_clearance"] = seg;
   j["recomputed_cost"] = number(r.recomputed_cost);
   j["final_time"] = r.t.empty() ? nlohmann::json() : number(r.t.back());
-  const Flyability& f = r.flyability;
-  j["flyability"] = {{"computed", f.computed && f.integration_ok},
-                     {"mean_deviation", number(f.mean_deviation)},
-                     {"max_deviation", number(f.max_deviation)},
-                     {"max_deviation_point", f.max_deviation_point}};
-  const FlownPath& fp = r.flown;
-  nlohmann::json flown = {{"computed", fp.computed}, {"judgement", fp.judgement()}};
-  if (fp.computed) {
-    flown["clear"] = !fp.enters;
-    flown["min_h"] = number(fp.min_h);
-    flown["min_exact"] = fp.min_exact;
-    if (fp.min_obstacle >= 0) {
-      flown["min_segment"] = fp.min_segment;
-      flown["min_obstacle"] = fp.min_obstacle;
-      flown["min_time"] = number(fp.min_time);
-      flown["min_position"] = {number(fp.min_position[0]), number(fp.min_position[1]), number(fp.min_position[2])};
-    }
-    if (fp.enters)
-      flown["entry"] = {{"segment", fp.entry_segment}, {"obstacle", fp.entry_obstacle}, {"time", number(fp.entry_time)}};
-    flown["ad_mean"] = number(f.mean_deviation);
-    flown["ad_max"] = number(f.max_deviation);
-    flown["pairs"] = fp.pairs;
-    flown["screened"] = fp.pairs_screened;
-  }
-  if (!fp.computed && fp.breakdown_segment >= 0) {
-    flown["breakdown"] = {{"segment", fp.breakdown_segment}, {"time", number(fp.breakdown_time)}};
-    flown["clear_until_breakdown"] = !fp.enters;
-    if (fp.enters)
-      flown["entry"] = {{"segment", fp.entry_segment}, {"obstacle", fp.entry_obstacle}, {"time", number(fp.entry_time)}};
-  }
-  j["flown"] = flown;
+  j["flyability"] = flyability_to_json(r.flyability);
+  j["flown"] = flown_to_json(r.flyability, r.flown);
   j["notes"] = r.notes;
   return j;
 }

@@ -118,8 +118,7 @@ void axes(std::string& svg, const Panel& p) {
   svg += "</g>\n";
 }
 
-void panel(std::string& svg, const Panel& p, const Spec& spec, const Scenario& sc, const Trajectory& tr,
-           const Kinematics& k, const VerifyReport& report) {
+void panel(std::string& svg, const Panel& p, const Scenario& sc, const PlotPlan& plan) {
   axes(svg, p);
   svg += fmt::format("<clipPath id=\"clip-{0}\"><rect x=\"{1:.2f}\" y=\"{2:.2f}\" width=\"{3:.2f}\" "
                      "height=\"{4:.2f}\"/></clipPath>\n<g clip-path=\"url(#clip-{0})\">\n",
@@ -129,12 +128,12 @@ void panel(std::string& svg, const Panel& p, const Spec& spec, const Scenario& s
   svg += fmt::format("<line class=\"reference\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" "
                      "stroke=\"#2ca02c\" stroke-width=\"1.5\" stroke-dasharray=\"8 4\"/>\n",
                      p.left, p.py(ref), p.left + p.width(), p.py(ref));
-  const double t_end = k.t.empty() ? 0.0 : k.t.back();
-  const double margin_level = std::exp(spec.clearance);
+  const double t_end = plan.t_end;
+  const double margin_level = std::exp(plan.clearance);
   for (size_t j = 0; j < sc.obstacles.size(); ++j) {
     const Obstacle& o = sc.obstacles[j];
     const char* color = kColors[j % 10];
-    const double t_pass = o.moving ? closest_approach_time(sc, tr, k, o) : 0.0;
+    const double t_pass = o.moving ? plan.closest_approach_time(o) : 0.0;
     const auto c = obstacle_center(o, t_pass);
     if (o.moving) {
       const auto c0 = obstacle_center(o, 0.0), c1 = obstacle_center(o, t_end);
@@ -151,7 +150,7 @@ void panel(std::string& svg, const Panel& p, const Spec& spec, const Scenario& s
                        superellipse_path(p, o, c, margin_level), color);
     if (o.moving) {
       // Where the vehicle is at that moment, in the obstacle's colour.
-      const auto at = vehicle_at(tr, k, t_pass);
+      const auto at = plan.position_at(t_pass);
       svg += fmt::format("<rect class=\"encounter\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"11\" height=\"11\" "
                          "fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>\n",
                          p.px(at[p.u]) - 5.5, p.py(at[p.w]) - 5.5, color);
@@ -162,48 +161,42 @@ void panel(std::string& svg, const Panel& p, const Spec& spec, const Scenario& s
   }
   // The trajectory and its points.
   std::string line;
-  for (const auto& pt : tr.points) {
-    const double v[3] = {pt.x, pt.y, pt.z};
-    line += fmt::format("{:.2f},{:.2f} ", p.px(v[p.u]), p.py(v[p.w]));
-  }
+  for (const auto& v : plan.points) line += fmt::format("{:.2f},{:.2f} ", p.px(v[p.u]), p.py(v[p.w]));
   svg += fmt::format("<polyline class=\"trajectory\" points=\"{}\" fill=\"none\" stroke=\"#1f3fbf\" "
                      "stroke-width=\"2\"/>\n", line);
   // The flown path (Eq. 1 with the recovered controls), over the plan.
-  if (report.flown.computed && !report.flown.track.empty()) {
+  const FlownPath& fp = *plan.flown;
+  if (fp.computed && !fp.track.empty()) {
     std::string flown;
-    for (const auto& s : report.flown.track) {
+    for (const auto& s : fp.track) {
       const double v[3] = {s[1], s[2], s[3]};
       flown += fmt::format("{:.2f},{:.2f} ", p.px(v[p.u]), p.py(v[p.w]));
     }
     svg += fmt::format("<polyline class=\"flown\" points=\"{}\" fill=\"none\" stroke=\"#ff7f0e\" "
                        "stroke-width=\"1.6\" stroke-dasharray=\"5 3\"/>\n", flown);
-    if (report.flown.enters) {
-      const auto& m = report.flown.min_position;
+    if (fp.enters) {
+      const auto& m = fp.min_position;
       const double x = p.px(m[p.u]), y = p.py(m[p.w]);
       svg += fmt::format("<path class=\"flown-inside\" d=\"M{:.2f},{:.2f} L{:.2f},{:.2f} L{:.2f},{:.2f} "
                          "L{:.2f},{:.2f} Z\" fill=\"#ff7f0e\" stroke=\"#000\"/>\n",
                          x, y - 7, x + 7, y, x, y + 7, x - 7, y);
     }
   }
-  for (size_t i = 0; i < tr.points.size(); ++i) {
-    const auto& pt = tr.points[i];
-    const double v[3] = {pt.x, pt.y, pt.z};
-    const bool end = i == 0 || i + 1 == tr.points.size();
+  for (size_t i = 0; i < plan.points.size(); ++i) {
+    const auto& v = plan.points[i];
+    const bool end = i == 0 || i + 1 == plan.points.size();
     svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" fill=\"{}\" stroke=\"#1f3fbf\"/>\n",
                        p.px(v[p.u]), p.py(v[p.w]), end ? 5 : 2.5, end ? "#fff" : "#1f3fbf");
   }
   // Points that break clearance, ringed in red.
-  for (const auto& viol : report.violations) {
-    if (viol.check != "clearance") continue;
-    const auto& pt = tr.points[viol.point];
-    const double v[3] = {pt.x, pt.y, pt.z};
+  for (int i : plan.clearance_violations) {
+    const auto& v = plan.points[i];
     svg += fmt::format("<circle class=\"violation\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"7\" fill=\"none\" "
                        "stroke=\"#e00\" stroke-width=\"2.5\"/>\n", p.px(v[p.u]), p.py(v[p.w]));
   }
   // Where a segment comes closest to an obstacle it cuts, crossed in red.
-  for (const auto& viol : report.violations) {
-    if (viol.check != "segment_clearance" || !viol.located) continue;
-    const double x = p.px(viol.position[p.u]), y = p.py(viol.position[p.w]);
+  for (const auto& at : plan.crossings) {
+    const double x = p.px(at[p.u]), y = p.py(at[p.w]);
     svg += fmt::format("<path class=\"segment-violation\" d=\"M{:.2f},{:.2f} L{:.2f},{:.2f} M{:.2f},{:.2f} "
                        "L{:.2f},{:.2f}\" stroke=\"#e00\" stroke-width=\"2.5\"/>\n",
                        x - 5, y - 5, x + 5, y + 5, x - 5, y + 5, x + 5, y - 5);
@@ -213,14 +206,12 @@ void panel(std::string& svg, const Panel& p, const Spec& spec, const Scenario& s
 
 }  // namespace
 
-std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajectory& tr) {
-  const Kinematics k = recompute_kinematics(tr, sc);
-  const VerifyReport report = verify_trajectory(spec, sc, tr);
+std::string render_plan_svg(const PlotPlan& plan, const Scenario& sc) {
   // Axes cover the state bounds, the start, the goal and every point.
-  double lo[3] = {spec.state_bounds.x.lo, spec.state_bounds.y.lo, spec.state_bounds.z.lo};
-  double hi[3] = {spec.state_bounds.x.hi, spec.state_bounds.y.hi, spec.state_bounds.z.hi};
-  for (const auto& pt : tr.points) {
-    const double v[3] = {pt.x, pt.y, pt.z};
+  const StateBounds& sb = plan.state_bounds;
+  double lo[3] = {sb.x.lo, sb.y.lo, sb.z.lo};
+  double hi[3] = {sb.x.hi, sb.y.hi, sb.z.hi};
+  for (const auto& v : plan.points) {
     for (int c = 0; c < 3; ++c)
       if (std::isfinite(v[c])) { lo[c] = std::min(lo[c], v[c]); hi[c] = std::max(hi[c], v[c]); }
   }
@@ -240,19 +231,12 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
   svg += fmt::format("<rect width=\"{:.0f}\" height=\"{:.0f}\" fill=\"#fff\"/>\n", width, height);
   int moving = 0;
   for (const auto& o : sc.obstacles) moving += o.moving ? 1 : 0;
-  svg += fmt::format("<text x=\"{:.0f}\" y=\"28\" font-size=\"16\" font-weight=\"bold\">N = {}, {} stationary + "
-                     "{} moving obstacles: {}</text>\n", left, report.points,
-                     static_cast<int>(sc.obstacles.size()) - moving, moving,
-                     report.feasible ? std::string("verified feasible")
-                                     : fmt::format("NOT feasible ({} violations)", report.violations.size()));
-  svg += fmt::format("<text x=\"{:.0f}\" y=\"50\" font-size=\"12\">min h - eps_s at points = {:.3g}, along "
-                     "segments {}{:.3g}; t_f = {:.2f} s; Ad = {:.3g} m (max {:.3g}); {}; status claimed \"{}\"</text>\n",
-                     left, report.min_clearance_margin, report.min_segment_exact ? "" : "&gt; ",
-                     report.min_segment_margin, k.t.empty() ? 0.0 : k.t.back(), report.flyability.mean_deviation,
-                     report.flyability.max_deviation, report.flown.computed ? (report.flown.enters ? "flown path enters an obstacle" : "flown path clear") : "flown path not computed",
-                     tr.status);
-  panel(svg, top, spec, sc, tr, k, report);
-  panel(svg, side, spec, sc, tr, k, report);
+  svg += fmt::format("<text x=\"{:.0f}\" y=\"28\" font-size=\"16\" font-weight=\"bold\">{}, {} stationary + "
+                     "{} moving obstacles: {}</text>\n", left, plan.title,
+                     static_cast<int>(sc.obstacles.size()) - moving, moving, plan.verdict);
+  svg += fmt::format("<text x=\"{:.0f}\" y=\"50\" font-size=\"12\">{}</text>\n", left, plan.subline);
+  panel(svg, top, sc, plan);
+  panel(svg, side, sc, plan);
 
   // Legend.
   const double lx = left + plot_width + 20;
@@ -263,11 +247,11 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
     ly += 24;
   };
   entry("<line x1=\"0\" y1=\"0\" x2=\"26\" y2=\"0\" stroke=\"#1f3fbf\" stroke-width=\"2\"/>"
-        "<circle cx=\"13\" cy=\"0\" r=\"2.5\" fill=\"#1f3fbf\"/>", "planned path, points P_i");
-  if (report.flown.computed)
+        "<circle cx=\"13\" cy=\"0\" r=\"2.5\" fill=\"#1f3fbf\"/>", plan.points_label);
+  if (plan.flown->computed)
     entry("<line x1=\"0\" y1=\"0\" x2=\"26\" y2=\"0\" stroke=\"#ff7f0e\" stroke-width=\"1.6\" "
           "stroke-dasharray=\"5 3\"/>", "flown path (Eq. 1)");
-  if (report.flown.enters)
+  if (plan.flown->enters)
     entry("<path d=\"M13,-7 L20,0 L13,7 L6,0 Z\" fill=\"#ff7f0e\" stroke=\"#000\"/>",
           "flown: deepest inside");
   entry("<circle cx=\"13\" cy=\"0\" r=\"5\" fill=\"#fff\" stroke=\"#1f3fbf\"/>", "start / goal");
@@ -276,7 +260,7 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
   entry("<rect x=\"3\" y=\"-7\" width=\"20\" height=\"14\" fill=\"#d62728\" fill-opacity=\"0.35\" "
         "stroke=\"#d62728\"/>", "obstacle silhouette");
   entry("<rect x=\"3\" y=\"-7\" width=\"20\" height=\"14\" fill=\"none\" stroke=\"#d62728\" "
-        "stroke-dasharray=\"4 3\"/>", fmt::format("clearance (S = e^{})", spec.clearance));
+        "stroke-dasharray=\"4 3\"/>", fmt::format("clearance (S = e^{})", plan.clearance));
   if (moving > 0) {
     entry("<rect x=\"3\" y=\"-7\" width=\"20\" height=\"14\" fill=\"#d62728\" fill-opacity=\"0.08\" "
           "stroke=\"#d62728\" stroke-opacity=\"0.3\"/>", "moving, at t = 0");
@@ -285,10 +269,10 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
     entry("<rect x=\"7.5\" y=\"-5.5\" width=\"11\" height=\"11\" fill=\"none\" stroke=\"#9467bd\" "
           "stroke-width=\"2\"/>", "vehicle at that encounter");
   }
-  if (report.summary_of("clearance").violated > 0)
+  if (!plan.clearance_violations.empty())
     entry("<circle cx=\"13\" cy=\"0\" r=\"7\" fill=\"none\" stroke=\"#e00\" stroke-width=\"2.5\"/>",
-          "point violating clearance");
-  if (report.summary_of("segment_clearance").violated > 0)
+          plan.clearance_violation_label);
+  if (!plan.crossings.empty())
     entry("<path d=\"M8,-5 L18,5 M8,5 L18,-5\" stroke=\"#e00\" stroke-width=\"2.5\"/>",
           "segment below clearance");
   if (moving > 0) {
@@ -299,6 +283,33 @@ std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajecto
   }
   svg += "</svg>\n";
   return svg;
+}
+
+std::string render_svg_plot(const Spec& spec, const Scenario& sc, const Trajectory& tr) {
+  const Kinematics k = recompute_kinematics(tr, sc);
+  const VerifyReport report = verify_trajectory(spec, sc, tr);
+  PlotPlan plan;
+  for (const auto& pt : tr.points) plan.points.push_back({pt.x, pt.y, pt.z});
+  plan.t_end = k.t.empty() ? 0.0 : k.t.back();
+  plan.closest_approach_time = [&](const Obstacle& o) { return closest_approach_time(sc, tr, k, o); };
+  plan.position_at = [&](double t) { return vehicle_at(tr, k, t); };
+  plan.state_bounds = spec.state_bounds;
+  plan.clearance = spec.clearance;
+  plan.flown = &report.flown;
+  for (const auto& viol : report.violations) {
+    if (viol.check == "clearance") plan.clearance_violations.push_back(viol.point);
+    if (viol.check == "segment_clearance" && viol.located) plan.crossings.push_back(viol.position);
+  }
+  plan.title = fmt::format("N = {}", report.points);
+  plan.verdict = report.feasible ? std::string("verified feasible")
+                                 : fmt::format("NOT feasible ({} violations)", report.violations.size());
+  plan.subline = fmt::format("min h - eps_s at points = {:.3g}, along "
+                     "segments {}{:.3g}; t_f = {:.2f} s; Ad = {:.3g} m (max {:.3g}); {}; status claimed \"{}\"",
+                     report.min_clearance_margin, report.min_segment_exact ? "" : "&gt; ",
+                     report.min_segment_margin, k.t.empty() ? 0.0 : k.t.back(), report.flyability.mean_deviation,
+                     report.flyability.max_deviation, report.flown.computed ? (report.flown.enters ? "flown path enters an obstacle" : "flown path clear") : "flown path not computed",
+                     tr.status);
+  return render_plan_svg(plan, sc);
 }
 
 void write_svg_plot(const std::string& path, const Spec& spec, const Scenario& sc, const Trajectory& tr) {
