@@ -71,8 +71,7 @@ TEST_CASE("the geometric commands refuse an ocp_lgl spec for now, naming its kin
   const fs::path dir = scratch("ocpkind");
   for (const std::string command :
        {"solve " + ocp + " " + kScenario + " -o " + (dir / "t.json").string(), "bench " + ocp + " --count 1",
-        "library " + ocp + " -o " + (dir / "lib.so").string(),
-        "check " + ocp + " " + kScenario + " " + (dir / "t.json").string(), "bench-qp " + ocp}) {
+        "library " + ocp + " -o " + (dir / "lib.so").string(), "bench-qp " + ocp}) {  // check takes one (test_cli_check_ocp)
     const Run r = run(command);
     INFO(command << "\n" << r.output);
     CHECK(r.exit_code == 2);
