@@ -8,6 +8,7 @@
 #include "ocp/lgl.hpp"
 #include "spec/ocp_geometric_view.hpp"
 #include "verify/kinematics.hpp"
+#include "verify/point_clearance.hpp"
 
 namespace trajgen {
 
@@ -83,22 +84,13 @@ void check_defects(const OcpSpec& spec, const ocp::LglGrid& grid, const OcpTraje
 
 void check_clearance(const OcpSpec& spec, const Scenario& sc, const OcpTrajectory& tr, Ledger& ledger,
                      OcpVerifyReport& r) {
-  r.min_clearance_margin = sc.obstacles.empty() ? 0.0 : std::numeric_limits<double>::infinity();
-  for (int i = 0; i <= spec.nodes; ++i) {
-    for (size_t j = 0; j < sc.obstacles.size(); ++j) {
-      const Obstacle& o = sc.obstacles[j];
-      const double h = obstacle_log_distance(o, obstacle_center(o, r.t[i]), position_of(tr.nodes[i]));
-      const double margin = h - clearance_level(o, spec.clearance, spec.standoff);
-      if (!(margin >= r.min_clearance_margin)) {
-        r.min_clearance_margin = margin;
-        r.min_clearance_node = i;
-        r.min_clearance_obstacle = static_cast<int>(j);
-      }
-      ledger.record("clearance", -margin, kTol, i, static_cast<int>(j),
-                    fmt::format("node {} is {} obstacle {} at t = {:.6g} s: h - level = {:.6g}", i,
-                                h <= 0 ? "inside" : "too close to", j, r.t[i], margin));
-    }
-  }
+  std::vector<std::array<double, 3>> positions;
+  for (const OcpNode& p : tr.nodes) positions.push_back(position_of(p));
+  const ClosestApproach c = check_point_clearance(sc, positions, r.t, 0, spec.nodes, spec.clearance, spec.standoff,
+                                                  kTol, "node ", "level", ledger);
+  r.min_clearance_margin = c.margin;
+  r.min_clearance_node = c.point;
+  r.min_clearance_obstacle = c.obstacle;
 }
 
 // Eq. 3 by LGL quadrature: (t_f/2) sum_i w_i L(X_i, t_i), the robustness
@@ -245,7 +237,8 @@ OcpVerifyReport verify_ocp_trajectory(const OcpSpec& spec, const Scenario& sc, c
   // The flown path, beside the verdict: Eq. 1 from the start state under
   // the recovered controls, linear between the nodes.
   const bool recovered = std::all_of(r.recovered_ok.begin(), r.recovered_ok.end(), [](char ok) { return ok != 0; });
-  if (recovered && tr.final_time < 1e6) {
+  // Integrating over absurd times would only burn the step budget.
+  if (recovered && tr.final_time <= kMaxFinalTime) {
     FlightPlan plan;
     plan.t = r.t;
     for (const OcpNode& p : tr.nodes) plan.position.push_back(position_of(p));
@@ -253,7 +246,9 @@ OcpVerifyReport verify_ocp_trajectory(const OcpSpec& spec, const Scenario& sc, c
     fly_plan(model, sc, spec.clearance, plan, r.flyability, r.flown);
     if (!r.flyability.integration_ok) r.notes.push_back("flyability: the integration of Eq. 1 broke down");
   } else {
-    r.notes.push_back("flyability: not computed (the controls of some node could not be recovered)");
+    r.notes.push_back(recovered ? fmt::format("flyability: not computed (t_f = {:g} s is beyond {:g} s)",
+                                              tr.final_time, kMaxFinalTime)
+                                : "flyability: not computed (the controls of some node could not be recovered)");
   }
 
   r.feasible = r.violations.empty();

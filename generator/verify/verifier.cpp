@@ -8,6 +8,7 @@
 #include "verify/flight_model.hpp"
 #include "verify/kinematics.hpp"
 #include "verify/path_clearance.hpp"
+#include "verify/point_clearance.hpp"
 
 namespace trajgen {
 
@@ -41,24 +42,14 @@ std::array<double, 3> position(const TrajectoryPoint& p) { return {p.x, p.y, p.z
 
 void check_clearance(const Spec& spec, const Scenario& sc, const Trajectory& tr,
                      const Kinematics& k, Ledger& ledger, VerifyReport& report) {
+  std::vector<std::array<double, 3>> positions;
+  for (const auto& p : tr.points) positions.push_back(position(p));
   const int n_total = static_cast<int>(tr.points.size());
-  report.min_clearance_margin = std::numeric_limits<double>::infinity();
-  for (int i = 1; i <= n_total - 2; ++i) {
-    for (size_t j = 0; j < sc.obstacles.size(); ++j) {
-      const Obstacle& o = sc.obstacles[j];
-      const double h = obstacle_log_distance(o, obstacle_center(o, k.t[i]), position(tr.points[i]));
-      const double margin = h - clearance_level(o, spec.clearance, spec.standoff);
-      if (margin < report.min_clearance_margin) {
-        report.min_clearance_margin = margin;
-        report.min_clearance_point = i;
-        report.min_clearance_obstacle = static_cast<int>(j);
-      }
-      ledger.record("clearance", -margin, kTol, i, static_cast<int>(j),
-                    fmt::format("P_{} is {} obstacle {} at t = {:.6g} s: h - eps_s = {:.6g}", i,
-                                h <= 0 ? "inside" : "too close to", j, k.t[i], margin));
-    }
-  }
-  if (sc.obstacles.empty()) report.min_clearance_margin = 0;
+  const ClosestApproach c = check_point_clearance(sc, positions, k.t, 1, n_total - 2, spec.clearance, spec.standoff,
+                                                  kTol, "P_", "eps_s", ledger);
+  report.min_clearance_margin = c.margin;
+  report.min_clearance_point = c.point;
+  report.min_clearance_obstacle = c.obstacle;
 }
 
 // Clearance along the straight segments 1 ... N+1 (ends included), at each
