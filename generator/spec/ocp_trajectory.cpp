@@ -14,18 +14,6 @@
 namespace trajgen {
 namespace {
 
-struct NodeField {
-  const char* name;
-  double OcpNode::*member;
-};
-constexpr NodeField kNodeFields[] = {
-    {"t", &OcpNode::t},           {"x", &OcpNode::x},         {"y", &OcpNode::y},
-    {"z", &OcpNode::z},           {"v", &OcpNode::v},         {"gamma", &OcpNode::gamma},
-    {"psi", &OcpNode::psi},       {"a", &OcpNode::a},         {"omega_gamma", &OcpNode::omega_gamma},
-    {"omega_psi", &OcpNode::omega_psi}, {"thrust", &OcpNode::thrust}, {"bank", &OcpNode::bank},
-    {"alpha", &OcpNode::alpha},
-};
-
 const nlohmann::json& required(const nlohmann::json& j, const char* key, const std::string& parent) {
   const auto it = j.find(key);
   if (it == j.end()) throw InputError(field_path(parent, key) + ": missing (required field)");
@@ -98,7 +86,7 @@ OcpTrajectory parse_ocp_trajectory(const nlohmann::json& j, int nodes) {
     const std::string path = element_path("points", i);
     if (!points[i].is_object()) throw InputError(path + ": must be an object, not " + json_kind(points[i]));
     OcpNode n;
-    for (const NodeField& f : kNodeFields)
+    for (const PointField& f : trajectory_point_fields())
       n.*f.member = finite_number(required(points[i], f.name, path), field_path(path, f.name));
     t.nodes.push_back(n);
   }
@@ -114,7 +102,7 @@ nlohmann::json ocp_trajectory_to_json(const OcpTrajectory& t) {
   nlohmann::json points = nlohmann::json::array();
   for (const OcpNode& n : t.nodes) {
     nlohmann::json jp = nlohmann::json::object();
-    for (const NodeField& f : kNodeFields) jp[f.name] = number(n.*f.member);
+    for (const PointField& f : trajectory_point_fields()) jp[f.name] = number(n.*f.member);
     points.push_back(std::move(jp));
   }
   return {{"kind", "ocp_lgl"},         {"approach", t.approach},         {"status", t.status},

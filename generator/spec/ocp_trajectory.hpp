@@ -9,15 +9,14 @@
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
+#include "spec/trajectory.hpp"
 
 namespace trajgen {
 
-// The node row: a geometric file's point fields, the same names.
-struct OcpNode {
-  double t = 0, x = 0, y = 0, z = 0, v = 0, gamma = 0, psi = 0;  // t_i and X_i
-  double a = 0, omega_gamma = 0, omega_psi = 0;                  // U_i
-  double thrust = 0, bank = 0, alpha = 0;                        // Eq. 9 inverted at (v_i, gamma_i)
-};
+// The node row has a geometric file's point fields, the same names: t_i, the
+// state X_i (x ... psi), U_i (a, omega_gamma, omega_psi) and the original
+// controls recovered from U_i at (v_i, gamma_i) by Eq. 9 (thrust, bank, alpha).
+using OcpNode = TrajectoryPoint;
 
 struct OcpTrajectory {
   std::string approach;        // "ocp_cold", "ocp_warm", "ipopt_cold", "ipopt_warm"

@@ -13,6 +13,14 @@ struct TrajectoryPoint {
   double thrust = 0, bank = 0, alpha = 0;
 };
 
+// The point fields in formats.md order, with their members (an OCP file's
+// node rows have the same, spec/ocp_trajectory.hpp).
+struct PointField {
+  const char* name;
+  double TrajectoryPoint::*member;
+};
+const std::vector<PointField>& trajectory_point_fields();
+
 struct Trajectory {
   std::string status;          // "feasible" claims every constraint to 1e-6
   int iterations = 0;          // SCP iterations

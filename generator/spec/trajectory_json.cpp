@@ -12,20 +12,6 @@
 namespace trajgen {
 namespace {
 
-// The point fields in formats.md order, with their members.
-struct PointField {
-  const char* name;
-  double TrajectoryPoint::*member;
-};
-constexpr PointField kPointFields[] = {
-    {"t", &TrajectoryPoint::t},           {"x", &TrajectoryPoint::x},
-    {"y", &TrajectoryPoint::y},           {"z", &TrajectoryPoint::z},
-    {"v", &TrajectoryPoint::v},           {"gamma", &TrajectoryPoint::gamma},
-    {"psi", &TrajectoryPoint::psi},       {"a", &TrajectoryPoint::a},
-    {"omega_gamma", &TrajectoryPoint::omega_gamma}, {"omega_psi", &TrajectoryPoint::omega_psi},
-    {"thrust", &TrajectoryPoint::thrust}, {"bank", &TrajectoryPoint::bank},
-    {"alpha", &TrajectoryPoint::alpha},
-};
 constexpr const char* kTopFields[] = {"status", "iterations", "solve_time_s", "cost", "points"};
 
 const nlohmann::json& required(const nlohmann::json& j, const char* key, const std::string& path) {
@@ -42,11 +28,24 @@ double number_or_null(const nlohmann::json& j, const std::string& path) {
 
 }  // namespace
 
+const std::vector<PointField>& trajectory_point_fields() {
+  static const std::vector<PointField> fields = {
+      {"t", &TrajectoryPoint::t},           {"x", &TrajectoryPoint::x},
+      {"y", &TrajectoryPoint::y},           {"z", &TrajectoryPoint::z},
+      {"v", &TrajectoryPoint::v},           {"gamma", &TrajectoryPoint::gamma},
+      {"psi", &TrajectoryPoint::psi},       {"a", &TrajectoryPoint::a},
+      {"omega_gamma", &TrajectoryPoint::omega_gamma}, {"omega_psi", &TrajectoryPoint::omega_psi},
+      {"thrust", &TrajectoryPoint::thrust}, {"bank", &TrajectoryPoint::bank},
+      {"alpha", &TrajectoryPoint::alpha},
+  };
+  return fields;
+}
+
 nlohmann::json trajectory_to_json(const Trajectory& t) {
   nlohmann::json points = nlohmann::json::array();
   for (const TrajectoryPoint& p : t.points) {
     nlohmann::json jp = nlohmann::json::object();
-    for (const PointField& f : kPointFields) jp[f.name] = p.*f.member;
+    for (const PointField& f : trajectory_point_fields()) jp[f.name] = p.*f.member;
     points.push_back(std::move(jp));
   }
   // Extra fields first, so the required ones win over a clash of names.
@@ -78,7 +77,7 @@ Trajectory parse_trajectory(const nlohmann::json& j) {
     const std::string path = element_path("points", i);
     if (!points[i].is_object()) throw InputError(path + ": must be an object, not " + json_kind(points[i]));
     TrajectoryPoint p;
-    for (const PointField& f : kPointFields)
+    for (const PointField& f : trajectory_point_fields())
       p.*f.member = number_or_null(required(points[i], f.name, path), field_path(path, f.name));
     t.points.push_back(p);
   }
