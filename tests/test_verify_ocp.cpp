@@ -290,3 +290,42 @@ TEST_CASE("ocp check: a steady turn's recomputed defects fall spectrally with N 
     CHECK(r.flyability.max_deviation < 1e-5);
   }
 }
+
+TEST_CASE("ocp check: the flown path is judged beside the verdict: clear nodes, a body between two of them",
+          "[verify][ocp]") {
+  const OcpSpec spec = ocp_test::spec_with(30);
+  Scenario sc;
+  const OcpTrajectory tr = ocp_test::straight_level(spec, sc);
+  const double gap = 0.5 * (tr.nodes[15].x + tr.nodes[16].x);  // halfway between nodes 15 and 16
+  sc.obstacles.push_back(ball(gap, 0, 10, 1));                   // 2.6 m from each: h = 1.9 > 0.7
+  const OcpVerifyReport r = verify_ocp_trajectory(spec, sc, tr);
+  CHECK(r.feasible);  // the nodes are what the OCP constrains
+  CHECK(r.min_clearance_margin > 1.0);
+  REQUIRE(r.flown.computed);
+  CHECK(r.flown.enters);
+  CHECK(r.flown.entry_obstacle == 0);
+  CHECK(r.flown.entry_segment == 16);  // the interval from node 15 to node 16
+  CHECK(r.flown.min_h < -10);          // through the centre
+  CHECK(r.flown.entry_time > r.t[15]);
+  CHECK(r.flown.entry_time < r.t[16]);
+}
+
+TEST_CASE("ocp check: controls varying along the flight are flown linear between nodes, Ad small", "[verify][ocp]") {
+  // A straight level acceleration 8 -> 11 m/s (a = 0.3 m/s^2, 10 s): the
+  // recovered thrust and alpha change from node to node; flying them linearly
+  // between the nodes follows the plan to centimetres.
+  const OcpSpec spec = ocp_test::spec_with(30);
+  const double a = 0.3, tf = 10;
+  Scenario sc;
+  sc.xg = 8 * tf + 0.5 * a * tf * tf;
+  const OcpTrajectory tr = ocp_test::sample_flight(spec, tf, [&](double t) {
+    return ocp_test::Sample{8 * t + 0.5 * a * t * t, 0, 10, 8 + a * t, 0, 0, a, 0, 0};
+  });
+  const OcpVerifyReport r = verify_ocp_trajectory(spec, sc, tr);
+  CHECK(r.feasible);
+  CHECK(r.recovered[0].alpha > r.recovered[30].alpha + 0.05);  // less lift needed per unit alpha when slow
+  REQUIRE(r.flyability.computed);
+  INFO("Ad " << r.flyability.mean_deviation << " max " << r.flyability.max_deviation);
+  CHECK(r.flyability.max_deviation < 0.01);  // measured 4.4e-3 m
+  CHECK(r.flyability.max_deviation > 0);
+}
