@@ -36,7 +36,8 @@ file(GLOB spec_srcs ${TG_ROOT}/generator/spec/*.cpp)
 # The verifier without its report / SVG / command parts.
 set(verify_srcs ${TG_ROOT}/generator/verify/verifier.cpp ${TG_ROOT}/generator/verify/kinematics.cpp
                 ${TG_ROOT}/generator/verify/flight_model.cpp ${TG_ROOT}/generator/verify/rk45.cpp
-                ${TG_ROOT}/generator/verify/path_clearance.cpp)
+                ${TG_ROOT}/generator/verify/path_clearance.cpp ${TG_ROOT}/generator/verify/check_ledger.cpp
+                ${TG_ROOT}/generator/verify/flown_path.cpp ${TG_ROOT}/generator/verify/point_clearance.cpp)
 set(qp_srcs ${TG_ROOT}/generator/qp/qp_json.cpp ${TG_ROOT}/generator/qp/qps_reader.cpp
             ${TG_ROOT}/generator/qp/kkt_structure.cpp ${TG_ROOT}/generator/qp/csc_builder.cpp)
 add_library(fuzz_host STATIC ${spec_srcs} ${verify_srcs} ${qp_srcs})
