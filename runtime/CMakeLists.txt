@@ -36,7 +36,7 @@ endif()
 
 foreach(spec ocp_n30)
   if(TARGET trajgen_runtime AND EXISTS ${TG_GENERATED_ROOT}/${spec}/trajgen_ocp_solver.h)
-    add_library(tg_ocp_runtime_${spec} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/ocp/tg_ocp_scp.c
+    add_library(tg_ocp_runtime_${spec} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/ocp/tg_ocp_scp.c ${CMAKE_CURRENT_SOURCE_DIR}/ocp/tg_ocp_solve.c
                 ${TG_GENERATED_ROOT}/${spec}/tg_qp.c ${TG_GENERATED_ROOT}/${spec}/tg_ocp_layout.c)
     set_target_properties(tg_ocp_runtime_${spec} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
     target_compile_options(tg_ocp_runtime_${spec} PRIVATE ${TG_RUNTIME_WARNINGS})

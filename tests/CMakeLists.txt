@@ -36,6 +36,9 @@ foreach(src ${test_srcs})
     if(name STREQUAL "test_ocp_scp")  # the OCP's runtime with generated/ocp_n30
       target_link_libraries(${name} PRIVATE tg_ocp_runtime_ocp_n30)
     endif()
+    if(name MATCHES "^test_ocp_solve")  # the OCP's loop, warm-started by the geometric ascent_n30
+      target_link_libraries(${name} PRIVATE tg_ocp_runtime_ocp_n30 tg_runtime_test trajgen_spec trajgen_verify)
+    endif()
   elseif(component STREQUAL "verify")
     target_link_libraries(${name} PRIVATE trajgen_verify)
     if(TARGET tg_recover_lib)

@@ -51,5 +51,10 @@
 #define tg_ocp_assign_slots ocp_n30_ocp_assign_slots
 #define tg_ocp_fill_qp ocp_n30_ocp_fill_qp
 #define tg_ocp_unpack ocp_n30_ocp_unpack
+#define tg_ocp_workspace_size ocp_n30_ocp_workspace_size
+#define tg_ocp_default_settings ocp_n30_ocp_default_settings
+#define tg_ocp_solve_with ocp_n30_ocp_solve_with
+#define tg_ocp_final_check ocp_n30_ocp_final_check
+#define tg_ocp_status_name ocp_n30_ocp_status_name
 
 #endif

@@ -2,7 +2,8 @@
  * The public interface of the optimal-control problem of spec "ocp_n30"
  * (docs/ocp.md): the sizes a caller needs at compile time, named after the
  * spec, and the LGL grid the functions of tg_ocp_model.h take. The OCP's
- * SCP loop is not written yet: there is no solve entry point.
+ * SCP loop is runtime/ocp/tg_ocp_solve.h, compiled with this folder (its
+ * entry point tg_ocp_solve_with is ocp_n30_ocp_solve_with, tg_names.h).
  */
 #ifndef OCP_N30_TRAJGEN_OCP_SOLVER_H
 #define OCP_N30_TRAJGEN_OCP_SOLVER_H

@@ -39,9 +39,10 @@ const Table kTables[] = {
 };
 // The LGL tables and the grid made of them.
 const char* const kLglNames[] = {"tg_ocp_lgl_tau", "tg_ocp_lgl_w", "tg_ocp_lgl_d", "tg_ocp_lgl_grid"};
-// The spec-dependent OCP runtime (runtime/ocp/tg_ocp_scp.h).
+// The spec-dependent OCP runtime (runtime/ocp/tg_ocp_scp.h, tg_ocp_solve.h).
 const char* const kOcpRuntimeNames[] = {"tg_ocp_default_subproblem", "tg_ocp_assign_slots", "tg_ocp_fill_qp",
-                                        "tg_ocp_unpack"};
+                                        "tg_ocp_unpack", "tg_ocp_workspace_size", "tg_ocp_default_settings",
+                                        "tg_ocp_solve_with", "tg_ocp_final_check", "tg_ocp_status_name"};
 
 std::string double_table(const char* name, const std::vector<double>& values, int per_row) {
   std::vector<std::string> items;
@@ -182,7 +183,8 @@ void emit_ocp_names(const OcpSpec& spec, const OcpStructure& st, long long qp_wo
        " * The public interface of the optimal-control problem of spec \"" << n << "\"\n"
        " * (docs/ocp.md): the sizes a caller needs at compile time, named after the\n"
        " * spec, and the LGL grid the functions of tg_ocp_model.h take. The OCP's\n"
-       " * SCP loop is not written yet: there is no solve entry point.\n"
+       " * SCP loop is runtime/ocp/tg_ocp_solve.h, compiled with this folder (its\n"
+       " * entry point tg_ocp_solve_with is " << n << "_ocp_solve_with, tg_names.h).\n"
        " */\n"
        "#ifndef " << u << "_TRAJGEN_OCP_SOLVER_H\n"
        "#define " << u << "_TRAJGEN_OCP_SOLVER_H\n\n"

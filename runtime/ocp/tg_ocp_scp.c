@@ -89,6 +89,33 @@ static void box(double w0, double lo, double hi, double r, double *lower, double
   *upper = u;
 }
 
+/* The robustness term's Hessian at node i into P's position block of the
+ * node: (tf/2) w_i sum_j phi''(S_j) dS_j/dp dS_j/dp', the PSD part
+ * tg_robustness gives (its dropped part phi'(S) Hess S is NSD), so P stays
+ * PSD and the QP convex. The block's entries are stored once (upper
+ * triangle; its diagonal is P's diagonal). Returns 1 on a non-finite entry. */
+static int add_robustness_hessian(const tg_ocp_subproblem *sp, const tg_scenario *sc, const double *x, int i,
+                                  double tf, tg_qp_data *qp) {
+  const tg_lgl_grid *g = &tg_ocp_lgl_grid;
+  const double scale = 0.5 * tf * g->w[i];
+  double block[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  int j, a, b, bad = 0;
+  for (j = 0; j < sc->n_obstacles; ++j) {
+    double gh[3], hess[9];
+    const double h = tg_ocp_node_clearance(&sc->obstacles[j], &x[TG_OCP_NX * i], g->tau[i], tf, gh, NULL);
+    (void)tg_robustness(sp->weights.robustness, h, gh, NULL, hess);
+    for (a = 0; a < 9; ++a) block[a] += hess[a];
+  }
+  for (a = 0; a < 3; ++a)
+    for (b = a; b < 3; ++b) {
+      const int pos = tg_ocp_layout_p_block_pos[(3 * i + a) * 3 + b];
+      const double v = scale * block[3 * a + b];
+      bad |= !tg_is_finite(v);
+      if (pos >= 0) qp->P[pos] += v;
+    }
+  return bad;
+}
+
 int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int *slot_obstacle, const double *x,
                    const double *u, double tf, tg_qp_data *qp) {
   static const double state_lo[TG_OCP_NX] = {TG_OCP_X_LO, TG_OCP_Y_LO, TG_OCP_Z_LO,
@@ -223,8 +250,8 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
 
   /* Cost: Eq. 3 by quadrature, its gradient at the point and the exact
    * Hessian of the tracking terms (tf w_i 2 beta / 2 on y, likewise eta on
-   * z; the robustness term's Hessian is not modelled yet, its position
-   * blocks stay 0), a proximal term on every primary unknown, the penalty
+   * z), the robustness term's PSD Hessian in the position blocks
+   * (add_robustness_hessian), a proximal term on every primary unknown, the penalty
    * on every virtual control and slack: q = grad - P w0 on the primaries. */
   cost = tg_ocp_cost(g, &sp->weights, sc, x, tf, gx, &g_tf);
   bad |= !tg_is_finite(cost);
@@ -232,6 +259,7 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
   for (i = 0; i < TG_OCP_NODES; ++i) {
     qp->P[tg_ocp_layout_p_diag_pos[TG_OCP_VAR_NODE(i, TG_OCP_Y)]] += tf * g->w[i] * sp->weights.beta;
     qp->P[tg_ocp_layout_p_diag_pos[TG_OCP_VAR_NODE(i, TG_OCP_Z)]] += tf * g->w[i] * sp->weights.eta;
+    bad |= add_robustness_hessian(sp, sc, x, i, tf, qp);
   }
   for (e = 0; e < TG_OCP_N_PRIMARY; ++e) {
     const double grad = e == TG_OCP_VAR_TF ? g_tf
@@ -241,6 +269,14 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
     qp->q[e] = grad - qp->P[tg_ocp_layout_p_diag_pos[e]] * w0[e];
     bad |= !tg_is_finite(qp->q[e]);
   }
+  /* q = grad - P w0 for the position blocks' off-diagonal entries too */
+  for (i = 0; i < TG_OCP_NODES; ++i)
+    for (k = 0; k < 3; ++k)
+      for (l = 0; l < 3; ++l) {
+        const int pos = tg_ocp_layout_p_block_pos[(3 * i + k) * 3 + l];
+        if (k == l || pos < 0) continue;
+        qp->q[TG_OCP_VAR_NODE(i, k)] -= qp->P[pos] * w0[TG_OCP_VAR_NODE(i, l)];
+      }
   for (e = TG_OCP_N_PRIMARY; e < TG_OCP_NVAR; ++e) qp->q[e] = sp->penalty;
   return bad ? 1 : 0;
 }

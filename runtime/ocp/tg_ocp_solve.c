@@ -1,0 +1,449 @@
+/* The OCP's SCP loop (tg_ocp_solve.h). The ideas are the geometric loop's
+ * (runtime/tg_scp.c: l1 merit, predicted decrease of the QP model, ratio
+ * test, box radius update, the cheapest verified point kept), written again
+ * for the OCP's unknowns rather than shared: tg_scp.c keeps them in its own
+ * static state and must stay bit-identical. */
+#include "tg_ocp_solve.h"
+
+#include "tg_finite.h"
+#include "tg_ocp_start.h"
+#include "tg_recover.h"
+
+#include <string.h>
+
+/* Input limits: the geometric runtime's (tg_scp.c, docs/spec.md). */
+#define TG_OCP_MAX_TRUST_RADIUS 1e6
+#define TG_OCP_MAX_PENALTY 1e12
+#define TG_OCP_MIN_SEMI_AXIS 1e-3
+
+/* Ratio test and radius update (tg_scp.c's numbers). */
+#define TG_OCP_ACCEPT_RATIO 0.1
+#define TG_OCP_GOOD_RATIO 0.75
+#define TG_OCP_POOR_RATIO 0.25
+/* A step this short (states' units) from a feasible point ends the solve. */
+#define TG_OCP_SHORT_STEP 1e-6
+
+static double abs1(double a) { return a < 0.0 ? -a : a; }
+static double min2(double a, double b) { return a < b ? a : b; }
+static double max2(double a, double b) { return a > b ? a : b; }
+
+size_t tg_ocp_workspace_size(void) { return sizeof(tg_ocp_workspace); }
+
+void tg_ocp_default_settings(tg_ocp_settings *s) {
+  tg_qp_settings q;
+  tg_qp_default_settings(&q);
+  memset(s, 0, sizeof *s);
+  s->max_iterations = TG_OCP_SCP_MAX_ITERATIONS;
+  s->qp_budget = 0;
+  s->trust_radius = TG_OCP_SCP_TRUST_RADIUS;
+  s->trust_radius_min = 1e-6;
+  s->penalty = TG_OCP_SCP_PENALTY;
+  s->tolerance = TG_OCP_SCP_TOLERANCE;
+  s->defect_tolerance = TG_OCP_SCP_DEFECT_TOLERANCE;
+  s->feasibility_tolerance = 1e-6;
+  s->qp_max_iterations = q.max_iterations;
+  s->warm_controls = TG_OCP_WARM_CONTROLS_SLOPES;
+}
+
+const char *tg_ocp_status_name(int status) {
+  switch (status) {
+    case TG_OCP_STATUS_FEASIBLE: return "feasible";
+    case TG_OCP_STATUS_INFEASIBLE: return "infeasible";
+    case TG_OCP_STATUS_ITERATION_LIMIT: return "iteration_limit";
+    case TG_OCP_STATUS_QP_FAILURE: return "qp_failure";
+    case TG_OCP_STATUS_BAD_INPUT: return "bad_input";
+    case TG_OCP_STATUS_BUDGET_SPENT: return "budget_spent";
+    default: return "unknown";
+  }
+}
+
+/* The merit's parts at a point, all obstacles at every node. */
+typedef struct {
+  double cost;       /* Eq. 3 */
+  double l1;         /* sum |defects| + |start, goal| + per node the largest clearance and control violation */
+  double defect_max; /* largest |defect| */
+  double worst;      /* largest violation of every row but the defects */
+} tg_ocp_eval;
+
+static double state_lo(int k) {
+  static const double lo[TG_OCP_NX] = {TG_OCP_X_LO, TG_OCP_Y_LO, TG_OCP_Z_LO, TG_OCP_V_LO, TG_OCP_GAMMA_LO,
+                                       TG_OCP_PSI_LO};
+  return lo[k];
+}
+static double state_hi(int k) {
+  static const double hi[TG_OCP_NX] = {TG_OCP_X_HI, TG_OCP_Y_HI, TG_OCP_Z_HI, TG_OCP_V_HI, TG_OCP_GAMMA_HI,
+                                       TG_OCP_PSI_HI};
+  return hi[k];
+}
+
+/* The largest clearance violation level - h of node i over every obstacle
+ * (0 when clear; TG_NONFINITE_VIOLATION for a non-finite h). */
+static double node_clearance_violation(const tg_params *prm, const tg_scenario *sc, const double *x, int i,
+                                       double tf) {
+  double worst = 0.0;
+  int j;
+  for (j = 0; j < sc->n_obstacles; ++j) {
+    const tg_obstacle *obs = &sc->obstacles[j];
+    const double h = tg_ocp_node_clearance(obs, &x[TG_OCP_NX * i], tg_ocp_lgl_grid.tau[i], tf, NULL, NULL);
+    worst = tg_worse(worst, tg_clearance_level(prm, obs) - h);
+  }
+  return worst;
+}
+
+/* The largest control-row violation of node i (0 when within). */
+static double node_control_violation(const tg_params *prm, const double *x, const double *u, int i) {
+  double g[TG_OCP_CONTROL_ROWS], worst = 0.0;
+  int r;
+  tg_ocp_node_control_rows(prm, &x[TG_OCP_NX * i], &u[TG_OCP_NU * i], g, NULL, NULL);
+  for (r = 0; r < TG_OCP_CONTROL_ROWS; ++r) worst = tg_worse(worst, g[r]);
+  return worst;
+}
+
+/* The merit's measure: the l1 sum the QP's virtual controls and shared
+ * slacks model (one clearance and one control slack per node: the node's
+ * largest violation), plus the boundary conditions the QP holds exactly. */
+static void evaluate(const tg_ocp_subproblem *sp, const tg_scenario *sc, const double *x, const double *u,
+                     double tf, double *defect, tg_ocp_eval *e) {
+  int i, k;
+  e->cost = tg_violation(tg_ocp_cost(&tg_ocp_lgl_grid, &sp->weights, sc, x, tf, NULL, NULL));
+  e->l1 = 0.0;
+  e->defect_max = 0.0;
+  e->worst = 0.0;
+  tg_ocp_defects(&tg_ocp_lgl_grid, x, u, tf, defect);
+  for (k = 0; k < TG_OCP_NX * TG_OCP_NODES; ++k) {
+    const double d = tg_violation(abs1(defect[k]));
+    e->l1 += d;
+    e->defect_max = tg_worse(e->defect_max, d);
+  }
+  for (k = 0; k < TG_OCP_NX; ++k) {
+    const double d = tg_violation(abs1(x[k] - sc->start[k]));
+    e->l1 += d;
+    e->worst = tg_worse(e->worst, d);
+  }
+  for (k = 0; k < 3; ++k) {
+    const double d = tg_violation(abs1(x[TG_OCP_NX * TG_OCP_N + k] - sc->goal[k]));
+    e->l1 += d;
+    e->worst = tg_worse(e->worst, d);
+  }
+  for (i = 0; i < TG_OCP_NODES; ++i) {
+    const double c = i > 0 ? node_clearance_violation(&sp->prm, sc, x, i, tf) : 0.0; /* node 0: the start, fixed */
+    const double r = node_control_violation(&sp->prm, x, u, i);
+    e->l1 += c + r;
+    e->worst = tg_worse(e->worst, tg_worse(c, r));
+  }
+  e->l1 = tg_violation(e->l1);
+}
+
+static double merit(const tg_ocp_settings *s, const tg_ocp_eval *e) { return e->cost + s->penalty * e->l1; }
+
+/* 1/2 w'Pw + q'w, P stored as its upper triangle (tg_qp.h's pattern). */
+static double qp_objective(const tg_qp_data *d, const double *w) {
+  double value = 0.0;
+  int c, t;
+  for (c = 0; c < TG_QP_N; ++c) {
+    value += d->q[c] * w[c];
+    for (t = tg_qp_P_colptr[c]; t < tg_qp_P_colptr[c + 1]; ++t) {
+      const int r = tg_qp_P_rowind[t];
+      const double pw = d->P[t] * w[r] * w[c];
+      value += r == c ? 0.5 * pw : pw;
+    }
+  }
+  return value;
+}
+
+/* The point as QP unknowns, every virtual control and slack 0. */
+static void pack(const double *x, const double *u, double tf, double *w) {
+  int i, k;
+  for (k = 0; k < TG_QP_N; ++k) w[k] = 0.0;
+  for (i = 0; i < TG_OCP_NODES; ++i) {
+    for (k = 0; k < TG_OCP_NX; ++k) w[TG_OCP_VAR_NODE(i, k)] = x[TG_OCP_NX * i + k];
+    for (k = 0; k < TG_OCP_NU; ++k) w[TG_OCP_VAR_NODE(i, TG_OCP_NX + k)] = u[TG_OCP_NU * i + k];
+  }
+  w[TG_OCP_VAR_TF] = tf;
+}
+
+static void spec_vehicle(const tg_params *p, tg_vehicle *veh) {
+  veh->mass = p->mass;
+  veh->air_density = p->air_density;
+  veh->wing_area = p->wing_area;
+  veh->gravity = p->gravity;
+  veh->cd0 = p->cd0;
+  veh->k_induced = p->k_induced;
+  veh->cl_alpha = p->cl_alpha;
+  veh->alpha_max = p->alpha_max;
+  veh->bank_max = p->bank_max;
+  veh->thrust_max = p->thrust_max;
+}
+
+static int within(double v, double lo, double hi, double tol) { return tg_is_finite(v) && v >= lo - tol && v <= hi + tol; }
+
+int tg_ocp_final_check(const tg_ocp_settings *s, const tg_scenario *sc, const double *x, const double *u,
+                       double tf, double *thrust, double *bank, double *alpha, double *defect_max,
+                       double *max_violation) {
+  tg_ocp_subproblem sp;
+  tg_vehicle veh;
+  double defect[TG_OCP_NX * TG_OCP_NODES];
+  tg_ocp_eval e;
+  const double tol = s->feasibility_tolerance;
+  int i, k, ok = 1;
+  tg_ocp_default_subproblem(&sp);
+  spec_vehicle(&sp.prm, &veh);
+  /* boundary conditions, clearance of every obstacle at every node (node 0
+   * too), control rows, defects */
+  evaluate(&sp, sc, x, u, tf, defect, &e);
+  e.worst = tg_worse(e.worst, node_clearance_violation(&sp.prm, sc, x, 0, tf));
+  /* state bounds and final_time, as violations */
+  for (i = 0; i < TG_OCP_NODES; ++i)
+    for (k = 0; k < TG_OCP_NX; ++k) {
+      const double v = x[TG_OCP_NX * i + k];
+      e.worst = tg_worse(e.worst, tg_worse(state_lo(k) - v, v - state_hi(k)));
+    }
+  e.worst = tg_worse(e.worst, tg_worse(TG_OCP_FINAL_TIME_LO - tf, tf - TG_OCP_FINAL_TIME_HI));
+  ok = e.defect_max <= s->defect_tolerance && e.worst <= tol;
+  /* the original controls at every node: Eq. 9 must be solvable there and
+   * give thrust, bank, alpha within their bounds */
+  for (i = 0; i < TG_OCP_NODES; ++i) {
+    double orig[3];
+    const int failed = tg_recover_node_controls(&veh, x[TG_OCP_NX * i + TG_OCP_V], x[TG_OCP_NX * i + TG_OCP_GAMMA],
+                                                &u[TG_OCP_NU * i], orig);
+    if (thrust) thrust[i] = orig[0];
+    if (bank) bank[i] = orig[1];
+    if (alpha) alpha[i] = orig[2];
+    ok = ok && !failed && within(orig[0], 0.0, veh.thrust_max, tol) && within(orig[1], -veh.bank_max, veh.bank_max, tol) &&
+         within(orig[2], 0.0, veh.alpha_max, tol);
+  }
+  if (defect_max) *defect_max = e.defect_max;
+  if (max_violation) *max_violation = e.worst;
+  return ok && tg_is_finite(e.cost);
+}
+
+/* The scenario rules the loop relies on (the host's validator is stricter). */
+static int bad_scenario(const tg_scenario *sc) {
+  int j, k, bad = 0;
+  if (!sc || sc->n_obstacles < 0 || sc->n_obstacles > TG_OCP_CAPACITY) return 1;
+  if (sc->n_obstacles > 0 && !sc->obstacles) return 1;
+  for (k = 0; k < 6; ++k) bad |= !tg_is_finite(sc->start[k]);
+  for (k = 0; k < 3; ++k) bad |= !tg_is_finite(sc->goal[k]);
+  for (k = 0; k < 2; ++k) bad |= !tg_is_finite(sc->reference[k]);
+  for (j = 0; j < sc->n_obstacles; ++j)
+    for (k = 0; k < 3; ++k) {
+      const tg_obstacle *o = &sc->obstacles[j];
+      bad |= !tg_is_finite(o->center[k]) || !tg_is_finite(o->velocity[k]) || !tg_is_finite(o->exponents[k]);
+      bad |= !(o->semi_axes[k] >= TG_OCP_MIN_SEMI_AXIS) || !tg_is_finite(o->semi_axes[k]) || !(o->exponents[k] >= 1.0);
+    }
+  return bad;
+}
+
+static int bad_settings(const tg_ocp_settings *s) {
+  return !(s->trust_radius > 0.0 && s->trust_radius <= TG_OCP_MAX_TRUST_RADIUS) ||
+         !(s->trust_radius_min > 0.0 && s->trust_radius_min <= s->trust_radius) ||
+         !(s->penalty > 0.0 && s->penalty <= TG_OCP_MAX_PENALTY) || !(s->tolerance >= 0.0 && s->tolerance < 1.0) ||
+         !(s->defect_tolerance > 0.0 && s->defect_tolerance < 1.0) ||
+         !(s->feasibility_tolerance > 0.0 && s->feasibility_tolerance < 1.0) || s->qp_budget < 0 ||
+         s->qp_max_iterations < 1 ||
+         (s->warm_controls != TG_OCP_WARM_CONTROLS_KNOTS && s->warm_controls != TG_OCP_WARM_CONTROLS_SLOPES);
+}
+
+/* The loop's state beside the workspace. */
+typedef struct {
+  tg_ocp_workspace *ws;
+  const tg_ocp_settings *set;
+  const tg_scenario *sc;
+  tg_ocp_eval cur, trial;
+  double radius, step, pred, ared;
+  int iterations, qp_iterations, status, stopped;
+  int have_feasible, have_best;
+  double feasible_cost, best_l1;
+} tg_ocp_loop;
+
+static void accept_trial(tg_ocp_workspace *ws) {
+  memcpy(ws->x, ws->tx, sizeof ws->x);
+  memcpy(ws->u, ws->tu, sizeof ws->u);
+  ws->tf = ws->ttf;
+}
+
+/* The cheapest iterate that passes the final check, and the least violating. */
+static void keep_best(tg_ocp_loop *L) {
+  tg_ocp_workspace *ws = L->ws;
+  if (L->cur.defect_max <= L->set->defect_tolerance && L->cur.worst <= L->set->feasibility_tolerance &&
+      (!L->have_feasible || L->cur.cost < L->feasible_cost) &&
+      tg_ocp_final_check(L->set, L->sc, ws->x, ws->u, ws->tf, NULL, NULL, NULL, NULL, NULL)) {
+    L->have_feasible = 1;
+    L->feasible_cost = L->cur.cost;
+    memcpy(ws->fx, ws->x, sizeof ws->x);
+    memcpy(ws->fu, ws->u, sizeof ws->u);
+    ws->ftf = ws->tf;
+  }
+  if (!L->have_best || L->cur.l1 < L->best_l1) {
+    L->have_best = 1;
+    L->best_l1 = L->cur.l1;
+    memcpy(ws->bx, ws->x, sizeof ws->x);
+    memcpy(ws->bu, ws->u, sizeof ws->u);
+    ws->btf = ws->tf;
+  }
+}
+
+static int quick_feasible(const tg_ocp_loop *L) {
+  return L->cur.defect_max <= L->set->defect_tolerance && L->cur.worst <= L->set->feasibility_tolerance;
+}
+
+/* One QP of the loop: slots at the iterate, the subproblem, the solve within
+ * what is left of the budget. Returns 1 when its answer can be stepped to
+ * (solved or at its iteration limit, and finite); the trial point is then
+ * in ws->tx, tu, ttf. */
+static int solve_subproblem(tg_ocp_loop *L, double *obj_step) {
+  tg_ocp_workspace *ws = L->ws;
+  tg_qp_info info;
+  int qs, k, usable;
+  ws->sp.trust_radius = L->radius;
+  tg_ocp_assign_slots(&ws->sp, L->sc, ws->x, ws->tf, ws->slots);
+  if (tg_ocp_fill_qp(&ws->sp, L->sc, ws->slots, ws->x, ws->u, ws->tf, &ws->data) != 0) return 0;
+  if (L->set->qp_budget > 0) {
+    const int left = L->set->qp_budget - L->qp_iterations;
+    ws->qp_settings.max_iterations = left < L->set->qp_max_iterations ? left : L->set->qp_max_iterations;
+  }
+  qs = tg_qp_solve(&ws->qp, &ws->data, &ws->qp_settings, &info);
+  ++L->iterations;
+  L->qp_iterations += info.iterations;
+  usable = qs == TG_QP_SOLVED || qs == TG_QP_MAX_ITERATIONS;
+  for (k = 0; k < TG_QP_N && usable; ++k) usable = tg_is_finite(ws->qp.x[k]);
+  if (!usable) return 0;
+  tg_ocp_unpack(ws->qp.x, ws->tx, ws->tu, &ws->ttf);
+  /* the step's infinity norm over the node unknowns and t_f */
+  pack(ws->x, ws->u, ws->tf, ws->w0);
+  L->step = 0.0;
+  for (k = 0; k < TG_OCP_N_PRIMARY; ++k) L->step = max2(L->step, abs1(ws->qp.x[k] - ws->w0[k]));
+  /* the model's change: QP objective at the answer minus at the iterate */
+  *obj_step = qp_objective(&ws->data, ws->qp.x) - qp_objective(&ws->data, ws->w0);
+  return 1;
+}
+
+/* One trust-region step: the QP for merit decrease, accepted by the ratio
+ * of actual to predicted decrease (tg_scp.c's trust_region_step, without its
+ * second-order correction and projections). */
+static void trust_region_step(tg_ocp_loop *L) {
+  tg_ocp_workspace *ws = L->ws;
+  const tg_ocp_settings *s = L->set;
+  const double m0 = merit(s, &L->cur);
+  const double small = s->tolerance * (1.0 + abs1(m0));
+  double obj_step = 0.0, ratio;
+  if (!solve_subproblem(L, &obj_step)) {
+    L->radius *= 0.25;
+    if (L->radius < s->trust_radius_min) {
+      L->status = TG_OCP_STATUS_QP_FAILURE;
+      L->stopped = 1;
+    }
+    return;
+  }
+  evaluate(&ws->sp, L->sc, ws->tx, ws->tu, ws->ttf, ws->defect, &L->trial);
+  L->pred = s->penalty * L->cur.l1 - obj_step;
+  L->ared = m0 - merit(s, &L->trial);
+  if (L->pred <= small) {
+    /* the model sees no useful decrease: stationary for the merit; take the
+     * step if it does not hurt */
+    if (L->ared >= 0.0) {
+      accept_trial(ws);
+      L->cur = L->trial;
+    }
+    if (quick_feasible(L)) {
+      L->status = TG_OCP_STATUS_FEASIBLE;
+      L->stopped = 1;
+    } else if (L->step <= s->trust_radius_min) {
+      L->status = TG_OCP_STATUS_INFEASIBLE;
+      L->stopped = 1;
+    } else {
+      L->radius = max2(0.5 * L->step, s->trust_radius_min);
+    }
+    return;
+  }
+  ratio = L->ared / L->pred;
+  if (ratio >= TG_OCP_ACCEPT_RATIO) {
+    accept_trial(ws);
+    L->cur = L->trial;
+    if (ratio > TG_OCP_GOOD_RATIO && L->step > 0.9 * L->radius) L->radius = min2(2.0 * L->radius, TG_OCP_MAX_TRUST_RADIUS);
+    else if (ratio < TG_OCP_POOR_RATIO) L->radius *= 0.5;
+    if (quick_feasible(L) && (L->ared <= small || L->step <= TG_OCP_SHORT_STEP)) {
+      L->status = TG_OCP_STATUS_FEASIBLE;
+      L->stopped = 1;
+    }
+  } else {
+    L->radius = 0.25 * min2(L->radius, L->step);
+    if (L->radius < s->trust_radius_min) {
+      L->status = TG_OCP_STATUS_INFEASIBLE;
+      L->stopped = 1;
+    }
+  }
+}
+
+static void write_result(const tg_ocp_settings *s, const tg_scenario *sc, const double *x, const double *u,
+                         double tf, tg_ocp_result *out) {
+  tg_ocp_subproblem sp;
+  tg_ocp_default_subproblem(&sp);
+  memcpy(out->x, x, sizeof out->x);
+  memcpy(out->u, u, sizeof out->u);
+  out->tf = tf;
+  out->cost = tg_ocp_cost(&tg_ocp_lgl_grid, &sp.weights, sc, x, tf, NULL, NULL);
+  if (!tg_ocp_final_check(s, sc, x, u, tf, out->thrust, out->bank, out->alpha, &out->defect_max, &out->max_violation) &&
+      out->status == TG_OCP_STATUS_FEASIBLE)
+    out->status = TG_OCP_STATUS_INFEASIBLE; /* never reached: the feasible point passed this check */
+}
+
+int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, const tg_scenario *sc,
+                      const tg_point *warm, int n_warm, tg_ocp_result *out) {
+  tg_ocp_workspace *ws = (tg_ocp_workspace *)wsp;
+  tg_ocp_settings s;
+  tg_ocp_loop L;
+  int start_failed;
+  if (!out) return TG_OCP_STATUS_BAD_INPUT;
+  memset(out, 0, sizeof *out);
+  out->status = TG_OCP_STATUS_BAD_INPUT;
+  if (settings) s = *settings;
+  else tg_ocp_default_settings(&s);
+  if (!ws || bytes < sizeof *ws || bad_scenario(sc) || bad_settings(&s) || n_warm < 0 ||
+      n_warm > TG_OCP_WARM_MAX_POINTS || (n_warm > 0 && !warm))
+    return out->status;
+  if (s.max_iterations < 1) s.max_iterations = 1;
+  if (s.max_iterations > TG_OCP_MAX_ITERATIONS_BOUND) s.max_iterations = TG_OCP_MAX_ITERATIONS_BOUND;
+
+  memset(ws, 0, sizeof *ws);
+  tg_ocp_default_subproblem(&ws->sp);
+  ws->sp.penalty = s.penalty;
+  tg_qp_default_settings(&ws->qp_settings);
+  ws->qp_settings.max_iterations = s.qp_max_iterations;
+  if (n_warm > 0)
+    start_failed = tg_ocp_warm_start(&tg_ocp_lgl_grid, warm, n_warm, s.warm_controls, ws->warm_scratch, ws->x,
+                                     ws->u, &ws->tf) != 0;
+  else
+    start_failed = tg_ocp_cold_start(&tg_ocp_lgl_grid, sc, TG_OCP_FINAL_TIME_LO, TG_OCP_FINAL_TIME_HI, ws->x, ws->u,
+                                     &ws->tf) != 0;
+  if (start_failed) return out->status;
+
+  memset(&L, 0, sizeof L);
+  L.ws = ws;
+  L.set = &s;
+  L.sc = sc;
+  L.radius = s.trust_radius;
+  L.status = TG_OCP_STATUS_ITERATION_LIMIT;
+  evaluate(&ws->sp, sc, ws->x, ws->u, ws->tf, ws->defect, &L.cur);
+  keep_best(&L);
+  while (L.iterations < s.max_iterations && !L.stopped) {
+    if (s.qp_budget > 0 && L.qp_iterations >= s.qp_budget) {
+      L.status = TG_OCP_STATUS_BUDGET_SPENT;
+      break;
+    }
+    trust_region_step(&L);
+    keep_best(&L);
+  }
+
+  out->iterations = L.iterations;
+  out->qp_iterations = L.qp_iterations;
+  if (L.have_feasible) {
+    out->status = TG_OCP_STATUS_FEASIBLE;
+    write_result(&s, sc, ws->fx, ws->fu, ws->ftf, out);
+  } else {
+    /* stationary but the check failed, or stopped: the least violating point */
+    out->status = L.status == TG_OCP_STATUS_FEASIBLE ? TG_OCP_STATUS_INFEASIBLE : L.status;
+    write_result(&s, sc, ws->bx, ws->bu, ws->btf, out);
+  }
+  return out->status;
+}
