@@ -6,9 +6,11 @@
 #include "tg_ocp_solve.h"
 
 #include "tg_finite.h"
+#include "tg_model.h"
 #include "tg_ocp_start.h"
 #include "tg_recover.h"
 
+#include <math.h>
 #include <string.h>
 
 /* Input limits: the geometric runtime's (tg_scp.c, docs/spec.md). */
@@ -22,6 +24,16 @@
 #define TG_OCP_POOR_RATIO 0.25
 /* A step this short (states' units) from a feasible point ends the solve. */
 #define TG_OCP_SHORT_STEP 1e-6
+/* Feasibility projections below this violation (the larger of the largest
+ * defect and the largest other row); one is kept when it at least halves
+ * it (tg_scp.c's TG_POLISH_START, TG_POLISH_FACTOR). */
+#define TG_OCP_POLISH_START 0.3
+#define TG_OCP_POLISH_FACTOR 0.5
+/* Cost steps from a verified point, at most; and the model's predicted
+ * decrease (relative) below which one is not worth taking (tg_scp.c's
+ * TG_COST_PASSES, TG_COST_PASS_STOP). */
+#define TG_OCP_COST_PASSES 8
+#define TG_OCP_COST_PASS_STOP 1e-3
 
 static double abs1(double a) { return a < 0.0 ? -a : a; }
 static double min2(double a, double b) { return a < b ? a : b; }
@@ -254,7 +266,12 @@ typedef struct {
   int iterations, qp_iterations, status, stopped;
   int have_feasible, have_best;
   double feasible_cost, best_l1;
+  int polish, cost_passes;
+  double polish_failed_at;
 } tg_ocp_loop;
+
+/* The violation the projections cut: the largest defect or other row. */
+static double violation(const tg_ocp_eval *e) { return tg_worse(e->defect_max, e->worst); }
 
 static void accept_trial(tg_ocp_workspace *ws) {
   memcpy(ws->x, ws->tx, sizeof ws->x);
@@ -287,17 +304,93 @@ static int quick_feasible(const tg_ocp_loop *L) {
   return L->cur.defect_max <= L->set->defect_tolerance && L->cur.worst <= L->set->feasibility_tolerance;
 }
 
+/* The clearance row of a node inside obstacle obs (h < level), replaced by
+ * the tangent half-space of the level set where the node leaves it moving
+ * perpendicular to the path (tg_scp.c's exit_halfspace, the idea copied:
+ * linearising h deep inside an obstacle says little about where its surface
+ * is; the half-space is exact on the surface and conservative off it).
+ * Scaled so that its value at the iterate is the true margin h - level:
+ * margin(p, tf) = g . (p - q(t_i)), the exit point q moving with the
+ * obstacle, d margin/d tf = -g . v_o (tau_i + 1)/2; written as
+ * tg_ocp_fill_qp's rows, -g . p - rate tf - s <= -g . q0 - rate tf0.
+ * Leaves the row as it was when no exit is found. */
+static void exit_row(const tg_ocp_subproblem *sp, const tg_obstacle *obs, const double *x, int i, double tf,
+                     const tg_ocp_layout_pos_t *pos, int row, tg_qp_data *qp) {
+  const double *p = &x[TG_OCP_NX * i];
+  const double *prev = &x[TG_OCP_NX * (i - 1)];
+  const double *next = &x[TG_OCP_NX * (i < TG_OCP_N ? i + 1 : i)];
+  const double tau = tg_ocp_lgl_grid.tau[i], level = tg_clearance_level(&sp->prm, obs);
+  double gh[3], tan[3], u[3], q[3], n[3], g[3], tt = 0.0, un = 0.0, uu = 0.0, depth = 0.0, scale, rate, rhs;
+  const double h0 = tg_ocp_node_clearance(obs, p, tau, tf, gh, NULL);
+  int k;
+  if (!(h0 < level)) return;
+  for (k = 0; k < 3; ++k) {
+    tan[k] = next[k] - prev[k];
+    tt += tan[k] * tan[k];
+  }
+  if (!(tt > 0.0)) return;
+  for (k = 0; k < 3; ++k) un += gh[k] * tan[k];
+  for (k = 0; k < 3; ++k) {
+    u[k] = gh[k] - un / tt * tan[k];
+    uu += u[k] * u[k];
+  }
+  if (!(uu > 1e-24)) return;
+  uu = sqrt(uu);
+  for (k = 0; k < 3; ++k) u[k] /= uu;
+  if (!tg_clearance_exit(obs, p, tg_ocp_node_time(tau, tf), u, level, q, n)) return;
+  for (k = 0; k < 3; ++k) depth += n[k] * (q[k] - p[k]);
+  if (!(depth > 1e-9)) return;
+  scale = (level - h0) / depth;
+  for (k = 0; k < 3; ++k) g[k] = scale * n[k];
+  rate = tg_clearance_rate(obs, g) * 0.5 * (tau + 1.0);
+  rhs = -rate * tf;
+  for (k = 0; k < 3; ++k) rhs -= g[k] * q[k];
+  if (!tg_is_finite(rhs) || !tg_is_finite(rate)) return;
+  for (k = 0; k < 3; ++k) qp->G[pos[TG_OCP_CLEARANCE_L_POINT + k]] = -g[k];
+  qp->G[pos[TG_OCP_CLEARANCE_L_TF]] = -rate;
+  qp->h[row] = rhs;
+}
+
+/* Every slot whose node is inside its obstacle gets the exit half-space. */
+static void exit_rows(const tg_ocp_workspace *ws, const tg_scenario *sc, tg_qp_data *qp) {
+  int i, k;
+  for (i = 1; i < TG_OCP_NODES; ++i)
+    for (k = 0; k < TG_OCP_SLOTS; ++k) {
+      const int slot = (i - 1) * TG_OCP_SLOTS + k, j = ws->slots[slot];
+      if (j < 0 || j >= sc->n_obstacles) continue;
+      exit_row(&ws->sp, &sc->obstacles[j], ws->x, i, ws->tf,
+               &tg_ocp_layout_clearance_pos[slot * TG_OCP_CLEARANCE_LOCALS], TG_OCP_ROW_CLEARANCE + slot, qp);
+    }
+}
+
+/* A feasibility projection (tg_scp.c's projection_step, the idea copied):
+ * the cost replaced by (w - w0)^2 / 2 on the node unknowns and t_f, the
+ * penalty kept on the virtual controls and slacks: Gauss-Newton on the
+ * constraints, which converges fast near feasibility, where the cost's pull
+ * keeps the plain steps' linearisation errors from vanishing. */
+static void projection_cost(tg_qp_data *qp, const double *w0) {
+  int e;
+  for (e = 0; e < TG_QP_P_NNZ; ++e) qp->P[e] = 0.0;
+  for (e = 0; e < TG_OCP_N_PRIMARY; ++e) {
+    qp->P[tg_ocp_layout_p_diag_pos[e]] = 1.0;
+    qp->q[e] = -w0[e];
+  }
+}
+
 /* One QP of the loop: slots at the iterate, the subproblem, the solve within
  * what is left of the budget. Returns 1 when its answer can be stepped to
  * (solved or at its iteration limit, and finite); the trial point is then
  * in ws->tx, tu, ttf. */
-static int solve_subproblem(tg_ocp_loop *L, double *obj_step) {
+static int solve_subproblem(tg_ocp_loop *L, int projection, double *obj_step) {
   tg_ocp_workspace *ws = L->ws;
   tg_qp_info info;
   int qs, k, usable;
-  ws->sp.trust_radius = L->radius;
+  ws->sp.trust_radius = projection ? max2(L->radius, 1.0) : L->radius;
   tg_ocp_assign_slots(&ws->sp, L->sc, ws->x, ws->tf, ws->slots);
   if (tg_ocp_fill_qp(&ws->sp, L->sc, ws->slots, ws->x, ws->u, ws->tf, &ws->data) != 0) return 0;
+  exit_rows(ws, L->sc, &ws->data);
+  pack(ws->x, ws->u, ws->tf, ws->w0);
+  if (projection) projection_cost(&ws->data, ws->w0);
   if (L->set->qp_budget > 0) {
     const int left = L->set->qp_budget - L->qp_iterations;
     ws->qp_settings.max_iterations = left < L->set->qp_max_iterations ? left : L->set->qp_max_iterations;
@@ -310,7 +403,6 @@ static int solve_subproblem(tg_ocp_loop *L, double *obj_step) {
   if (!usable) return 0;
   tg_ocp_unpack(ws->qp.x, ws->tx, ws->tu, &ws->ttf);
   /* the step's infinity norm over the node unknowns and t_f */
-  pack(ws->x, ws->u, ws->tf, ws->w0);
   L->step = 0.0;
   for (k = 0; k < TG_OCP_N_PRIMARY; ++k) L->step = max2(L->step, abs1(ws->qp.x[k] - ws->w0[k]));
   /* the model's change: QP objective at the answer minus at the iterate */
@@ -327,7 +419,7 @@ static void trust_region_step(tg_ocp_loop *L) {
   const double m0 = merit(s, &L->cur);
   const double small = s->tolerance * (1.0 + abs1(m0));
   double obj_step = 0.0, ratio;
-  if (!solve_subproblem(L, &obj_step)) {
+  if (!solve_subproblem(L, 0, &obj_step)) {
     L->radius *= 0.25;
     if (L->radius < s->trust_radius_min) {
       L->status = TG_OCP_STATUS_QP_FAILURE;
@@ -338,6 +430,12 @@ static void trust_region_step(tg_ocp_loop *L) {
   evaluate(&ws->sp, L->sc, ws->tx, ws->tu, ws->ttf, ws->defect, &L->trial);
   L->pred = s->penalty * L->cur.l1 - obj_step;
   L->ared = m0 - merit(s, &L->trial);
+  if (quick_feasible(L) && L->have_feasible && L->pred < TG_OCP_COST_PASS_STOP * (1.0 + abs1(L->cur.cost))) {
+    /* from a verified point the model promises too little: (near) a local optimum */
+    L->status = TG_OCP_STATUS_FEASIBLE;
+    L->stopped = 1;
+    return;
+  }
   if (L->pred <= small) {
     /* the model sees no useful decrease: stationary for the merit; take the
      * step if it does not hurt */
@@ -372,6 +470,26 @@ static void trust_region_step(tg_ocp_loop *L) {
       L->status = TG_OCP_STATUS_INFEASIBLE;
       L->stopped = 1;
     }
+  }
+}
+
+/* A feasibility projection, kept when it at least halves the violation;
+ * else projections pause until the violation has halved by other steps. */
+static void projection_step(tg_ocp_loop *L) {
+  tg_ocp_workspace *ws = L->ws;
+  const double v0 = violation(&L->cur);
+  double obj_step = 0.0;
+  int ok = solve_subproblem(L, 1, &obj_step);
+  if (ok) {
+    evaluate(&ws->sp, L->sc, ws->tx, ws->tu, ws->ttf, ws->defect, &L->trial);
+    ok = tg_is_finite(L->trial.cost) && violation(&L->trial) < TG_OCP_POLISH_FACTOR * v0;
+  }
+  if (ok) {
+    accept_trial(ws);
+    L->cur = L->trial;
+  } else {
+    L->polish = 0;
+    L->polish_failed_at = v0;
   }
 }
 
@@ -426,12 +544,25 @@ int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, 
   L.status = TG_OCP_STATUS_ITERATION_LIMIT;
   evaluate(&ws->sp, sc, ws->x, ws->u, ws->tf, ws->defect, &L.cur);
   keep_best(&L);
+  L.polish = 1;
+  L.cost_passes = TG_OCP_COST_PASSES;
   while (L.iterations < s.max_iterations && !L.stopped) {
+    const double v = violation(&L.cur);
     if (s.qp_budget > 0 && L.qp_iterations >= s.qp_budget) {
       L.status = TG_OCP_STATUS_BUDGET_SPENT;
       break;
     }
-    trust_region_step(&L);
+    if (!L.polish && v < 0.5 * L.polish_failed_at) L.polish = 1;
+    if (!quick_feasible(&L) && L.polish && v <= TG_OCP_POLISH_START) {
+      projection_step(&L);
+    } else {
+      /* a cost step; from a verified point only TG_OCP_COST_PASSES of them */
+      if (quick_feasible(&L) && L.have_feasible && L.cost_passes-- <= 0) {
+        L.status = TG_OCP_STATUS_FEASIBLE;
+        break;
+      }
+      trust_region_step(&L);
+    }
     keep_best(&L);
   }
 
