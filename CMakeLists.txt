@@ -45,7 +45,8 @@ set_property(SOURCE ${PROJECT_SOURCE_DIR}/generator/qp/c_compiler.cpp APPEND PRO
 # The templates and runtime sources, embedded in the tool (cmake/embed_files.cmake,
 # generator/qp/embedded_files.hpp): an installed trajgen needs no source tree.
 file(GLOB trajgen_embedded CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.in
-     ${PROJECT_SOURCE_DIR}/runtime/*.c ${PROJECT_SOURCE_DIR}/runtime/*.h)
+     ${PROJECT_SOURCE_DIR}/runtime/*.c ${PROJECT_SOURCE_DIR}/runtime/*.h
+     ${PROJECT_SOURCE_DIR}/runtime/ocp/*.c ${PROJECT_SOURCE_DIR}/runtime/ocp/*.h)
 list(SORT trajgen_embedded)
 list(JOIN trajgen_embedded "\n" trajgen_embedded_lines)
 file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/embedded_files.txt CONTENT "${trajgen_embedded_lines}\n")
@@ -75,7 +76,7 @@ trajgen_component(verify trajgen_spec)
 # host/: the compiled runtime in the host (RuntimeLibrary: generate, compile,
 # cache, load; the C ABI conversion; solve_scenario; QP dumps), for the
 # commands, the benchmarks and the tests.
-trajgen_component(host trajgen_model ${CMAKE_DL_LIBS})
+trajgen_component(host trajgen_model trajgen_ocp ${CMAKE_DL_LIBS})
 target_include_directories(trajgen_host PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 
 # The command line: every command (cli/*_command.cpp) and its options;

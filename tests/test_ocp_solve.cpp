@@ -26,10 +26,14 @@ std::vector<double>& ocp_workspace() {
   return ws;
 }
 
-int solve(const tg_scenario& sc, const tg_point* warm, int n_warm, tg_ocp_result& out,
-          const tg_ocp_settings* s = nullptr) {
+struct Result {
+  std::vector<tg_point> nodes = std::vector<tg_point>(TG_OCP_NODES);
+  tg_ocp_info info{};
+};
+
+int solve(const tg_scenario& sc, const tg_point* warm, int n_warm, Result& out, const tg_ocp_settings* s = nullptr) {
   auto& ws = ocp_workspace();
-  return tg_ocp_solve_with(ws.data(), ws.size() * sizeof(double), s, &sc, warm, n_warm, &out);
+  return tg_ocp_solve_with(ws.data(), ws.size() * sizeof(double), s, &sc, warm, n_warm, out.nodes.data(), &out.info);
 }
 
 std::vector<tg_point> geometric(const tg_scenario& sc, tg_solve_info& info) {
@@ -46,21 +50,22 @@ TEST_CASE("scratch: measure", "[.measure]") {
   for (int seed = 1; seed <= 20; ++seed) {
     const trajgen::Scenario s = trajgen::random_scenario_valid(seed, geo);
     const trajgen::CScenario c = trajgen::to_c_scenario(s);
-    tg_ocp_result r{};
+    Result res;
+    const tg_ocp_info& r = res.info;
     auto t0 = std::chrono::steady_clock::now();
-    solve(c.sc, nullptr, 0, r);
+    solve(c.sc, nullptr, 0, res);
     double cold_t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("seed %2d cold %-16s it %3d qp %4d cost %10.3f defect %.2e viol %.2e tf %.3f  %.3fs\n", seed,
                 tg_ocp_status_name(r.status), r.iterations, r.qp_iterations, r.cost, r.defect_max, r.max_violation,
-                r.tf, cold_t);
+                r.final_time, cold_t);
     tg_solve_info gi{};
     auto pts = geometric(c.sc, gi);
     t0 = std::chrono::steady_clock::now();
-    solve(c.sc, pts.data(), 32, r);
+    solve(c.sc, pts.data(), 32, res);
     double warm_t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("seed %2d warm %-16s it %3d qp %4d cost %10.3f defect %.2e viol %.2e tf %.3f  %.3fs (geo %s)\n",
                 seed, tg_ocp_status_name(r.status), r.iterations, r.qp_iterations, r.cost, r.defect_max,
-                r.max_violation, r.tf, warm_t, tg_status_name(gi.status));
+                r.max_violation, r.final_time, warm_t, tg_status_name(gi.status));
     std::fflush(stdout);
   }
 }

@@ -56,5 +56,6 @@
 #define tg_ocp_solve_with ocp_n30_ocp_solve_with
 #define tg_ocp_final_check ocp_n30_ocp_final_check
 #define tg_ocp_status_name ocp_n30_ocp_status_name
+#define tg_ocp_nodes ocp_n30_ocp_nodes
 
 #endif

@@ -11,6 +11,10 @@ using Args = std::vector<std::string>;
 
 int run_generate_command(const Args& args, std::ostream& out, std::ostream& err);
 int run_solve_command(const Args& args, std::ostream& out, std::ostream& err);
+// `solve` with an ocp_lgl spec (run_solve_command dispatches on the kind), and
+// `refine`: the OCP cold and warm (cli/ocp_solve_command.cpp).
+int run_ocp_solve_command(const Args& args, std::ostream& out, std::ostream& err);
+int run_refine_command(const Args& args, std::ostream& out, std::ostream& err);
 int run_bench_command(const Args& args, std::ostream& out, std::ostream& err);
 int run_bench_qp_command(const Args& args, std::ostream& out, std::ostream& err);
 // The spec's runtime as a shared library (for python/trajgen.py).

@@ -16,7 +16,10 @@ const char* kUsage =
     "  generate SPEC -o DIR            emit the C QP solver and layout for a problem spec\n"
     "  qp INSTANCE [--emit DIR]        emit, compile and run a solver for one QP (JSON or QPS);\n"
     "                                  statuses solved ... non_convex (see trajgen qp --help)\n"
-    "  solve SPEC SCENARIO [-o TRAJ]   compute a feasible trajectory (Trajectory JSON)\n"
+    "  solve SPEC SCENARIO [-o TRAJ]   compute a feasible trajectory (Trajectory JSON); with an\n"
+    "                                  ocp_lgl spec, the OCP from the straight line (approach 1)\n"
+    "  refine OCP_SPEC SCENARIO GEO_TRAJ | --geometric GEO_SPEC\n"
+    "                                  the OCP warm-started from a geometric answer (approach 3)\n"
     "  check SPEC SCENARIO TRAJ        verify a trajectory from its points alone\n"
     "  library SPEC [-o FILE]          build the spec's runtime as a shared library, print its path\n"
     "                                  (what python/trajgen.py loads)\n"
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
     if (command == "generate") return trajgen::run_generate_command(args, std::cout, std::cerr);
     if (command == "qp") return trajgen::run_qp_command(args, std::cout, std::cerr);
     if (command == "solve") return trajgen::run_solve_command(args, std::cout, std::cerr);
+    if (command == "refine") return trajgen::run_refine_command(args, std::cout, std::cerr);
     if (command == "bench-qp") return trajgen::run_bench_qp_command(args, std::cout, std::cerr);
     if (command == "bench") return trajgen::run_bench_command(args, std::cout, std::cerr);
     if (command == "check") return trajgen::run_check_command(args, std::cout, std::cerr);

@@ -36,13 +36,26 @@ const char* kSolveHelp =
     "their mode; all outputs are written beside their targets and renamed into place together,\n"
     "so when one cannot be written none is.\n"
     "Exit status: 0 when the status is \"feasible\", 1 for any other status, 2 on bad input.\n"
+    "With an ocp_lgl spec: the optimal-control problem instead (trajgen solve OCP_SPEC --help).\n"
     "Settings:\n";
+
+// An ocp_lgl spec goes to the OCP's solve; a file that cannot be read says
+// so on the geometric path (load_spec names the reason).
+bool spec_is_ocp(const std::string& path) {
+  try {
+    return load_spec_kind(path) == SpecKind::ocp_lgl;
+  } catch (const InputError&) {
+    return false;
+  }
+}
 
 }  // namespace
 
 int run_solve_command(const Args& args, std::ostream& out, std::ostream& err) {
   const ParsedArgs a = parse_args(args, {"-o", "--dump-qp", "--plot", "--cost-passes", "--max-iterations", "--qp-budget"},
                                     {"--help", "-h"});
+  if ((a.has("--help") || a.has("-h")) && a.positional.size() == 1 && spec_is_ocp(a.positional[0]))
+    return run_ocp_solve_command(args, out, err);
   if (a.has("--help") || a.has("-h")) {
     out << kSolveHelp << kSettingsHelp;
     return 0;
@@ -51,6 +64,7 @@ int run_solve_command(const Args& args, std::ostream& out, std::ostream& err) {
     err << "trajgen solve: expected SPEC and SCENARIO (try trajgen solve --help)\n";
     return 2;
   }
+  if (spec_is_ocp(a.positional[0])) return run_ocp_solve_command(args, out, err);
   Spec spec;
   Scenario scenario;
   try {

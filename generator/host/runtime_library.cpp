@@ -164,9 +164,26 @@ F symbol(void* handle, const char* name, const fs::path& path) {
   return reinterpret_cast<F>(s);
 }
 
+
+// Does this runtime source include a spec's generated headers (compiled per
+// spec: tg_scp.c), as cmake/TrajgenSolver.cmake's _trajgen_runtime_sources tells?
+bool includes_spec_headers(const fs::path& file) {
+  std::istringstream in(read_file(file));
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] != '#') continue;
+    for (const char* h : {"\"tg_names.h\"", "\"tg_layout.h\"", "\"tg_qp.h\""})
+      if (line.find("include", first) != std::string::npos && line.find(h, first) != std::string::npos) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
-RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
+RuntimeObject build_and_load_runtime(const std::string& name, RuntimeKind kind,
+                                     const std::function<void(const fs::path&)>& generate) {
+  RuntimeObject loaded;
+  const bool ocp = kind == RuntimeKind::ocp;
   const fs::path cache = runtime_cache_dir();
   secure_cache_dir(cache);
 
@@ -178,25 +195,39 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
                                          fs::temp_directory_path().string(), std::strerror(generation.error)));
   const fs::path generated_dir = generation.path / "generated";
   fs::create_directories(generated_dir);
-  generate_problem(spec, generated_dir);
+  generate(generated_dir);
   // The runtime sources this tool was built with (embedded: no source tree
-  // is needed at run time).
+  // is needed at run time); runtime/ocp/ holds the OCP's spec-dependent ones.
   const fs::path runtime_dir = generation.path / "runtime";
-  fs::create_directories(runtime_dir);
+  fs::create_directories(runtime_dir / "ocp");
   for (const EmbeddedFile* f : embedded_folder("runtime")) {
     std::ofstream out(generation.path / f->path, std::ios::binary);
     out.write(reinterpret_cast<const char*>(f->data), static_cast<std::streamsize>(f->size));
     if (!out.flush()) throw std::runtime_error(fmt::format("{}: cannot write", (generation.path / f->path).string()));
   }
+  // What is compiled: the generated folder; for a geometric spec every
+  // runtime source of runtime/, for an OCP spec runtime/ocp/ and the
+  // spec-independent sources of runtime/ (not tg_scp.c, which needs a
+  // geometric folder).
+  const auto sources = [ocp](const fs::path& generated, const fs::path& rt) {
+    std::vector<fs::path> files = sorted_files(generated, {".c"});
+    for (const auto& f : sorted_files(rt, {".c"}))
+      if (!ocp || !includes_spec_headers(f)) files.push_back(f);
+    if (ocp)
+      for (const auto& f : sorted_files(rt / "ocp", {".c"})) files.push_back(f);
+    return files;
+  };
 
   unsigned long long h = 14695981039346656037ULL;
   hash_bytes(h, c_compiler() + " " + kSameBitsFlag + " " + c_flags());
   for (const auto& f : sorted_files(generated_dir, {".c", ".h"})) hash_bytes(h, f.filename().string() + read_file(f));
   const auto runtime = sorted_files(runtime_dir, {".c", ".h"});
   for (const auto& f : runtime) hash_bytes(h, f.filename().string() + read_file(f));
-  const fs::path entry = cache / fmt::format("{}-{:016x}", spec.name, h);
-  path_ = entry / kRuntimeObject;
-
+  if (ocp)
+    for (const auto& f : sorted_files(runtime_dir / "ocp", {".c", ".h"}))
+      hash_bytes(h, "ocp/" + f.filename().string() + read_file(f));
+  const fs::path entry = cache / fmt::format("{}-{:016x}", name, h);
+  loaded.path = entry / kRuntimeObject;
   std::string why;
   Fd object = open_verified_entry(entry, why);
   if (!object.valid()) {
@@ -206,7 +237,7 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
     if (staging.path.empty())
       throw std::runtime_error(fmt::format(
           "runtime cache directory {}: cannot write a runtime for spec '{}' ({}) and it holds no valid one ({}: {})",
-          cache.string(), spec.name, std::strerror(staging.error), entry.filename().string(), why));
+          cache.string(), name, std::strerror(staging.error), entry.filename().string(), why));
     // Compile the copy that is kept in the entry, so the object's recorded
     // sources are beside it.
     fs::copy(generated_dir, staging.path / "generated", fs::copy_options::recursive);
@@ -218,8 +249,8 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
     argv.insert(argv.end(), flags.begin(), flags.end());
     argv.insert(argv.end(), {"-fPIC", "-shared", "-I" + (staging.path / "generated").string(),
                              "-I" + (staging.path / "runtime").string()});
-    for (const auto& f : sorted_files(staging.path / "generated", {".c"})) argv.push_back(f.string());
-    for (const auto& f : sorted_files(staging.path / "runtime", {".c"})) argv.push_back(f.string());
+    if (ocp) argv.push_back("-I" + (staging.path / "runtime" / "ocp").string());
+    for (const auto& f : sources(staging.path / "generated", staging.path / "runtime")) argv.push_back(f.string());
     const fs::path built = staging.path / kRuntimeObject;
     argv.insert(argv.end(), {"-o", built.string(), "-lm"});
     const fs::path kept_log = cache / (entry.filename().string() + ".compile.log");
@@ -236,8 +267,20 @@ RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
   // cannot be swapped between the check and the load.
   const std::string by_fd = fmt::format("/proc/self/fd/{}", object.get());
   const bool have_proc = ::access(by_fd.c_str(), F_OK) == 0;
-  handle_ = dlopen(have_proc ? by_fd.c_str() : path_.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle_) throw std::runtime_error(fmt::format("cannot load {}: {}", path_.string(), dlerror()));
+  loaded.handle = dlopen(have_proc ? by_fd.c_str() : loaded.path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!loaded.handle) throw std::runtime_error(fmt::format("cannot load {}: {}", loaded.path.string(), dlerror()));
+  return loaded;
+}
+
+void* runtime_symbol(void* handle, const std::string& name, const fs::path& path) {
+  return reinterpret_cast<void*>(symbol<void (*)(void)>(handle, name.c_str(), path));
+}
+
+RuntimeLibrary::RuntimeLibrary(const Spec& spec) {
+  const RuntimeObject loaded =
+      build_and_load_runtime(spec.name, RuntimeKind::geometric, [&spec](const fs::path& dir) { generate_problem(spec, dir); });
+  handle_ = loaded.handle;
+  path_ = loaded.path;
   // The spec's entry points carry its name (generated/<name>/tg_names.h);
   // tg_status_name is spec-independent (runtime/tg_common.c).
   const auto spec_symbol = [&spec](const char* rest) { return spec.name + "_" + rest; };

@@ -4,6 +4,7 @@
 // through its C ABI (docs/architecture.md, Contract 3).
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "spec/spec.hpp"
@@ -13,6 +14,25 @@
 #include "tg_runtime.h"
 
 namespace trajgen {
+
+// A runtime shared object built into the cache and loaded (dlopen handle).
+struct RuntimeObject {
+  void* handle = nullptr;
+  std::filesystem::path path;
+};
+// geometric: the generated folder with every source of runtime/; ocp: the
+// generated OCP folder with runtime/ocp/ and runtime/'s spec-independent
+// sources (generator/host/ocp_runtime_library.hpp).
+enum class RuntimeKind { geometric, ocp };
+// The one build path of both kinds: generate(dir) writes the spec's
+// generated folder, which is compiled with the embedded runtime sources
+// ($CC, cached by content hash under runtime_cache_dir(), name-<hash>) and
+// loaded. Throws std::runtime_error naming the reason (the constructor of
+// RuntimeLibrary below lists them).
+RuntimeObject build_and_load_runtime(const std::string& name, RuntimeKind kind,
+                                     const std::function<void(const std::filesystem::path&)>& generate);
+// dlsym, throwing "<path>: has no symbol <name>".
+void* runtime_symbol(void* handle, const std::string& name, const std::filesystem::path& path);
 
 class RuntimeLibrary {
  public:

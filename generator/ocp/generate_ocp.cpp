@@ -42,7 +42,8 @@ const char* const kLglNames[] = {"tg_ocp_lgl_tau", "tg_ocp_lgl_w", "tg_ocp_lgl_d
 // The spec-dependent OCP runtime (runtime/ocp/tg_ocp_scp.h, tg_ocp_solve.h).
 const char* const kOcpRuntimeNames[] = {"tg_ocp_default_subproblem", "tg_ocp_assign_slots", "tg_ocp_fill_qp",
                                         "tg_ocp_unpack", "tg_ocp_workspace_size", "tg_ocp_default_settings",
-                                        "tg_ocp_solve_with", "tg_ocp_final_check", "tg_ocp_status_name"};
+                                        "tg_ocp_solve_with", "tg_ocp_final_check", "tg_ocp_status_name",
+                                        "tg_ocp_nodes"};
 
 std::string double_table(const char* name, const std::vector<double>& values, int per_row) {
   std::vector<std::string> items;

@@ -493,26 +493,48 @@ static void projection_step(tg_ocp_loop *L) {
   }
 }
 
+/* The nodes of (x, u, tf) as points, with the recovered controls, and the
+ * info's figures; the status is the caller's (a feasible point passed the
+ * final check already). */
 static void write_result(const tg_ocp_settings *s, const tg_scenario *sc, const double *x, const double *u,
-                         double tf, tg_ocp_result *out) {
+                         double tf, tg_point *nodes, tg_ocp_info *info) {
   tg_ocp_subproblem sp;
+  double thrust[TG_OCP_NODES], bank[TG_OCP_NODES], alpha[TG_OCP_NODES];
+  int i;
   tg_ocp_default_subproblem(&sp);
-  memcpy(out->x, x, sizeof out->x);
-  memcpy(out->u, u, sizeof out->u);
-  out->tf = tf;
-  out->cost = tg_ocp_cost(&tg_ocp_lgl_grid, &sp.weights, sc, x, tf, NULL, NULL);
-  if (!tg_ocp_final_check(s, sc, x, u, tf, out->thrust, out->bank, out->alpha, &out->defect_max, &out->max_violation) &&
-      out->status == TG_OCP_STATUS_FEASIBLE)
-    out->status = TG_OCP_STATUS_INFEASIBLE; /* never reached: the feasible point passed this check */
+  info->final_time = tf;
+  info->cost = tg_ocp_cost(&tg_ocp_lgl_grid, &sp.weights, sc, x, tf, NULL, NULL);
+  if (!tg_ocp_final_check(s, sc, x, u, tf, thrust, bank, alpha, &info->defect_max, &info->max_violation) &&
+      info->status == TG_OCP_STATUS_FEASIBLE)
+    info->status = TG_OCP_STATUS_INFEASIBLE; /* never reached: a feasible point passed this check */
+  for (i = 0; i < TG_OCP_NODES; ++i) {
+    const double *xi = &x[TG_OCP_NX * i], *ui = &u[TG_OCP_NU * i];
+    tg_point *p = &nodes[i];
+    p->t = tg_ocp_node_time(tg_ocp_lgl_grid.tau[i], tf);
+    p->x = xi[TG_OCP_X];
+    p->y = xi[TG_OCP_Y];
+    p->z = xi[TG_OCP_Z];
+    p->v = xi[TG_OCP_V];
+    p->gamma = xi[TG_OCP_GAMMA];
+    p->psi = xi[TG_OCP_PSI];
+    p->a = ui[TG_OCP_A];
+    p->omega_gamma = ui[TG_OCP_WG];
+    p->omega_psi = ui[TG_OCP_WP];
+    p->thrust = thrust[i];
+    p->bank = bank[i];
+    p->alpha = alpha[i];
+  }
 }
 
+int tg_ocp_nodes(void) { return TG_OCP_NODES; }
+
 int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, const tg_scenario *sc,
-                      const tg_point *warm, int n_warm, tg_ocp_result *out) {
+                      const tg_point *warm, int n_warm, tg_point *nodes, tg_ocp_info *out) {
   tg_ocp_workspace *ws = (tg_ocp_workspace *)wsp;
   tg_ocp_settings s;
   tg_ocp_loop L;
   int start_failed;
-  if (!out) return TG_OCP_STATUS_BAD_INPUT;
+  if (!out || !nodes) return TG_OCP_STATUS_BAD_INPUT;
   memset(out, 0, sizeof *out);
   out->status = TG_OCP_STATUS_BAD_INPUT;
   if (settings) s = *settings;
@@ -570,11 +592,11 @@ int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, 
   out->qp_iterations = L.qp_iterations;
   if (L.have_feasible) {
     out->status = TG_OCP_STATUS_FEASIBLE;
-    write_result(&s, sc, ws->fx, ws->fu, ws->ftf, out);
+    write_result(&s, sc, ws->fx, ws->fu, ws->ftf, nodes, out);
   } else {
     /* stationary but the check failed, or stopped: the least violating point */
     out->status = L.status == TG_OCP_STATUS_FEASIBLE ? TG_OCP_STATUS_INFEASIBLE : L.status;
-    write_result(&s, sc, ws->bx, ws->bu, ws->btf, out);
+    write_result(&s, sc, ws->bx, ws->bu, ws->btf, nodes, out);
   }
   return out->status;
 }

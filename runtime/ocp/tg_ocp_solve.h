@@ -18,51 +18,13 @@
 
 #include "tg_ocp_scp.h" /* first: tg_names.h */
 #include "tg_ocp_start.h"
+#include "tg_ocp_types.h"
 #include "tg_types.h"
 
 /* The most SCP iterations a solve may ask for (max_iterations is clipped to it). */
 #define TG_OCP_MAX_ITERATIONS_BOUND 200
 /* The most points a warm start's geometric trajectory may have. */
 #define TG_OCP_WARM_MAX_POINTS 256
-
-/* Status words (tg_ocp_status_name). */
-enum {
-  TG_OCP_STATUS_FEASIBLE = 0,        /* every constraint of the final check holds at the returned nodes */
-  TG_OCP_STATUS_INFEASIBLE = 1,      /* the loop stopped (no more progress) with a violation */
-  TG_OCP_STATUS_ITERATION_LIMIT = 2, /* max_iterations reached without a point that passes the check */
-  TG_OCP_STATUS_QP_FAILURE = 3,      /* the QP solver failed even with a tiny trust region */
-  TG_OCP_STATUS_BAD_INPUT = 4,       /* NULL, a workspace too small, a scenario or start outside the rules */
-  TG_OCP_STATUS_BUDGET_SPENT = 5     /* the caller's QP-iteration budget ran out first */
-};
-
-typedef struct {
-  int max_iterations;      /* SCP iterations, clipped to [1, TG_OCP_MAX_ITERATIONS_BOUND] */
-  int qp_budget;           /* interior-point iterations over the whole solve; 0: no budget */
-  double trust_radius;     /* initial half-width of the box (states' units, s for t_f) */
-  double trust_radius_min; /* below it the loop gives up */
-  double penalty;          /* l1 penalty of the merit and of the QP's virtual controls and slacks */
-  double tolerance;        /* stop when feasible and the predicted (or actual) merit decrease is
-                              below tolerance (1 + |merit|) */
-  double defect_tolerance; /* the final check's bound on every |collocation defect| */
-  double feasibility_tolerance; /* the final check's bound on every other row (formats.md: 1e-6) */
-  int qp_max_iterations;   /* per QP, clipped by the solver to its bound */
-  int warm_controls;       /* TG_OCP_WARM_CONTROLS_* of tg_ocp_start.h */
-} tg_ocp_settings;
-
-/* The answer at the N + 1 nodes. */
-typedef struct {
-  double x[TG_OCP_NX * TG_OCP_NODES]; /* node states, node-major (x y z v gamma psi) */
-  double u[TG_OCP_NU * TG_OCP_NODES]; /* simplified controls (a omega_gamma omega_psi) */
-  double tf;
-  /* original controls recovered from U_i at the node's own state by Eq. 9 */
-  double thrust[TG_OCP_NODES], bank[TG_OCP_NODES], alpha[TG_OCP_NODES];
-  int status;        /* TG_OCP_STATUS_* */
-  int iterations;    /* SCP iterations (QPs solved) */
-  int qp_iterations; /* interior-point iterations, summed */
-  double cost;       /* Eq. 3 by LGL quadrature (tg_ocp_cost) */
-  double defect_max; /* max |collocation defect| */
-  double max_violation; /* largest violation of every other row of the final check */
-} tg_ocp_result;
 
 /* The whole state of a solve; the caller owns it (tg_ocp_workspace_size
  * bytes, any alignment of a double). Not initialised by the caller. */
@@ -88,15 +50,21 @@ size_t tg_ocp_workspace_size(void);
 /* The spec's SCP settings (tg_ocp_layout.h) and the loop's defaults. */
 void tg_ocp_default_settings(tg_ocp_settings *s);
 
+/* N + 1, the number of nodes a solve returns. */
+int tg_ocp_nodes(void);
+
 /* Solves from a start point: warm = NULL (or n_warm = 0) the cold start
  * (tg_ocp_cold_start, approach 1), else the geometric trajectory
  * warm[0 .. n_warm-1] by PCHIP (tg_ocp_warm_start, approach 3; n_warm at
  * most TG_OCP_WARM_MAX_POINTS). settings NULL: the defaults. ws: bytes of
- * memory at least tg_ocp_workspace_size(). Fills *out (its status is
- * TG_OCP_STATUS_FEASIBLE only when the final check passed at the returned
- * nodes) and returns out->status. Same inputs, same bits. */
+ * memory at least tg_ocp_workspace_size(). Writes the TG_OCP_NODES nodes
+ * (node i: t_i, the state, U_i as a, omega_gamma, omega_psi, and the
+ * original controls recovered from U_i at the node's own state by Eq. 9)
+ * and *info; info->status is TG_OCP_STATUS_FEASIBLE only when the final
+ * check passed at the returned nodes. Returns info->status. Same inputs,
+ * same bits. */
 int tg_ocp_solve_with(void *ws, size_t bytes, const tg_ocp_settings *settings, const tg_scenario *sc,
-                      const tg_point *warm, int n_warm, tg_ocp_result *out);
+                      const tg_point *warm, int n_warm, tg_point *nodes, tg_ocp_info *info);
 
 /* The final check of a point (x, u, tf) against formats.md's claim for OCP
  * files: X_0 = start, node N's position = goal, the state bounds and
