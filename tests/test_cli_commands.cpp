@@ -65,12 +65,13 @@ TEST_CASE("generate refuses a bad spec, names the field, writes nothing") {
 }
 
 TEST_CASE("the geometric commands refuse an ocp_lgl spec for now, naming its kind, writing nothing") {
-  // problems/ocp_n30.json is parsed, validated and generated (docs/ocp.md);
-  // its solver is the next step of issue 11.
+  // problems/ocp_n30.json is parsed, validated, generated and solved
+  // (docs/ocp.md; `solve` and `refine`: tests/test_cli_ocp_solve.cpp); the
+  // other commands are the next steps of issue 11.
   const std::string ocp = std::string(TRAJGEN_SOURCE_DIR) + "/problems/ocp_n30.json";
   const fs::path dir = scratch("ocpkind");
   for (const std::string command :
-       {"solve " + ocp + " " + kScenario + " -o " + (dir / "t.json").string(), "bench " + ocp + " --count 1",
+       {"bench " + ocp + " --count 1",
         "library " + ocp + " -o " + (dir / "lib.so").string(),
         "check " + ocp + " " + kScenario + " " + (dir / "t.json").string(), "bench-qp " + ocp}) {
     const Run r = run(command);

@@ -126,9 +126,9 @@ Spec parse_spec(const nlohmann::json& j) {
   // unknown field" would not say what is wrong.
   if (spec_kind(j) == SpecKind::ocp_lgl)
     throw InputError(
-        "kind: \"ocp_lgl\" is an optimal-control spec, and this needs a geometric one; solving, "
-        "checking and benchmarking ocp_lgl specs are not implemented yet, only `trajgen generate` takes one "
-        "(docs/ocp.md)");
+        "kind: \"ocp_lgl\" is an optimal-control spec, and this needs a geometric one; checking and "
+        "benchmarking ocp_lgl specs are not implemented yet, only `trajgen generate`, `solve` and `refine` "
+        "take one (docs/ocp.md)");
   JsonObjectReader r(j, "",
                      {"kind", "name", "points", "obstacle_capacity", "obstacle_slots", "segment_slots", "vehicle", "state_bounds", "control_bounds", "weights",
                       "clearance", "standoff", "turn_margin", "qp", "scp"});
