@@ -170,8 +170,16 @@ TEST_CASE("the OCP subproblem's rows and cost are tg_ocp_model's linearisation (
       worst_g = std::max(worst_g, std::abs(fd - g[r]) / (1 + std::abs(g[r])));
       ++compared;
     }
-    // the cost's gradient: P w0 + q on the primaries
-    const double model_grad = qp->q[c] + qp->P[tg_ocp_layout_p_diag_pos[c]] * w0[c];
+    // the cost's gradient: P w0 + q on the primaries (P symmetric, stored as
+    // its upper triangle: the robustness term's position blocks couple x, y, z)
+    double pw0 = 0.0;
+    for (int cc = 0; cc < TG_QP_N; ++cc)
+      for (int t = tg_qp_P_colptr[cc]; t < tg_qp_P_colptr[cc + 1]; ++t) {
+        const int rr = tg_qp_P_rowind[t];
+        if (cc == c) pw0 += qp->P[t] * w0[rr];
+        else if (rr == c) pw0 += qp->P[t] * w0[cc];
+      }
+    const double model_grad = qp->q[c] + pw0;
     const double fd_cost = (cost_at(sp, s.sc, wp) - cost_at(sp, s.sc, wm)) / (2 * h);
     worst_q = std::max(worst_q, std::abs(fd_cost - model_grad) / (1 + std::abs(fd_cost)));
   }
