@@ -147,10 +147,8 @@ TEST_CASE("no obstacles, start aligned with the goal: straight level flight, cos
     CHECK(p.x == Approx(10.0 * p.t).margin(1e-6));
   }
   // From a warm start bent off the line (a lateral and vertical bulge of
-  // 8 m and 4 m; Eq. 3 about 800 there), the loop returns a verified point
-  // of lower cost. KNOWN LIMITATION (docs/ocp.md): it stops at ~565, far
-  // from the optimum 0, because the cost phase ends after a few steps from
-  // the first verified point; the bounds below are what it reaches today.
+  // 8 m and 4 m; Eq. 3 about 800 there), the loop must find the same
+  // optimum: the cost falls to ~0 and the path comes back onto the line.
   std::vector<tg_point> bent(32);
   for (int k = 0; k < 32; ++k) {
     const double f = k / 31.0, bulge = std::sin(3.141592653589793 * f);
@@ -169,8 +167,11 @@ TEST_CASE("no obstacles, start aligned with the goal: straight level flight, cos
   Result warm;
   REQUIRE(solve(c.sc, bent.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
   verify_feasible(s, warm);
-  CHECK(warm.info.cost < 700.0);
-  CHECK(warm.info.cost > 0.0);
+  CHECK(warm.info.cost < 1e-4);
+  for (const tg_point& p : warm.nodes) {
+    CHECK(std::abs(p.y) < 0.01);
+    CHECK(std::abs(p.z - 10) < 0.01);
+  }
 }
 
 TEST_CASE("cold and warm solves of Monte Carlo scenarios: every feasible re-verified", "[ocp]") {
@@ -189,7 +190,7 @@ TEST_CASE("cold and warm solves of Monte Carlo scenarios: every feasible re-veri
     Result warm;
     REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
     verify_feasible(s, warm);
-    CHECK(warm.info.iterations <= 40);
+    CHECK(warm.info.iterations <= TG_OCP_SCP_MAX_ITERATIONS);
     CHECK(warm.info.qp_iterations > warm.info.iterations);
   }
 }

@@ -7,6 +7,7 @@
 
 void tg_ocp_default_subproblem(tg_ocp_subproblem *sp) {
   tg_params *p = &sp->prm;
+  int i;
   memset(sp, 0, sizeof *sp);
   p->n_points = TG_OCP_N;
   p->mass = TG_OCP_MASS;
@@ -41,6 +42,7 @@ void tg_ocp_default_subproblem(tg_ocp_subproblem *sp) {
   sp->trust_radius = TG_OCP_SCP_TRUST_RADIUS;
   sp->penalty = TG_OCP_SCP_PENALTY;
   sp->proximal = 1e-6;
+  for (i = 0; i <= TG_OCP_NODE_UNKNOWNS; ++i) sp->trust_scale[i] = 1.0;
 }
 
 /* Clearance margin h - level of obstacle j at node i; a non-finite one
@@ -230,8 +232,8 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
   for (e = 0; e < TG_OCP_N_SLACKS; ++e) qp->G[tg_ocp_layout_slack_pos[e]] = -1.0;
 
   /* The box: state bounds and t_f's bounds intersected with the trust
-   * region; the controls' bounds are the control rows, so only the trust
-   * region boxes them. */
+   * region (radius times the unknown's trust scale); the controls' bounds
+   * are the control rows, so only the trust region boxes them. */
   for (e = 0; e < TG_OCP_N_PRIMARY; ++e) {
     double lo = -TG_NONFINITE_VIOLATION, hi = TG_NONFINITE_VIOLATION, lower, upper;
     if (e == TG_OCP_VAR_TF) {
@@ -241,7 +243,8 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
       lo = state_lo[e % TG_OCP_NODE_UNKNOWNS];
       hi = state_hi[e % TG_OCP_NODE_UNKNOWNS];
     }
-    box(w0[e], lo, hi, r, &lower, &upper);
+    box(w0[e], lo, hi, r * sp->trust_scale[e == TG_OCP_VAR_TF ? TG_OCP_NODE_UNKNOWNS : e % TG_OCP_NODE_UNKNOWNS],
+        &lower, &upper);
     qp->G[tg_ocp_layout_lower_pos[e]] = -1.0;
     qp->h[TG_OCP_ROW_LOWER + e] = -lower;
     qp->G[tg_ocp_layout_upper_pos[e]] = 1.0;

@@ -26,13 +26,15 @@
 typedef struct {
   tg_params prm;          /* vehicle, control bounds, eps_c, standoff (tg_ocp_spec_params) */
   tg_ocp_weights weights; /* Table 5 */
-  double trust_radius;    /* half-width of the box around the point (states' units, s for t_f) */
+  double trust_radius;    /* half-width of the box around the point (states' units, s for t_f) ... */
+  double trust_scale[TG_OCP_NODE_UNKNOWNS + 1]; /* ... times this per node unknown (x y z v gamma psi a
+                                                   omega_gamma omega_psi) and, last, t_f (defaults 1) */
   double penalty;         /* cost of every virtual control and slack */
   double proximal;        /* weight of (w - w0)^2 / 2 on every node unknown and t_f */
 } tg_ocp_subproblem;
 
 /* The spec's parameters (tg_ocp_layout.h's constants) and defaults: the
- * spec's trust radius and penalty, proximal weight 1e-6. */
+ * spec's trust radius and penalty, every trust scale 1, proximal weight 1e-6. */
 void tg_ocp_default_subproblem(tg_ocp_subproblem *sp);
 
 /* The obstacles of the clearance slots at a point: for every node 1..N the

@@ -29,11 +29,26 @@
  * it (tg_scp.c's TG_POLISH_START, TG_POLISH_FACTOR). */
 #define TG_OCP_POLISH_START 0.3
 #define TG_OCP_POLISH_FACTOR 0.5
-/* Cost steps from a verified point, at most; and the model's predicted
- * decrease (relative) below which one is not worth taking (tg_scp.c's
- * TG_COST_PASSES, TG_COST_PASS_STOP). */
-#define TG_OCP_COST_PASSES 8
+/* Cost passes from a verified point (tg_scp.c's cost passes, the idea
+ * copied): one step for the cost without the ratio test, then projections
+ * back to a verified point; at most TG_OCP_COST_PASSES of them, the first
+ * with radius TG_OCP_COST_RADIUS, doubled after a pass that lowered the
+ * cost, halved (and the pass undone) after one that did not, ended below
+ * TG_OCP_COST_RADIUS_MIN or when the model predicts a relative decrease
+ * below TG_OCP_COST_PASS_STOP. */
+#define TG_OCP_COST_PASSES 12
+#define TG_OCP_COST_RADIUS 2.0
+#define TG_OCP_COST_RADIUS_MIN 1e-3
 #define TG_OCP_COST_PASS_STOP 1e-3
+
+/* The box's half-width per unknown is the radius (metres of position)
+ * times its scale: x y z, v, gamma psi, a, omega_gamma omega_psi, t_f. One
+ * radius for all in the states' own units let a step of 0.25 m turn the
+ * angles by 0.25 rad, whose defects' curvature (v (t_f/2) dpsi^2 / 2 per
+ * node) then rejected every step near a solution. The controls enter the
+ * defects linearly (only the control rows curve in them), so their box is wide. */
+static const double tg_ocp_trust_scale[TG_OCP_NODE_UNKNOWNS + 1] = {1.0, 1.0, 1.0, 0.2, 0.05, 0.05,
+                                                                    1.0, 0.5, 0.5, 0.5};
 
 static double abs1(double a) { return a < 0.0 ? -a : a; }
 static double min2(double a, double b) { return a < b ? a : b; }
@@ -266,8 +281,8 @@ typedef struct {
   int iterations, qp_iterations, status, stopped;
   int have_feasible, have_best;
   double feasible_cost, best_l1;
-  int polish, cost_passes;
-  double polish_failed_at;
+  int polish, cost_passes, in_pass;
+  double polish_failed_at, cost_radius, pass_start_cost;
 } tg_ocp_loop;
 
 /* The violation the projections cut: the largest defect or other row. */
@@ -402,9 +417,11 @@ static int solve_subproblem(tg_ocp_loop *L, int projection, double *obj_step) {
   for (k = 0; k < TG_QP_N && usable; ++k) usable = tg_is_finite(ws->qp.x[k]);
   if (!usable) return 0;
   tg_ocp_unpack(ws->qp.x, ws->tx, ws->tu, &ws->ttf);
-  /* the step's infinity norm over the node unknowns and t_f */
+  /* the step's infinity norm over the node unknowns and t_f, in radius units */
   L->step = 0.0;
-  for (k = 0; k < TG_OCP_N_PRIMARY; ++k) L->step = max2(L->step, abs1(ws->qp.x[k] - ws->w0[k]));
+  for (k = 0; k < TG_OCP_N_PRIMARY; ++k)
+    L->step = max2(L->step, abs1(ws->qp.x[k] - ws->w0[k]) /
+                                tg_ocp_trust_scale[k == TG_OCP_VAR_TF ? TG_OCP_NODE_UNKNOWNS : k % TG_OCP_NODE_UNKNOWNS]);
   /* the model's change: QP objective at the answer minus at the iterate */
   *obj_step = qp_objective(&ws->data, ws->qp.x) - qp_objective(&ws->data, ws->w0);
   return 1;
@@ -430,12 +447,6 @@ static void trust_region_step(tg_ocp_loop *L) {
   evaluate(&ws->sp, L->sc, ws->tx, ws->tu, ws->ttf, ws->defect, &L->trial);
   L->pred = s->penalty * L->cur.l1 - obj_step;
   L->ared = m0 - merit(s, &L->trial);
-  if (quick_feasible(L) && L->have_feasible && L->pred < TG_OCP_COST_PASS_STOP * (1.0 + abs1(L->cur.cost))) {
-    /* from a verified point the model promises too little: (near) a local optimum */
-    L->status = TG_OCP_STATUS_FEASIBLE;
-    L->stopped = 1;
-    return;
-  }
   if (L->pred <= small) {
     /* the model sees no useful decrease: stationary for the merit; take the
      * step if it does not hurt */
@@ -493,6 +504,50 @@ static void projection_step(tg_ocp_loop *L) {
   }
 }
 
+/* At a verified point: judge the pass that led here (a lower cost doubles
+ * the radius; else the pass is undone, back to the cheapest verified point,
+ * and the radius halves), then start the next one. Returns 0 when the
+ * passes are over (the solve ends). */
+static int cost_pass(tg_ocp_loop *L) {
+  tg_ocp_workspace *ws = L->ws;
+  double obj_step = 0.0, saved_radius;
+  if (L->in_pass) {
+    L->in_pass = 0;
+    if (L->cur.cost < L->pass_start_cost) {
+      L->cost_radius = min2(2.0 * L->cost_radius, L->set->trust_radius);
+    } else {
+      L->cost_radius *= 0.5;
+      memcpy(ws->x, ws->fx, sizeof ws->x);
+      memcpy(ws->u, ws->fu, sizeof ws->u);
+      ws->tf = ws->ftf;
+      evaluate(&ws->sp, L->sc, ws->x, ws->u, ws->tf, ws->defect, &L->cur);
+    }
+  }
+  if (L->cost_passes-- <= 0 || L->cost_radius < TG_OCP_COST_RADIUS_MIN) return 0;
+  saved_radius = L->radius;
+  L->radius = L->cost_radius;
+  if (!solve_subproblem(L, 0, &obj_step)) {
+    L->radius = saved_radius;
+    L->cost_radius *= 0.5;
+    return 1;
+  }
+  L->radius = saved_radius;
+  L->pred = L->set->penalty * L->cur.l1 - obj_step;
+  /* the model, its optimum inside the box, promises too little: (near) a local optimum */
+  if (L->step < 0.9 * L->cost_radius && L->pred < TG_OCP_COST_PASS_STOP * (1.0 + abs1(L->cur.cost))) return 0;
+  L->pass_start_cost = L->cur.cost;
+  evaluate(&ws->sp, L->sc, ws->tx, ws->tu, ws->ttf, ws->defect, &L->trial);
+  if (!tg_is_finite(L->trial.cost) || !(L->trial.l1 < TG_NONFINITE_VIOLATION)) {
+    L->cost_radius *= 0.5;
+    return 1;
+  }
+  accept_trial(ws);
+  L->cur = L->trial;
+  L->in_pass = 1;
+  L->polish = 1;
+  return 1;
+}
+
 /* The nodes of (x, u, tf) as points, with the recovered controls, and the
  * info's figures; the status is the caller's (a feasible point passed the
  * final check already). */
@@ -548,6 +603,10 @@ int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, 
   memset(ws, 0, sizeof *ws);
   tg_ocp_default_subproblem(&ws->sp);
   ws->sp.penalty = s.penalty;
+  {
+    int k;
+    for (k = 0; k <= TG_OCP_NODE_UNKNOWNS; ++k) ws->sp.trust_scale[k] = tg_ocp_trust_scale[k];
+  }
   tg_qp_default_settings(&ws->qp_settings);
   ws->qp_settings.max_iterations = s.qp_max_iterations;
   if (n_warm > 0)
@@ -568,6 +627,7 @@ int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, 
   keep_best(&L);
   L.polish = 1;
   L.cost_passes = TG_OCP_COST_PASSES;
+  L.cost_radius = TG_OCP_COST_RADIUS;
   while (L.iterations < s.max_iterations && !L.stopped) {
     const double v = violation(&L.cur);
     if (s.qp_budget > 0 && L.qp_iterations >= s.qp_budget) {
@@ -575,14 +635,14 @@ int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, 
       break;
     }
     if (!L.polish && v < 0.5 * L.polish_failed_at) L.polish = 1;
-    if (!quick_feasible(&L) && L.polish && v <= TG_OCP_POLISH_START) {
-      projection_step(&L);
-    } else {
-      /* a cost step; from a verified point only TG_OCP_COST_PASSES of them */
-      if (quick_feasible(&L) && L.have_feasible && L.cost_passes-- <= 0) {
+    if (quick_feasible(&L) && L.have_feasible) {
+      if (!cost_pass(&L)) {
         L.status = TG_OCP_STATUS_FEASIBLE;
         break;
       }
+    } else if (L.polish && v <= TG_OCP_POLISH_START) {
+      projection_step(&L);
+    } else {
       trust_region_step(&L);
     }
     keep_best(&L);
