@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -231,7 +232,8 @@ TEST_CASE("the same scenario solved twice gives the same bits", "[ocp]") {
   CHECK(std::memcmp(&a.info, &b.info, sizeof a.info) == 0);
 }
 
-// The measurement of docs/ocp.md: build/tests/test_ocp_solve "[.measure]".
+// The measurement of docs/ocp.md: build/tests/test_ocp_solve "[.measure]"
+// (TG_MEASURE_MAX_ITERATIONS=K: another iteration limit than the spec's).
 TEST_CASE("measure: cold and warm on seeds 1..20", "[.measure]") {
   struct Run {
     int feasible = 0;
@@ -244,8 +246,11 @@ TEST_CASE("measure: cold and warm on seeds 1..20", "[.measure]") {
     const std::vector<tg_point> pts = geometric(c.sc, gi);
     for (int warm = 0; warm < 2; ++warm) {
       Result r;
+      tg_ocp_settings set;
+      tg_ocp_default_settings(&set);
+      if (const char* it = std::getenv("TG_MEASURE_MAX_ITERATIONS")) set.max_iterations = std::atoi(it);
       const auto t0 = std::chrono::steady_clock::now();
-      solve(c.sc, warm ? pts.data() : nullptr, warm ? 32 : 0, r);
+      solve(c.sc, warm ? pts.data() : nullptr, warm ? 32 : 0, r, &set);
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       Run& R = runs[warm];
       if (r.info.status == TG_OCP_STATUS_FEASIBLE) {
