@@ -142,14 +142,6 @@ int solve_and_write(const char* command, const char* approach, const OcpInputs& 
   return 0;
 }
 
-tg_point to_c_point(const TrajectoryPoint& p) {
-  tg_point t{};
-  t.t = p.t; t.x = p.x; t.y = p.y; t.z = p.z; t.v = p.v; t.gamma = p.gamma; t.psi = p.psi;
-  t.a = p.a; t.omega_gamma = p.omega_gamma; t.omega_psi = p.omega_psi;
-  t.thrust = p.thrust; t.bank = p.bank; t.alpha = p.alpha;
-  return t;
-}
-
 }  // namespace
 
 int run_ocp_solve_command(const Args& args, std::ostream& out, std::ostream& err) {

@@ -71,4 +71,13 @@ inline TrajectoryPoint from_c_point(const tg_point& p) {
   return t;
 }
 
+// The inverse: a trajectory's point as the runtime's (the OCP's warm start).
+inline tg_point to_c_point(const TrajectoryPoint& p) {
+  tg_point t{};
+  t.t = p.t; t.x = p.x; t.y = p.y; t.z = p.z; t.v = p.v; t.gamma = p.gamma; t.psi = p.psi;
+  t.a = p.a; t.omega_gamma = p.omega_gamma; t.omega_psi = p.omega_psi;
+  t.thrust = p.thrust; t.bank = p.bank; t.alpha = p.alpha;
+  return t;
+}
+
 }  // namespace trajgen
