@@ -61,7 +61,8 @@ TEST_CASE("trajgen solve OCP_SPEC and trajgen refine write the OCP trajectory fi
                            (dir / "pipe.json").string());
   CHECK(pipe.exit_code == 0);
   const nlohmann::json pj = nlohmann::json::parse(slurp(dir / "pipe.json"));
-  CHECK(pj.at("geometric_status") == "feasible");
+  CHECK(pipe.output.find("the geometric solve (ascent_n30) ended feasible") != std::string::npos);
+  CHECK_FALSE(pj.contains("geometric_status"));  // the file's fields are fixed
   CHECK(pj.at("points") == wj.at("points"));
 
   // --help of both

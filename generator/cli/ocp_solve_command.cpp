@@ -51,8 +51,8 @@ const char* kRefineHelp =
     "answer, interpolated onto the LGL nodes by PCHIP (docs/ocp.md). The geometric answer\n"
     "is GEOMETRIC_TRAJECTORY (a Trajectory file as `trajgen solve GEOMETRIC_SPEC` writes\n"
     "it), or, with --geometric, solved first from SCENARIO with GEOMETRIC_SPEC's runtime\n"
-    "(the (2) -> (3) pipeline in one command; its own status does not stop the refinement,\n"
-    "and is written as \"geometric_status\"). Writes the OCP trajectory file (\"approach\":\n"
+    "(the (2) -> (3) pipeline in one command; its status, printed on stderr, does not stop\n"
+    "the refinement). Writes the OCP trajectory file (\"approach\":\n"
     "\"ocp_warm\") to OUT atomically, or to stdout.\n"
     "  -o FILE            write the trajectory to FILE (atomically)\n"
     "  --geometric SPEC   solve the geometric problem first (instead of GEOMETRIC_TRAJECTORY)\n";
@@ -114,8 +114,7 @@ struct OcpInputs {
 
 // Solves and writes; the shared tail of both commands.
 int solve_and_write(const char* command, const char* approach, const OcpInputs& in, const ParsedArgs& a,
-                    const std::vector<tg_point>& warm, const nlohmann::json& extra, std::ostream& out,
-                    std::ostream& err) {
+                    const std::vector<tg_point>& warm, std::ostream& out, std::ostream& err) {
   OutputSet outputs;
   if (a.has("-o")) check_output_file(a.value("-o"));
   const OcpRuntimeLibrary runtime(in.spec);
@@ -129,8 +128,7 @@ int solve_and_write(const char* command, const char* approach, const OcpInputs& 
   if (info.status == TG_OCP_STATUS_BAD_INPUT)
     throw InputError("the OCP runtime refused the scenario or the start point (status bad_input)");
   const std::string status = runtime.status_name(info.status);
-  nlohmann::json j = ocp_trajectory_json(approach, status, info, seconds, nodes);
-  for (const auto& [k, v] : extra.items()) j[k] = v;
+  const nlohmann::json j = ocp_trajectory_json(approach, status, info, seconds, nodes);
   if (a.has("-o")) outputs.stage_json(a.value("-o"), j);
   outputs.commit();
   if (!a.has("-o")) out << j.dump(2) << "\n";
@@ -163,7 +161,7 @@ int run_ocp_solve_command(const Args& args, std::ostream& out, std::ostream& err
     err << "trajgen solve: " << e.what() << "\n";
     return 2;
   }
-  return solve_and_write("solve", "ocp_cold", in, a, {}, nlohmann::json::object(), out, err);
+  return solve_and_write("solve", "ocp_cold", in, a, {}, out, err);
 }
 
 int run_refine_command(const Args& args, std::ostream& out, std::ostream& err) {
@@ -181,7 +179,6 @@ int run_refine_command(const Args& args, std::ostream& out, std::ostream& err) {
   }
   OcpInputs in;
   std::vector<tg_point> warm;
-  nlohmann::json extra = nlohmann::json::object();
   try {
     in.spec = load_ocp_spec(a.positional[0]);
     const Spec rules = scenario_rules(in.spec);
@@ -192,7 +189,8 @@ int run_refine_command(const Args& args, std::ostream& out, std::ostream& err) {
       const Scenario geo_scenario = load_scenario(a.positional[1], &geo);
       const RuntimeLibrary runtime(geo);
       geometric = solve_scenario(runtime, geo_scenario, runtime.default_settings(), nullptr);
-      extra["geometric_status"] = geometric.status;
+      // said on stderr: the OCP file's fields are fixed (docs/ocp.md)
+      err << "trajgen refine: the geometric solve (" << geo.name << ") ended " << geometric.status << "\n";
     } else {
       geometric = load_trajectory(a.positional[2]);
     }
@@ -205,7 +203,7 @@ int run_refine_command(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   try {
-    return solve_and_write("refine", "ocp_warm", in, a, warm, extra, out, err);
+    return solve_and_write("refine", "ocp_warm", in, a, warm, out, err);
   } catch (const InputError& e) {
     err << "trajgen refine: " << e.what() << "\n";
     return 2;
