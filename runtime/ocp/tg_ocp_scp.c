@@ -7,6 +7,7 @@
 
 void tg_ocp_default_subproblem(tg_ocp_subproblem *sp) {
   tg_params *p = &sp->prm;
+  int i;
   memset(sp, 0, sizeof *sp);
   p->n_points = TG_OCP_N;
   p->mass = TG_OCP_MASS;
@@ -41,6 +42,7 @@ void tg_ocp_default_subproblem(tg_ocp_subproblem *sp) {
   sp->trust_radius = TG_OCP_SCP_TRUST_RADIUS;
   sp->penalty = TG_OCP_SCP_PENALTY;
   sp->proximal = 1e-6;
+  for (i = 0; i <= TG_OCP_NODE_UNKNOWNS; ++i) sp->trust_scale[i] = 1.0;
 }
 
 /* Clearance margin h - level of obstacle j at node i; a non-finite one
@@ -87,6 +89,33 @@ static void box(double w0, double lo, double hi, double r, double *lower, double
   if (l > u) l = u = w0 < lo ? lo : hi;
   *lower = l;
   *upper = u;
+}
+
+/* The robustness term's Hessian at node i into P's position block of the
+ * node: (tf/2) w_i sum_j phi''(S_j) dS_j/dp dS_j/dp', the PSD part
+ * tg_robustness gives (its dropped part phi'(S) Hess S is NSD), so P stays
+ * PSD and the QP convex. The block's entries are stored once (upper
+ * triangle; its diagonal is P's diagonal). Returns 1 on a non-finite entry. */
+static int add_robustness_hessian(const tg_ocp_subproblem *sp, const tg_scenario *sc, const double *x, int i,
+                                  double tf, tg_qp_data *qp) {
+  const tg_lgl_grid *g = &tg_ocp_lgl_grid;
+  const double scale = 0.5 * tf * g->w[i];
+  double block[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  int j, a, b, bad = 0;
+  for (j = 0; j < sc->n_obstacles; ++j) {
+    double gh[3], hess[9];
+    const double h = tg_ocp_node_clearance(&sc->obstacles[j], &x[TG_OCP_NX * i], g->tau[i], tf, gh, NULL);
+    (void)tg_robustness(sp->weights.robustness, h, gh, NULL, hess);
+    for (a = 0; a < 9; ++a) block[a] += hess[a];
+  }
+  for (a = 0; a < 3; ++a)
+    for (b = a; b < 3; ++b) {
+      const int pos = tg_ocp_layout_p_block_pos[(3 * i + a) * 3 + b];
+      const double v = scale * block[3 * a + b];
+      bad |= !tg_is_finite(v);
+      if (pos >= 0) qp->P[pos] += v;
+    }
+  return bad;
 }
 
 int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int *slot_obstacle, const double *x,
@@ -203,8 +232,8 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
   for (e = 0; e < TG_OCP_N_SLACKS; ++e) qp->G[tg_ocp_layout_slack_pos[e]] = -1.0;
 
   /* The box: state bounds and t_f's bounds intersected with the trust
-   * region; the controls' bounds are the control rows, so only the trust
-   * region boxes them. */
+   * region (radius times the unknown's trust scale); the controls' bounds
+   * are the control rows, so only the trust region boxes them. */
   for (e = 0; e < TG_OCP_N_PRIMARY; ++e) {
     double lo = -TG_NONFINITE_VIOLATION, hi = TG_NONFINITE_VIOLATION, lower, upper;
     if (e == TG_OCP_VAR_TF) {
@@ -214,7 +243,8 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
       lo = state_lo[e % TG_OCP_NODE_UNKNOWNS];
       hi = state_hi[e % TG_OCP_NODE_UNKNOWNS];
     }
-    box(w0[e], lo, hi, r, &lower, &upper);
+    box(w0[e], lo, hi, r * sp->trust_scale[e == TG_OCP_VAR_TF ? TG_OCP_NODE_UNKNOWNS : e % TG_OCP_NODE_UNKNOWNS],
+        &lower, &upper);
     qp->G[tg_ocp_layout_lower_pos[e]] = -1.0;
     qp->h[TG_OCP_ROW_LOWER + e] = -lower;
     qp->G[tg_ocp_layout_upper_pos[e]] = 1.0;
@@ -223,8 +253,8 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
 
   /* Cost: Eq. 3 by quadrature, its gradient at the point and the exact
    * Hessian of the tracking terms (tf w_i 2 beta / 2 on y, likewise eta on
-   * z; the robustness term's Hessian is not modelled yet, its position
-   * blocks stay 0), a proximal term on every primary unknown, the penalty
+   * z), the robustness term's PSD Hessian in the position blocks
+   * (add_robustness_hessian), a proximal term on every primary unknown, the penalty
    * on every virtual control and slack: q = grad - P w0 on the primaries. */
   cost = tg_ocp_cost(g, &sp->weights, sc, x, tf, gx, &g_tf);
   bad |= !tg_is_finite(cost);
@@ -232,6 +262,7 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
   for (i = 0; i < TG_OCP_NODES; ++i) {
     qp->P[tg_ocp_layout_p_diag_pos[TG_OCP_VAR_NODE(i, TG_OCP_Y)]] += tf * g->w[i] * sp->weights.beta;
     qp->P[tg_ocp_layout_p_diag_pos[TG_OCP_VAR_NODE(i, TG_OCP_Z)]] += tf * g->w[i] * sp->weights.eta;
+    bad |= add_robustness_hessian(sp, sc, x, i, tf, qp);
   }
   for (e = 0; e < TG_OCP_N_PRIMARY; ++e) {
     const double grad = e == TG_OCP_VAR_TF ? g_tf
@@ -241,6 +272,14 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
     qp->q[e] = grad - qp->P[tg_ocp_layout_p_diag_pos[e]] * w0[e];
     bad |= !tg_is_finite(qp->q[e]);
   }
+  /* q = grad - P w0 for the position blocks' off-diagonal entries too */
+  for (i = 0; i < TG_OCP_NODES; ++i)
+    for (k = 0; k < 3; ++k)
+      for (l = 0; l < 3; ++l) {
+        const int pos = tg_ocp_layout_p_block_pos[(3 * i + k) * 3 + l];
+        if (k == l || pos < 0) continue;
+        qp->q[TG_OCP_VAR_NODE(i, k)] -= qp->P[pos] * w0[TG_OCP_VAR_NODE(i, l)];
+      }
   for (e = TG_OCP_N_PRIMARY; e < TG_OCP_NVAR; ++e) qp->q[e] = sp->penalty;
   return bad ? 1 : 0;
 }
