@@ -8,6 +8,22 @@ target_include_directories(trajgen_bench_recover PUBLIC ${PROJECT_SOURCE_DIR}/ru
 set_target_properties(trajgen_bench_recover PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(trajgen_bench_recover PUBLIC m)
 
+# The OCP's runtime model for the Ipopt peer on the collocated OCP (dynamics,
+# defects, Eq. 3 by LGL quadrature, node clearance and control rows, the
+# starts): the runtime's own sources, with the runtime's -ffp-contract=off.
+add_library(trajgen_bench_ocp_model STATIC
+  ${PROJECT_SOURCE_DIR}/runtime/tg_ocp_model.c ${PROJECT_SOURCE_DIR}/runtime/tg_ocp_start.c
+  ${PROJECT_SOURCE_DIR}/runtime/tg_pchip.c ${PROJECT_SOURCE_DIR}/runtime/tg_model.c
+  ${PROJECT_SOURCE_DIR}/runtime/tg_segment_clearance.c)
+set_target_properties(trajgen_bench_ocp_model PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(trajgen_bench_ocp_model PRIVATE $<$<C_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+target_link_libraries(trajgen_bench_ocp_model PUBLIC trajgen_bench_recover)
+
+# The Monte Carlo scenarios of `trajgen bench` as files (no Ipopt needed).
+add_executable(trajgen_scenarios ${CMAKE_CURRENT_SOURCE_DIR}/write_scenarios.cpp)
+target_link_libraries(trajgen_scenarios PRIVATE trajgen_spec)
+target_compile_options(trajgen_scenarios PRIVATE -Wall -Wextra)
+
 # Pictures and the Eq. 3 cost (no Ipopt needed).
 add_library(trajgen_bench_report STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/report/eq3_cost.cpp
@@ -26,8 +42,14 @@ if(IPOPT_FOUND)
   add_library(trajgen_ipopt STATIC ${ipopt_srcs})
   target_include_directories(trajgen_ipopt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   find_package(Threads REQUIRED)
-  target_link_libraries(trajgen_ipopt PUBLIC PkgConfig::IPOPT trajgen_verify trajgen_bench_recover Threads::Threads)
+  target_link_libraries(trajgen_ipopt PUBLIC PkgConfig::IPOPT trajgen_verify trajgen_ocp trajgen_bench_ocp_model
+                        trajgen_bench_recover Threads::Threads)
   target_compile_options(trajgen_ipopt PRIVATE -Wall -Wextra)
+
+  # Ipopt on the LGL-collocated OCP, the peer of trajgen's OCP solver (issue 11).
+  add_executable(trajgen_ocp_ipopt ${CMAKE_CURRENT_SOURCE_DIR}/ocp_ipopt.cpp)
+  target_link_libraries(trajgen_ocp_ipopt PRIVATE trajgen_ipopt trajgen_bench_report)
+  target_compile_options(trajgen_ocp_ipopt PRIVATE -Wall -Wextra)
 
   add_executable(trajgen_compare ${CMAKE_CURRENT_SOURCE_DIR}/compare_ipopt.cpp)
   target_link_libraries(trajgen_compare PRIVATE trajgen_ipopt trajgen_cli trajgen_bench_report)
@@ -47,6 +69,11 @@ if(IPOPT_FOUND)
     target_compile_definitions(test_cli_ipopt_report PRIVATE TRAJGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_test(NAME test_cli_ipopt_report COMMAND test_cli_ipopt_report
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    add_executable(test_cli_ipopt_ocp ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_ipopt_ocp.cpp
+                   $<TARGET_OBJECTS:trajgen_catch_main>)
+    target_link_libraries(test_cli_ipopt_ocp PRIVATE trajgen_ipopt Catch2::Catch2)
+    target_compile_definitions(test_cli_ipopt_ocp PRIVATE TRAJGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_test(NAME test_cli_ipopt_ocp COMMAND test_cli_ipopt_ocp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     add_executable(test_cli_ipopt_compare ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_ipopt_compare.cpp
                    $<TARGET_OBJECTS:trajgen_catch_main>)
     target_link_libraries(test_cli_ipopt_compare PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)

@@ -138,6 +138,11 @@ static int invert_eq9(const tg_vehicle *veh, double v, double gamma,
   return best_norm <= 1e-12 ? 0 : -1;
 }
 
+int tg_recover_node_controls(const tg_vehicle *veh, double v, double gamma, const double simplified[3],
+                             double original[3]) {
+  return invert_eq9(veh, v, gamma, simplified, original) == 0 ? TG_RECOVER_OK : 1;
+}
+
 int tg_recover(tg_point *points, int n_total, const tg_vehicle *veh,
                double gamma0, double psi0) {
   int i, first_failure = 0;

@@ -54,6 +54,15 @@ extern "C" {
 int tg_recover(tg_point *points, int n_total, const tg_vehicle *veh,
                double gamma0, double psi0);
 
+/* Eq. 9 solved at one state (v, gamma), as tg_recover does for a segment at
+ * its midpoint: original[3] = {thrust, bank, alpha} that give the simplified
+ * controls simplified[3] = {a, omega_gamma, omega_psi}. For the OCP's nodes,
+ * whose controls belong to the node's own state (docs/ocp.md). Returns
+ * TG_RECOVER_OK when Newton converged; otherwise 1 (original holds the
+ * iterate of smallest residual). */
+int tg_recover_node_controls(const tg_vehicle *veh, double v, double gamma, const double simplified[3],
+                             double original[3]);
+
 /* Eq. 9 itself: the simplified controls (a, omega_gamma, omega_psi) produced
  * by (thrust, bank, alpha) at speed v and path angle gamma. Exposed for
  * tests and for the runtime's own checks. out[3] = {a, omega_gamma,

@@ -13,14 +13,11 @@
 #include "spec/spec.hpp"
 #include "spec/trajectory.hpp"
 #include "ipopt/geometric_nlp.hpp"
+#include "ipopt/ipopt_app.hpp"
 
 namespace trajgen::ipopt {
 
-// Options: tol 1e-8, constr_viol_tol 1e-8 (below the checker's 1e-6),
-// max_iter 3000, mumps, exact Hessian, silent. `overrides` are set after.
-struct IpoptOption {
-  std::string name, value;  // value parsed as int, then number, else string
-};
+// Options: default_ipopt_options() (ipopt_app.hpp); `overrides` are set after.
 
 struct IpoptRun {
   int return_code = 0;          // Ipopt::ApplicationReturnStatus
@@ -82,6 +79,5 @@ struct DerivativeTestResult {
 DerivativeTestResult ipopt_derivative_test(const Spec& spec, const Scenario& scenario,
                                            const std::string& report_path);
 
-std::string ipopt_status_word(int return_code);
 
 }  // namespace trajgen::ipopt
