@@ -74,6 +74,14 @@ if(IPOPT_FOUND)
     target_link_libraries(test_cli_ipopt_ocp PRIVATE trajgen_ipopt Catch2::Catch2)
     target_compile_definitions(test_cli_ipopt_ocp PRIVATE TRAJGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_test(NAME test_cli_ipopt_ocp COMMAND test_cli_ipopt_ocp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    add_executable(test_cli_ocp_ipopt_tool ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_ocp_ipopt_tool.cpp
+                   $<TARGET_OBJECTS:trajgen_catch_main>)
+    target_link_libraries(test_cli_ocp_ipopt_tool PRIVATE trajgen_spec Catch2::Catch2)
+    target_compile_definitions(test_cli_ocp_ipopt_tool PRIVATE TRAJGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               TRAJGEN_OCP_IPOPT_BINARY="$<TARGET_FILE:trajgen_ocp_ipopt>"
+                               TRAJGEN_SCENARIOS_BINARY="$<TARGET_FILE:trajgen_scenarios>")
+    add_dependencies(test_cli_ocp_ipopt_tool trajgen_ocp_ipopt trajgen_scenarios)
+    add_test(NAME test_cli_ocp_ipopt_tool COMMAND test_cli_ocp_ipopt_tool WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     add_executable(test_cli_ipopt_compare ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_ipopt_compare.cpp
                    $<TARGET_OBJECTS:trajgen_catch_main>)
     target_link_libraries(test_cli_ipopt_compare PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
