@@ -202,7 +202,7 @@ def text_report(rows, per, tg, seeds, settings):
     for row in rows:
         line = f"{row['seed']:>5} | " + " ".join(cell(row[a], "cost", ".5g", 9) for a in APPROACHES) + " | "
         line += " ".join(cell(row[a], "time", ".2f", 8, 1e3) for a in APPROACHES) + " | "
-        line += " ".join(cell(row[a], "iterations", "d", 4) for a in ("a1", "a3", "ipopt_cold", "ipopt_warm")) + " | "
+        line += " ".join(cell(row[a], "iterations", ".0f", 4) for a in ("a1", "a3", "ipopt_cold", "ipopt_warm")) + " | "
         line += " ".join(cell(row[a], "ad_mean", ".3f", 6) for a in ("a1", "a2", "a3"))
         out.append(line)
     return "\n".join(out) + "\n"
@@ -287,7 +287,7 @@ def scatter_chart(series, seeds, title, ylabel, log, hline=None):
 
 def path_chart(example, scenario, view, title):
     """Top (x, y) or side (x, z) view of every approach's path in one scenario."""
-    W, H, L, R, T, B = 760, 380, 60, 130, 30, 40
+    W, H, L, R, T, B = 760, 380, 60, 170, 30, 40
     ia, ib = (0, 1) if view == "top" else (0, 2)
     pts = [p for a in APPROACHES for p in example[a].get("path", []) if example[a]["present"]]
     obstacles = (scenario or {}).get("obstacles", [])
@@ -305,6 +305,14 @@ def path_chart(example, scenario, view, title):
         return H - B - (y - y0) * scale
 
     body = []
+    for t in nice_ticks(x0, x1):
+        body.append(f'<line x1="{px(t):.1f}" y1="{H - B}" x2="{px(t):.1f}" y2="{H - B + 4}" stroke="black"/>')
+        body.append(f'<text x="{px(t):.1f}" y="{H - B + 15}" text-anchor="middle">{t:.3g}</text>')
+    for t in nice_ticks(y0, y1):
+        body.append(f'<line x1="{L - 4}" y1="{py(t):.1f}" x2="{L}" y2="{py(t):.1f}" stroke="black"/>')
+        body.append(f'<text x="{L - 6}" y="{py(t) + 4:.1f}" text-anchor="end">{t:.3g}</text>')
+    body.append(f'<line x1="{L}" y1="{H - B}" x2="{px(x1):.1f}" y2="{H - B}" stroke="black"/>')
+    body.append(f'<line x1="{L}" y1="{py(y1):.1f}" x2="{L}" y2="{H - B}" stroke="black"/>')
     for o in obstacles:
         dash = ' stroke-dasharray="3 2"' if "velocity" in o else ""
         body.append(f'<ellipse cx="{px(o["center"][ia]):.1f}" cy="{py(o["center"][ib]):.1f}" '
@@ -317,12 +325,13 @@ def path_chart(example, scenario, view, title):
             body.append(f'<polyline points="{d}" fill="none" stroke="{COLOUR[a]}" stroke-width="1.6"/>')
         ly = T + 14 + 16 * n
         body.append(f'<line x1="{W - R + 6}" y1="{ly - 4}" x2="{W - R + 22}" y2="{ly - 4}" stroke="{COLOUR[a]}" stroke-width="2"/>')
-        status = "" if example[a]["feasible"] else (" (no file)" if not example[a]["present"] else " (not feas.)")
+        status = "" if example[a]["feasible"] else (" (no file)" if not example[a]["present"] else " (infeasible)")
         body.append(f'<text x="{W - R + 26}" y="{ly}">{SHORT[a]}{status}</text>')
     body.append(f'<text x="{(L + W - R) / 2}" y="{H - 8}" text-anchor="middle">x [m]</text>')
     body.append(f'<text x="14" y="{(T + H - B) / 2}" text-anchor="middle" transform="rotate(-90 14 {(T + H - B) / 2})">'
                 f'{"y" if view == "top" else "z"} [m]</text>')
-    body.append(f'<text x="{L}" y="{H - B + 14}">obstacles at t = 0 (dashed: moving)</text>')
+    body.append(f'<text x="{W - R + 6}" y="{H - B - 16}">obstacles at t = 0</text>')
+    body.append(f'<text x="{W - R + 6}" y="{H - B - 2}">(dashed: moving)</text>')
     return svg_doc(W, H, "\n".join(body) + "\n", title)
 
 
