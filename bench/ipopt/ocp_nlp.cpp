@@ -34,8 +34,55 @@ const Interval& state_interval(const StateBounds& b, int k) {
   return *all[k];
 }
 
-// d/d a of control row r (tg_control_rows: rows 0, 1 are a_lo - a, a - a_hi).
-double row_d_accel(int r) { return r == 0 ? -1.0 : (r == 1 ? 1.0 : 0.0); }
+// A sparse pattern in triplet form, each (row, col) once: entry() gives the
+// index of an entry, adding it on first use.
+class TripletPattern {
+ public:
+  TripletPattern(int columns, std::vector<int>& rows, std::vector<int>& cols)
+      : columns_(columns), rows_(rows), cols_(cols) {}
+  int entry(int row, int col) {
+    const long long key = static_cast<long long>(row) * columns_ + col;
+    auto it = index_.find(key);
+    if (it == index_.end()) {
+      it = index_.emplace(key, static_cast<int>(rows_.size())).first;
+      rows_.push_back(row);
+      cols_.push_back(col);
+    }
+    return it->second;
+  }
+
+ private:
+  int columns_;
+  std::vector<int>& rows_;
+  std::vector<int>& cols_;
+  std::unordered_map<long long, int> index_;
+};
+
+// The 8 smooth control rows of a node (the header's order): tg_control_rows's
+// six with Table 4's bounds, then its rows 0 and 1 with the exact-thrust bounds.
+struct NodeControlRows {
+  tg_state_rows rows[2];
+  NodeControlRows(const tg_params& p, const double* x, const double* u) {
+    tg_control_rows(&p, x[TG_OCP_V], x[TG_OCP_GAMMA], u[TG_OCP_A], u[TG_OCP_WG], u[TG_OCP_WP], 0, &rows[0]);
+    tg_control_rows(&p, x[TG_OCP_V], x[TG_OCP_GAMMA], u[TG_OCP_A], u[TG_OCP_WG], u[TG_OCP_WP], 1, &rows[1]);
+  }
+  const tg_state_rows& source(int r) const { return rows[r < 6 ? 0 : 1]; }
+  static int index(int r) { return r < 6 ? r : r - 6; }
+  double value(int r) const { return source(r).g[index(r)]; }
+  // d/d(v, gamma, a, omega_gamma, omega_psi), the columns of kControlColumns;
+  // d/da is -1 in row 0 (a_lo - a), +1 in row 1 (a - a_hi).
+  void partials(int r, double d[5]) const {
+    const tg_state_rows& o = source(r);
+    const int q = index(r);
+    d[0] = o.d_v[q];
+    d[1] = o.d_gamma[q];
+    d[2] = q == 0 ? -1.0 : (q == 1 ? 1.0 : 0.0);
+    d[3] = o.d_wg[q];
+    d[4] = o.d_wp[q];
+  }
+};
+// A node's locals (0..5 state, 6..8 control) that the control rows depend on.
+constexpr int kControlColumns[5] = {TG_OCP_V, TG_OCP_GAMMA, 6 + TG_OCP_A, 6 + TG_OCP_WG, 6 + TG_OCP_WP};
 
 }  // namespace
 
@@ -67,11 +114,7 @@ tg_params ocp_runtime_params(const OcpSpec& s) {
   return p;
 }
 
-tg_vehicle ocp_runtime_vehicle(const OcpSpec& s) {
-  const Vehicle& v = s.vehicle;
-  return tg_vehicle{v.mass, v.air_density, v.wing_area, v.gravity, v.cd0, v.induced_drag_factor(), v.cl_alpha,
-                    s.control_bounds.alpha.hi, s.control_bounds.bank.hi, s.control_bounds.thrust.hi};
-}
+tg_vehicle ocp_runtime_vehicle(const OcpSpec& s) { return runtime_vehicle(s.vehicle, s.control_bounds); }
 
 Spec scenario_rules_spec(const OcpSpec& o) {
   Spec s;
@@ -111,17 +154,8 @@ int OcpNlp::local_global(int node, int l) const {
 
 void OcpNlp::build_structure() {
   const int m = n_ + 1, nv = variables();
-  std::unordered_map<long long, int> jac_entry;
-  auto jac = [&](int row, int col) {
-    const long long key = static_cast<long long>(row) * nv + col;
-    auto it = jac_entry.find(key);
-    if (it == jac_entry.end()) {
-      it = jac_entry.emplace(key, static_cast<int>(jac_rows_.size())).first;
-      jac_rows_.push_back(row);
-      jac_cols_.push_back(col);
-    }
-    jac_slot_.push_back(it->second);
-  };
+  TripletPattern jacobian(nv, jac_rows_, jac_cols_);
+  auto jac = [&](int row, int col) { jac_slot_.push_back(jacobian.entry(row, col)); };
   // The same loops, in the same order, as jacobian_values.
   for (int i = 0; i < m; ++i)
     for (int k = 0; k < 6; ++k) {
@@ -133,9 +167,7 @@ void OcpNlp::build_structure() {
     }
   for (int i = 0; i < m; ++i)
     for (int r = 0; r < 8; ++r) {
-      for (int col : {state_index(i, TG_OCP_V), state_index(i, TG_OCP_GAMMA), control_index(i, TG_OCP_A),
-                      control_index(i, TG_OCP_WG), control_index(i, TG_OCP_WP)})
-        jac(control_row(i, r), col);
+      for (int l : kControlColumns) jac(control_row(i, r), local_global(i, l));
       row_lower_.push_back(-kInf);
       row_upper_.push_back(0.0);
     }
@@ -149,21 +181,13 @@ void OcpNlp::build_structure() {
 
   // Hessian: node blocks over the locals, whose global indices ascend with
   // l, so l >= l' is the lower triangle; t_f's diagonal is shared.
-  std::unordered_map<long long, int> hess_entry;
+  TripletPattern hessian(nv, hess_rows_, hess_cols_);
   hess_slot_.assign(static_cast<size_t>(m * kLocals * kLocals), -1);
   for (int i = 0; i < m; ++i)
     for (int a = 0; a < kLocals; ++a)
-      for (int b = 0; b <= a; ++b) {
-        const int r = local_global(i, a), c = local_global(i, b);
-        const long long key = static_cast<long long>(r) * nv + c;
-        auto it = hess_entry.find(key);
-        if (it == hess_entry.end()) {
-          it = hess_entry.emplace(key, static_cast<int>(hess_rows_.size())).first;
-          hess_rows_.push_back(r);
-          hess_cols_.push_back(c);
-        }
-        hess_slot_[static_cast<size_t>((i * kLocals + a) * kLocals + b)] = it->second;
-      }
+      for (int b = 0; b <= a; ++b)
+        hess_slot_[static_cast<size_t>((i * kLocals + a) * kLocals + b)] =
+            hessian.entry(local_global(i, a), local_global(i, b));
 }
 
 void OcpNlp::variable_bounds(double* lower, double* upper) const {
@@ -238,13 +262,8 @@ void OcpNlp::constraint_values(double* g) const {
   const double* u = z_.data() + control_index(0, 0);
   tg_ocp_defects(&grid_view_, x, u, tf, g + defect_row(0, 0));
   for (int i = 0; i < m; ++i) {
-    const double* xi = x + 6 * i;
-    const double* ui = u + 3 * i;
-    tg_state_rows table4, exact;
-    tg_control_rows(&prm_, xi[TG_OCP_V], xi[TG_OCP_GAMMA], ui[0], ui[1], ui[2], 0, &table4);
-    tg_control_rows(&prm_, xi[TG_OCP_V], xi[TG_OCP_GAMMA], ui[0], ui[1], ui[2], 1, &exact);
-    for (int r = 0; r < 6; ++r) g[control_row(i, r)] = table4.g[r];
-    for (int r = 0; r < 2; ++r) g[control_row(i, 6 + r)] = exact.g[r];
+    const NodeControlRows rows(prm_, x + 6 * i, u + 3 * i);
+    for (int r = 0; r < 8; ++r) g[control_row(i, r)] = rows.value(r);
   }
   for (int i = 1; i < m; ++i)
     for (int j = 0; j < obstacles(); ++j)
@@ -273,19 +292,11 @@ void OcpNlp::jacobian_values(double* values) const {
     }
   }
   for (int i = 0; i < m; ++i) {
-    const double* xi = x + 6 * i;
-    const double* ui = u + 3 * i;
-    tg_state_rows rows[2];
-    tg_control_rows(&prm_, xi[TG_OCP_V], xi[TG_OCP_GAMMA], ui[0], ui[1], ui[2], 0, &rows[0]);
-    tg_control_rows(&prm_, xi[TG_OCP_V], xi[TG_OCP_GAMMA], ui[0], ui[1], ui[2], 1, &rows[1]);
+    const NodeControlRows rows(prm_, x + 6 * i, u + 3 * i);
     for (int r = 0; r < 8; ++r) {
-      const tg_state_rows& o = rows[r < 6 ? 0 : 1];
-      const int q = r < 6 ? r : r - 6;
-      add(o.d_v[q]);
-      add(o.d_gamma[q]);
-      add(row_d_accel(q));
-      add(o.d_wg[q]);
-      add(o.d_wp[q]);
+      double d[5];
+      rows.partials(r, d);
+      for (double v : d) add(v);
     }
   }
   for (int i = 1; i < m; ++i)
@@ -320,18 +331,11 @@ void OcpNlp::node_lagrangian_gradient(int i, const double local[kLocals], double
     for (int l = 0; l < 3; ++l) gradient[6 + l] += lam * ju[3 * k + l];
     gradient[9] += lam * jt[k];
   }
-  tg_state_rows rows[2];
-  tg_control_rows(&prm_, xi[TG_OCP_V], xi[TG_OCP_GAMMA], ui[0], ui[1], ui[2], 0, &rows[0]);
-  tg_control_rows(&prm_, xi[TG_OCP_V], xi[TG_OCP_GAMMA], ui[0], ui[1], ui[2], 1, &rows[1]);
+  const NodeControlRows rows(prm_, xi, ui);
   for (int r = 0; r < 8; ++r) {
-    const tg_state_rows& o = rows[r < 6 ? 0 : 1];
-    const int q = r < 6 ? r : r - 6;
-    const double lam = lambda[control_row(i, r)];
-    gradient[TG_OCP_V] += lam * o.d_v[q];
-    gradient[TG_OCP_GAMMA] += lam * o.d_gamma[q];
-    gradient[6 + TG_OCP_A] += lam * row_d_accel(q);
-    gradient[6 + TG_OCP_WG] += lam * o.d_wg[q];
-    gradient[6 + TG_OCP_WP] += lam * o.d_wp[q];
+    double d[5];
+    rows.partials(r, d);
+    for (int c = 0; c < 5; ++c) gradient[kControlColumns[c]] += lambda[control_row(i, r)] * d[c];
   }
   if (i == 0) return;  // node 0 has no clearance rows
   for (int j = 0; j < obstacles(); ++j) {

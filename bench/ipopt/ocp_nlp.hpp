@@ -31,12 +31,13 @@
 // node block by node block: every term of the Lagrangian but the constant D
 // depends on one node's (X_i, U_i) and t_f only, so the Hessian is a 10 x 10
 // block per node (t_f shared), each column two evaluations of the node's
-// gradient (accurate to ~1e-9 relative; docs/benchmarks.md says why not
-// Ipopt's limited-memory quasi-Newton).
+// gradient (accurate to ~1e-9 relative; docs/benchmarks.md, "The paper's
+// three approaches", says why not Ipopt's limited-memory quasi-Newton).
 #pragma once
 #include <string>
 #include <vector>
 
+#include "ipopt/runtime_vehicle.hpp"
 #include "ocp/lgl.hpp"
 #include "host/runtime_abi.hpp"
 #include "spec/ocp_spec.hpp"

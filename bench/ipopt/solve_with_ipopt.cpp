@@ -9,6 +9,7 @@
 
 #include "ipopt/geometric_nlp.hpp"
 #include "ipopt/ipopt_problem.hpp"
+#include "ipopt/runtime_vehicle.hpp"
 #include "verify/kinematics.hpp"
 #include "verify/path_clearance.hpp"
 #include "verify/verifier.hpp"
@@ -119,10 +120,7 @@ Trajectory trajectory_from_unknowns(const Spec& spec, const Scenario& scenario,
   pts[static_cast<size_t>(n + 1)].x = scenario.xg;
   pts[static_cast<size_t>(n + 1)].y = scenario.yg;
   pts[static_cast<size_t>(n + 1)].z = scenario.zg;
-  const Vehicle& v = spec.vehicle;
-  const tg_vehicle veh{v.mass, v.air_density, v.wing_area, v.gravity, v.cd0,
-                       v.induced_drag_factor(), v.cl_alpha, spec.control_bounds.alpha.hi,
-                       spec.control_bounds.bank.hi, spec.control_bounds.thrust.hi};
+  const tg_vehicle veh = runtime_vehicle(spec.vehicle, spec.control_bounds);
   const int recovered = tg_recover(pts.data(), n + 2, &veh, scenario.gamma0, scenario.psi0);
 
   Trajectory traj;

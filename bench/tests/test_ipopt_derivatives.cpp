@@ -10,6 +10,7 @@
 #include <set>
 #include <vector>
 
+#include "dense_check.hpp"
 #include "ipopt/geometric_nlp.hpp"
 #include "ipopt/solve_with_ipopt.hpp"
 #include "ipopt/start_points.hpp"
@@ -20,6 +21,7 @@
 
 using namespace trajgen;
 using namespace trajgen::ipopt;
+using namespace trajgen::ipopt::test;
 
 namespace {
 
@@ -53,36 +55,6 @@ Fixture make_fixture(unsigned long long seed) {
   }
   FAIL("no finite test point");
   return f;
-}
-
-struct Dense {
-  int rows, cols;
-  std::vector<double> a;
-  double& at(int r, int c) { return a[static_cast<size_t>(r * cols + c)]; }
-};
-
-Dense jacobian_dense(GeometricNlp& nlp) {
-  Dense J{nlp.constraints(), nlp.variables(), {}};
-  J.a.assign(static_cast<size_t>(J.rows * J.cols), 0.0);
-  std::vector<double> v(nlp.jacobian_rows().size());
-  nlp.jacobian_values(v.data());
-  for (size_t e = 0; e < v.size(); ++e) J.at(nlp.jacobian_rows()[e], nlp.jacobian_cols()[e]) += v[e];
-  return J;
-}
-
-// Entry-wise |a - b| <= tol * (scale of that row), scale >= 1.
-void require_close_rows(const Dense& exact, const Dense& approx, double tol) {
-  for (int r = 0; r < exact.rows; ++r) {
-    double scale = 1.0;
-    for (int c = 0; c < exact.cols; ++c)
-      scale = std::max(scale, std::fabs(exact.a[static_cast<size_t>(r * exact.cols + c)]));
-    for (int c = 0; c < exact.cols; ++c) {
-      const double e = exact.a[static_cast<size_t>(r * exact.cols + c)];
-      const double a = approx.a[static_cast<size_t>(r * exact.cols + c)];
-      INFO("row " << r << " col " << c << " exact " << e << " finite difference " << a);
-      REQUIRE(std::fabs(e - a) <= tol * scale);
-    }
-  }
 }
 
 bool has_moving(const Scenario& s) {

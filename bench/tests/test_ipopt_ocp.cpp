@@ -13,11 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "dense_check.hpp"
 #include "ipopt/ocp_nlp.hpp"
 #include "ipopt/solve_ocp_with_ipopt.hpp"
 
 using namespace trajgen;
 using namespace trajgen::ipopt;
+using namespace trajgen::ipopt::test;
 
 namespace {
 
@@ -53,21 +55,6 @@ std::vector<double> test_point(const OcpNlp& nlp, unsigned long long seed) {
   return z;
 }
 
-struct Dense {
-  int rows, cols;
-  std::vector<double> a;
-  double& at(int r, int c) { return a[static_cast<size_t>(r * cols + c)]; }
-  double at(int r, int c) const { return a[static_cast<size_t>(r * cols + c)]; }
-};
-
-Dense jacobian_dense(const OcpNlp& nlp) {
-  Dense J{nlp.constraints(), nlp.variables(), std::vector<double>(static_cast<size_t>(nlp.constraints()) * nlp.variables())};
-  std::vector<double> v(nlp.jacobian_rows().size());
-  nlp.jacobian_values(v.data());
-  for (size_t e = 0; e < v.size(); ++e) J.at(nlp.jacobian_rows()[e], nlp.jacobian_cols()[e]) += v[e];
-  return J;
-}
-
 // sigma grad f + J' lambda at z, from the gradient and the Jacobian alone.
 std::vector<double> lagrangian_gradient(OcpNlp& nlp, const std::vector<double>& z, double sigma,
                                         const std::vector<double>& lambda) {
@@ -79,19 +66,6 @@ std::vector<double> lagrangian_gradient(OcpNlp& nlp, const std::vector<double>& 
   for (int r = 0; r < J.rows; ++r)
     for (int c = 0; c < J.cols; ++c) g[static_cast<size_t>(c)] += lambda[static_cast<size_t>(r)] * J.at(r, c);
   return g;
-}
-
-// |exact - approx| <= tol * max(1, largest |entry| of the row).
-void require_close_rows(const Dense& exact, const Dense& approx, double tol, const char* what) {
-  for (int r = 0; r < exact.rows; ++r) {
-    double scale = 1.0;
-    for (int c = 0; c < exact.cols; ++c) scale = std::max(scale, std::fabs(exact.at(r, c)));
-    for (int c = 0; c < exact.cols; ++c) {
-      INFO(what << " row " << r << " col " << c << " exact " << exact.at(r, c) << " finite difference "
-                << approx.at(r, c));
-      REQUIRE(std::fabs(exact.at(r, c) - approx.at(r, c)) <= tol * scale);
-    }
-  }
 }
 
 }  // namespace
@@ -114,7 +88,7 @@ TEST_CASE("OCP NLP: gradient, Jacobian and Hessian against central differences",
     const double sigma = 0.8;
     std::vector<double> hess(static_cast<size_t>(nlp.hessian_nonzeros()));
     nlp.hessian_values(sigma, lambda.data(), hess.data());
-    Dense H{n, n, std::vector<double>(static_cast<size_t>(n) * n)};
+    Dense H(n, n);
     for (int e = 0; e < nlp.hessian_nonzeros(); ++e) {
       const int r = nlp.hessian_rows()[static_cast<size_t>(e)], c = nlp.hessian_cols()[static_cast<size_t>(e)];
       REQUIRE(r >= c);  // the lower triangle, each entry once
@@ -122,9 +96,7 @@ TEST_CASE("OCP NLP: gradient, Jacobian and Hessian against central differences",
       H.at(r, c) = H.at(c, r) = hess[static_cast<size_t>(e)];
     }
 
-    Dense fd_grad{1, n, std::vector<double>(static_cast<size_t>(n))};
-    Dense fd_jac{m, n, std::vector<double>(static_cast<size_t>(m) * n)};
-    Dense fd_hess{n, n, std::vector<double>(static_cast<size_t>(n) * n)};
+    Dense fd_grad(1, n), fd_jac(m, n), fd_hess(n, n);
     for (int c = 0; c < n; ++c) {
       const double step = 1e-5 * std::max(1.0, std::fabs(z[static_cast<size_t>(c)]));
       std::vector<double> zp = z, zm = z;
@@ -141,7 +113,7 @@ TEST_CASE("OCP NLP: gradient, Jacobian and Hessian against central differences",
       const std::vector<double> lp = lagrangian_gradient(p, zp, sigma, lambda), lq = lagrangian_gradient(q, zm, sigma, lambda);
       for (int r = 0; r < n; ++r) fd_hess.at(r, c) = (lp[static_cast<size_t>(r)] - lq[static_cast<size_t>(r)]) / (2 * step);
     }
-    require_close_rows(Dense{1, n, grad}, fd_grad, 1e-6, "gradient");
+    require_close_rows(Dense(1, n, grad), fd_grad, 1e-6, "gradient");
     require_close_rows(J, fd_jac, 1e-6, "Jacobian");
     require_close_rows(H, fd_hess, 1e-5, "Hessian");
   }
