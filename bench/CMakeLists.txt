@@ -24,6 +24,13 @@ add_executable(trajgen_scenarios ${CMAKE_CURRENT_SOURCE_DIR}/write_scenarios.cpp
 target_link_libraries(trajgen_scenarios PRIVATE trajgen_spec)
 target_compile_options(trajgen_scenarios PRIVATE -Wall -Wextra)
 
+# The summariser of bench/ocp_compare/run.sh on a made-up run (Python 3, standard library).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND TARGET trajgen_catch_main)
+  add_test(NAME test_ocp_compare_summarise
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ocp_compare/test_summarise.py)
+endif()
+
 # Pictures and the Eq. 3 cost (no Ipopt needed).
 add_library(trajgen_bench_report STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/report/eq3_cost.cpp
