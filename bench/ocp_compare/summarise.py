@@ -274,6 +274,7 @@ def scatter_chart(series, seeds, title, ylabel, log, hline=None):
     if hline is not None:
         y = y_of(hline)
         body.append(f'<line x1="{L}" y1="{y:.1f}" x2="{W - R}" y2="{y:.1f}" stroke="black" stroke-dasharray="4 3"/>')
+        body.append(f'<text x="{W - R + 6}" y="{y + 4:.1f}">target {hline:g}</text>')
     for n, (a, vs) in enumerate(series.items()):
         for k, v in enumerate(vs):
             if v is None or (log and v <= 0):
