@@ -67,63 +67,11 @@ TEST_CASE("gradient, Jacobian and Hessian match central differences", "[ipopt][d
   for (unsigned long long seed : {3ULL, 11ULL, 29ULL}) {
     Fixture f = make_fixture(seed);
     REQUIRE(has_moving(f.scenario));
-    GeometricNlp nlp(f.spec, f.scenario);
-    const int n = nlp.variables(), m = nlp.constraints();
-    REQUIRE(nlp.set_point(f.w.data()));
-    std::vector<double> grad(static_cast<size_t>(n));
-    nlp.objective_gradient(grad.data());
-    const Dense J = jacobian_dense(nlp);
-    std::vector<double> lambda(static_cast<size_t>(m));
-    for (int r = 0; r < m; ++r) lambda[static_cast<size_t>(r)] = std::sin(1.7 * r + 0.3);
-    const double sigma = 0.8;
-    std::vector<double> hess(static_cast<size_t>(nlp.hessian_nonzeros()));
-    nlp.hessian_values(sigma, lambda.data(), hess.data());
-    for (int e = 0; e < nlp.hessian_nonzeros(); ++e)
-      REQUIRE(nlp.hessian_rows()[static_cast<size_t>(e)] >= nlp.hessian_cols()[static_cast<size_t>(e)]);
-
-    // Lagrangian gradient sigma grad f + J' lambda at a point.
-    auto lagrangian_gradient = [&](const std::vector<double>& w) {
-      GeometricNlp probe(f.spec, f.scenario);
-      REQUIRE(probe.set_point(w.data()));
-      std::vector<double> gl(static_cast<size_t>(n));
-      probe.objective_gradient(gl.data());
-      for (double& v : gl) v *= sigma;
-      Dense Jp = jacobian_dense(probe);
-      for (int r = 0; r < m; ++r)
-        for (int c = 0; c < n; ++c) gl[static_cast<size_t>(c)] += lambda[static_cast<size_t>(r)] * Jp.at(r, c);
-      return gl;
-    };
-
-    Dense fd_grad{1, n, std::vector<double>(static_cast<size_t>(n))};
-    Dense fd_jac{m, n, std::vector<double>(static_cast<size_t>(m * n))};
-    Dense fd_hess{n, n, std::vector<double>(static_cast<size_t>(n * n))};
-    for (int c = 0; c < n; ++c) {
-      const double step = 1e-5;
-      std::vector<double> wp = f.w, wm = f.w;
-      wp[static_cast<size_t>(c)] += step;
-      wm[static_cast<size_t>(c)] -= step;
-      GeometricNlp p(f.spec, f.scenario), q(f.spec, f.scenario);
-      REQUIRE(p.set_point(wp.data()));
-      REQUIRE(q.set_point(wm.data()));
-      fd_grad.at(0, c) = (p.objective() - q.objective()) / (2 * step);
-      std::vector<double> gp(static_cast<size_t>(m)), gq(static_cast<size_t>(m));
-      p.constraint_values(gp.data());
-      q.constraint_values(gq.data());
-      for (int r = 0; r < m; ++r) fd_jac.at(r, c) = (gp[static_cast<size_t>(r)] - gq[static_cast<size_t>(r)]) / (2 * step);
-      const std::vector<double> lp = lagrangian_gradient(wp), lq = lagrangian_gradient(wm);
-      for (int r = 0; r < n; ++r) fd_hess.at(r, c) = (lp[static_cast<size_t>(r)] - lq[static_cast<size_t>(r)]) / (2 * step);
-    }
-    Dense exact_grad{1, n, grad};
-    Dense exact_hess{n, n, std::vector<double>(static_cast<size_t>(n * n))};
-    for (int e = 0; e < nlp.hessian_nonzeros(); ++e) {
-      const int r = nlp.hessian_rows()[static_cast<size_t>(e)], c = nlp.hessian_cols()[static_cast<size_t>(e)];
-      exact_hess.at(r, c) += hess[static_cast<size_t>(e)];
-      if (r != c) exact_hess.at(c, r) += hess[static_cast<size_t>(e)];
-    }
     INFO("seed " << seed);
-    require_close_rows(exact_grad, fd_grad, 1e-6);
-    require_close_rows(J, fd_jac, 1e-6);
-    require_close_rows(exact_hess, fd_hess, 1e-5);
+    GeometricNlp nlp(f.spec, f.scenario);
+    const int n = nlp.variables();
+    const Dense J = require_derivatives_match([&] { return GeometricNlp(f.spec, f.scenario); }, f.w,
+                                              [](int) { return 1e-5; });
 
     // The time coupling is really there: some clearance row of a moving
     // obstacle depends on t_N, and t_N's equality row on v_N.

@@ -55,19 +55,6 @@ std::vector<double> test_point(const OcpNlp& nlp, unsigned long long seed) {
   return z;
 }
 
-// sigma grad f + J' lambda at z, from the gradient and the Jacobian alone.
-std::vector<double> lagrangian_gradient(OcpNlp& nlp, const std::vector<double>& z, double sigma,
-                                        const std::vector<double>& lambda) {
-  REQUIRE(nlp.set_point(z.data()));
-  std::vector<double> g(static_cast<size_t>(nlp.variables()));
-  nlp.objective_gradient(g.data());
-  for (double& v : g) v *= sigma;
-  const Dense J = jacobian_dense(nlp);
-  for (int r = 0; r < J.rows; ++r)
-    for (int c = 0; c < J.cols; ++c) g[static_cast<size_t>(c)] += lambda[static_cast<size_t>(r)] * J.at(r, c);
-  return g;
-}
-
 }  // namespace
 
 TEST_CASE("OCP NLP: gradient, Jacobian and Hessian against central differences", "[ipopt][ocp][derivatives]") {
@@ -77,45 +64,15 @@ TEST_CASE("OCP NLP: gradient, Jacobian and Hessian against central differences",
     const Scenario scenario = random_scenario_valid(seed, rules);
     REQUIRE(has_moving(scenario));  // t_f reaches the clearance and the cost through the node times
     OcpNlp nlp(spec, scenario);
-    const int n = nlp.variables(), m = nlp.constraints();
     const std::vector<double> z = test_point(nlp, seed);
-    REQUIRE(nlp.set_point(z.data()));
-    std::vector<double> grad(static_cast<size_t>(n));
-    nlp.objective_gradient(grad.data());
-    const Dense J = jacobian_dense(nlp);
-    std::vector<double> lambda(static_cast<size_t>(m));
-    for (int r = 0; r < m; ++r) lambda[static_cast<size_t>(r)] = std::sin(1.7 * r + 0.3);
-    const double sigma = 0.8;
-    std::vector<double> hess(static_cast<size_t>(nlp.hessian_nonzeros()));
-    nlp.hessian_values(sigma, lambda.data(), hess.data());
-    Dense H(n, n);
-    for (int e = 0; e < nlp.hessian_nonzeros(); ++e) {
-      const int r = nlp.hessian_rows()[static_cast<size_t>(e)], c = nlp.hessian_cols()[static_cast<size_t>(e)];
-      REQUIRE(r >= c);  // the lower triangle, each entry once
-      REQUIRE(H.at(r, c) == 0.0);
-      H.at(r, c) = H.at(c, r) = hess[static_cast<size_t>(e)];
-    }
-
-    Dense fd_grad(1, n), fd_jac(m, n), fd_hess(n, n);
-    for (int c = 0; c < n; ++c) {
-      const double step = 1e-5 * std::max(1.0, std::fabs(z[static_cast<size_t>(c)]));
-      std::vector<double> zp = z, zm = z;
-      zp[static_cast<size_t>(c)] += step;
-      zm[static_cast<size_t>(c)] -= step;
-      OcpNlp p(spec, scenario), q(spec, scenario);
-      REQUIRE(p.set_point(zp.data()));
-      REQUIRE(q.set_point(zm.data()));
-      fd_grad.at(0, c) = (p.objective() - q.objective()) / (2 * step);
-      std::vector<double> gp(static_cast<size_t>(m)), gq(static_cast<size_t>(m));
-      p.constraint_values(gp.data());
-      q.constraint_values(gq.data());
-      for (int r = 0; r < m; ++r) fd_jac.at(r, c) = (gp[static_cast<size_t>(r)] - gq[static_cast<size_t>(r)]) / (2 * step);
-      const std::vector<double> lp = lagrangian_gradient(p, zp, sigma, lambda), lq = lagrangian_gradient(q, zm, sigma, lambda);
-      for (int r = 0; r < n; ++r) fd_hess.at(r, c) = (lp[static_cast<size_t>(r)] - lq[static_cast<size_t>(r)]) / (2 * step);
-    }
-    require_close_rows(Dense(1, n, grad), fd_grad, 1e-6, "gradient");
-    require_close_rows(J, fd_jac, 1e-6, "Jacobian");
-    require_close_rows(H, fd_hess, 1e-5, "Hessian");
+    require_derivatives_match([&] { return OcpNlp(spec, scenario); }, z,
+                              [&](int c) { return 1e-5 * std::max(1.0, std::fabs(z[static_cast<size_t>(c)])); });
+    // Each Hessian entry once (Ipopt would add duplicates; the node blocks share only t_f's diagonal).
+    std::vector<std::pair<int, int>> entries;
+    for (int e = 0; e < nlp.hessian_nonzeros(); ++e)
+      entries.emplace_back(nlp.hessian_rows()[static_cast<size_t>(e)], nlp.hessian_cols()[static_cast<size_t>(e)]);
+    std::sort(entries.begin(), entries.end());
+    REQUIRE(std::adjacent_find(entries.begin(), entries.end()) == entries.end());
   }
 }
 
@@ -127,7 +84,8 @@ TEST_CASE("OCP NLP: the node blocks of the Lagrangian add up to sigma grad f + J
   const std::vector<double> z = test_point(nlp, 5);
   std::vector<double> lambda(static_cast<size_t>(nlp.constraints()));
   for (size_t r = 0; r < lambda.size(); ++r) lambda[r] = std::cos(0.9 * static_cast<double>(r));
-  const std::vector<double> whole = lagrangian_gradient(nlp, z, 1.3, lambda);
+  REQUIRE(nlp.set_point(z.data()));
+  const std::vector<double> whole = lagrangian_gradient(nlp, 1.3, lambda);
   // The D part of the defects is linear and not in the node blocks: add D' lambda.
   std::vector<double> sum(whole.size(), 0.0);
   for (int i = 0; i < nlp.nodes(); ++i)
