@@ -12,7 +12,8 @@
 #   bench/ocp_compare/run.sh [K]          K scenarios (default 100)
 # Environment: SEED0 (1), BUILD (build), WORK (build/ocp_compare: every file of the run),
 # IPOPT_MAX_TIME (30: Ipopt's max_cpu_time per solve, s), IPOPT_MAX_ITER (3000),
-# RESULTS (bench/results), IMG (docs/img), SKIP_IPOPT=1 (no Ipopt solves).
+# RESULTS (bench/results), IMG (docs/img), SKIP_IPOPT=1 (no Ipopt solves),
+# TRAJGEN (BUILD/trajgen: solve and refine), TRAJGEN_CHECK (TRAJGEN: check).
 # Output: RESULTS/ocp_compare.{txt,json}, IMG/ocp_compare_*.svg.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -28,11 +29,12 @@ RESULTS=${RESULTS:-bench/results}
 IMG=${IMG:-docs/img}
 GEO_SPEC=problems/ascent_n30.json
 OCP_SPEC=problems/ocp_n30.json
-trajgen=$BUILD/trajgen
+trajgen=${TRAJGEN:-$BUILD/trajgen}
+checker=${TRAJGEN_CHECK:-$trajgen}
 peer=$BUILD/bench/trajgen_ocp_ipopt
 scenarios_tool=$BUILD/bench/trajgen_scenarios
 
-for tool in "$trajgen" "$scenarios_tool"; do
+for tool in "$trajgen" "$checker" "$scenarios_tool"; do
   [ -x "$tool" ] || { echo "run.sh: $tool is missing: build with -DTRAJGEN_BUILD_BENCH=ON" >&2; exit 2; }
 done
 if [ ! -x "$peer" ]; then
@@ -57,7 +59,7 @@ run() {
 check() {
   local name=$1 seed=$2 spec=$3 out="$WORK/out/$1_$2.json"
   [ -f "$out" ] || return 0
-  "$trajgen" check "$spec" "$WORK/scenarios/seed_$seed.json" "$out" --json > "$WORK/check/${name}_$seed.json" \
+  "$checker" check "$spec" "$WORK/scenarios/seed_$seed.json" "$out" --json > "$WORK/check/${name}_$seed.json" \
     2> "$WORK/log/check_${name}_$seed.txt"
 }
 
