@@ -185,11 +185,11 @@ TEST_CASE("flown path of a trimmed straight flight and of a breakdown", "[runtim
 
 TEST_CASE("what the runtime reports of the flown path is what the verifier finds", "[runtime][flown]") {
   // Seeds whose first verified point's flown path came within h < 0.02 of a
-  // body (Monte Carlo 1..2000): 968 is repaired in one round; 1854's round
-  // stalls, so its answer stays feasible (formats.md's claim) with the flown
-  // entry reported, never hidden.
+  // body (Monte Carlo 1..2000, `trajgen bench` rows with flown_repairs >= 1):
+  // 165 is repaired in one round; 1854's round stalls, so its answer stays
+  // feasible (formats.md's claim) with the flown entry reported, never hidden.
   const Spec spec = rt_test::default_spec();
-  for (unsigned long long seed : {968ULL, 1854ULL}) {
+  for (unsigned long long seed : {165ULL, 1854ULL}) {
     const Solved s = solve_seed(seed);
     INFO("seed " << seed << " flown_status " << s.info.flown_status << " min h " << s.info.flown_min_h);
     REQUIRE(s.status == TG_STATUS_FEASIBLE);

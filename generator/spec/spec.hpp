@@ -60,7 +60,7 @@ struct QpSettings {
 
 // Sequential convex programming settings (runtime defaults).
 struct ScpSettings {
-  int max_iterations = 60;
+  int max_iterations = 90;  // problems/ascent_n30.json's (60 before the corridor start: docs/scp_subproblem.md)
   double trust_radius = 10.0;      // initial, metres (speeds use the same number in m/s)
   double penalty = 1000.0;         // exact-penalty weight on constraint violation
   double tolerance = 1e-7;         // feasibility target (below formats.md's 1e-6)
