@@ -14,6 +14,7 @@
 #include "ipopt/ocp_nlp.hpp"
 #include "ipopt/solve_ocp_with_ipopt.hpp"
 #include "report/eq3_cost.hpp"
+#include "spec/ocp_geometric_view.hpp"
 #include "spec/output_file.hpp"
 #include "spec/trajectory.hpp"
 
@@ -91,7 +92,7 @@ int run(const std::vector<std::string>& args) {
   if (a.has("-o")) check_output_file(a.value("-o"));  // refuse before a long solve
 
   const OcpSpec spec = load_ocp_spec(a.positional[0]);
-  const Spec rules = ipopt::scenario_rules_spec(spec);
+  const Spec rules = geometric_view(spec); /* the scenario rules of load_scenario */
   const Scenario scenario = load_scenario(a.positional[1], &rules);
   ipopt::OcpNlp nlp(spec, scenario);
 

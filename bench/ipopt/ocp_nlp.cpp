@@ -116,19 +116,6 @@ tg_params ocp_runtime_params(const OcpSpec& s) {
 
 tg_vehicle ocp_runtime_vehicle(const OcpSpec& s) { return runtime_vehicle(s.vehicle, s.control_bounds); }
 
-Spec scenario_rules_spec(const OcpSpec& o) {
-  Spec s;
-  s.name = o.name;
-  s.points = o.nodes;
-  s.obstacle_capacity = o.obstacle_capacity;
-  s.vehicle = o.vehicle;
-  s.state_bounds = o.state_bounds;
-  s.control_bounds = o.control_bounds;
-  s.clearance = o.clearance;
-  s.standoff = o.standoff;
-  s.turn_margin = o.turn_margin;
-  return s;
-}
 
 double OcpCheck::max_violation() const {
   double w = 0;

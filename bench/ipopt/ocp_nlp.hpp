@@ -55,10 +55,6 @@ namespace trajgen::ipopt {
 // eps_c, standoff (what tg_control_rows and tg_clearance_level read).
 tg_params ocp_runtime_params(const OcpSpec& spec);
 tg_vehicle ocp_runtime_vehicle(const OcpSpec& spec);
-// The geometric spec that carries the OCP spec's vehicle, bounds, capacity,
-// clearance and standoff: what load_scenario's spec rules read (start and
-// goal within the state bounds and clear, obstacle count within capacity).
-Spec scenario_rules_spec(const OcpSpec& spec);
 
 // What a point of the OCP satisfies, to the feasibility tolerance (formats.md
 // 1e-6) and the spec's scp.defect_tolerance: the claim of "status": "feasible"

@@ -16,6 +16,7 @@
 #include "dense_check.hpp"
 #include "ipopt/ocp_nlp.hpp"
 #include "ipopt/solve_ocp_with_ipopt.hpp"
+#include "spec/ocp_geometric_view.hpp"
 
 using namespace trajgen;
 using namespace trajgen::ipopt;
@@ -59,7 +60,7 @@ std::vector<double> test_point(const OcpNlp& nlp, unsigned long long seed) {
 
 TEST_CASE("OCP NLP: gradient, Jacobian and Hessian against central differences", "[ipopt][ocp][derivatives]") {
   const OcpSpec spec = ocp_spec(8);  // small N: dense differences stay quick; the formulas do not depend on N
-  const Spec rules = scenario_rules_spec(spec);
+  const Spec rules = geometric_view(spec);
   for (unsigned long long seed : {3ULL, 11ULL}) {
     const Scenario scenario = random_scenario_valid(seed, rules);
     REQUIRE(has_moving(scenario));  // t_f reaches the clearance and the cost through the node times
@@ -78,7 +79,7 @@ TEST_CASE("OCP NLP: gradient, Jacobian and Hessian against central differences",
 
 TEST_CASE("OCP NLP: the node blocks of the Lagrangian add up to sigma grad f + J' lambda", "[ipopt][ocp][derivatives]") {
   const OcpSpec spec = ocp_spec(30);
-  const Spec rules = scenario_rules_spec(spec);
+  const Spec rules = geometric_view(spec);
   const Scenario scenario = random_scenario_valid(5, rules);
   OcpNlp nlp(spec, scenario);
   const std::vector<double> z = test_point(nlp, 5);

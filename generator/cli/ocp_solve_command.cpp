@@ -17,6 +17,7 @@
 #include "host/runtime_abi.hpp"
 #include "host/runtime_library.hpp"
 #include "host/solve_scenario.hpp"
+#include "spec/ocp_geometric_view.hpp"
 #include "spec/ocp_spec.hpp"
 #include "spec/output_file.hpp"
 #include "spec/scenario.hpp"
@@ -56,21 +57,6 @@ const char* kRefineHelp =
     "\"ocp_warm\") to OUT atomically, or to stdout.\n"
     "  -o FILE            write the trajectory to FILE (atomically)\n"
     "  --geometric SPEC   solve the geometric problem first (instead of GEOMETRIC_TRAJECTORY)\n";
-
-// The scenario rules of an OCP spec: a geometric spec's (capacity, state
-// bounds, clearance and standoff of the endpoints), so load_scenario checks
-// a scenario for either kind with the same code.
-Spec scenario_rules(const OcpSpec& o) {
-  Spec s;
-  s.name = o.name;
-  s.obstacle_capacity = o.obstacle_capacity;
-  s.state_bounds = o.state_bounds;
-  s.clearance = o.clearance;
-  s.standoff = o.standoff;
-  s.vehicle = o.vehicle;
-  s.control_bounds = o.control_bounds;
-  return s;
-}
 
 tg_ocp_settings ocp_settings(const OcpRuntimeLibrary& rt, const ParsedArgs& a) {
   tg_ocp_settings s = rt.default_settings();
@@ -155,7 +141,7 @@ int run_ocp_solve_command(const Args& args, std::ostream& out, std::ostream& err
   OcpInputs in;
   try {
     in.spec = load_ocp_spec(a.positional[0]);
-    const Spec rules = scenario_rules(in.spec);
+    const Spec rules = geometric_view(in.spec); /* the scenario rules of load_scenario */
     in.scenario = load_scenario(a.positional[1], &rules);
   } catch (const InputError& e) {
     err << "trajgen solve: " << e.what() << "\n";
@@ -181,7 +167,7 @@ int run_refine_command(const Args& args, std::ostream& out, std::ostream& err) {
   std::vector<tg_point> warm;
   try {
     in.spec = load_ocp_spec(a.positional[0]);
-    const Spec rules = scenario_rules(in.spec);
+    const Spec rules = geometric_view(in.spec); /* the scenario rules of load_scenario */
     in.scenario = load_scenario(a.positional[1], &rules);
     Trajectory geometric;
     if (a.has("--geometric")) {
