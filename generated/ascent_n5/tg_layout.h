@@ -125,7 +125,7 @@
 #define TG_STANDOFF 0.0
 #define TG_EPS_C 0.4
 /* SCP defaults */
-#define TG_SCP_MAX_ITERATIONS 60
+#define TG_SCP_MAX_ITERATIONS 90
 #define TG_SCP_TRUST_RADIUS 10.0
 #define TG_SCP_PENALTY 1000.0
 #define TG_SCP_TOLERANCE 1e-07
