@@ -40,7 +40,7 @@ TEST_CASE("check OCP_SPEC: a feasible straight flight exits 0, with the report's
   CHECK(text.exit_code == 0);
   CHECK(text.output.find("OCP trajectory (ocp_cold): N = 30 (31 LGL nodes)") != std::string::npos);
   CHECK(text.output.find("verdict: FEASIBLE") != std::string::npos);
-  CHECK(text.output.find("linear in time between nodes") != std::string::npos);
+  CHECK(text.output.find("from Eq. 9 at each instant on the collocation polynomial") != std::string::npos);
   const Run js = c.check("--json --plot " + (c.dir / "p.svg").string());
   REQUIRE(js.exit_code == 0);
   const nlohmann::json j = nlohmann::json::parse(js.output);
@@ -54,6 +54,7 @@ TEST_CASE("check OCP_SPEC: a feasible straight flight exits 0, with the report's
   CHECK(j["defect_max"].get<double>() < 1e-11);
   CHECK(j["flyability"]["mean_deviation"].get<double>() < 1e-6);
   CHECK(j["flown"]["computed"] == true);
+  CHECK(j["flown"]["controls"] == "Eq. 9 on the collocation polynomial");
   const std::string svg = cli_test::slurp(c.dir / "p.svg");
   CHECK(svg.find("class=\"trajectory\"") != std::string::npos);
   CHECK(svg.find("class=\"flown\"") != std::string::npos);

@@ -1,6 +1,7 @@
 // LGL nodes, weights and differentiation matrix (generator/ocp/lgl.hpp)
 // against closed forms (N = 4, 8), quadrature exactness up to degree 2N - 1
-// (and not at 2N), exact differentiation of polynomials up to degree N.
+// (and not at 2N), exact differentiation of polynomials up to degree N, and
+// the barycentric Lagrange interpolant through the nodes exact on them too.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -193,6 +194,42 @@ TEST_CASE("LGL differentiation matrix: exact on polynomials up to degree N, rows
       CHECK(std::fabs(static_cast<double>(s)) < 1e-9 * n * n);
       CHECK(std::fabs(exact) == Approx(n * (n + 1.0)));
     }
+  }
+}
+
+TEST_CASE("LGL interpolation: the cardinals reproduce polynomials up to degree N, not N + 1", "[ocp][lgl]") {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> coef(-1.0, 1.0), where(-1.0, 1.0);
+  for (int n : {1, 2, 4, 8, 15, 30}) {
+    const LglGrid g = lgl_grid(n);
+    INFO("N = " << n);
+    // The weights are those D is built from: D_ij = (b_j / b_i) / (tau_i - tau_j).
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= n; ++j)
+        if (i != j)
+          CHECK(g.D(i, j) == Approx(g.barycentric[j] / g.barycentric[i] / (g.nodes[i] - g.nodes[j])).epsilon(1e-13));
+    std::vector<double> c(n + 1);
+    for (double& v : c) v = coef(rng);
+    for (int k = 0; k < 50; ++k) {
+      const double tau = where(rng);
+      const std::vector<long double> l = trajgen::ocp::lagrange_cardinals(g, tau);
+      long double one = 0.0L, p = 0.0L;
+      for (int j = 0; j <= n; ++j) {
+        one += l[j];
+        p += l[j] * poly(c, g.nodes[j]);
+      }
+      CHECK(std::fabs(static_cast<double>(one) - 1.0) <= 1e-14);
+      CHECK(std::fabs(static_cast<double>(p) - poly(c, tau)) <= 1e-13 * n);
+    }
+    // Degree N + 1: f = (1 - x^2) P_N' is zero at every node, so its
+    // interpolant is 0, while f(0.5 (tau_0 + tau_1)) is not.
+    const double mid = 0.5 * (g.nodes[0] + g.nodes[1]);
+    long double p_prev;
+    const long double pn = trajgen::ocp::legendre(n, mid, &p_prev);
+    CHECK(std::fabs(static_cast<double>(n * (p_prev - mid * pn))) > 1e-3);
+    // At a node it is that node's value exactly.
+    const std::vector<long double> at = trajgen::ocp::lagrange_cardinals(g, g.nodes[n / 2]);
+    for (int j = 0; j <= n; ++j) CHECK(at[j] == (j == n / 2 ? 1.0L : 0.0L));
   }
 }
 

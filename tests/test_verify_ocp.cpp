@@ -310,22 +310,45 @@ TEST_CASE("ocp check: the flown path is judged beside the verdict: clear nodes, 
   CHECK(r.flown.entry_time < r.t[16]);
 }
 
-TEST_CASE("ocp check: controls varying along the flight are flown linear between nodes, Ad small", "[verify][ocp]") {
-  // A straight level acceleration 8 -> 11 m/s (a = 0.3 m/s^2, 10 s): the
-  // recovered thrust and alpha change from node to node; flying them linearly
-  // between the nodes follows the plan to centimetres.
+TEST_CASE("ocp check: controls varying along the flight are flown from the collocation polynomial, Ad tiny",
+          "[verify][ocp]") {
+  // Straight level flights whose recovered thrust and alpha change from node
+  // to node: a level acceleration 8 -> 11 m/s (a = 0.3 m/s^2, 10 s; the
+  // states are of degree <= 2, so the polynomial is exact) and a speed
+  // 9 + sin(t) / 2 over 12 s (not a polynomial; the degree-30 interpolant is
+  // within rounding). The controls at each instant come from Eq. 9 on the
+  // interpolated (v, gamma, a, omega_gamma, omega_psi), so the flight follows
+  // the plan to the integrator's accuracy. Linear controls between the nodes
+  // (before) gave Ad max 4.4e-3 m on the first.
   const OcpSpec spec = ocp_test::spec_with(30);
-  const double a = 0.3, tf = 10;
-  Scenario sc;
-  sc.xg = 8 * tf + 0.5 * a * tf * tf;
-  const OcpTrajectory tr = ocp_test::sample_flight(spec, tf, [&](double t) {
-    return ocp_test::Sample{8 * t + 0.5 * a * t * t, 0, 10, 8 + a * t, 0, 0, a, 0, 0};
-  });
-  const OcpVerifyReport r = verify_ocp_trajectory(spec, sc, tr);
-  CHECK(r.feasible);
-  CHECK(r.recovered[0].alpha > r.recovered[30].alpha + 0.05);  // less lift needed per unit alpha when slow
-  REQUIRE(r.flyability.computed);
-  INFO("Ad " << r.flyability.mean_deviation << " max " << r.flyability.max_deviation);
-  CHECK(r.flyability.max_deviation < 0.01);  // measured 4.4e-3 m
-  CHECK(r.flyability.max_deviation > 0);
+  {
+    const double a = 0.3, tf = 10;
+    Scenario sc;
+    sc.xg = 8 * tf + 0.5 * a * tf * tf;
+    const OcpTrajectory tr = ocp_test::sample_flight(spec, tf, [&](double t) {
+      return ocp_test::Sample{8 * t + 0.5 * a * t * t, 0, 10, 8 + a * t, 0, 0, a, 0, 0};
+    });
+    const OcpVerifyReport r = verify_ocp_trajectory(spec, sc, tr);
+    CHECK(r.feasible);
+    CHECK(r.recovered[0].alpha > r.recovered[30].alpha + 0.05);  // less lift needed per unit alpha when slow
+    REQUIRE(r.flyability.computed);
+    INFO("Ad " << r.flyability.mean_deviation << " max " << r.flyability.max_deviation);
+    CHECK(r.flyability.max_deviation < 1e-5);
+  }
+  {
+    const double tf = 12;
+    Scenario sc;
+    sc.v0 = 9;
+    sc.xg = 9 * tf + 0.5 * (1 - std::cos(tf));
+    const OcpTrajectory tr = ocp_test::sample_flight(spec, tf, [&](double t) {
+      return ocp_test::Sample{9 * t + 0.5 * (1 - std::cos(t)), 0, 10, 9 + 0.5 * std::sin(t), 0, 0, 0.5 * std::cos(t), 0, 0};
+    });
+    const OcpVerifyReport r = verify_ocp_trajectory(spec, sc, tr);
+    CHECK(r.feasible);
+    REQUIRE(r.flyability.computed);
+    INFO("Ad " << r.flyability.mean_deviation << " max " << r.flyability.max_deviation);
+    CHECK(r.flyability.max_deviation < 1e-5);
+    for (const auto& note : r.notes) UNSCOPED_INFO(note);
+    CHECK(r.notes.empty());
+  }
 }

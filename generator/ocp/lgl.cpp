@@ -1,6 +1,7 @@
 // LGL nodes, weights and differentiation matrix (lgl.hpp).
 #include "ocp/lgl.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -64,10 +65,12 @@ LglGrid lgl_grid(int n) {
   g.nodes.resize(m);
   g.weights.resize(m);
   g.d.assign(static_cast<std::size_t>(m) * m, 0.0);
+  g.barycentric.resize(m);
   const long double nn1 = static_cast<long double>(n) * (n + 1);
   for (int i = 0; i < m; ++i) {
     g.nodes[i] = static_cast<double>(x[i]);
     g.weights[i] = static_cast<double>(2.0L / (nn1 * pn[i] * pn[i]));
+    g.barycentric[i] = static_cast<double>(1.0L / pn[i]);
     for (int j = 0; j < m; ++j) {
       long double dij = 0.0L;
       if (i != j) dij = pn[i] / (pn[j] * (x[i] - x[j]));
@@ -77,6 +80,24 @@ LglGrid lgl_grid(int n) {
     }
   }
   return g;
+}
+
+std::vector<long double> lagrange_cardinals(const LglGrid& g, double tau) {
+  const int m = g.n + 1;
+  std::vector<long double> l(m, 0.0L);
+  long double sum = 0.0L;
+  for (int j = 0; j < m; ++j) {
+    const long double gap = static_cast<long double>(tau) - g.nodes[j];
+    if (gap == 0.0L) {  // at a node the polynomial takes the node's value
+      std::fill(l.begin(), l.end(), 0.0L);
+      l[j] = 1.0L;
+      return l;
+    }
+    l[j] = g.barycentric[j] / gap;
+    sum += l[j];
+  }
+  for (long double& v : l) v /= sum;
+  return l;
 }
 
 }  // namespace trajgen::ocp

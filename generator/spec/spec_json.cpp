@@ -126,7 +126,7 @@ Spec parse_spec(const nlohmann::json& j) {
   // unknown field" would not say what is wrong.
   if (spec_kind(j) == SpecKind::ocp_lgl)
     throw InputError(
-        "kind: \"ocp_lgl\" is an optimal-control spec, and this needs a geometric one; benchmarking "
+        "kind: \"ocp_lgl\" is an optimal-control spec, and this needs a geometric one; this use of "
         "ocp_lgl specs is not implemented yet, only `trajgen generate`, `solve`, `refine` and `check` "
         "take one (docs/ocp.md)");
   JsonObjectReader r(j, "",

@@ -25,7 +25,8 @@ std::string format_ocp_report_text(const OcpVerifyReport& r) {
     out += fmt::format(" (node {}, {}; tolerance {:g})", r.defect_max_node, ocp_state_name(r.defect_max_state),
                        r.defect_tolerance);
   out += "\n";
-  out += "flown path: (T, bank, alpha) recovered at each node, linear in time between nodes\n";
+  out += "flown path: (T, bank, alpha) from Eq. 9 at each instant on the collocation polynomial of (v, gamma, a, "
+         "omega_gamma, omega_psi)\n";
   out += format_flown_text(r.flyability, r.flown, "node ", r.nodes);
   for (const auto& n : r.notes) out += "note: " + n + "\n";
   if (r.feasible)
@@ -58,7 +59,7 @@ nlohmann::json ocp_report_to_json(const OcpVerifyReport& r) {
   j["final_time"] = number(r.final_time);
   j["flyability"] = flyability_to_json(r.flyability);
   j["flown"] = flown_to_json(r.flyability, r.flown);
-  j["flown"]["controls"] = "linear between nodes";
+  j["flown"]["controls"] = "Eq. 9 on the collocation polynomial";
   j["notes"] = r.notes;
   return j;
 }

@@ -147,15 +147,32 @@ void check_controls(const OcpSpec& spec, const FlightModel& model, const OcpTraj
                                   "(v_i, gamma_i, U_i) by Eq. 9: by up to {:.3g} at node {}", file_gap, file_gap_node));
 }
 
-// Node i-1 to node i flown with (T, bank, alpha) linear in time between the
-// two nodes' recovered values.
-OriginalControls interpolated(const OcpVerifyReport& r, int interval, double time) {
-  const int i = interval;
-  const double span = r.t[i] - r.t[i - 1];
-  const double s = span > 0 ? std::clamp((time - r.t[i - 1]) / span, 0.0, 1.0) : 1.0;
-  const OriginalControls& a = r.recovered[i - 1];
-  const OriginalControls& b = r.recovered[i];
-  return {a.thrust + s * (b.thrust - a.thrust), a.bank + s * (b.bank - a.bank), a.alpha + s * (b.alpha - a.alpha)};
+// The original controls at time t of the flight: Eq. 9 inverted at the
+// collocation polynomial's (v, gamma) and (a, omega_gamma, omega_psi) there,
+// the degree-N Lagrange interpolant through the nodes (the pseudospectral
+// solution's own representation between nodes). At a node they are the
+// recovered controls; where Eq. 9 has no solution they are NaN, which ends
+// the integration, and *failed_at (if still NaN) gets t.
+OriginalControls polynomial_controls(const ocp::LglGrid& grid, const FlightModel& model, const OcpTrajectory& tr,
+                                     double time, double* failed_at) {
+  const double tau = 2.0 * time / tr.final_time - 1.0;
+  const std::vector<long double> l = ocp::lagrange_cardinals(grid, std::clamp(tau, -1.0, 1.0));
+  long double v = 0, gamma = 0, a = 0, og = 0, op = 0;
+  for (std::size_t j = 0; j < l.size(); ++j) {
+    const OcpNode& p = tr.nodes[j];
+    v += l[j] * p.v;
+    gamma += l[j] * p.gamma;
+    a += l[j] * p.a;
+    og += l[j] * p.omega_gamma;
+    op += l[j] * p.omega_psi;
+  }
+  OriginalControls u;
+  if (model.invert(static_cast<double>(v), static_cast<double>(gamma),
+                   {static_cast<double>(a), static_cast<double>(og), static_cast<double>(op)}, u))
+    return u;
+  if (std::isnan(*failed_at)) *failed_at = time;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {nan, nan, nan};
 }
 
 void note_claims(const OcpTrajectory& tr, OcpVerifyReport& r) {
@@ -235,16 +252,22 @@ OcpVerifyReport verify_ocp_trajectory(const OcpSpec& spec, const Scenario& sc, c
   note_claims(tr, r);
 
   // The flown path, beside the verdict: Eq. 1 from the start state under
-  // the recovered controls, linear between the nodes.
+  // the controls of the collocation polynomial.
   const bool recovered = std::all_of(r.recovered_ok.begin(), r.recovered_ok.end(), [](char ok) { return ok != 0; });
   // Integrating over absurd times would only burn the step budget.
   if (recovered && tr.final_time <= kMaxFinalTime) {
     FlightPlan plan;
     plan.t = r.t;
     for (const OcpNode& p : tr.nodes) plan.position.push_back(position_of(p));
-    plan.controls = [&r](int interval, double time) { return interpolated(r, interval, time); };
+    double failed_at = std::numeric_limits<double>::quiet_NaN();
+    plan.controls = [&](int, double time) { return polynomial_controls(grid, model, tr, time, &failed_at); };
     fly_plan(model, sc, spec.clearance, plan, r.flyability, r.flown);
-    if (!r.flyability.integration_ok) r.notes.push_back("flyability: the integration of Eq. 1 broke down");
+    if (!std::isnan(failed_at))
+      r.notes.push_back(fmt::format("flyability: Eq. 9 has no solution for the interpolated controls at t = {:g} s; "
+                                    "the flight stops there",
+                                    failed_at));
+    else if (!r.flyability.integration_ok)
+      r.notes.push_back("flyability: the integration of Eq. 1 broke down");
   } else {
     r.notes.push_back(recovered ? fmt::format("flyability: not computed (t_f = {:g} s is beyond {:g} s)",
                                               tr.final_time, kMaxFinalTime)
