@@ -1,5 +1,6 @@
 // The emitted solver and the runtime as flight code: strict C99 with gcc and
-// clang, cppcheck, and a run under AddressSanitizer + UBSan.
+// clang, cppcheck, and a run under AddressSanitizer + UBSan; for a geometric
+// spec and for the optimal-control one (runtime/ocp/ with generated/ocp_n30).
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -30,6 +31,28 @@ std::string c_sources(const std::string& spec) {
   return s;
 }
 
+// What `trajgen solve` compiles for an ocp_lgl spec (host/runtime_library.cpp):
+// the folder, runtime/ocp/, and the runtime sources that include no
+// geometric spec header.
+std::string ocp_sources() {
+  std::string s;
+  for (const auto& e : fs::directory_iterator(source("runtime"))) {
+    if (e.path().extension() != ".c") continue;
+    const std::string text = cli_test::slurp(e.path());
+    bool spec_dependent = false;
+    for (const char* h : {"#include \"tg_names.h\"", "#include \"tg_layout.h\"", "#include \"tg_qp.h\""})
+      spec_dependent = spec_dependent || text.find(h) != std::string::npos;
+    if (!spec_dependent) s += " " + e.path().string();
+  }
+  for (const auto* dir : {"runtime/ocp", "generated/ocp_n30"})
+    for (const auto& e : fs::directory_iterator(source(dir)))
+      if (e.path().extension() == ".c") s += " " + e.path().string();
+  return s;
+}
+std::string ocp_includes() {
+  return " -I" + source("runtime") + " -I" + source("runtime/ocp") + " -I" + source("generated/ocp_n30") + " ";
+}
+
 const char* kStrict = " -std=c99 -Wall -Wextra -Wpedantic -Werror ";
 
 }  // namespace
@@ -48,6 +71,23 @@ TEST_CASE("runtime and generated code compile strictly with gcc and clang") {
       INFO(cc << " " << spec << "\n" << r.output);
       CHECK(r.exit_code == 0);
     }
+  }
+}
+
+TEST_CASE("the OCP's runtime and generated folder compile strictly with gcc and clang", "[flight][ocp]") {
+  const std::string sources = ocp_sources();
+  REQUIRE(sources.find("tg_ocp_solve.c") != std::string::npos);
+  REQUIRE(sources.find("tg_scp.c") == std::string::npos);  // the geometric loop needs a geometric folder
+  for (const std::string cc : {"gcc", "clang"}) {
+    if (!have(cc)) {
+      WARN(cc << " not installed: skipped");
+      continue;
+    }
+    const fs::path out = fs::temp_directory_path() / ("tg_strict_ocp_" + cc);
+    fs::create_directories(out);
+    const Run r = sh("cd " + out.string() + " && " + cc + kStrict + "-O2 -c" + ocp_includes() + sources);
+    INFO(cc << "\n" << r.output);
+    CHECK(r.exit_code == 0);
   }
 }
 
@@ -74,14 +114,17 @@ TEST_CASE("the runtime refuses to compile under -ffast-math or -ffinite-math-onl
   // Those flags let the compiler delete NaN tests: the feasible gate would
   // then pass a NaN. Every runtime source must stop the build with the reason.
   for (const std::string flag : {"-ffast-math", "-ffinite-math-only"}) {
-    for (const auto& e : fs::directory_iterator(source("runtime"))) {
-      if (e.path().extension() != ".c") continue;
-      const fs::path out = fs::temp_directory_path() / "tg_fastmath.o";
-      const Run r = sh(std::string("cc -std=c99 ") + flag + " -c -I" + source("runtime") + " -I" +
-                       source("generated/ascent_n10") + " " + e.path().string() + " -o " + out.string());
-      INFO(flag << " " << e.path().filename().string() << "\n" << r.output);
-      CHECK(r.exit_code != 0);
-      CHECK(r.output.find("fast-math") != std::string::npos);
+    for (const std::string dir : {"runtime", "runtime/ocp"}) {
+      const std::string inc = dir == "runtime" ? " -I" + source("runtime") + " -I" + source("generated/ascent_n10") + " "
+                                               : ocp_includes();
+      for (const auto& e : fs::directory_iterator(source(dir))) {
+        if (e.path().extension() != ".c") continue;
+        const fs::path out = fs::temp_directory_path() / "tg_fastmath.o";
+        const Run r = sh(std::string("cc -std=c99 ") + flag + " -c" + inc + e.path().string() + " -o " + out.string());
+        INFO(flag << " " << e.path().string() << "\n" << r.output);
+        CHECK(r.exit_code != 0);
+        CHECK(r.output.find("fast-math") != std::string::npos);
+      }
     }
   }
 }
@@ -96,6 +139,33 @@ TEST_CASE("cppcheck finds nothing in the runtime and the generated code") {
                    source("generated/ascent_n30") + c_sources("ascent_n30"));
   INFO(r.output);
   CHECK(r.exit_code == 0);
+}
+
+TEST_CASE("cppcheck finds nothing in the OCP's runtime and generated folder", "[ocp]") {
+  if (!have("cppcheck")) {
+    WARN("cppcheck not installed: skipped");
+    return;
+  }
+  const Run r = sh("cppcheck --quiet --error-exitcode=1 --std=c99 --enable=warning,portability,performance "
+                   "--suppress=missingIncludeSystem" + ocp_includes() + ocp_sources());
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+}
+
+TEST_CASE("an OCP solve, cold and warm, under AddressSanitizer and UBSan is clean and feasible", "[ocp]") {
+  const fs::path out = fs::temp_directory_path() / "tg_sanitize_ocp";
+  fs::create_directories(out);
+  const std::string exe = (out / "driver").string();
+  const Run build = sh(std::string("cc") + kStrict + "-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all" +
+                       ocp_includes() + ocp_sources() + " " + source("tests/flight/ocp_sanitize_driver.c") +
+                       " -lm -o " + exe);
+  INFO(build.output);
+  REQUIRE(build.exit_code == 0);
+  const Run r = sh(exe);
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.rfind("feasible", 0) == 0);
+  CHECK(r.output.find("\nfeasible") != std::string::npos);
 }
 
 TEST_CASE("a solve under AddressSanitizer and UBSan is clean and feasible") {
