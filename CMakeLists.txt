@@ -127,6 +127,9 @@ if(TRAJGEN_INSTALL)
   file(GLOB trajgen_runtime_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
   install(FILES ${trajgen_runtime_headers} DESTINATION ${TRAJGEN_INSTALL_INCLUDE_DIR})
   install(FILES ${trajgen_runtime_sources} DESTINATION ${TRAJGEN_INSTALL_RUNTIME_DIR})
+  # The optimal-control runtime (compiled per OCP spec by trajgen_add_solver).
+  file(GLOB trajgen_ocp_runtime CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/ocp/*.c ${PROJECT_SOURCE_DIR}/runtime/ocp/*.h)
+  install(FILES ${trajgen_ocp_runtime} DESTINATION ${TRAJGEN_INSTALL_RUNTIME_DIR}/ocp)
   install(EXPORT trajgenTargets NAMESPACE trajgen:: DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR})
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/trajgenConfig.cmake.in
     ${PROJECT_BINARY_DIR}/trajgenConfig.cmake INSTALL_DESTINATION ${TRAJGEN_INSTALL_CMAKE_DIR}

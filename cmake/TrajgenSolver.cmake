@@ -3,7 +3,13 @@
 #
 # A C99 library target holding one spec's trajectory solver: the spec's
 # generated files (tg_qp.c, tg_layout.c) and the spec-dependent runtime
-# source (runtime/tg_scp.c). Every symbol it defines is prefixed with the
+# source (runtime/tg_scp.c). For an optimal-control spec ("kind": "ocp_lgl",
+# docs/ocp.md) the generated tg_qp.c, tg_ocp_layout.c and the OCP's
+# spec-dependent runtime (runtime/ocp/: its subproblem and SCP loop); its
+# callers include "tg_ocp_solve.h" (the folder and runtime/ocp are on the
+# target's public include path, so one OCP spec per translation unit) and
+# call <name>_ocp_solve_with, TG_OCP_WORKSPACE_BYTES being the workspace's
+# size at compile time. Every symbol it defines is prefixed with the
 # spec's "name" (<name>_solve_with, <name>_qp_solve, ...), so any number of
 # specs link into one program. Its public include directory holds
 # <name>/trajgen_solver.h (N, <NAME>_WORKSPACE_BYTES, the entry points); it
@@ -109,12 +115,11 @@ function(trajgen_add_solver target)
     if(json_error)
       message(FATAL_ERROR "trajgen_add_solver(${target}): ${spec}: no \"name\" (${json_error})")
     endif()
-    # An optimal-control spec generates a folder of another kind, which has
-    # no runtime yet (docs/ocp.md).
+    # An optimal-control spec generates a folder of another kind (docs/ocp.md).
     string(JSON spec_kind ERROR_VARIABLE kind_error GET "${json}" kind)
+    set(ocp FALSE)
     if(NOT kind_error AND spec_kind STREQUAL "ocp_lgl")
-      message(FATAL_ERROR "trajgen_add_solver(${target}): ${spec} is an optimal-control spec (kind \"ocp_lgl\"), "
-                          "which has no runtime solver yet; give a geometric spec")
+      set(ocp TRUE)
     endif()
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${spec})
     if(DEFINED TRAJGEN_EXECUTABLE)
@@ -127,21 +132,26 @@ function(trajgen_add_solver target)
     set(root ${CMAKE_CURRENT_BINARY_DIR}/${target}_trajgen)
     set(gen ${root}/${name})
     file(MAKE_DIRECTORY ${root})
-    set(gen_sources ${gen}/tg_qp.c ${gen}/tg_layout.c)
+    if(ocp)
+      set(gen_sources ${gen}/tg_qp.c ${gen}/tg_ocp_layout.c)
+      set(gen_headers ${gen}/tg_qp.h ${gen}/tg_ocp_layout.h ${gen}/tg_names.h ${gen}/trajgen_ocp_solver.h)
+    else()
+      set(gen_sources ${gen}/tg_qp.c ${gen}/tg_layout.c)
+      set(gen_headers ${gen}/tg_qp.h ${gen}/tg_layout.h ${gen}/tg_names.h ${gen}/trajgen_solver.h)
+    endif()
     add_custom_command(
-      OUTPUT ${gen_sources} ${gen}/tg_qp.h ${gen}/tg_layout.h ${gen}/tg_names.h ${gen}/trajgen_solver.h
-             ${gen}/report.json
+      OUTPUT ${gen_sources} ${gen_headers} ${gen}/report.json
       COMMAND ${tool} generate ${spec} -o ${gen}
       DEPENDS ${spec} ${tool_file}
       COMMENT "trajgen: generating the solver of spec ${name}"
       VERBATIM)
   else()
     get_filename_component(gen ${TG_GENERATED} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    set(ocp FALSE)
     if(EXISTS ${gen}/trajgen_ocp_solver.h)
-      message(FATAL_ERROR "trajgen_add_solver(${target}): '${gen}' is an optimal-control folder (kind \"ocp_lgl\"), "
-                          "which has no runtime solver yet")
+      set(ocp TRUE)
     endif()
-    if(NOT EXISTS ${gen}/report.json OR NOT EXISTS ${gen}/trajgen_solver.h)
+    if(NOT EXISTS ${gen}/report.json OR (NOT ocp AND NOT EXISTS ${gen}/trajgen_solver.h))
       message(FATAL_ERROR "trajgen_add_solver(${target}): '${gen}' is not a folder written by trajgen generate")
     endif()
     file(READ ${gen}/report.json json)
@@ -151,13 +161,28 @@ function(trajgen_add_solver target)
   endif()
 
   _trajgen_common_runtime()
-  _trajgen_runtime_sources(spec_sources common_sources)
+  if(ocp)
+    get_property(runtime_dir GLOBAL PROPERTY TRAJGEN_RUNTIME_SOURCE_DIR)
+    file(GLOB spec_sources CONFIGURE_DEPENDS ${runtime_dir}/ocp/*.c)
+    list(SORT spec_sources)
+    if(NOT spec_sources)
+      message(FATAL_ERROR "trajgen: no optimal-control runtime sources in '${runtime_dir}/ocp'")
+    endif()
+  else()
+    _trajgen_runtime_sources(spec_sources common_sources)
+  endif()
   add_library(${target} ${kind} ${spec_sources} ${gen_sources})
   set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
                         TRAJGEN_SPEC_NAME ${name} TRAJGEN_GENERATED_DIR ${gen})
-  # <name>/trajgen_solver.h for users; the folder itself (tg_layout.h, ...)
-  # only for the library's own sources.
-  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}> PRIVATE ${gen})
+  if(ocp)
+    # tg_ocp_solve.h (runtime/ocp) reads the folder's tg_names.h and tg_qp.h.
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}> $<BUILD_INTERFACE:${gen}>
+                               $<BUILD_INTERFACE:${runtime_dir}/ocp>)
+  else()
+    # <name>/trajgen_solver.h for users; the folder itself (tg_layout.h, ...)
+    # only for the library's own sources.
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}> PRIVATE ${gen})
+  endif()
   target_link_libraries(${target} PUBLIC trajgen_runtime)
   _trajgen_same_bits(${target})
 endfunction()

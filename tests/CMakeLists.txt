@@ -86,6 +86,13 @@ if(TARGET tg_runtime_ascent_n10 AND TARGET tg_runtime_ascent_n30)
   target_compile_options(tg_link_spec_rule PRIVATE -Wall -Wextra -Wpedantic -Werror)
   target_link_libraries(tg_link_spec_rule PRIVATE tg_solver_spec_n5)
   add_test(NAME test_link_spec_rule COMMAND tg_link_spec_rule)
+  # trajgen_add_solver(GENERATED) of an optimal-control folder (tests/link/ocp_rule.c).
+  trajgen_add_solver(tg_solver_ocp_n30 GENERATED ${PROJECT_SOURCE_DIR}/generated/ocp_n30)
+  add_executable(tg_link_ocp_rule ${CMAKE_CURRENT_SOURCE_DIR}/link/ocp_rule.c)
+  set_target_properties(tg_link_ocp_rule PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(tg_link_ocp_rule PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(tg_link_ocp_rule PRIVATE tg_solver_ocp_n30)
+  add_test(NAME test_link_ocp_rule COMMAND tg_link_ocp_rule)
   add_test(NAME test_link_two_specs
            COMMAND ${CMAKE_COMMAND} -DN10=$<TARGET_FILE:tg_link_n10> -DN30=$<TARGET_FILE:tg_link_n30>
                    -DBOTH=$<TARGET_FILE:tg_link_both> -DNM=${CMAKE_NM}

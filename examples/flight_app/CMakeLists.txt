@@ -1,5 +1,6 @@
 # A flight application that uses trajgen as a package (issue 10): one
-# executable with the solvers of two specs, generated at build time.
+# executable with the solvers of two geometric specs and of one
+# optimal-control spec (issue 11), generated at build time.
 #
 #   cmake --install <trajgen build> --prefix <prefix>
 #   cmake -S examples/flight_app -B build-app -DCMAKE_PREFIX_PATH=<prefix>
@@ -18,13 +19,17 @@ else()
 endif()
 
 # The specs: the trajgen repository's problems/ by default.
-set(FLIGHT_APP_SPECS ${CMAKE_CURRENT_SOURCE_DIR}/../../problems CACHE PATH "folder of ascent_n10.json, ascent_n30.json")
+set(FLIGHT_APP_SPECS ${CMAKE_CURRENT_SOURCE_DIR}/../../problems CACHE PATH
+    "folder of ascent_n10.json, ascent_n30.json, ocp_n30.json")
 
 # One solver per spec; every C name carries the spec's name, so both link
 # into one program. (STATIC is the default; OBJECT shown for the second.)
 trajgen_add_solver(solver_n10 SPEC ${FLIGHT_APP_SPECS}/ascent_n10.json STATIC)
 trajgen_add_solver(solver_n30 SPEC ${FLIGHT_APP_SPECS}/ascent_n30.json OBJECT)
+# The optimal-control kind: ocp_leg.c includes "tg_ocp_solve.h", which the
+# target's include path makes this spec's.
+trajgen_add_solver(solver_ocp SPEC ${FLIGHT_APP_SPECS}/ocp_n30.json)
 
-add_executable(flight_app main.c)
+add_executable(flight_app main.c ocp_leg.c)
 set_target_properties(flight_app PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_link_libraries(flight_app PRIVATE solver_n10 solver_n30)
+target_link_libraries(flight_app PRIVATE solver_n10 solver_n30 solver_ocp)

@@ -1,12 +1,15 @@
-/* Solves problems/scenarios/example.json with the solvers of two specs
- * (ascent_n10, ascent_n30) linked into one program; exits 0 only when both
- * answers are feasible. Flight-code style: no dynamic memory, every buffer
+/* Solves problems/scenarios/example.json with the solvers of two geometric
+ * specs (ascent_n10, ascent_n30) and of the optimal-control spec ocp_n30
+ * (ocp_leg.c) linked into one program; exits 0 only when all three answers
+ * are feasible. Flight-code style: no dynamic memory, every buffer
  * static and sized at compile time by the specs' public headers. */
 #include <stdio.h>
 #include <string.h>
 
 #include <ascent_n10/trajgen_solver.h>
 #include <ascent_n30/trajgen_solver.h>
+
+#include "ocp_leg.h"
 
 #define HALF_PI 1.5707963267948966
 
@@ -62,5 +65,6 @@ int main(void) {
   status = ascent_n30_solve_with(workspace_n30, sizeof workspace_n30, NULL, &scenario, points_n30, &info, NULL,
                                  NULL);
   ok &= show("ascent_n30", status, &info, &points_n30[ASCENT_N30_TRAJECTORY_POINTS - 1]);
+  ok &= flight_app_ocp_leg(&scenario);
   return ok ? 0 : 1;
 }

@@ -13,6 +13,11 @@
 #include <math.h>
 #include <string.h>
 
+/* The warm start's controls (tg_ocp_start.h): the slopes of the interpolated states. */
+#ifndef TG_OCP_WARM_CONTROLS_DEFAULT
+#define TG_OCP_WARM_CONTROLS_DEFAULT TG_OCP_WARM_CONTROLS_SLOPES
+#endif
+
 /* Input limits: the geometric runtime's (tg_scp.c, docs/spec.md). */
 #define TG_OCP_MAX_TRUST_RADIUS 1e6
 #define TG_OCP_MAX_PENALTY 1e12
@@ -69,7 +74,7 @@ void tg_ocp_default_settings(tg_ocp_settings *s) {
   s->defect_tolerance = TG_OCP_SCP_DEFECT_TOLERANCE;
   s->feasibility_tolerance = 1e-6;
   s->qp_max_iterations = q.max_iterations;
-  s->warm_controls = TG_OCP_WARM_CONTROLS_SLOPES;
+  s->warm_controls = TG_OCP_WARM_CONTROLS_DEFAULT;
 }
 
 const char *tg_ocp_status_name(int status) {

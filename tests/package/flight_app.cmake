@@ -2,8 +2,9 @@
 #       [-DGENERATOR=<cmake generator>] -P flight_app.cmake
 # The CMake package (issue 10), as a user meets it: install the trajgen build
 # into a fresh prefix, move the prefix (relocatable), configure and build
-# examples/flight_app (two specs, generated at build time) from a clean folder
-# against it, run it (exit 0: both solves feasible), change one spec and check
+# examples/flight_app (two geometric specs and the optimal-control ocp_n30,
+# generated at build time) from a clean folder against it, run it (exit 0:
+# the three solves feasible), change one spec and check
 # that the build generates and compiles that solver again, and run the
 # installed `trajgen solve` (templates and runtime embedded, no source tree).
 function(run what)
@@ -19,7 +20,8 @@ file(MAKE_DIRECTORY ${WORK})
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK}/staged)
 file(RENAME ${WORK}/staged ${WORK}/prefix)
 set(prefix ${WORK}/prefix)
-foreach(f bin/trajgen include/trajgen/tg_runtime.h include/trajgen/tg_types.h share/trajgen/runtime/tg_scp.c)
+foreach(f bin/trajgen include/trajgen/tg_runtime.h include/trajgen/tg_types.h share/trajgen/runtime/tg_scp.c
+        share/trajgen/runtime/ocp/tg_ocp_solve.c share/trajgen/runtime/ocp/tg_ocp_solve.h)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")
   endif()
@@ -31,7 +33,8 @@ endif()
 
 # The specs the example builds, copied so that one can be changed.
 file(MAKE_DIRECTORY ${WORK}/specs)
-file(COPY ${SOURCE_DIR}/problems/ascent_n10.json ${SOURCE_DIR}/problems/ascent_n30.json DESTINATION ${WORK}/specs)
+file(COPY ${SOURCE_DIR}/problems/ascent_n10.json ${SOURCE_DIR}/problems/ascent_n30.json
+     ${SOURCE_DIR}/problems/ocp_n30.json DESTINATION ${WORK}/specs)
 set(gen_args "")
 if(GENERATOR)
   set(gen_args -G ${GENERATOR})
@@ -41,7 +44,7 @@ run("configuring examples/flight_app" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples
 run("building examples/flight_app" ${CMAKE_COMMAND} --build ${WORK}/app -j2)
 run("flight_app" ${WORK}/app/flight_app)
 message(STATUS "flight_app:\n${run_output}")
-foreach(spec ascent_n10 ascent_n30)
+foreach(spec ascent_n10 ascent_n30 ocp_n30)
   if(NOT run_output MATCHES "${spec}: feasible")
     message(FATAL_ERROR "flight_app: ${spec} not feasible")
   endif()
@@ -61,7 +64,7 @@ file(STRINGS ${layout} max_line REGEX "TG_SCP_MAX_ITERATIONS ")
 if(NOT max_line MATCHES " 91$")
   message(FATAL_ERROR "the changed spec was not generated again: ${max_line}\n${rebuild_output}")
 endif()
-if(rebuild_output MATCHES "spec ascent_n30")
+if(rebuild_output MATCHES "spec ascent_n30" OR rebuild_output MATCHES "spec ocp_n30")
   message(FATAL_ERROR "the unchanged spec was generated again:\n${rebuild_output}")
 endif()
 run("flight_app after the change" ${WORK}/app/flight_app)
