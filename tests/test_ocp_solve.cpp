@@ -196,6 +196,33 @@ TEST_CASE("cold and warm solves of Monte Carlo scenarios: every feasible re-veri
   }
 }
 
+TEST_CASE("a warm start stalled under the spec's penalty is steered to a feasible point", "[ocp]") {
+  // Seeds 13 and 90: with the spec's penalty (1000) the loop ends infeasible
+  // (13: the radius collapses after 32 iterations) or at the iteration limit
+  // (90), at a minimiser of the merit with nodes inside obstacles; with the
+  // penalty raised and the warm start taken again (tg_ocp_solve.c,
+  // "Penalty steering") both are feasible, as Ipopt finds them from the
+  // same start. Every claim re-verified here from the nodes alone.
+  for (int seed : {13, 90}) {
+    INFO("seed " << seed);
+    const Scenario s = trajgen::random_scenario_valid(seed, geometric_spec());
+    const trajgen::CScenario c = trajgen::to_c_scenario(s);
+    tg_solve_info gi{};
+    const std::vector<tg_point> pts = geometric(c.sc, gi);
+    REQUIRE(gi.status == TG_STATUS_FEASIBLE);
+    Result warm;
+    REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
+    verify_feasible(s, warm);
+    // the spec's penalty ten times over from the start: the same kind of answer
+    tg_ocp_settings set;
+    tg_ocp_default_settings(&set);
+    set.penalty *= 10.0;
+    Result direct;
+    REQUIRE(solve(c.sc, pts.data(), 32, direct, &set) == TG_OCP_STATUS_FEASIBLE);
+    verify_feasible(s, direct);
+  }
+}
+
 TEST_CASE("a cold start through an obstacle with one iteration is not feasible", "[ocp]") {
   const Scenario s = trajgen::random_scenario_valid(1, geometric_spec());
   const trajgen::CScenario c = trajgen::to_c_scenario(s);

@@ -46,6 +46,28 @@
 #define TG_OCP_COST_RADIUS_MIN 1e-3
 #define TG_OCP_COST_PASS_STOP 1e-3
 
+/* Penalty steering. The l1 merit's minimisers are feasible only while the
+ * penalty exceeds the multipliers, and Eq. 3's scale varies by orders of
+ * magnitude between scenarios (the robustness term near deep obstacles), so
+ * the spec's penalty can leave the loop at an infeasible minimiser of the
+ * merit (measured: 6 of the 95 warm starts whose geometric answer is
+ * feasible, seeds 1..100 at 1000; all 6 solved at 10^4). So while no point
+ * has passed the final check, a stall multiplies the penalty (merit and
+ * QP) by TG_OCP_PENALTY_GROWTH, at most TG_OCP_PENALTY_RAISES times (0:
+ * the loop before steering, bit for bit), and starts over from the start
+ * point (raise_penalty): on the model seeing no decrease at an infeasible
+ * point, the radius collapsing, or the l1 violation not halving in
+ * TG_OCP_STALL_WINDOW iterations. A warm start only: from the straight
+ * line the loop makes slow, steady progress that the window cuts short
+ * (measured on unseen seeds 101..200: warm 90 -> 98 feasible, none lost,
+ * the others bit for bit; cold 53 -> 48, so the cold start is not steered;
+ * docs/ocp.md, "Penalty steering"). */
+#define TG_OCP_PENALTY_GROWTH 10.0
+#ifndef TG_OCP_PENALTY_RAISES
+#define TG_OCP_PENALTY_RAISES 2
+#endif
+#define TG_OCP_STALL_WINDOW 10
+
 /* The box's half-width per unknown is the radius (metres of position)
  * times its scale: x y z, v, gamma psi, a, omega_gamma omega_psi, t_f. One
  * radius for all in the states' own units let a step of 0.25 m turn the
@@ -166,7 +188,7 @@ static void evaluate(const tg_ocp_subproblem *sp, const tg_scenario *sc, const d
   e->l1 = tg_violation(e->l1);
 }
 
-static double merit(const tg_ocp_settings *s, const tg_ocp_eval *e) { return e->cost + s->penalty * e->l1; }
+static double merit(double penalty, const tg_ocp_eval *e) { return e->cost + penalty * e->l1; }
 
 /* 1/2 w'Pw + q'w, P stored as its upper triangle (tg_qp.h's pattern). */
 static double qp_objective(const tg_qp_data *d, const double *w) {
@@ -288,6 +310,12 @@ typedef struct {
   double feasible_cost, best_l1;
   int polish, cost_passes, in_pass;
   double polish_failed_at, cost_radius, pass_start_cost;
+  double penalty;     /* of the merit and the QP: the spec's, raised by steering */
+  int penalty_raises; /* so far, <= TG_OCP_PENALTY_RAISES */
+  double stall_l1;    /* the l1 violation when the stall window began */
+  int stall_since;    /* the iteration it began at */
+  const tg_point *warm; /* the start (n_warm 0: the cold one), for a steering restart */
+  int n_warm;
 } tg_ocp_loop;
 
 /* The violation the projections cut: the largest defect or other row. */
@@ -322,6 +350,46 @@ static void keep_best(tg_ocp_loop *L) {
 
 static int quick_feasible(const tg_ocp_loop *L) {
   return L->cur.defect_max <= L->set->defect_tolerance && L->cur.worst <= L->set->feasibility_tolerance;
+}
+
+/* Steering (above): a larger penalty, a fresh radius and the start point
+ * again, when still allowed and nothing has passed the final check. Going
+ * on from the stalled point under the larger penalty solved none of the 6
+ * (the first iterations under the small one had led the path where it
+ * cannot be made feasible); starting over solved all 6. Returns 1 when it
+ * raised. */
+static int raise_penalty(tg_ocp_loop *L) {
+  tg_ocp_workspace *ws = L->ws;
+  if (L->have_feasible || L->n_warm == 0 || L->penalty_raises >= TG_OCP_PENALTY_RAISES ||
+      !(L->penalty * TG_OCP_PENALTY_GROWTH <= TG_OCP_MAX_PENALTY))
+    return 0;
+  ++L->penalty_raises;
+  L->penalty *= TG_OCP_PENALTY_GROWTH;
+  ws->sp.penalty = L->penalty;
+  L->radius = L->set->trust_radius;
+  /* the start succeeded once with these inputs, so it does again */
+  tg_ocp_warm_start(&tg_ocp_lgl_grid, L->warm, L->n_warm, L->set->warm_controls, ws->warm_scratch, ws->x, ws->u,
+                    &ws->tf);
+  evaluate(&ws->sp, L->sc, ws->x, ws->u, ws->tf, ws->defect, &L->cur);
+  L->polish = 1;
+  L->stall_l1 = L->cur.l1;
+  L->stall_since = L->iterations;
+  return 1;
+}
+
+/* The stall window: the l1 violation has not halved in TG_OCP_STALL_WINDOW
+ * iterations without a point passing the final check. */
+static void steer_on_stall(tg_ocp_loop *L) {
+  if (L->have_feasible) return;
+  if (L->cur.l1 < 0.5 * L->stall_l1) {
+    L->stall_l1 = L->cur.l1;
+    L->stall_since = L->iterations;
+  } else if (L->iterations - L->stall_since >= TG_OCP_STALL_WINDOW) {
+    if (!raise_penalty(L)) {
+      L->stall_l1 = L->cur.l1;
+      L->stall_since = L->iterations;
+    }
+  }
 }
 
 /* The clearance row of a node inside obstacle obs (h < level), replaced by
@@ -438,7 +506,7 @@ static int solve_subproblem(tg_ocp_loop *L, int projection, double *obj_step) {
 static void trust_region_step(tg_ocp_loop *L) {
   tg_ocp_workspace *ws = L->ws;
   const tg_ocp_settings *s = L->set;
-  const double m0 = merit(s, &L->cur);
+  const double m0 = merit(L->penalty, &L->cur);
   const double small = s->tolerance * (1.0 + abs1(m0));
   double obj_step = 0.0, ratio;
   if (!solve_subproblem(L, 0, &obj_step)) {
@@ -450,8 +518,8 @@ static void trust_region_step(tg_ocp_loop *L) {
     return;
   }
   evaluate(&ws->sp, L->sc, ws->tx, ws->tu, ws->ttf, ws->defect, &L->trial);
-  L->pred = s->penalty * L->cur.l1 - obj_step;
-  L->ared = m0 - merit(s, &L->trial);
+  L->pred = L->penalty * L->cur.l1 - obj_step;
+  L->ared = m0 - merit(L->penalty, &L->trial);
   if (L->pred <= small) {
     /* the model sees no useful decrease: stationary for the merit; take the
      * step if it does not hurt */
@@ -462,6 +530,8 @@ static void trust_region_step(tg_ocp_loop *L) {
     if (quick_feasible(L)) {
       L->status = TG_OCP_STATUS_FEASIBLE;
       L->stopped = 1;
+    } else if (raise_penalty(L)) {
+      /* stationary for the merit at an infeasible point: steer */
     } else if (L->step <= s->trust_radius_min) {
       L->status = TG_OCP_STATUS_INFEASIBLE;
       L->stopped = 1;
@@ -482,7 +552,7 @@ static void trust_region_step(tg_ocp_loop *L) {
     }
   } else {
     L->radius = 0.25 * min2(L->radius, L->step);
-    if (L->radius < s->trust_radius_min) {
+    if (L->radius < s->trust_radius_min && !raise_penalty(L)) {
       L->status = TG_OCP_STATUS_INFEASIBLE;
       L->stopped = 1;
     }
@@ -537,7 +607,7 @@ static int cost_pass(tg_ocp_loop *L) {
     return 1;
   }
   L->radius = saved_radius;
-  L->pred = L->set->penalty * L->cur.l1 - obj_step;
+  L->pred = L->penalty * L->cur.l1 - obj_step;
   /* the model, its optimum inside the box, promises too little: (near) a local optimum */
   if (L->step < 0.9 * L->cost_radius && L->pred < TG_OCP_COST_PASS_STOP * (1.0 + abs1(L->cur.cost))) return 0;
   L->pass_start_cost = L->cur.cost;
@@ -627,9 +697,13 @@ int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, 
   L.set = &s;
   L.sc = sc;
   L.radius = s.trust_radius;
+  L.penalty = s.penalty;
+  L.warm = warm;
+  L.n_warm = n_warm;
   L.status = TG_OCP_STATUS_ITERATION_LIMIT;
   evaluate(&ws->sp, sc, ws->x, ws->u, ws->tf, ws->defect, &L.cur);
   keep_best(&L);
+  L.stall_l1 = L.cur.l1;
   L.polish = 1;
   L.cost_passes = TG_OCP_COST_PASSES;
   L.cost_radius = TG_OCP_COST_RADIUS;
@@ -651,6 +725,7 @@ int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, 
       trust_region_step(&L);
     }
     keep_best(&L);
+    steer_on_stall(&L);
   }
 
   out->iterations = L.iterations;
