@@ -55,6 +55,20 @@ std::string ocp_includes() {
 
 const char* kStrict = " -std=c99 -Wall -Wextra -Wpedantic -Werror ";
 
+// Builds driver (a path below the sources) with the sources and include
+// flags given under AddressSanitizer + UBSan (any finding aborts) in a
+// scratch folder named folder, and runs it.
+Run run_sanitized(const std::string& folder, const std::string& includes_and_sources, const std::string& driver) {
+  const fs::path out = fs::temp_directory_path() / folder;
+  fs::create_directories(out);
+  const std::string exe = (out / "driver").string();
+  const Run build = sh(std::string("cc") + kStrict + "-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all " +
+                       includes_and_sources + " " + source(driver) + " -lm -o " + exe);
+  INFO(build.output);
+  REQUIRE(build.exit_code == 0);
+  return sh(exe);
+}
+
 }  // namespace
 
 TEST_CASE("runtime and generated code compile strictly with gcc and clang") {
@@ -153,15 +167,7 @@ TEST_CASE("cppcheck finds nothing in the OCP's runtime and generated folder", "[
 }
 
 TEST_CASE("an OCP solve, cold and warm, under AddressSanitizer and UBSan is clean and feasible", "[ocp]") {
-  const fs::path out = fs::temp_directory_path() / "tg_sanitize_ocp";
-  fs::create_directories(out);
-  const std::string exe = (out / "driver").string();
-  const Run build = sh(std::string("cc") + kStrict + "-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all" +
-                       ocp_includes() + ocp_sources() + " " + source("tests/flight/ocp_sanitize_driver.c") +
-                       " -lm -o " + exe);
-  INFO(build.output);
-  REQUIRE(build.exit_code == 0);
-  const Run r = sh(exe);
+  const Run r = run_sanitized("tg_sanitize_ocp", ocp_includes() + ocp_sources(), "tests/flight/ocp_sanitize_driver.c");
   INFO(r.output);
   CHECK(r.exit_code == 0);
   CHECK(r.output.rfind("feasible", 0) == 0);
@@ -169,16 +175,9 @@ TEST_CASE("an OCP solve, cold and warm, under AddressSanitizer and UBSan is clea
 }
 
 TEST_CASE("a solve under AddressSanitizer and UBSan is clean and feasible") {
-  const fs::path out = fs::temp_directory_path() / "tg_sanitize";
-  fs::create_directories(out);
-  const std::string exe = (out / "driver").string();
-  const Run build = sh(std::string("cc") + kStrict + "-O1 -g -fsanitize=address,undefined "
-                       "-fno-sanitize-recover=all -I" + source("runtime") + " -I" +
-                       source("generated/ascent_n30") + c_sources("ascent_n30") + " " +
-                       source("tests/flight/sanitize_driver.c") + " -lm -o " + exe);
-  INFO(build.output);
-  REQUIRE(build.exit_code == 0);
-  const Run r = sh(exe);
+  const Run r = run_sanitized("tg_sanitize",
+                              " -I" + source("runtime") + " -I" + source("generated/ascent_n30") + c_sources("ascent_n30"),
+                              "tests/flight/sanitize_driver.c");
   INFO(r.output);
   CHECK(r.exit_code == 0);
   CHECK(r.output.rfind("feasible", 0) == 0);

@@ -55,6 +55,14 @@ std::vector<tg_point> geometric(const tg_scenario& sc, tg_solve_info& info) {
   return pts;
 }
 
+// The geometric answer a warm start begins from; the scenarios used have one.
+std::vector<tg_point> feasible_geometric(const tg_scenario& sc) {
+  tg_solve_info info{};
+  std::vector<tg_point> pts = geometric(sc, info);
+  REQUIRE(info.status == TG_STATUS_FEASIBLE);
+  return pts;
+}
+
 const trajgen::Spec& geometric_spec() {
   static const trajgen::Spec s = trajgen::load_spec(std::string(TRAJGEN_SOURCE_DIR) + "/problems/ascent_n30.json");
   return s;
@@ -185,9 +193,7 @@ TEST_CASE("cold and warm solves of Monte Carlo scenarios: every feasible re-veri
     const int cs = solve(c.sc, nullptr, 0, cold);
     if (cold_feasible) REQUIRE(cs == TG_OCP_STATUS_FEASIBLE);
     if (cs == TG_OCP_STATUS_FEASIBLE) verify_feasible(s, cold);
-    tg_solve_info gi{};
-    const std::vector<tg_point> pts = geometric(c.sc, gi);
-    REQUIRE(gi.status == TG_STATUS_FEASIBLE);
+    const std::vector<tg_point> pts = feasible_geometric(c.sc);
     Result warm;
     REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
     verify_feasible(s, warm);
@@ -207,9 +213,7 @@ TEST_CASE("a warm start stalled under the spec's penalty is steered to a feasibl
     INFO("seed " << seed);
     const Scenario s = trajgen::random_scenario_valid(seed, geometric_spec());
     const trajgen::CScenario c = trajgen::to_c_scenario(s);
-    tg_solve_info gi{};
-    const std::vector<tg_point> pts = geometric(c.sc, gi);
-    REQUIRE(gi.status == TG_STATUS_FEASIBLE);
+    const std::vector<tg_point> pts = feasible_geometric(c.sc);
     Result warm;
     REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
     verify_feasible(s, warm);
