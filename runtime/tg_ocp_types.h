@@ -41,6 +41,12 @@ typedef struct {
   double cost;          /* Eq. 3 by LGL quadrature (tg_ocp_cost) */
   double defect_max;    /* max |collocation defect| */
   double max_violation; /* largest violation of every other row of the final check */
+  /* a feasible answer's collocation polynomial between its nodes: its
+   * smallest clearance h (sampled; < 0 inside a body) and the repair rounds
+   * that raised obstacles' levels to keep it clear (docs/ocp.md, "Between
+   * the nodes"); 0 otherwise */
+  double between_min_h;
+  int between_repairs;
 } tg_ocp_info;
 
 #ifdef __cplusplus

@@ -227,6 +227,42 @@ TEST_CASE("a warm start stalled under the spec's penalty is steered to a feasibl
   }
 }
 
+TEST_CASE("between the nodes: a warm answer that cut a body is repaired, checked on the host", "[ocp]") {
+  // Seed 36: the verified warm answer's collocation polynomial went 0.27
+  // inside a body between two clear nodes (flown by `trajgen check`: h =
+  // -0.271). The runtime samples the polynomial, raises that obstacle's
+  // level at the nodes and goes on (tg_ocp_solve.c, "Between the nodes").
+  // Checked here from the nodes alone with the host's LGL interpolant and
+  // clearance, 40 instants per interval.
+  const Scenario s = trajgen::random_scenario_valid(36, geometric_spec());
+  const trajgen::CScenario c = trajgen::to_c_scenario(s);
+  const std::vector<tg_point> pts = feasible_geometric(c.sc);
+  Result warm;
+  REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
+  verify_feasible(s, warm);
+  CHECK(warm.info.between_repairs >= 1);
+  CHECK(warm.info.between_min_h >= 0.1);
+  const trajgen::ocp::LglGrid g = trajgen::ocp::lgl_grid(ocp_spec().nodes);
+  const double tf = warm.info.final_time;
+  double min_h = 1e300;
+  for (int i = 1; i <= g.n; ++i)
+    for (int q = 1; q < 40; ++q) {
+      const double tau = g.nodes[i - 1] + (g.nodes[i] - g.nodes[i - 1]) * q / 40.0;
+      const std::vector<long double> l = trajgen::ocp::lagrange_cardinals(g, tau);
+      std::array<double, 3> p{0, 0, 0};
+      for (int j = 0; j <= g.n; ++j) {
+        p[0] += static_cast<double>(l[j]) * warm.nodes[j].x;
+        p[1] += static_cast<double>(l[j]) * warm.nodes[j].y;
+        p[2] += static_cast<double>(l[j]) * warm.nodes[j].z;
+      }
+      for (const trajgen::Obstacle& o : s.obstacles)
+        min_h = std::min(min_h, trajgen::obstacle_clearance(o, p, tf * (tau + 1.0) / 2.0));
+    }
+  INFO("host min h between the nodes " << min_h << ", runtime's " << warm.info.between_min_h);
+  CHECK(min_h > 0.05);
+  CHECK(std::abs(min_h - warm.info.between_min_h) < 0.05);  // 8 samples against 39
+}
+
 TEST_CASE("a cold start through an obstacle with one iteration is not feasible", "[ocp]") {
   const Scenario s = trajgen::random_scenario_valid(1, geometric_spec());
   const trajgen::CScenario c = trajgen::to_c_scenario(s);

@@ -87,6 +87,13 @@ nlohmann::json ocp_trajectory_json(const char* approach, const std::string& stat
   j["cost"] = info.cost;
   j["cost_eq3"] = info.cost;
   j["defect_max"] = info.defect_max;
+  // Beside the claim (formats.md's is at the nodes): the collocation
+  // polynomial between the nodes, sampled by the runtime (docs/ocp.md,
+  // "Between the nodes"); `trajgen check` flies it independently.
+  if (status == "feasible") {
+    j["between_min_h"] = info.between_min_h;
+    j["between_repairs"] = info.between_repairs;
+  }
   nlohmann::json pts = nlohmann::json::array();
   for (const tg_point& p : nodes) pts.push_back(node_json(p));
   j["points"] = pts;

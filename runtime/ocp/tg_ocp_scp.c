@@ -51,7 +51,7 @@ static double node_margin(const tg_ocp_subproblem *sp, const tg_scenario *sc, in
                           double tf) {
   const tg_obstacle *obs = &sc->obstacles[j];
   const double m = tg_ocp_node_clearance(obs, &x[TG_OCP_NX * i], tg_ocp_lgl_grid.tau[i], tf, NULL, NULL) -
-                   tg_clearance_level(&sp->prm, obs);
+                   tg_evaluation_level(&sp->prm, obs, j);
   return tg_is_finite(m) ? m : -TG_NONFINITE_VIOLATION;
 }
 
@@ -196,7 +196,7 @@ int tg_ocp_fill_qp(const tg_ocp_subproblem *sp, const tg_scenario *sc, const int
         const double *p0 = &x[TG_OCP_NX * i];
         double gp[3], dtf, rhs;
         const double h0 = tg_ocp_node_clearance(obs, p0, g->tau[i], tf, gp, &dtf);
-        rhs = h0 - dtf * tf - tg_clearance_level(&sp->prm, obs);
+        rhs = h0 - dtf * tf - tg_evaluation_level(&sp->prm, obs, obstacle);
         for (l = 0; l < 3; ++l) {
           qp->G[pos[TG_OCP_CLEARANCE_L_POINT + l]] = -gp[l];
           rhs -= gp[l] * p0[l];

@@ -68,6 +68,33 @@
 #endif
 #define TG_OCP_STALL_WINDOW 10
 
+/* Between the nodes (docs/ocp.md, "Between the nodes"). The OCP constrains
+ * the nodes only, and its collocation polynomial -- the transcription's own
+ * path, which the answer flies to about a centimetre -- can cut a body
+ * between two clear nodes (measured before this: 7 of the 97 warm answers
+ * of seeds 1..100 entered one when flown). So the verified point to be
+ * returned is sampled at TG_OCP_BETWEEN_SAMPLES instants inside every
+ * interval, and where the polynomial comes within h < TG_OCP_BETWEEN_CLEAR
+ * of an obstacle, at most TG_OCP_BETWEEN_ROUNDS repairs each raise that
+ * obstacle's level at the nodes for this solve (monotone, at most
+ * TG_OCP_BETWEEN_EXTRA_MAX above the spec's) to the nodes' own smallest
+ * clearance of it plus the deficit plus TG_OCP_BETWEEN_PAD, and go on with
+ * the SCP from that point (no steering, no restart); a round that finds no
+ * verified point keeps the one before. Every point returned as feasible
+ * passed the final check at the spec's levels. */
+#define TG_OCP_BETWEEN_SAMPLES 8
+#ifndef TG_OCP_BETWEEN_ROUNDS
+#define TG_OCP_BETWEEN_ROUNDS 3
+#endif
+#ifndef TG_OCP_BETWEEN_CLEAR
+#define TG_OCP_BETWEEN_CLEAR 0.1
+#endif
+#define TG_OCP_BETWEEN_PAD 0.05
+#define TG_OCP_BETWEEN_EXTRA_MAX 3.0
+#ifndef TG_OCP_BETWEEN_COST_PASSES
+#define TG_OCP_BETWEEN_COST_PASSES 2
+#endif
+
 /* The box's half-width per unknown is the radius (metres of position)
  * times its scale: x y z, v, gamma psi, a, omega_gamma omega_psi, t_f. One
  * radius for all in the states' own units let a step of 0.25 m turn the
@@ -139,7 +166,7 @@ static double node_clearance_violation(const tg_params *prm, const tg_scenario *
   for (j = 0; j < sc->n_obstacles; ++j) {
     const tg_obstacle *obs = &sc->obstacles[j];
     const double h = tg_ocp_node_clearance(obs, &x[TG_OCP_NX * i], tg_ocp_lgl_grid.tau[i], tf, NULL, NULL);
-    worst = tg_worse(worst, tg_clearance_level(prm, obs) - h);
+    worst = tg_worse(worst, tg_evaluation_level(prm, obs, j) - h);
   }
   return worst;
 }
@@ -312,10 +339,13 @@ typedef struct {
   double polish_failed_at, cost_radius, pass_start_cost;
   double penalty;     /* of the merit and the QP: the spec's, raised by steering */
   int penalty_raises; /* so far, <= TG_OCP_PENALTY_RAISES */
+  int between_repairs;   /* rounds of the between-node repair so far */
+  double between_min_h;  /* the returned point's smallest h between its nodes */
   double stall_l1;    /* the l1 violation when the stall window began */
   int stall_since;    /* the iteration it began at */
   const tg_point *warm; /* the start (n_warm 0: the cold one), for a steering restart */
   int n_warm;
+  int repairing;        /* a between-node repair round: no steering */
 } tg_ocp_loop;
 
 /* The violation the projections cut: the largest defect or other row. */
@@ -360,7 +390,7 @@ static int quick_feasible(const tg_ocp_loop *L) {
  * raised. */
 static int raise_penalty(tg_ocp_loop *L) {
   tg_ocp_workspace *ws = L->ws;
-  if (L->have_feasible || L->n_warm == 0 || L->penalty_raises >= TG_OCP_PENALTY_RAISES ||
+  if (L->have_feasible || L->n_warm == 0 || L->repairing || L->penalty_raises >= TG_OCP_PENALTY_RAISES ||
       !(L->penalty * TG_OCP_PENALTY_GROWTH <= TG_OCP_MAX_PENALTY))
     return 0;
   ++L->penalty_raises;
@@ -402,12 +432,12 @@ static void steer_on_stall(tg_ocp_loop *L) {
  * obstacle, d margin/d tf = -g . v_o (tau_i + 1)/2; written as
  * tg_ocp_fill_qp's rows, -g . p - rate tf - s <= -g . q0 - rate tf0.
  * Leaves the row as it was when no exit is found. */
-static void exit_row(const tg_ocp_subproblem *sp, const tg_obstacle *obs, const double *x, int i, double tf,
+static void exit_row(const tg_ocp_subproblem *sp, const tg_obstacle *obs, int j, const double *x, int i, double tf,
                      const tg_ocp_layout_pos_t *pos, int row, tg_qp_data *qp) {
   const double *p = &x[TG_OCP_NX * i];
   const double *prev = &x[TG_OCP_NX * (i - 1)];
   const double *next = &x[TG_OCP_NX * (i < TG_OCP_N ? i + 1 : i)];
-  const double tau = tg_ocp_lgl_grid.tau[i], level = tg_clearance_level(&sp->prm, obs);
+  const double tau = tg_ocp_lgl_grid.tau[i], level = tg_evaluation_level(&sp->prm, obs, j);
   double gh[3], tan[3], u[3], q[3], n[3], g[3], tt = 0.0, un = 0.0, uu = 0.0, depth = 0.0, scale, rate, rhs;
   const double h0 = tg_ocp_node_clearance(obs, p, tau, tf, gh, NULL);
   int k;
@@ -446,7 +476,7 @@ static void exit_rows(const tg_ocp_workspace *ws, const tg_scenario *sc, tg_qp_d
     for (k = 0; k < TG_OCP_SLOTS; ++k) {
       const int slot = (i - 1) * TG_OCP_SLOTS + k, j = ws->slots[slot];
       if (j < 0 || j >= sc->n_obstacles) continue;
-      exit_row(&ws->sp, &sc->obstacles[j], ws->x, i, ws->tf,
+      exit_row(&ws->sp, &sc->obstacles[j], j, ws->x, i, ws->tf,
                &tg_ocp_layout_clearance_pos[slot * TG_OCP_CLEARANCE_LOCALS], TG_OCP_ROW_CLEARANCE + slot, qp);
     }
 }
@@ -656,6 +686,139 @@ static void write_result(const tg_ocp_settings *s, const tg_scenario *sc, const 
   }
 }
 
+/* The loop: one QP per pass, until stopped, the iteration limit or the QP budget. */
+static void run_loop(tg_ocp_loop *L) {
+  const tg_ocp_settings *s = L->set;
+  while (L->iterations < s->max_iterations && !L->stopped) {
+    const double v = violation(&L->cur);
+    if (s->qp_budget > 0 && L->qp_iterations >= s->qp_budget) {
+      L->status = TG_OCP_STATUS_BUDGET_SPENT;
+      break;
+    }
+    if (!L->polish && v < 0.5 * L->polish_failed_at) L->polish = 1;
+    if (quick_feasible(L) && L->have_feasible) {
+      if (!cost_pass(L)) {
+        L->status = TG_OCP_STATUS_FEASIBLE;
+        break;
+      }
+    } else if (L->polish && v <= TG_OCP_POLISH_START) {
+      projection_step(L);
+    } else {
+      trust_region_step(L);
+    }
+    keep_best(L);
+    steer_on_stall(L);
+  }
+}
+
+/* Position of the collocation polynomial at tau (barycentric Lagrange
+ * through the nodes, weights b, tau not a node). */
+static void polynomial_position(const double *x, const double *b, double tau, double p[3]) {
+  double num[3] = {0.0, 0.0, 0.0}, den = 0.0;
+  int j, k;
+  for (j = 0; j < TG_OCP_NODES; ++j) {
+    const double c = b[j] / (tau - tg_ocp_lgl_grid.tau[j]);
+    for (k = 0; k < 3; ++k) num[k] += c * x[TG_OCP_NX * j + k];
+    den += c;
+  }
+  for (k = 0; k < 3; ++k) p[k] = num[k] / den;
+}
+
+/* The smallest clearance h of each obstacle along the polynomial between
+ * the nodes of (x, tf), TG_OCP_BETWEEN_SAMPLES instants inside each
+ * interval, into min_h; returns the smallest of them (a non-finite h counts
+ * as -TG_NONFINITE_VIOLATION). */
+static double between_nodes(const tg_scenario *sc, const double *x, double tf, double *min_h) {
+  double b[TG_OCP_NODES], worst = TG_NONFINITE_VIOLATION;
+  const double *tau = tg_ocp_lgl_grid.tau;
+  int i, j, q;
+  /* the barycentric weights from D's first row: D_0j = (b_j / b_0) / (tau_0 - tau_j) */
+  b[0] = 1.0;
+  for (j = 1; j < TG_OCP_NODES; ++j) b[j] = tg_ocp_lgl_grid.d[j] * (tau[0] - tau[j]);
+  for (j = 0; j < sc->n_obstacles; ++j) min_h[j] = TG_NONFINITE_VIOLATION;
+  for (i = 1; i < TG_OCP_NODES; ++i)
+    for (q = 1; q <= TG_OCP_BETWEEN_SAMPLES; ++q) {
+      const double t = tau[i - 1] + (tau[i] - tau[i - 1]) * q / (TG_OCP_BETWEEN_SAMPLES + 1.0);
+      double p[3];
+      polynomial_position(x, b, t, p);
+      for (j = 0; j < sc->n_obstacles; ++j) {
+        double h = tg_ocp_node_clearance(&sc->obstacles[j], p, t, tf, NULL, NULL);
+        if (!tg_is_finite(h)) h = -TG_NONFINITE_VIOLATION;
+        if (h < min_h[j]) min_h[j] = h;
+        if (h < worst) worst = h;
+      }
+    }
+  return worst;
+}
+
+/* One repair's levels: every obstacle the polynomial between the verified
+ * nodes came within TG_OCP_BETWEEN_CLEAR of gets level = the nodes' own
+ * smallest h of it + the deficit + TG_OCP_BETWEEN_PAD (as an extra over the
+ * spec's level, monotone, capped). Returns how many were raised. */
+static int raise_between_levels(tg_ocp_loop *L, const double *min_h) {
+  tg_ocp_workspace *ws = L->ws;
+  int raised = 0, i, j;
+  for (j = 0; j < L->sc->n_obstacles; ++j) {
+    const tg_obstacle *obs = &L->sc->obstacles[j];
+    double nodes_h = TG_NONFINITE_VIOLATION, extra;
+    if (!(min_h[j] < TG_OCP_BETWEEN_CLEAR)) continue;
+    for (i = 1; i < TG_OCP_NODES; ++i) {
+      const double h = tg_ocp_node_clearance(obs, &ws->fx[TG_OCP_NX * i], tg_ocp_lgl_grid.tau[i], ws->ftf, NULL, NULL);
+      if (h < nodes_h) nodes_h = h;
+    }
+    extra = nodes_h + (TG_OCP_BETWEEN_CLEAR - min_h[j]) + TG_OCP_BETWEEN_PAD - tg_clearance_level(&ws->sp.prm, obs);
+    if (extra > TG_OCP_BETWEEN_EXTRA_MAX) extra = TG_OCP_BETWEEN_EXTRA_MAX;
+    if (!(tg_is_finite(extra) && extra > ws->level_extra[j] + 1e-9)) continue;
+    ws->level_extra[j] = extra;
+    ++raised;
+  }
+  return raised;
+}
+
+/* The repairs (above), from the cheapest verified point, while it cuts an
+ * obstacle between its nodes and the iteration limit allows. */
+static void repair_between_nodes(tg_ocp_loop *L) {
+  tg_ocp_workspace *ws = L->ws;
+  const tg_ocp_settings *s = L->set;
+  double min_h[TG_OCP_CAPACITY];
+  int j;
+  for (j = 0; j < TG_OCP_CAPACITY; ++j) ws->level_extra[j] = 0.0;
+  while (L->have_feasible && L->between_repairs < TG_OCP_BETWEEN_ROUNDS && L->iterations < s->max_iterations &&
+         L->status != TG_OCP_STATUS_BUDGET_SPENT) {
+    L->between_min_h = between_nodes(L->sc, ws->fx, ws->ftf, min_h);
+    if (!(L->between_min_h < TG_OCP_BETWEEN_CLEAR) || !raise_between_levels(L, min_h)) return;
+    ++L->between_repairs;
+    /* keep the verified point; go on from it under the raised levels */
+    memcpy(ws->kx, ws->fx, sizeof ws->kx);
+    memcpy(ws->ku, ws->fu, sizeof ws->ku);
+    ws->ktf = ws->ftf;
+    memcpy(ws->x, ws->fx, sizeof ws->x);
+    memcpy(ws->u, ws->fu, sizeof ws->u);
+    ws->tf = ws->ftf;
+    ws->sp.prm.level_extra = ws->level_extra;
+    L->repairing = 1;
+    L->have_feasible = 0;
+    L->stopped = 0;
+    L->status = TG_OCP_STATUS_ITERATION_LIMIT;
+    L->radius = s->trust_radius;
+    L->polish = 1;
+    L->polish_failed_at = 0.0;
+    L->in_pass = 0;
+    L->cost_passes = TG_OCP_BETWEEN_COST_PASSES;
+    L->cost_radius = TG_OCP_COST_RADIUS;
+    evaluate(&ws->sp, L->sc, ws->x, ws->u, ws->tf, ws->defect, &L->cur);
+    run_loop(L);
+    if (!L->have_feasible) { /* none under the raised levels: the one before */
+      memcpy(ws->fx, ws->kx, sizeof ws->fx);
+      memcpy(ws->fu, ws->ku, sizeof ws->fu);
+      ws->ftf = ws->ktf;
+      L->have_feasible = 1;
+      break;
+    }
+  }
+  if (L->have_feasible) L->between_min_h = between_nodes(L->sc, ws->fx, ws->ftf, min_h);
+}
+
 int tg_ocp_nodes(void) { return TG_OCP_NODES; }
 
 int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, const tg_scenario *sc,
@@ -707,29 +870,13 @@ int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, 
   L.polish = 1;
   L.cost_passes = TG_OCP_COST_PASSES;
   L.cost_radius = TG_OCP_COST_RADIUS;
-  while (L.iterations < s.max_iterations && !L.stopped) {
-    const double v = violation(&L.cur);
-    if (s.qp_budget > 0 && L.qp_iterations >= s.qp_budget) {
-      L.status = TG_OCP_STATUS_BUDGET_SPENT;
-      break;
-    }
-    if (!L.polish && v < 0.5 * L.polish_failed_at) L.polish = 1;
-    if (quick_feasible(&L) && L.have_feasible) {
-      if (!cost_pass(&L)) {
-        L.status = TG_OCP_STATUS_FEASIBLE;
-        break;
-      }
-    } else if (L.polish && v <= TG_OCP_POLISH_START) {
-      projection_step(&L);
-    } else {
-      trust_region_step(&L);
-    }
-    keep_best(&L);
-    steer_on_stall(&L);
-  }
+  run_loop(&L);
+  repair_between_nodes(&L);
 
   out->iterations = L.iterations;
   out->qp_iterations = L.qp_iterations;
+  out->between_repairs = L.between_repairs;
+  out->between_min_h = L.have_feasible ? L.between_min_h : 0.0;
   if (L.have_feasible) {
     out->status = TG_OCP_STATUS_FEASIBLE;
     write_result(&s, sc, ws->fx, ws->fu, ws->ftf, nodes, out);

@@ -39,6 +39,10 @@ typedef struct {
   double tx[TG_OCP_NX * TG_OCP_NODES], tu[TG_OCP_NU * TG_OCP_NODES], ttf;
   double fx[TG_OCP_NX * TG_OCP_NODES], fu[TG_OCP_NU * TG_OCP_NODES], ftf;
   double bx[TG_OCP_NX * TG_OCP_NODES], bu[TG_OCP_NU * TG_OCP_NODES], btf;
+  /* the verified point a between-node repair round started from, and the
+   * raised clearance levels of the rounds (added to the spec's, per obstacle) */
+  double kx[TG_OCP_NX * TG_OCP_NODES], ku[TG_OCP_NU * TG_OCP_NODES], ktf;
+  double level_extra[TG_OCP_CAPACITY];
   double defect[TG_OCP_NX * TG_OCP_NODES];
   double w0[TG_QP_N]; /* the iterate as QP unknowns, slacks 0 */
   double warm_scratch[TG_OCP_WARM_SCRATCH_DOUBLES(TG_OCP_WARM_MAX_POINTS)];
