@@ -72,16 +72,18 @@
  * the nodes only, and its collocation polynomial -- the transcription's own
  * path, which the answer flies to about a centimetre -- can cut a body
  * between two clear nodes (measured before this: 7 of the 97 warm answers
- * of seeds 1..100 entered one when flown). So the verified point to be
+ * of seeds 1..100 entered one when flown; after it 2). So the verified point to be
  * returned is sampled at TG_OCP_BETWEEN_SAMPLES instants inside every
  * interval, and where the polynomial comes within h < TG_OCP_BETWEEN_CLEAR
  * of an obstacle, at most TG_OCP_BETWEEN_ROUNDS repairs each raise that
  * obstacle's level at the nodes for this solve (monotone, at most
  * TG_OCP_BETWEEN_EXTRA_MAX above the spec's) to the nodes' own smallest
  * clearance of it plus the deficit plus TG_OCP_BETWEEN_PAD, and go on with
- * the SCP from that point (no steering, no restart); a round that finds no
- * verified point keeps the one before. Every point returned as feasible
- * passed the final check at the spec's levels. */
+ * the SCP from that point (projections kept while they lower the violation,
+ * at most TG_OCP_BETWEEN_COST_PASSES cost passes, no steering); a round
+ * that finds no verified point keeps the one before. Every point returned
+ * as feasible passed the final check at the spec's levels. Measured in
+ * docs/ocp.md, "Between the nodes". */
 #define TG_OCP_BETWEEN_SAMPLES 8
 #ifndef TG_OCP_BETWEEN_ROUNDS
 #define TG_OCP_BETWEEN_ROUNDS 3
@@ -598,7 +600,9 @@ static void projection_step(tg_ocp_loop *L) {
   int ok = solve_subproblem(L, 1, &obj_step);
   if (ok) {
     evaluate(&ws->sp, L->sc, ws->tx, ws->tu, ws->ttf, ws->defect, &L->trial);
-    ok = tg_is_finite(L->trial.cost) && violation(&L->trial) < TG_OCP_POLISH_FACTOR * v0;
+    /* in a between-node repair round every projection that lowers the
+     * violation is kept (the geometric loop's flown-repair rule) */
+    ok = tg_is_finite(L->trial.cost) && violation(&L->trial) < (L->repairing ? 1.0 : TG_OCP_POLISH_FACTOR) * v0;
   }
   if (ok) {
     accept_trial(ws);
@@ -701,7 +705,7 @@ static void run_loop(tg_ocp_loop *L) {
         L->status = TG_OCP_STATUS_FEASIBLE;
         break;
       }
-    } else if (L->polish && v <= TG_OCP_POLISH_START) {
+    } else if (L->polish && (v <= TG_OCP_POLISH_START || L->repairing)) {
       projection_step(L);
     } else {
       trust_region_step(L);
