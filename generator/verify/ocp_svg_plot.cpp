@@ -1,7 +1,10 @@
 #include "verify/ocp_svg_plot.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <fmt/format.h>
+
+#include "ocp/lgl.hpp"
 
 #include "spec/output_file.hpp"
 #include "verify/kinematics.hpp"
@@ -11,17 +14,18 @@ namespace trajgen {
 
 namespace {
 
-// The nodes joined by straight lines, at the node times (only for where the
-// vehicle is drawn when it meets a moving obstacle).
-std::array<double, 3> node_polyline_at(const OcpTrajectory& tr, const std::vector<double>& t, double time) {
-  for (size_t i = 1; i < t.size(); ++i) {
-    if (time > t[i] && i + 1 < t.size()) continue;
-    const double span = t[i] - t[i - 1];
-    const double s = span > 0 ? std::min(1.0, std::max(0.0, (time - t[i - 1]) / span)) : 1.0;
-    const OcpNode &a = tr.nodes[i - 1], &b = tr.nodes[i];
-    return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.z + s * (b.z - a.z)};
+// The planned position at time t: the collocation polynomial through the
+// nodes (the path the transcription represents; docs/verification.md).
+std::array<double, 3> polynomial_at(const ocp::LglGrid& grid, const OcpTrajectory& tr, double time) {
+  const double tau = tr.final_time > 0 ? std::clamp(2.0 * time / tr.final_time - 1.0, -1.0, 1.0) : -1.0;
+  const std::vector<long double> l = ocp::lagrange_cardinals(grid, tau);
+  long double p[3] = {0, 0, 0};
+  for (size_t j = 0; j < l.size(); ++j) {
+    p[0] += l[j] * tr.nodes[j].x;
+    p[1] += l[j] * tr.nodes[j].y;
+    p[2] += l[j] * tr.nodes[j].z;
   }
-  return {tr.nodes.front().x, tr.nodes.front().y, tr.nodes.front().z};
+  return {static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2])};
 }
 
 }  // namespace
@@ -29,15 +33,20 @@ std::array<double, 3> node_polyline_at(const OcpTrajectory& tr, const std::vecto
 std::string render_ocp_svg_plot(const OcpSpec& spec, const Scenario& sc, const OcpTrajectory& tr,
                                 const OcpVerifyReport& r) {
   PlotPlan plan;
+  const ocp::LglGrid grid = ocp::lgl_grid(spec.nodes);
   for (const OcpNode& n : tr.nodes) plan.points.push_back({n.x, n.y, n.z});
+  // the polynomial drawn through the nodes, 16 pieces per interval
+  for (size_t i = 1; i < r.t.size(); ++i)
+    for (int s = (i == 1 ? 0 : 1); s <= 16; ++s)
+      plan.path.push_back(polynomial_at(grid, tr, r.t[i - 1] + (r.t[i] - r.t[i - 1]) * s / 16.0));
   plan.t_end = r.t.empty() ? 0.0 : r.t.back();
-  plan.position_at = [&](double time) { return node_polyline_at(tr, r.t, time); };
+  plan.position_at = [&](double time) { return polynomial_at(grid, tr, time); };
   plan.closest_approach_time = [&](const Obstacle& o) {
     double best_h = std::numeric_limits<double>::infinity(), best_t = 0;
     for (size_t i = 1; i < r.t.size(); ++i)
       for (int s = 0; s <= 32; ++s) {
         const double time = r.t[i - 1] + (r.t[i] - r.t[i - 1]) * s / 32.0;
-        const double h = obstacle_log_distance(o, obstacle_center(o, time), node_polyline_at(tr, r.t, time));
+        const double h = obstacle_log_distance(o, obstacle_center(o, time), polynomial_at(grid, tr, time));
         if (h < best_h) { best_h = h; best_t = time; }
       }
     return best_t;
@@ -47,7 +56,7 @@ std::string render_ocp_svg_plot(const OcpSpec& spec, const Scenario& sc, const O
   plan.flown = &r.flown;
   for (const auto& v : r.violations)
     if (v.check == "clearance") plan.clearance_violations.push_back(v.point);
-  plan.points_label = "LGL nodes (joined in order)";
+  plan.points_label = "LGL nodes, polynomial path";
   plan.clearance_violation_label = "node violating clearance";
   plan.title = fmt::format("OCP ({}), N = {}", r.approach, r.nodes);
   plan.verdict = r.feasible ? std::string("verified feasible")

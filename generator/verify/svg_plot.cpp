@@ -161,7 +161,8 @@ void panel(std::string& svg, const Panel& p, const Scenario& sc, const PlotPlan&
   }
   // The trajectory and its points.
   std::string line;
-  for (const auto& v : plan.points) line += fmt::format("{:.2f},{:.2f} ", p.px(v[p.u]), p.py(v[p.w]));
+  for (const auto& v : plan.path.empty() ? plan.points : plan.path)
+    line += fmt::format("{:.2f},{:.2f} ", p.px(v[p.u]), p.py(v[p.w]));
   svg += fmt::format("<polyline class=\"trajectory\" points=\"{}\" fill=\"none\" stroke=\"#1f3fbf\" "
                      "stroke-width=\"2\"/>\n", line);
   // The flown path (Eq. 1 with the recovered controls), over the plan.

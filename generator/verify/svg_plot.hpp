@@ -18,6 +18,8 @@ namespace trajgen {
 // moving obstacle), the flown path, and what failed.
 struct PlotPlan {
   std::vector<std::array<double, 3>> points;
+  // The planned line drawn through them; empty: the points joined in order.
+  std::vector<std::array<double, 3>> path;
   double t_end = 0;  // the arrival time (moving obstacles' tracks end there)
   std::function<double(const Obstacle&)> closest_approach_time;
   std::function<std::array<double, 3>(double)> position_at;
