@@ -384,6 +384,25 @@ static int quick_feasible(const tg_ocp_loop *L) {
   return L->cur.defect_max <= L->set->defect_tolerance && L->cur.worst <= L->set->feasibility_tolerance;
 }
 
+/* A round of the loop begins from ws->x, u, tf: nothing verified in it
+ * yet, the spec's radius, projections allowed, cost_passes cost passes
+ * ahead, a fresh stall window. */
+static void begin_round(tg_ocp_loop *L, int cost_passes) {
+  tg_ocp_workspace *ws = L->ws;
+  L->have_feasible = 0;
+  L->stopped = 0;
+  L->status = TG_OCP_STATUS_ITERATION_LIMIT;
+  L->radius = L->set->trust_radius;
+  L->polish = 1;
+  L->polish_failed_at = 0.0;
+  L->in_pass = 0;
+  L->cost_passes = cost_passes;
+  L->cost_radius = TG_OCP_COST_RADIUS;
+  evaluate(&ws->sp, L->sc, ws->x, ws->u, ws->tf, ws->defect, &L->cur);
+  L->stall_l1 = L->cur.l1;
+  L->stall_since = L->iterations;
+}
+
 /* Steering (above): a larger penalty, a fresh radius and the start point
  * again, when still allowed and nothing has passed the final check. Going
  * on from the stalled point under the larger penalty solved none of the 6
@@ -398,14 +417,10 @@ static int raise_penalty(tg_ocp_loop *L) {
   ++L->penalty_raises;
   L->penalty *= TG_OCP_PENALTY_GROWTH;
   ws->sp.penalty = L->penalty;
-  L->radius = L->set->trust_radius;
   /* the start succeeded once with these inputs, so it does again */
   tg_ocp_warm_start(&tg_ocp_lgl_grid, L->warm, L->n_warm, L->set->warm_controls, ws->warm_scratch, ws->x, ws->u,
                     &ws->tf);
-  evaluate(&ws->sp, L->sc, ws->x, ws->u, ws->tf, ws->defect, &L->cur);
-  L->polish = 1;
-  L->stall_l1 = L->cur.l1;
-  L->stall_since = L->iterations;
+  begin_round(L, TG_OCP_COST_PASSES);
   return 1;
 }
 
@@ -801,16 +816,7 @@ static void repair_between_nodes(tg_ocp_loop *L) {
     ws->tf = ws->ftf;
     ws->sp.prm.level_extra = ws->level_extra;
     L->repairing = 1;
-    L->have_feasible = 0;
-    L->stopped = 0;
-    L->status = TG_OCP_STATUS_ITERATION_LIMIT;
-    L->radius = s->trust_radius;
-    L->polish = 1;
-    L->polish_failed_at = 0.0;
-    L->in_pass = 0;
-    L->cost_passes = TG_OCP_BETWEEN_COST_PASSES;
-    L->cost_radius = TG_OCP_COST_RADIUS;
-    evaluate(&ws->sp, L->sc, ws->x, ws->u, ws->tf, ws->defect, &L->cur);
+    begin_round(L, TG_OCP_BETWEEN_COST_PASSES);
     run_loop(L);
     if (!L->have_feasible) { /* none under the raised levels: the one before */
       memcpy(ws->fx, ws->kx, sizeof ws->fx);
@@ -863,17 +869,11 @@ int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, 
   L.ws = ws;
   L.set = &s;
   L.sc = sc;
-  L.radius = s.trust_radius;
   L.penalty = s.penalty;
   L.warm = warm;
   L.n_warm = n_warm;
-  L.status = TG_OCP_STATUS_ITERATION_LIMIT;
-  evaluate(&ws->sp, sc, ws->x, ws->u, ws->tf, ws->defect, &L.cur);
+  begin_round(&L, TG_OCP_COST_PASSES);
   keep_best(&L);
-  L.stall_l1 = L.cur.l1;
-  L.polish = 1;
-  L.cost_passes = TG_OCP_COST_PASSES;
-  L.cost_radius = TG_OCP_COST_RADIUS;
   run_loop(&L);
   repair_between_nodes(&L);
 
