@@ -44,7 +44,8 @@ typedef struct {
   /* a feasible answer's collocation polynomial between its nodes: its
    * smallest clearance h (sampled; < 0 inside a body) and the repair rounds
    * that raised obstacles' levels to keep it clear (docs/ocp.md, "Between
-   * the nodes"); 0 otherwise */
+   * the nodes"); 0 otherwise; TG_NONFINITE_VIOLATION (1e20) for a
+   * scenario without obstacles */
   double between_min_h;
   int between_repairs;
 } tg_ocp_info;
