@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <tuple>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -199,6 +200,28 @@ TEST_CASE("cold and warm solves of Monte Carlo scenarios: every feasible re-veri
     verify_feasible(s, warm);
     CHECK(warm.info.iterations <= TG_OCP_SCP_MAX_ITERATIONS);
     CHECK(warm.info.qp_iterations > warm.info.iterations);
+  }
+}
+
+TEST_CASE("cost passes end when they stop paying, their restoration at the cost step's radius", "[ocp]") {
+  // Seeds 30 and 82: nearly straight flights where the geometric answer is
+  // the straight line. The twelve cost passes had gained ~0.3 % each and
+  // seed 30 ran to the iteration limit (60; 36 for seed 82); a pass's
+  // restoration started from a radius earlier rejections had shrunk to 1e-3.
+  // Now the passes end after one that gains < 3e-4 (1 + |J|) and each
+  // restoration starts at its cost step's radius (tg_ocp_solve.c, "Cost
+  // passes"): 39 and 8 iterations, at no higher cost than before.
+  for (const auto& [seed, max_iterations, cost_before] :
+       {std::tuple{30, 45, 1.67317}, std::tuple{82, 15, 1.01194}}) {
+    INFO("seed " << seed);
+    const Scenario s = trajgen::random_scenario_valid(seed, geometric_spec());
+    const trajgen::CScenario c = trajgen::to_c_scenario(s);
+    const std::vector<tg_point> pts = feasible_geometric(c.sc);
+    Result warm;
+    REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
+    verify_feasible(s, warm);
+    CHECK(warm.info.iterations <= max_iterations);
+    CHECK(warm.info.cost <= cost_before * 1.001);
   }
 }
 

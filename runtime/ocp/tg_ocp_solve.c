@@ -31,7 +31,11 @@
 #define TG_OCP_SHORT_STEP 1e-6
 /* Feasibility projections below this violation (the larger of the largest
  * defect and the largest other row); one is kept when it at least halves
- * it (tg_scp.c's TG_POLISH_START, TG_POLISH_FACTOR). */
+ * it (tg_scp.c's TG_POLISH_START, TG_POLISH_FACTOR), or when it lowers it
+ * to within the final tolerances: the halving rule tells a stalled
+ * projection, and one that lands there has done its job (before, a
+ * projection from 1.35e-6 to 0.9e-6 was refused and plain steps then spent
+ * 8 QPs shrinking the radius to get there). */
 #define TG_OCP_POLISH_START 0.3
 #define TG_OCP_POLISH_FACTOR 0.5
 /* Cost passes from a verified point (tg_scp.c's cost passes, the idea
@@ -39,9 +43,18 @@
  * back to a verified point; at most TG_OCP_COST_PASSES of them, the first
  * with radius TG_OCP_COST_RADIUS, doubled after a pass that lowered the
  * cost, halved (and the pass undone) after one that did not, ended below
- * TG_OCP_COST_RADIUS_MIN or when the model predicts a relative decrease
- * below TG_OCP_COST_PASS_STOP. */
+ * TG_OCP_COST_RADIUS_MIN, when the model predicts a relative decrease
+ * below TG_OCP_COST_PASS_STOP, or after a pass that lowered the cost by
+ * less than TG_OCP_COST_PASS_GAIN (1 + |cost|): the passes converge
+ * linearly (no constraint curvature in the QP), and the last of twelve
+ * passes had gained ~0.3 % each over the iterations of the whole solve
+ * (docs/ocp.md, "Cost passes"). Each pass's restoration steps start from
+ * the radius of its cost step, not from one an earlier rejection shrank
+ * (1e-3 had cost 10 plain steps of doubling to undo a step of 8). */
 #define TG_OCP_COST_PASSES 12
+#ifndef TG_OCP_COST_PASS_GAIN
+#define TG_OCP_COST_PASS_GAIN 3e-4
+#endif
 #define TG_OCP_COST_RADIUS 2.0
 #define TG_OCP_COST_RADIUS_MIN 1e-3
 #define TG_OCP_COST_PASS_STOP 1e-3
@@ -617,7 +630,10 @@ static void projection_step(tg_ocp_loop *L) {
     evaluate(&ws->sp, L->sc, ws->tx, ws->tu, ws->ttf, ws->defect, &L->trial);
     /* in a between-node repair round every projection that lowers the
      * violation is kept (the geometric loop's flown-repair rule) */
-    ok = tg_is_finite(L->trial.cost) && violation(&L->trial) < (L->repairing ? 1.0 : TG_OCP_POLISH_FACTOR) * v0;
+    ok = tg_is_finite(L->trial.cost) &&
+         (violation(&L->trial) < (L->repairing ? 1.0 : TG_OCP_POLISH_FACTOR) * v0 ||
+          (violation(&L->trial) < v0 && L->trial.defect_max <= L->set->defect_tolerance &&
+           L->trial.worst <= L->set->feasibility_tolerance));
   }
   if (ok) {
     accept_trial(ws);
@@ -638,6 +654,7 @@ static int cost_pass(tg_ocp_loop *L) {
   if (L->in_pass) {
     L->in_pass = 0;
     if (L->cur.cost < L->pass_start_cost) {
+      if (L->pass_start_cost - L->cur.cost < TG_OCP_COST_PASS_GAIN * (1.0 + abs1(L->pass_start_cost))) return 0;
       L->cost_radius = min2(2.0 * L->cost_radius, L->set->trust_radius);
     } else {
       L->cost_radius *= 0.5;
@@ -669,6 +686,8 @@ static int cost_pass(tg_ocp_loop *L) {
   L->cur = L->trial;
   L->in_pass = 1;
   L->polish = 1;
+  /* the restoration undoes a step of the cost step's length: its radius */
+  L->radius = L->cost_radius;
   return 1;
 }
 
