@@ -125,6 +125,15 @@ def share(flags):
     return (sum(flags) / len(flags)) if flags else None
 
 
+def same_work(a, b):
+    """Two runs that did the same work to the same answer: equal SCP and QP
+    iterations, costs within 1e-9 relative (starts a rounding apart)."""
+    if not all(a.get(k) is not None and a.get(k) == b.get(k) for k in ("iterations", "qp_iterations")):
+        return False
+    ca, cb = a.get("cost"), b.get("cost")
+    return finite(ca) and finite(cb) and abs(ca - cb) <= 1e-9 * max(abs(ca), abs(cb), 1e-300)
+
+
 def targets(rows, per):
     t = []
     # approach 3 feasible wherever 2 is
@@ -136,9 +145,23 @@ def targets(rows, per):
     pair = [r for r in rows if r["a1"]["feasible"] and r["a3"]["feasible"]
             and r["a1"].get("time") is not None and r["a3"].get("time") is not None]
     s = share([r["a3"]["time"] < r["a1"]["time"] for r in pair])
+    # Where the geometric answer is the straight line, the warm start is the
+    # cold start up to rounding and (3) repeats (1)'s work: equal SCP and QP
+    # iterations, the same cost. Their times differ by noise only, so they are
+    # counted apart; the QP iterations (interior-point iterations, each one
+    # factorisation) are the work without the noise.
+    same = [r for r in pair if same_work(r["a1"], r["a3"])]
+    rest = [r for r in pair if not same_work(r["a1"], r["a3"])]
+    s_rest = share([r["a3"]["time"] < r["a1"]["time"] for r in rest])
+    qp = [r for r in rest if r["a1"].get("qp_iterations") is not None and r["a3"].get("qp_iterations") is not None]
+    s_qp = share([r["a3"]["qp_iterations"] < r["a1"]["qp_iterations"] for r in qp])
     t.append({"target": "Ct3 < Ct1 on >= 95 % (scenarios where 1 and 3 are feasible)",
               "value": f"{fmt(None if s is None else 100 * s, '.1f')} % of {len(pair)}",
-              "met": s is not None and s >= SHARE_TARGET})
+              "met": s is not None and s >= SHARE_TARGET,
+              "detail": f"the same work both ways (equal SCP and QP iterations, the same cost) on "
+                        f"{len(same)}{' (seeds ' + ', '.join(str(r['seed']) for r in same[:10]) + ')' if same else ''}; "
+                        f"of the other {len(rest)}, Ct3 < Ct1 on {fmt(None if s_rest is None else 100 * s_rest, '.1f')} %, "
+                        f"fewer QP iterations on {fmt(None if s_qp is None else 100 * s_qp, '.1f')} %"})
     pair_it = [r for r in pair if r["a1"].get("iterations") is not None and r["a3"].get("iterations") is not None]
     s = share([r["a3"]["iterations"] <= r["a1"]["iterations"] for r in pair_it])
     t.append({"target": "It3 <= It1 on >= 95 % (scenarios where 1 and 3 are feasible)",
@@ -185,6 +208,8 @@ def text_report(rows, per, tg, seeds, settings):
     out.append("targets (issue 11):")
     for t in tg:
         out.append(f"  [{'met' if t['met'] else 'unmet'}] {t['target']}: {t['value']}")
+        if t.get("detail"):
+            out.append(f"        ({t['detail']})")
     out.append("")
     out.append("per scenario (C: Eq. 3 cost, Ct: solve time ms, It: iterations, Ad: mean deviation m; "
                "* = not feasible by the checker, - = no file)")

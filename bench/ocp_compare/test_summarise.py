@@ -97,6 +97,34 @@ class Summarise(unittest.TestCase):
             top = ET.parse(f"{res}/img/ocp_compare_paths_top.svg").getroot()
             self.assertEqual(len([e for e in top.iter() if e.tag.endswith("polyline")]), 4)  # a2 has no points
 
+    def test_same_work_counted_apart(self):
+        # seed 1: (3) repeats (1)'s work (a warm start that is the cold start up
+        # to rounding) and is slower by noise; seed 2: (3) does less work and is
+        # faster. Ct3 < Ct1 on 1 of 2; the same work on seed 1 only.
+        with tempfile.TemporaryDirectory() as work:
+            out, chk = os.path.join(work, "out"), os.path.join(work, "check")
+            for s in (1, 2):
+                put(os.path.join(work, "scenarios", f"seed_{s}.json"), {"obstacles": []})
+                put(f"{out}/a2_{s}.json", {"status": "feasible", "cost": 3.0, "iterations": 1,
+                                           "solve_time_s": 0.01, "points": []})
+                put(f"{chk}/a2_{s}.json", check(True, ad=0.1))
+            runs = {("a1", 1): (1.0, 0.300, 20, 300), ("a3", 1): (1.0 + 1e-13, 0.301, 20, 300),
+                    ("a1", 2): (2.0, 0.400, 30, 450), ("a3", 2): (2.0, 0.200, 15, 220)}
+            for (a, s), (cost, t, its, qp) in runs.items():
+                f = ocp_file("ocp_cold" if a == "a1" else "ocp_warm", "feasible", cost, t, its)
+                f["qp_iterations"] = qp
+                put(f"{out}/{a}_{s}.json", f)
+                put(f"{chk}/{a}_{s}.json", check(True, cost))
+            res = os.path.join(work, "res.json")
+            run = subprocess.run([sys.executable, os.path.join(HERE, "summarise.py"), work, "--seed", "1", "--count", "2",
+                                  "--json", res], capture_output=True, text=True)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            with open(res) as f:
+                ct = next(t for t in json.load(f)["targets"] if t["target"].startswith("Ct3 < Ct1"))
+            self.assertIn("50.0 % of 2", ct["value"])
+            self.assertIn("on 1 (seeds 1)", ct["detail"])
+            self.assertIn("of the other 1, Ct3 < Ct1 on 100.0 %, fewer QP iterations on 100.0 %", ct["detail"])
+
     def test_bad_arguments(self):
         run = subprocess.run([sys.executable, os.path.join(HERE, "summarise.py"), "/nonexistent/folder"],
                              capture_output=True, text=True)
