@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "spec/hard_scenario.hpp"
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
 
@@ -173,6 +174,22 @@ TEST_CASE("trajgen_scenarios writes the bench's draws bit for bit and refuses a 
     REQUIRE(scenario_to_json(s) == scenario_to_json(random_scenario_valid(seed, spec)));
   }
   REQUIRE(!fs::exists(dir / "seed_10.json"));
+  // --adversarial and --hard: the draws of `trajgen bench --adversarial` / `--hard`.
+  for (const std::string set : {"--adversarial", "--hard"}) {
+    INFO(set);
+    fs::remove_all(dir);
+    r = sh(TRAJGEN_SCENARIOS_BINARY, "'" + kGeo + "' --seed 3 --count 2 " + set + " -o '" + dir.string() + "'");
+    REQUIRE(r.status == 0);
+    for (unsigned long long seed : {3ULL, 4ULL}) {
+      const Scenario s = load_scenario((dir / ("seed_" + std::to_string(seed) + ".json")).string(), &spec);
+      const Scenario drawn = set == "--hard" ? hard_scenario_valid(seed, spec) : adversarial_scenario_valid(seed, spec);
+      REQUIRE(scenario_to_json(s) == scenario_to_json(drawn));
+      REQUIRE(scenario_to_json(s) != scenario_to_json(random_scenario_valid(seed, spec)));
+    }
+  }
+  r = sh(TRAJGEN_SCENARIOS_BINARY, "'" + kGeo + "' --adversarial --hard -o '" + dir.string() + "'");
+  REQUIRE(r.status == 2);
+  REQUIRE(r.err.find("give one") != std::string::npos);
   // Run again over its own files: replaced as a whole.
   r = sh(TRAJGEN_SCENARIOS_BINARY, "'" + kGeo + "' --seed 1 --count 1 -o '" + dir.string() + "'");
   REQUIRE(r.status == 0);
