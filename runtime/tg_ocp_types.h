@@ -42,7 +42,8 @@ typedef struct {
   double defect_max;    /* max |collocation defect| */
   double max_violation; /* largest violation of every other row of the final check */
   /* a feasible answer's collocation polynomial between its nodes: its
-   * smallest clearance h (sampled; < 0 inside a body) and the repair rounds
+   * smallest clearance h (8 samples per interval, then a golden-section
+   * search per obstacle around the smallest; < 0 inside a body) and the repair rounds
    * that raised obstacles' levels to keep it clear (docs/ocp.md, "Between
    * the nodes"); 0 otherwise; TG_NONFINITE_VIOLATION (1e20) for a
    * scenario without obstacles */

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "test_cli_support.hpp"
@@ -68,6 +69,33 @@ TEST_CASE("trajgen solve OCP_SPEC and trajgen refine write the OCP trajectory fi
   // --help of both
   CHECK(trajgen("refine --help").output.find("--geometric") != std::string::npos);
   CHECK(trajgen("solve " + kOcp + " --help").output.find("ocp_lgl") != std::string::npos);
+}
+
+TEST_CASE("trajgen refine says so when the path between the nodes enters a body") {
+  // Adversarial seed 78: feasible at the nodes (the claim, and the checker's
+  // verdict), while the collocation polynomial passes through a small body
+  // between two nodes. The command says so on stderr beside the claim, and
+  // `trajgen check` flies the path into the body.
+  // tests/scenarios/adversarial_78.json is adversarial_scenario_valid(78) of
+  // problems/ascent_n30.json (`trajgen_scenarios ... --adversarial`).
+  const fs::path dir = scratch_dir("ocpbetween", "cli");
+  const fs::path scen = fs::path(TRAJGEN_SOURCE_DIR) / "tests" / "scenarios" / "adversarial_78.json";
+  const Run r = trajgen("refine " + kOcp + " " + scen.string() + " --geometric " + kGeo + " -o " +
+                        (dir / "warm.json").string());
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.find("feasible at the nodes, but the collocation polynomial between them enters a body") !=
+        std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "warm.json"));
+  CHECK(j.at("status") == "feasible");
+  CHECK(j.at("between_min_h").get<double>() < 0.0);
+  const Run c = trajgen("check " + kOcp + " " + scen.string() + " " + (dir / "warm.json").string());
+  CHECK(c.exit_code == 0);
+  CHECK(c.output.find("flown: enters") != std::string::npos);
+  // the example's answer is clear between its nodes: no such line
+  const Run clear = trajgen("refine " + kOcp + " " + kExample + " --geometric " + kGeo + " -o " +
+                            (dir / "clear.json").string());
+  CHECK(clear.output.find("enters a body") == std::string::npos);
 }
 
 TEST_CASE("trajgen refine refuses bad input with exit 2, writing nothing") {

@@ -9,12 +9,12 @@
 
 #include <algorithm>
 #include <array>
-#include <tuple>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <tuple>
 #include <vector>
 
 extern "C" {
@@ -26,6 +26,7 @@ extern "C" {
 #include "spec/ocp_spec.hpp"
 #include "spec/scenario.hpp"
 #include "spec/spec.hpp"
+#include "verify/path_clearance.hpp"
 
 // The geometric ascent_n30 runtime (tg_runtime_test) for the warm starts;
 // its tg_names.h cannot share this translation unit with ocp_n30's.
@@ -283,7 +284,48 @@ TEST_CASE("between the nodes: a warm answer that cut a body is repaired, checked
     }
   INFO("host min h between the nodes " << min_h << ", runtime's " << warm.info.between_min_h);
   CHECK(min_h > 0.05);
-  CHECK(std::abs(min_h - warm.info.between_min_h) < 0.05);  // 8 samples against 39
+  CHECK(std::abs(min_h - warm.info.between_min_h) < 0.05);  // the runtime's search against 39 samples
+}
+
+TEST_CASE("between the nodes: a small body the samples straddle is found, not reported clear", "[ocp]") {
+  // Adversarial seed 78 (a small high-exponent body next to the path): the
+  // warm answer is feasible at the nodes, and its collocation polynomial
+  // passes through the body between two nodes (flown by `trajgen check`:
+  // h = -7). The 8 samples per interval alone had reported the polynomial
+  // clear (h = 132); with the golden-section search around the smallest
+  // sample the runtime finds the dip (tg_ocp_solve.c, between_nodes).
+  // Checked on the host with the generator's LGL interpolant and the
+  // verifier's interval minimiser (64 samples per interval, then golden
+  // sections around the 4 smallest local minima).
+  const Scenario s = trajgen::adversarial_scenario_valid(78, geometric_spec());
+  const trajgen::CScenario c = trajgen::to_c_scenario(s);
+  tg_solve_info geo_info{};
+  const std::vector<tg_point> pts = geometric(c.sc, geo_info);  // the least violating: a warm start all the same
+  Result warm;
+  REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
+  verify_feasible(s, warm);
+  const trajgen::ocp::LglGrid g = trajgen::ocp::lgl_grid(ocp_spec().nodes);
+  const double tf = warm.info.final_time;
+  auto position = [&](double tau) {
+    const std::vector<long double> l = trajgen::ocp::lagrange_cardinals(g, tau);
+    std::array<double, 3> p{0, 0, 0};
+    for (int j = 0; j <= g.n; ++j) {
+      p[0] += static_cast<double>(l[j]) * warm.nodes[j].x;
+      p[1] += static_cast<double>(l[j]) * warm.nodes[j].y;
+      p[2] += static_cast<double>(l[j]) * warm.nodes[j].z;
+    }
+    return p;
+  };
+  double min_h = 1e300;
+  for (int i = 1; i <= g.n; ++i)
+    for (const trajgen::Obstacle& o : s.obstacles) {
+      const auto h = [&](double tau) { return trajgen::obstacle_clearance(o, position(tau), tf * (tau + 1.0) / 2.0); };
+      min_h = std::min(min_h, trajgen::minimise_on_interval(h, g.nodes[i - 1], g.nodes[i], 64).value);
+    }
+  INFO("host min h between the nodes " << min_h << ", runtime's " << warm.info.between_min_h);
+  CHECK(min_h < 0.0);
+  CHECK(warm.info.between_min_h < 0.0);
+  CHECK(std::abs(warm.info.between_min_h - min_h) < 1e-3 * (1.0 + std::abs(min_h)));
 }
 
 TEST_CASE("a cold start through an obstacle with one iteration is not feasible", "[ocp]") {

@@ -69,6 +69,9 @@ TEST_CASE("generated scenarios for the paper's specs are those of the paper's co
                hash_of(1, 300, [&](auto s) { return adversarial_scenario_valid(s, standoff); }), 0x91ee0cd0b1dfa027ull);
     check_hash("adversarial capacity 10",
                hash_of(1, 300, [&](auto s) { return adversarial_scenario_valid(s, small); }), 0x77be0e38e10f7412ull);
+    // the fixture of test_cli_ocp_solve ("... enters a body") is this draw
+    const Scenario fixture = load_scenario(spec_test::source_path("tests/scenarios/adversarial_78.json"), &n30);
+    CHECK(scenario_to_json(fixture) == scenario_to_json(adversarial_scenario_valid(78, n30)));
   }
   SECTION("hard") {
     check_hash("hard n30", hash_of(1, 300, [&](auto s) { return hard_scenario_valid(s, n30); }), 0x432c595b430529aeull);

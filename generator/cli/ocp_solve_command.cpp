@@ -130,6 +130,13 @@ int solve_and_write(const char* command, const char* approach, const OcpInputs& 
                        command, status, info.iterations, info.defect_max, info.max_violation);
     return 1;
   }
+  // The claim is the nodes' (docs/ocp.md); the path between them is reported
+  // beside it, loudly when it enters a body.
+  if (info.between_min_h < 0.0)
+    err << fmt::format("trajgen {}: feasible at the nodes, but the collocation polynomial between them enters a "
+                       "body (smallest h {:.3g} after {} repair round(s)): check it with `trajgen check` before "
+                       "flying it (docs/ocp.md, \"Between the nodes\")\n",
+                       command, info.between_min_h, info.between_repairs);
   return 0;
 }
 

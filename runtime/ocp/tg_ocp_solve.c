@@ -98,6 +98,9 @@
  * as feasible passed the final check at the spec's levels. Measured in
  * docs/ocp.md, "Between the nodes". */
 #define TG_OCP_BETWEEN_SAMPLES 8
+#ifndef TG_OCP_BETWEEN_GOLDEN_STEPS
+#define TG_OCP_BETWEEN_GOLDEN_STEPS 20
+#endif
 #ifndef TG_OCP_BETWEEN_ROUNDS
 #define TG_OCP_BETWEEN_ROUNDS 3
 #endif
@@ -762,19 +765,64 @@ static void polynomial_position(const double *x, const double *b, double tau, do
   for (k = 0; k < 3; ++k) p[k] = num[k] / den;
 }
 
+/* h of obstacle obs on the polynomial at tau (not a node); a non-finite h
+ * counts as -TG_NONFINITE_VIOLATION (a deep dip). */
+static double polynomial_clearance(const tg_obstacle *obs, const double *x, const double *b, double tau, double tf) {
+  double p[3], h;
+  polynomial_position(x, b, tau, p);
+  h = tg_ocp_node_clearance(obs, p, tau, tf, NULL, NULL);
+  return tg_is_finite(h) ? h : -TG_NONFINITE_VIOLATION;
+}
+
+/* The smallest h of obs on the polynomial in (lo, hi), a bracket of its
+ * minimum: golden-section search, TG_OCP_BETWEEN_GOLDEN_STEPS steps. */
+static double golden_minimum(const tg_obstacle *obs, const double *x, const double *b, double tf, double lo,
+                             double hi) {
+  const double g = 0.6180339887498949;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double h1 = polynomial_clearance(obs, x, b, x1, tf), h2 = polynomial_clearance(obs, x, b, x2, tf);
+  int it;
+  for (it = 0; it < TG_OCP_BETWEEN_GOLDEN_STEPS; ++it) {
+    if (h1 < h2) {
+      hi = x2;
+      x2 = x1;
+      h2 = h1;
+      x1 = hi - g * (hi - lo);
+      h1 = polynomial_clearance(obs, x, b, x1, tf);
+    } else {
+      lo = x1;
+      x1 = x2;
+      h1 = h2;
+      x2 = lo + g * (hi - lo);
+      h2 = polynomial_clearance(obs, x, b, x2, tf);
+    }
+  }
+  return min2(h1, h2);
+}
+
 /* The smallest clearance h of each obstacle along the polynomial between
- * the nodes of (x, tf), TG_OCP_BETWEEN_SAMPLES instants inside each
- * interval, into min_h; returns the smallest of them (a non-finite h counts
- * as -TG_NONFINITE_VIOLATION). */
+ * the nodes of (x, tf), into min_h; returns the smallest of them. Per
+ * interval and obstacle: TG_OCP_BETWEEN_SAMPLES instants inside it, then a
+ * golden-section search between the neighbours of the smallest sample (h
+ * is unimodal along a short arc past a convex body), so that a small body
+ * the samples straddle is found too: on 300 adversarial scenarios the
+ * samples alone had reported 17 of the answers that entered a body when
+ * flown as clear (one at h = 170 for a flown -118). */
 static double between_nodes(const tg_scenario *sc, const double *x, double tf, double *min_h) {
-  double b[TG_OCP_NODES], worst = TG_NONFINITE_VIOLATION;
+  double b[TG_OCP_NODES], best_h[TG_OCP_CAPACITY], worst = TG_NONFINITE_VIOLATION;
   const double *tau = tg_ocp_lgl_grid.tau;
+  int best_q[TG_OCP_CAPACITY];
   int i, j, q;
   /* the barycentric weights from D's first row: D_0j = (b_j / b_0) / (tau_0 - tau_j) */
   b[0] = 1.0;
   for (j = 1; j < TG_OCP_NODES; ++j) b[j] = tg_ocp_lgl_grid.d[j] * (tau[0] - tau[j]);
   for (j = 0; j < sc->n_obstacles; ++j) min_h[j] = TG_NONFINITE_VIOLATION;
-  for (i = 1; i < TG_OCP_NODES; ++i)
+  for (i = 1; i < TG_OCP_NODES; ++i) {
+    const double step = (tau[i] - tau[i - 1]) / (TG_OCP_BETWEEN_SAMPLES + 1.0);
+    for (j = 0; j < TG_OCP_CAPACITY; ++j) { /* the whole capacity: n_obstacles <= it */
+      best_h[j] = TG_NONFINITE_VIOLATION;
+      best_q[j] = 1;
+    }
     for (q = 1; q <= TG_OCP_BETWEEN_SAMPLES; ++q) {
       const double t = tau[i - 1] + (tau[i] - tau[i - 1]) * q / (TG_OCP_BETWEEN_SAMPLES + 1.0);
       double p[3];
@@ -782,10 +830,21 @@ static double between_nodes(const tg_scenario *sc, const double *x, double tf, d
       for (j = 0; j < sc->n_obstacles; ++j) {
         double h = tg_ocp_node_clearance(&sc->obstacles[j], p, t, tf, NULL, NULL);
         if (!tg_is_finite(h)) h = -TG_NONFINITE_VIOLATION;
-        if (h < min_h[j]) min_h[j] = h;
-        if (h < worst) worst = h;
+        if (h < best_h[j]) {
+          best_h[j] = h;
+          best_q[j] = q;
+        }
       }
     }
+    for (j = 0; j < sc->n_obstacles; ++j) {
+      double h = best_h[j];
+      if (TG_OCP_BETWEEN_GOLDEN_STEPS > 0)
+        h = min2(h, golden_minimum(&sc->obstacles[j], x, b, tf, tau[i - 1] + step * (best_q[j] - 1),
+                                   tau[i - 1] + step * (best_q[j] + 1)));
+      if (h < min_h[j]) min_h[j] = h;
+      if (h < worst) worst = h;
+    }
+  }
   return worst;
 }
 
