@@ -185,6 +185,24 @@ TEST_CASE("no obstacles, start aligned with the goal: straight level flight, cos
   }
 }
 
+// A Monte Carlo seed warm-started from its feasible geometric answer: the
+// scenario, its C form, the start and the warm solve, which must be feasible
+// (the claim re-verified from the nodes alone).
+struct WarmCase {
+  Scenario s;
+  trajgen::CScenario c;
+  std::vector<tg_point> start;
+  Result warm;
+};
+WarmCase feasible_warm(int seed) {
+  WarmCase w{trajgen::random_scenario_valid(seed, geometric_spec()), {}, {}, {}};
+  w.c = trajgen::to_c_scenario(w.s);
+  w.start = feasible_geometric(w.c.sc);
+  REQUIRE(solve(w.c.sc, w.start.data(), 32, w.warm) == TG_OCP_STATUS_FEASIBLE);
+  verify_feasible(w.s, w.warm);
+  return w;
+}
+
 TEST_CASE("cold and warm solves of Monte Carlo scenarios: every feasible re-verified", "[ocp]") {
   // seeds whose cold and warm solves are feasible (docs/ocp.md's measurement)
   for (const auto& [seed, cold_feasible] : {std::pair{4, true}, std::pair{6, true}, std::pair{2, false}}) {
@@ -215,14 +233,9 @@ TEST_CASE("cost passes end when they stop paying, their restoration at the cost 
   for (const auto& [seed, max_iterations, cost_before] :
        {std::tuple{30, 45, 1.67317}, std::tuple{82, 15, 1.01194}}) {
     INFO("seed " << seed);
-    const Scenario s = trajgen::random_scenario_valid(seed, geometric_spec());
-    const trajgen::CScenario c = trajgen::to_c_scenario(s);
-    const std::vector<tg_point> pts = feasible_geometric(c.sc);
-    Result warm;
-    REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
-    verify_feasible(s, warm);
-    CHECK(warm.info.iterations <= max_iterations);
-    CHECK(warm.info.cost <= cost_before * 1.001);
+    const WarmCase w = feasible_warm(seed);
+    CHECK(w.warm.info.iterations <= max_iterations);
+    CHECK(w.warm.info.cost <= cost_before * 1.001);
   }
 }
 
@@ -235,84 +248,32 @@ TEST_CASE("a warm start stalled under the spec's penalty is steered to a feasibl
   // same start. Every claim re-verified here from the nodes alone.
   for (int seed : {13, 90}) {
     INFO("seed " << seed);
-    const Scenario s = trajgen::random_scenario_valid(seed, geometric_spec());
-    const trajgen::CScenario c = trajgen::to_c_scenario(s);
-    const std::vector<tg_point> pts = feasible_geometric(c.sc);
-    Result warm;
-    REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
-    verify_feasible(s, warm);
+    const WarmCase w = feasible_warm(seed);
     // the spec's penalty ten times over from the start: the same kind of answer
     tg_ocp_settings set;
     tg_ocp_default_settings(&set);
     set.penalty *= 10.0;
     Result direct;
-    REQUIRE(solve(c.sc, pts.data(), 32, direct, &set) == TG_OCP_STATUS_FEASIBLE);
-    verify_feasible(s, direct);
+    REQUIRE(solve(w.c.sc, w.start.data(), 32, direct, &set) == TG_OCP_STATUS_FEASIBLE);
+    verify_feasible(w.s, direct);
   }
 }
 
-TEST_CASE("between the nodes: a warm answer that cut a body is repaired, checked on the host", "[ocp]") {
-  // Seed 36: the verified warm answer's collocation polynomial went 0.27
-  // inside a body between two clear nodes (flown by `trajgen check`: h =
-  // -0.271). The runtime samples the polynomial, raises that obstacle's
-  // level at the nodes and goes on (tg_ocp_solve.c, "Between the nodes").
-  // Checked here from the nodes alone with the host's LGL interpolant and
-  // clearance, 40 instants per interval.
-  const Scenario s = trajgen::random_scenario_valid(36, geometric_spec());
-  const trajgen::CScenario c = trajgen::to_c_scenario(s);
-  const std::vector<tg_point> pts = feasible_geometric(c.sc);
-  Result warm;
-  REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
-  verify_feasible(s, warm);
-  CHECK(warm.info.between_repairs >= 1);
-  CHECK(warm.info.between_min_h >= 0.1);
+// The smallest h of any obstacle along the answer's collocation polynomial
+// between its nodes, from the nodes alone on the host: the generator's LGL
+// interpolant (long double cardinals) and the verifier's interval minimiser
+// (64 samples per interval, then golden sections around the 4 smallest
+// local minima).
+double host_min_between_nodes(const Scenario& s, const Result& r) {
   const trajgen::ocp::LglGrid g = trajgen::ocp::lgl_grid(ocp_spec().nodes);
-  const double tf = warm.info.final_time;
-  double min_h = 1e300;
-  for (int i = 1; i <= g.n; ++i)
-    for (int q = 1; q < 40; ++q) {
-      const double tau = g.nodes[i - 1] + (g.nodes[i] - g.nodes[i - 1]) * q / 40.0;
-      const std::vector<long double> l = trajgen::ocp::lagrange_cardinals(g, tau);
-      std::array<double, 3> p{0, 0, 0};
-      for (int j = 0; j <= g.n; ++j) {
-        p[0] += static_cast<double>(l[j]) * warm.nodes[j].x;
-        p[1] += static_cast<double>(l[j]) * warm.nodes[j].y;
-        p[2] += static_cast<double>(l[j]) * warm.nodes[j].z;
-      }
-      for (const trajgen::Obstacle& o : s.obstacles)
-        min_h = std::min(min_h, trajgen::obstacle_clearance(o, p, tf * (tau + 1.0) / 2.0));
-    }
-  INFO("host min h between the nodes " << min_h << ", runtime's " << warm.info.between_min_h);
-  CHECK(min_h > 0.05);
-  CHECK(std::abs(min_h - warm.info.between_min_h) < 0.05);  // the runtime's search against 39 samples
-}
-
-TEST_CASE("between the nodes: a small body the samples straddle is found, not reported clear", "[ocp]") {
-  // Adversarial seed 78 (a small high-exponent body next to the path): the
-  // warm answer is feasible at the nodes, and its collocation polynomial
-  // passes through the body between two nodes (flown by `trajgen check`:
-  // h = -7). The 8 samples per interval alone had reported the polynomial
-  // clear (h = 132); with the golden-section search around the smallest
-  // sample the runtime finds the dip (tg_ocp_solve.c, between_nodes).
-  // Checked on the host with the generator's LGL interpolant and the
-  // verifier's interval minimiser (64 samples per interval, then golden
-  // sections around the 4 smallest local minima).
-  const Scenario s = trajgen::adversarial_scenario_valid(78, geometric_spec());
-  const trajgen::CScenario c = trajgen::to_c_scenario(s);
-  tg_solve_info geo_info{};
-  const std::vector<tg_point> pts = geometric(c.sc, geo_info);  // the least violating: a warm start all the same
-  Result warm;
-  REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
-  verify_feasible(s, warm);
-  const trajgen::ocp::LglGrid g = trajgen::ocp::lgl_grid(ocp_spec().nodes);
-  const double tf = warm.info.final_time;
+  const double tf = r.info.final_time;
   auto position = [&](double tau) {
     const std::vector<long double> l = trajgen::ocp::lagrange_cardinals(g, tau);
     std::array<double, 3> p{0, 0, 0};
     for (int j = 0; j <= g.n; ++j) {
-      p[0] += static_cast<double>(l[j]) * warm.nodes[j].x;
-      p[1] += static_cast<double>(l[j]) * warm.nodes[j].y;
-      p[2] += static_cast<double>(l[j]) * warm.nodes[j].z;
+      p[0] += static_cast<double>(l[j]) * r.nodes[j].x;
+      p[1] += static_cast<double>(l[j]) * r.nodes[j].y;
+      p[2] += static_cast<double>(l[j]) * r.nodes[j].z;
     }
     return p;
   };
@@ -322,6 +283,40 @@ TEST_CASE("between the nodes: a small body the samples straddle is found, not re
       const auto h = [&](double tau) { return trajgen::obstacle_clearance(o, position(tau), tf * (tau + 1.0) / 2.0); };
       min_h = std::min(min_h, trajgen::minimise_on_interval(h, g.nodes[i - 1], g.nodes[i], 64).value);
     }
+  return min_h;
+}
+
+TEST_CASE("between the nodes: a warm answer that cut a body is repaired, checked on the host", "[ocp]") {
+  // Seed 36: the verified warm answer's collocation polynomial went 0.27
+  // inside a body between two clear nodes (flown by `trajgen check`: h =
+  // -0.271). The runtime samples the polynomial, raises that obstacle's
+  // level at the nodes and goes on (tg_ocp_solve.c, "Between the nodes").
+  // Checked here from the nodes alone on the host.
+  const WarmCase w = feasible_warm(36);
+  CHECK(w.warm.info.between_repairs >= 1);
+  CHECK(w.warm.info.between_min_h >= 0.1);
+  const double min_h = host_min_between_nodes(w.s, w.warm);
+  INFO("host min h between the nodes " << min_h << ", runtime's " << w.warm.info.between_min_h);
+  CHECK(min_h > 0.05);
+  CHECK(std::abs(min_h - w.warm.info.between_min_h) < 1e-3);
+}
+
+TEST_CASE("between the nodes: a small body the samples straddle is found, not reported clear", "[ocp]") {
+  // Adversarial seed 78 (a small high-exponent body next to the path): the
+  // warm answer is feasible at the nodes, and its collocation polynomial
+  // passes through the body between two nodes (flown by `trajgen check`:
+  // h = -7). The 8 samples per interval alone had reported the polynomial
+  // clear (h = 132); with the golden-section search around the smallest
+  // sample the runtime finds the dip (tg_ocp_solve.c, between_nodes).
+  // Checked on the host (host_min_between_nodes).
+  const Scenario s = trajgen::adversarial_scenario_valid(78, geometric_spec());
+  const trajgen::CScenario c = trajgen::to_c_scenario(s);
+  tg_solve_info geo_info{};
+  const std::vector<tg_point> pts = geometric(c.sc, geo_info);  // the least violating: a warm start all the same
+  Result warm;
+  REQUIRE(solve(c.sc, pts.data(), 32, warm) == TG_OCP_STATUS_FEASIBLE);
+  verify_feasible(s, warm);
+  const double min_h = host_min_between_nodes(s, warm);
   INFO("host min h between the nodes " << min_h << ", runtime's " << warm.info.between_min_h);
   CHECK(min_h < 0.0);
   CHECK(warm.info.between_min_h < 0.0);
