@@ -87,7 +87,8 @@
  * between two clear nodes (measured before this: 7 of the 97 warm answers
  * of seeds 1..100 entered one when flown; after it 2). So the verified point to be
  * returned is sampled at TG_OCP_BETWEEN_SAMPLES instants inside every
- * interval, and where the polynomial comes within h < TG_OCP_BETWEEN_CLEAR
+ * interval and searched around the smallest sample (between_nodes), and
+ * where the polynomial comes within h < TG_OCP_BETWEEN_CLEAR
  * of an obstacle, at most TG_OCP_BETWEEN_ROUNDS repairs each raise that
  * obstacle's level at the nodes for this solve (monotone, at most
  * TG_OCP_BETWEEN_EXTRA_MAX above the spec's) to the nodes' own smallest
