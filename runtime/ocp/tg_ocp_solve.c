@@ -808,7 +808,7 @@ static double golden_minimum(const tg_obstacle *obs, const double *x, const doub
  * is unimodal along a short arc past a convex body), so that a small body
  * the samples straddle is found too: on 300 adversarial scenarios the
  * samples alone had reported 17 of the answers that entered a body when
- * flown as clear (one at h = 170 for a flown -118). */
+ * flown as clear (seed 234: 170 for a flown -0.84). */
 static double between_nodes(const tg_scenario *sc, const double *x, double tf, double *min_h) {
   double b[TG_OCP_NODES], best_h[TG_OCP_CAPACITY], worst = TG_NONFINITE_VIOLATION;
   const double *tau = tg_ocp_lgl_grid.tau;
