@@ -15,7 +15,9 @@ enum {
   TG_OCP_STATUS_ITERATION_LIMIT = 2, /* max_iterations reached without a point that passes the check */
   TG_OCP_STATUS_QP_FAILURE = 3,      /* the QP solver failed even with a tiny trust region */
   TG_OCP_STATUS_BAD_INPUT = 4,       /* NULL, a workspace too small, a scenario or start outside the rules */
-  TG_OCP_STATUS_BUDGET_SPENT = 5     /* the caller's QP-iteration budget ran out first */
+  TG_OCP_STATUS_BUDGET_SPENT = 5,    /* the caller's QP-iteration budget ran out first */
+  TG_OCP_STATUS_ENTERS_BETWEEN = 6   /* with clear_between: the nodes hold (the point passed the final
+                                        check), but the collocation polynomial between them enters a body */
 };
 
 typedef struct {
@@ -30,6 +32,9 @@ typedef struct {
   double feasibility_tolerance; /* the final check's bound on every other row (formats.md: 1e-6) */
   int qp_max_iterations;   /* per QP, clipped by the solver to its bound */
   int warm_controls;       /* TG_OCP_WARM_CONTROLS_* of tg_ocp_start.h */
+  int clear_between;       /* 0 (the default, the paper's problem): "feasible" is the nodes' claim;
+                              1: it also needs the collocation polynomial between the nodes outside
+                              every body (between_min_h >= 0), else TG_OCP_STATUS_ENTERS_BETWEEN */
 } tg_ocp_settings;
 
 /* What a solve reports beside its nodes. */

@@ -92,10 +92,22 @@ TEST_CASE("trajgen refine says so when the path between the nodes enters a body"
   const Run c = trajgen("check " + kOcp + " " + scen.string() + " " + (dir / "warm.json").string());
   CHECK(c.exit_code == 0);
   CHECK(c.output.find("flown: enters") != std::string::npos);
-  // the example's answer is clear between its nodes: no such line
-  const Run clear = trajgen("refine " + kOcp + " " + kExample + " --geometric " + kGeo + " -o " +
+  // --clear-between: the same nodes, not called feasible
+  const Run strict = trajgen("refine " + kOcp + " " + scen.string() + " --geometric " + kGeo + " --clear-between -o " +
+                             (dir / "strict.json").string());
+  INFO(strict.output);
+  CHECK(strict.exit_code == 1);
+  CHECK(strict.output.find("status enters_between_nodes") != std::string::npos);
+  const nlohmann::json sj = nlohmann::json::parse(slurp(dir / "strict.json"));
+  CHECK(sj.at("status") == "enters_between_nodes");
+  CHECK(sj.at("points") == j.at("points"));
+  CHECK(sj.at("between_min_h") == j.at("between_min_h"));
+  // the example's answer is clear between its nodes: no such line, and feasible under --clear-between too
+  const Run clear = trajgen("refine " + kOcp + " " + kExample + " --geometric " + kGeo + " --clear-between -o " +
                             (dir / "clear.json").string());
+  CHECK(clear.exit_code == 0);
   CHECK(clear.output.find("enters a body") == std::string::npos);
+  CHECK(nlohmann::json::parse(slurp(dir / "clear.json")).at("status") == "feasible");
 }
 
 TEST_CASE("trajgen refine refuses bad input with exit 2, writing nothing") {

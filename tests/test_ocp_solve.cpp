@@ -321,6 +321,17 @@ TEST_CASE("between the nodes: a small body the samples straddle is found, not re
   CHECK(min_h < 0.0);
   CHECK(warm.info.between_min_h < 0.0);
   CHECK(std::abs(warm.info.between_min_h - min_h) < 1e-3 * (1.0 + std::abs(min_h)));
+  // clear_between: the same verified nodes, bit for bit, without the claim
+  tg_ocp_settings set;
+  tg_ocp_default_settings(&set);
+  set.clear_between = 1;
+  Result strict;
+  CHECK(solve(c.sc, pts.data(), 32, strict, &set) == TG_OCP_STATUS_ENTERS_BETWEEN);
+  CHECK(std::string(tg_ocp_status_name(strict.info.status)) == "enters_between_nodes");
+  REQUIRE(strict.nodes.size() == warm.nodes.size());
+  CHECK(std::memcmp(strict.nodes.data(), warm.nodes.data(), sizeof(tg_point) * warm.nodes.size()) == 0);
+  set.clear_between = 2;
+  CHECK(solve(c.sc, pts.data(), 32, strict, &set) == TG_OCP_STATUS_BAD_INPUT);
 }
 
 TEST_CASE("a cold start through an obstacle with one iteration is not feasible", "[ocp]") {

@@ -33,10 +33,14 @@ const char* kOcpSettingsHelp =
     "                      at most 200, the runtime's bound)\n"
     "  --qp-budget K       interior-point iterations allowed in all (default 0: no budget);\n"
     "                      when spent, the best verified point so far, else \"budget_spent\"\n"
+    "  --clear-between     \"feasible\" also needs the collocation polynomial between the nodes\n"
+    "                      outside every body; else the verified nodes with the status\n"
+    "                      \"enters_between_nodes\" (default: the nodes' claim, the paper's problem,\n"
+    "                      with a line on stderr when the polynomial enters a body)\n"
     "Exit status: 0 when the status is \"feasible\", 1 for any other status, 2 on bad input.\n";
 
 const char* kOcpSolveHelp =
-    "usage: trajgen solve OCP_SPEC SCENARIO [-o OUT] [--max-iterations K] [--qp-budget K]\n"
+    "usage: trajgen solve OCP_SPEC SCENARIO [-o OUT] [--max-iterations K] [--qp-budget K] [--clear-between]\n"
     "\n"
     "With an ocp_lgl spec (\"kind\": \"ocp_lgl\"): approach (1), the LGL-collocated\n"
     "optimal-control problem solved by the OCP's SCP loop from the straight line\n"
@@ -62,6 +66,7 @@ tg_ocp_settings ocp_settings(const OcpRuntimeLibrary& rt, const ParsedArgs& a) {
   tg_ocp_settings s = rt.default_settings();
   s.max_iterations = static_cast<int>(whole_number(a, "--max-iterations", s.max_iterations, 1, 200));
   s.qp_budget = static_cast<int>(whole_number(a, "--qp-budget", s.qp_budget, 0, 20000));
+  s.clear_between = a.has("--clear-between") ? 1 : 0;
   return s;
 }
 
@@ -88,9 +93,10 @@ nlohmann::json ocp_trajectory_json(const char* approach, const std::string& stat
   j["cost_eq3"] = info.cost;
   j["defect_max"] = info.defect_max;
   // Beside the claim (formats.md's is at the nodes): the collocation
-  // polynomial between the nodes, sampled by the runtime (docs/ocp.md,
-  // "Between the nodes"); `trajgen check` flies it independently.
-  if (status == "feasible") {
+  // polynomial between the nodes, searched by the runtime (docs/ocp.md,
+  // "Between the nodes"); `trajgen check` flies it independently. Verified
+  // nodes: "feasible", or "enters_between_nodes" under --clear-between.
+  if (status == "feasible" || status == "enters_between_nodes") {
     j["between_min_h"] = info.between_min_h;
     j["between_repairs"] = info.between_repairs;
   }
@@ -125,6 +131,12 @@ int solve_and_write(const char* command, const char* approach, const OcpInputs& 
   if (a.has("-o")) outputs.stage_json(a.value("-o"), j);
   outputs.commit();
   if (!a.has("-o")) out << j.dump(2) << "\n";
+  if (status == "enters_between_nodes") {
+    err << fmt::format("trajgen {}: status {} after {} SCP iterations: the nodes hold, but the collocation "
+                       "polynomial between them enters a body (smallest h {:.3g} after {} repair round(s))\n",
+                       command, status, info.iterations, info.between_min_h, info.between_repairs);
+    return 1;
+  }
   if (status != "feasible") {
     err << fmt::format("trajgen {}: status {} after {} SCP iterations (max defect {:.3g}, max violation {:.3g})\n",
                        command, status, info.iterations, info.defect_max, info.max_violation);
@@ -143,7 +155,7 @@ int solve_and_write(const char* command, const char* approach, const OcpInputs& 
 }  // namespace
 
 int run_ocp_solve_command(const Args& args, std::ostream& out, std::ostream& err) {
-  const ParsedArgs a = parse_args(args, {"-o", "--max-iterations", "--qp-budget"}, {"--help", "-h"});
+  const ParsedArgs a = parse_args(args, {"-o", "--max-iterations", "--qp-budget"}, {"--help", "-h", "--clear-between"});
   if (a.has("--help") || a.has("-h")) {
     out << kOcpSolveHelp << "  -o FILE            write the trajectory to FILE (atomically)\n" << kOcpSettingsHelp;
     return 0;
@@ -165,7 +177,8 @@ int run_ocp_solve_command(const Args& args, std::ostream& out, std::ostream& err
 }
 
 int run_refine_command(const Args& args, std::ostream& out, std::ostream& err) {
-  const ParsedArgs a = parse_args(args, {"-o", "--geometric", "--max-iterations", "--qp-budget"}, {"--help", "-h"});
+  const ParsedArgs a =
+      parse_args(args, {"-o", "--geometric", "--max-iterations", "--qp-budget"}, {"--help", "-h", "--clear-between"});
   if (a.has("--help") || a.has("-h")) {
     out << kRefineHelp << kOcpSettingsHelp;
     return 0;

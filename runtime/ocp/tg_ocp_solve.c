@@ -145,6 +145,7 @@ void tg_ocp_default_settings(tg_ocp_settings *s) {
   s->feasibility_tolerance = 1e-6;
   s->qp_max_iterations = q.max_iterations;
   s->warm_controls = TG_OCP_WARM_CONTROLS_DEFAULT;
+  s->clear_between = 0;
 }
 
 const char *tg_ocp_status_name(int status) {
@@ -155,6 +156,7 @@ const char *tg_ocp_status_name(int status) {
     case TG_OCP_STATUS_QP_FAILURE: return "qp_failure";
     case TG_OCP_STATUS_BAD_INPUT: return "bad_input";
     case TG_OCP_STATUS_BUDGET_SPENT: return "budget_spent";
+    case TG_OCP_STATUS_ENTERS_BETWEEN: return "enters_between_nodes";
     default: return "unknown";
   }
 }
@@ -343,7 +345,8 @@ static int bad_settings(const tg_ocp_settings *s) {
          !(s->defect_tolerance > 0.0 && s->defect_tolerance < 1.0) ||
          !(s->feasibility_tolerance > 0.0 && s->feasibility_tolerance < 1.0) || s->qp_budget < 0 ||
          s->qp_max_iterations < 1 ||
-         (s->warm_controls != TG_OCP_WARM_CONTROLS_KNOTS && s->warm_controls != TG_OCP_WARM_CONTROLS_SLOPES);
+         (s->warm_controls != TG_OCP_WARM_CONTROLS_KNOTS && s->warm_controls != TG_OCP_WARM_CONTROLS_SLOPES) ||
+         (s->clear_between != 0 && s->clear_between != 1);
 }
 
 /* The loop's state beside the workspace. */
@@ -963,7 +966,8 @@ int tg_ocp_solve_with(void *wsp, size_t bytes, const tg_ocp_settings *settings, 
   out->between_repairs = L.between_repairs;
   out->between_min_h = L.have_feasible ? L.between_min_h : 0.0;
   if (L.have_feasible) {
-    out->status = TG_OCP_STATUS_FEASIBLE;
+    /* the verified nodes either way; the stricter claim when asked for */
+    out->status = s.clear_between && !(L.between_min_h >= 0.0) ? TG_OCP_STATUS_ENTERS_BETWEEN : TG_OCP_STATUS_FEASIBLE;
     write_result(&s, sc, ws->fx, ws->fu, ws->ftf, nodes, out);
   } else {
     /* stationary but the check failed, or stopped: the least violating point */
