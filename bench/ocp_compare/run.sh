@@ -10,7 +10,10 @@
 # A missing or failed approach in a scenario counts as not feasible.
 #
 #   bench/ocp_compare/run.sh [K]          K scenarios (default 100)
-# Environment: SEED0 (1), BUILD (build), WORK (build/ocp_compare: every file of the run),
+#   SET=adversarial SKIP_IPOPT=1 bench/ocp_compare/run.sh 300   the draws of `trajgen bench
+#                                         --adversarial` instead (or SET=hard); results then in
+#                                         RESULTS/ocp_compare_<SET>.{txt,json}, no pictures
+# Environment: SEED0 (1), SET (monte_carlo | adversarial | hard), BUILD (build), WORK (build/ocp_compare: every file of the run),
 # IPOPT_MAX_TIME (30: Ipopt's max_cpu_time per solve, s), IPOPT_MAX_ITER (3000),
 # RESULTS (bench/results), IMG (docs/img), SKIP_IPOPT=1 (no Ipopt solves),
 # TRAJGEN (BUILD/trajgen: solve and refine), TRAJGEN_CHECK (TRAJGEN: check).
@@ -21,6 +24,12 @@ root=$(cd "$here/../.." && pwd)
 cd "$root"
 K=${1:-100}
 SEED0=${SEED0:-1}
+SET=${SET:-monte_carlo}
+case "$SET" in
+  monte_carlo) set_flag=(); suffix="" ;;
+  adversarial|hard) set_flag=("--$SET"); suffix="_$SET" ;;
+  *) echo "run.sh: SET=$SET: expected monte_carlo, adversarial or hard" >&2; exit 2 ;;
+esac
 BUILD=${BUILD:-build}
 WORK=${WORK:-$BUILD/ocp_compare}
 IPOPT_MAX_TIME=${IPOPT_MAX_TIME:-30}
@@ -46,7 +55,7 @@ SKIP_IPOPT=${SKIP_IPOPT:-0}
 mkdir -p "$WORK"
 rm -rf "$WORK/scenarios" "$WORK/out" "$WORK/check" "$WORK/log"
 mkdir -p "$WORK/out" "$WORK/check" "$WORK/log"
-"$scenarios_tool" "$GEO_SPEC" --seed "$SEED0" --count "$K" -o "$WORK/scenarios" || exit 2
+"$scenarios_tool" "$GEO_SPEC" --seed "$SEED0" --count "$K" "${set_flag[@]}" -o "$WORK/scenarios" || exit 2
 
 # run NAME SEED COMMAND...: the command's stdout and stderr to the log, never fatal.
 run() {
@@ -92,6 +101,12 @@ for seed in $(seq "$SEED0" "$last"); do
 done
 
 mkdir -p "$RESULTS" "$IMG"
-python3 "$here/summarise.py" "$WORK" --seed "$SEED0" --count "$K" \
-  --settings "ipopt max_cpu_time ${IPOPT_MAX_TIME} s, max_iter ${IPOPT_MAX_ITER}" \
-  --txt "$RESULTS/ocp_compare.txt" --json "$RESULTS/ocp_compare.json" --svg-dir "$IMG"
+settings="ipopt max_cpu_time ${IPOPT_MAX_TIME} s, max_iter ${IPOPT_MAX_ITER}"
+[ "$SKIP_IPOPT" = 1 ] && settings="no Ipopt solves (SKIP_IPOPT=1)"
+if [ -z "$suffix" ]; then
+  python3 "$here/summarise.py" "$WORK" --seed "$SEED0" --count "$K" --settings "$settings" \
+    --txt "$RESULTS/ocp_compare.txt" --json "$RESULTS/ocp_compare.json" --svg-dir "$IMG"
+else
+  python3 "$here/summarise.py" "$WORK" --seed "$SEED0" --count "$K" --settings "$settings" --set "$SET" \
+    --txt "$RESULTS/ocp_compare$suffix.txt" --json "$RESULTS/ocp_compare$suffix.json"
+fi

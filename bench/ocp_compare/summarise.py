@@ -10,6 +10,7 @@ Feasible means the checker's verdict; a missing or unreadable file, or a
 check that is not "feasible", counts as not feasible.
 
   summarise.py WORK --seed S --count K [--txt FILE] [--json FILE] [--svg-dir DIR] [--settings TEXT]
+               [--set monte_carlo|adversarial|hard]
 """
 import argparse
 import json
@@ -64,6 +65,8 @@ def one_run(work, name, seed):
     fly = (chk or {}).get("flyability") or {}
     r["ad_mean"] = fly.get("mean_deviation") if finite(fly.get("mean_deviation")) else None
     r["ad_max"] = fly.get("max_deviation") if finite(fly.get("max_deviation")) else None
+    flown = (chk or {}).get("flown") or {}
+    r["flown_min_h"] = flown.get("min_h") if finite(flown.get("min_h")) else None
     if name == "a2":
         eq3 = read_json(os.path.join(work, "out", f"eq3_{seed}.json")) or {}
         r["cost"] = eq3.get("cost_eq3") if finite(eq3.get("cost_eq3")) else None
@@ -110,6 +113,10 @@ def summarise(work, seeds):
             "present": sum(x["present"] for x in runs),
             "claimed_feasible": sum(x.get("claimed", False) for x in runs),
             "checker_feasible": len(feas),
+            # a claim the checker does not confirm (a missing check counts: nothing confirmed it)
+            "refuted": sum(1 for x in runs if x.get("claimed") and not x["feasible"]),
+            # feasible answers whose path, flown by the checker, goes inside a body (min h < 0)
+            "flown_enters": sum(1 for x in feas if x.get("flown_min_h") is not None and x["flown_min_h"] < 0),
             "median_cost": med([x.get("cost") for x in feas]),
             "median_time_s": med([x.get("time") for x in feas]),
             "p90_time_s": pct([x.get("time") for x in feas], 0.9),
@@ -189,19 +196,25 @@ def targets(rows, per):
     return t
 
 
-def text_report(rows, per, tg, seeds, settings):
+SETS = {"monte_carlo": ("Monte Carlo", ""), "adversarial": ("adversarial", " --adversarial"), "hard": ("hard", " --hard")}
+
+
+def text_report(rows, per, tg, seeds, settings, scenario_set="monte_carlo"):
+    name, flag = SETS[scenario_set]
     out = []
-    out.append(f"The paper's three approaches (issue 11), Monte Carlo seeds {seeds[0]}..{seeds[-1]} "
-               f"({len(seeds)} scenarios of `trajgen bench problems/ascent_n30.json`), {settings}")
+    out.append(f"The paper's three approaches (issue 11), {name} seeds {seeds[0]}..{seeds[-1]} "
+               f"({len(seeds)} scenarios of `trajgen bench problems/ascent_n30.json{flag}`), {settings}")
     out.append("feasible = `trajgen check` verdict; costs: Eq. 3 with Table 5 weights by LGL quadrature "
                "(approach 2: its points' states carried onto the LGL nodes by PCHIP)")
+    out.append("refuted = claimed feasible, not confirmed by the checker; enters = feasible answers whose path, "
+               "flown by the checker, goes inside a body")
     out.append("")
-    out.append(f"{'approach':38} {'files':>5} {'claimed':>7} {'checked':>7} {'med C':>10} {'med Ct ms':>10} "
-               f"{'p90 Ct ms':>10} {'med It':>7} {'med Ad':>7} {'max Ad':>7}")
+    out.append(f"{'approach':38} {'files':>5} {'claimed':>7} {'checked':>7} {'refuted':>7} {'enters':>6} {'med C':>10} "
+               f"{'med Ct ms':>10} {'p90 Ct ms':>10} {'med It':>7} {'med Ad':>7} {'max Ad':>7}")
     for a in APPROACHES:
         p = per[a]
         out.append(f"{LABEL[a]:38} {p['present']:5d} {p['claimed_feasible']:7d} {p['checker_feasible']:7d} "
-                   f"{fmt(p['median_cost']):>10} {fmt(None if p['median_time_s'] is None else 1e3 * p['median_time_s'], '.3f'):>10} "
+                   f"{p['refuted']:7d} {p['flown_enters']:6d} {fmt(p['median_cost']):>10} {fmt(None if p['median_time_s'] is None else 1e3 * p['median_time_s'], '.3f'):>10} "
                    f"{fmt(None if p['p90_time_s'] is None else 1e3 * p['p90_time_s'], '.3f'):>10} "
                    f"{fmt(p['median_iterations'], '.0f'):>7} {fmt(p['median_ad_mean'], '.3f'):>7} {fmt(p['max_ad_mean'], '.3f'):>7}")
     out.append("")
@@ -409,6 +422,7 @@ def main(argv):
     ap.add_argument("--json")
     ap.add_argument("--svg-dir")
     ap.add_argument("--settings", default="")
+    ap.add_argument("--set", choices=sorted(SETS), default="monte_carlo", help="the scenarios' draw (title only)")
     a = ap.parse_args(argv)
     if a.count < 1:
         ap.error("--count must be at least 1")
@@ -416,14 +430,14 @@ def main(argv):
         ap.error(f"{a.work}: not a folder")
     seeds = list(range(a.seed, a.seed + a.count))
     rows, per, tg = summarise(a.work, seeds)
-    text = text_report(rows, per, tg, seeds, a.settings)
+    text = text_report(rows, per, tg, seeds, a.settings, a.set)
     sys.stdout.write(text)
     if a.txt:
         write_atomically(a.txt, text)
     if a.json:
         clean = [{"seed": r["seed"], **{k: {kk: vv for kk, vv in r[k].items() if kk != "path"} for k in APPROACHES}}
                  for r in rows]
-        write_atomically(a.json, json.dumps({"seeds": [seeds[0], seeds[-1]], "count": len(seeds),
+        write_atomically(a.json, json.dumps({"seeds": [seeds[0], seeds[-1]], "count": len(seeds), "set": a.set,
                                              "settings": a.settings, "approaches": LABEL, "summary": per,
                                              "targets": tg, "scenarios": clean}, indent=1) + "\n")
     if a.svg_dir:

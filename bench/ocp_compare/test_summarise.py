@@ -25,9 +25,11 @@ def ocp_file(approach, status, cost, time, its):
             "solve_time_s": time, "final_time": 1.0, "cost": cost, "cost_eq3": cost, "defect_max": 1e-9, "points": pts}
 
 
-def check(feasible, cost=None, ad=0.5):
+def check(feasible, cost=None, ad=0.5, flown_min_h=None):
     c = {"verdict": "feasible" if feasible else "infeasible", "feasible": feasible,
          "flyability": {"mean_deviation": ad, "max_deviation": 2 * ad}}
+    if flown_min_h is not None:
+        c["flown"] = {"min_h": flown_min_h}
     if cost is not None:
         c["recomputed_cost_eq3"] = cost
     return c
@@ -48,7 +50,7 @@ class Summarise(unittest.TestCase):
             put(f"{out}/a1_1.json", ocp_file("ocp_cold", "feasible", 100.0, 0.05, 10))
             put(f"{chk}/a1_1.json", check(True, 100.0, 0.6))
             put(f"{out}/a3_1.json", ocp_file("ocp_warm", "feasible", 100.5, 0.01, 5))
-            put(f"{chk}/a3_1.json", check(True, 100.5, 0.5))
+            put(f"{chk}/a3_1.json", check(True, 100.5, 0.5, flown_min_h=-0.2))  # flown into a body
             put(f"{out}/ipopt_cold_1.json", ocp_file("ipopt_cold", "feasible", 99.8, 1.0, 40))
             put(f"{chk}/ipopt_cold_1.json", check(True, 99.8))
             put(f"{out}/ipopt_warm_1.json", ocp_file("ipopt_warm", "feasible", 100.2, 0.5, 20))
@@ -72,6 +74,10 @@ class Summarise(unittest.TestCase):
             self.assertEqual(s["a3"]["checker_feasible"], 1)
             self.assertEqual(s["a1"]["present"], 1)  # the broken file is no file
             self.assertEqual(s["a1"]["checker_feasible"], 1)
+            self.assertEqual(s["a3"]["refuted"], 1)  # seed 3: claimed, not confirmed
+            self.assertEqual(s["a1"]["refuted"], 0)
+            self.assertEqual(s["a3"]["flown_enters"], 1)  # seed 1
+            self.assertEqual(s["a1"]["flown_enters"], 0)
             self.assertAlmostEqual(s["a3"]["median_time_s"], 0.01)
             self.assertAlmostEqual(s["a2"]["median_cost"], 110.0)  # C2 is the LGL Eq. 3 cost, not J_G
             met = {t["target"].split(" (")[0].split(":")[0]: t for t in j["targets"]}
