@@ -46,7 +46,8 @@ typedef struct {
   double cost;          /* Eq. 3 by LGL quadrature (tg_ocp_cost) */
   double defect_max;    /* max |collocation defect| */
   double max_violation; /* largest violation of every other row of the final check */
-  /* a feasible answer's collocation polynomial between its nodes: its
+  /* a verified answer's (status feasible, or enters_between_nodes under
+   * clear_between) collocation polynomial between its nodes: its
    * smallest clearance h (8 samples per interval, then a golden-section
    * search per obstacle around the smallest; < 0 inside a body) and the repair rounds
    * that raised obstacles' levels to keep it clear (docs/ocp.md, "Between

@@ -771,13 +771,15 @@ static void polynomial_position(const double *x, const double *b, double tau, do
   for (k = 0; k < 3; ++k) p[k] = num[k] / den;
 }
 
-/* h of obstacle obs on the polynomial at tau (not a node); a non-finite h
- * counts as -TG_NONFINITE_VIOLATION (a deep dip). */
+/* A clearance between the nodes as the check counts it: a non-finite h is
+ * -TG_NONFINITE_VIOLATION (a deep dip, never a clear path). */
+static double dip_value(double h) { return tg_is_finite(h) ? h : -TG_NONFINITE_VIOLATION; }
+
+/* h of obstacle obs on the polynomial at tau (not a node), as dip_value. */
 static double polynomial_clearance(const tg_obstacle *obs, const double *x, const double *b, double tau, double tf) {
-  double p[3], h;
+  double p[3];
   polynomial_position(x, b, tau, p);
-  h = tg_ocp_node_clearance(obs, p, tau, tf, NULL, NULL);
-  return tg_is_finite(h) ? h : -TG_NONFINITE_VIOLATION;
+  return dip_value(tg_ocp_node_clearance(obs, p, tau, tf, NULL, NULL));
 }
 
 /* The smallest h of obs on the polynomial in (lo, hi), a bracket of its
@@ -834,8 +836,7 @@ static double between_nodes(const tg_scenario *sc, const double *x, double tf, d
       double p[3];
       polynomial_position(x, b, t, p);
       for (j = 0; j < sc->n_obstacles; ++j) {
-        double h = tg_ocp_node_clearance(&sc->obstacles[j], p, t, tf, NULL, NULL);
-        if (!tg_is_finite(h)) h = -TG_NONFINITE_VIOLATION;
+        const double h = dip_value(tg_ocp_node_clearance(&sc->obstacles[j], p, t, tf, NULL, NULL));
         if (h < best_h[j]) {
           best_h[j] = h;
           best_q[j] = q;
